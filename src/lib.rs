@@ -1,0 +1,9 @@
+//! zeta: a terminal workbook that teaches the free vibration of a damped
+//! spring-mass system, m·ẍ + c·ẋ + k·x = 0.
+//!
+//! The crate is layered so that data flows one way:
+//! [`physics`] (pure maths) ← [`expr`] (user expressions) ← the lessons, the
+//! command line and the terminal UI.
+
+pub mod expr;
+pub mod physics;

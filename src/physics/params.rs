@@ -1,0 +1,124 @@
+//! The five inputs of a free-vibration problem and their validation.
+
+use std::fmt;
+
+/// The system m·ẍ + c·ẋ + k·x = 0 with x(0) = x0 and ẋ(0) = v0, in SI units
+/// (kg, N·s/m, N/m, m, m/s).
+///
+/// `c` may be zero (undamped) or negative (the motion grows: "unstable").
+/// `m` and `k` must be positive: without a spring ζ is undefined.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Params {
+    pub m: f64,
+    pub c: f64,
+    pub k: f64,
+    pub x0: f64,
+    pub v0: f64,
+}
+
+impl Params {
+    /// The underdamped curve of the reference tutorial: ζ = 0.125.
+    pub const REFERENCE: Params = Params {
+        m: 0.1,
+        c: 0.5,
+        k: 40.0,
+        x0: 0.1,
+        v0: 10.0,
+    };
+
+    /// The parameters checked: every value finite, `m > 0`, `k > 0`.
+    pub fn new(m: f64, c: f64, k: f64, x0: f64, v0: f64) -> Result<Params, ParamError> {
+        let params = Params { m, c, k, x0, v0 };
+        params.validate()?;
+        Ok(params)
+    }
+
+    /// Checks every value is finite, `m > 0` and `k > 0`; names the first
+    /// offending parameter.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (name, value) in self.named() {
+            if !value.is_finite() {
+                return Err(ParamError::NotFinite { name, value });
+            }
+        }
+        if self.m <= 0.0 {
+            return Err(ParamError::NotPositive { name: "m", value: self.m });
+        }
+        if self.k <= 0.0 {
+            return Err(ParamError::NotPositive { name: "k", value: self.k });
+        }
+        Ok(())
+    }
+
+    /// The parameters with their names, in the order m, c, k, x0, v0.
+    pub fn named(&self) -> [(&'static str, f64); 5] {
+        [
+            ("m", self.m),
+            ("c", self.c),
+            ("k", self.k),
+            ("x0", self.x0),
+            ("v0", self.v0),
+        ]
+    }
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params::REFERENCE
+    }
+}
+
+/// Why a set of parameters describes no spring-mass system.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParamError {
+    /// A value is NaN or infinite.
+    NotFinite { name: &'static str, value: f64 },
+    /// `m` or `k` is zero or negative.
+    NotPositive { name: &'static str, value: f64 },
+}
+
+impl ParamError {
+    /// The parameter at fault.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ParamError::NotFinite { name, .. } | ParamError::NotPositive { name, .. } => name,
+        }
+    }
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ParamError::NotFinite { name, value } => {
+                write!(f, "{name} must be a finite number, got {value}")
+            }
+            ParamError::NotPositive { name: "k", value } => write!(
+                f,
+                "k must be greater than 0 (without a spring the damping ratio is undefined), got {value}"
+            ),
+            ParamError::NotPositive { name, value } => {
+                write!(f, "{name} must be greater than 0, got {value}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rejects_non_positive_mass_and_stiffness_by_name() {
+        assert_eq!(Params::new(0.0, 0.5, 40.0, 0.1, 10.0).unwrap_err().name(), "m");
+        assert_eq!(Params::new(0.1, 0.5, -1.0, 0.1, 10.0).unwrap_err().name(), "k");
+        assert_eq!(Params::new(0.1, f64::NAN, 40.0, 0.1, 10.0).unwrap_err().name(), "c");
+    }
+
+    #[test]
+    fn accepts_negative_and_zero_damping() {
+        assert!(Params::new(0.1, -0.5, 40.0, 0.1, 10.0).is_ok());
+        assert!(Params::new(0.1, 0.0, 40.0, 0.0, 0.0).is_ok());
+    }
+}
