@@ -3,6 +3,14 @@
 //! Nothing in here knows about lessons, the terminal or the command line: the
 //! module could be published as a crate of its own.
 
+pub mod closed_form;
+pub mod derived;
 pub mod params;
+pub mod regime;
+pub mod response;
 
+pub use closed_form::ClosedForm;
+pub use derived::Derived;
 pub use params::{ParamError, Params};
+pub use regime::Regime;
+pub use response::{Response, State};

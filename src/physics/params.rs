@@ -26,6 +26,11 @@ impl Params {
         v0: 10.0,
     };
 
+    /// The largest magnitude accepted for any parameter (and the inverse of
+    /// the smallest m and k): it keeps every product the response forms, such
+    /// as ωn²·v0·σ, inside the range of an f64.
+    pub const LIMIT: f64 = 1e50;
+
     /// The parameters checked: every value finite, `m > 0`, `k > 0`.
     pub fn new(m: f64, c: f64, k: f64, x0: f64, v0: f64) -> Result<Params, ParamError> {
         let params = Params { m, c, k, x0, v0 };
@@ -33,19 +38,25 @@ impl Params {
         Ok(params)
     }
 
-    /// Checks every value is finite, `m > 0` and `k > 0`; names the first
-    /// offending parameter.
+    /// Checks every value is finite and within ±[`Params::LIMIT`], and that
+    /// `m` and `k` are positive and at least 1/[`Params::LIMIT`]; names the
+    /// first offending parameter.
     pub fn validate(&self) -> Result<(), ParamError> {
         for (name, value) in self.named() {
             if !value.is_finite() {
                 return Err(ParamError::NotFinite { name, value });
             }
+            if value.abs() > Params::LIMIT {
+                return Err(ParamError::OutOfRange { name, value });
+            }
         }
-        if self.m <= 0.0 {
-            return Err(ParamError::NotPositive { name: "m", value: self.m });
-        }
-        if self.k <= 0.0 {
-            return Err(ParamError::NotPositive { name: "k", value: self.k });
+        for (name, value) in [("m", self.m), ("k", self.k)] {
+            if value <= 0.0 {
+                return Err(ParamError::NotPositive { name, value });
+            }
+            if value < 1.0 / Params::LIMIT {
+                return Err(ParamError::OutOfRange { name, value });
+            }
         }
         Ok(())
     }
@@ -75,13 +86,17 @@ pub enum ParamError {
     NotFinite { name: &'static str, value: f64 },
     /// `m` or `k` is zero or negative.
     NotPositive { name: &'static str, value: f64 },
+    /// A magnitude beyond [`Params::LIMIT`], or an `m` or `k` below its inverse.
+    OutOfRange { name: &'static str, value: f64 },
 }
 
 impl ParamError {
     /// The parameter at fault.
     pub fn name(&self) -> &'static str {
         match self {
-            ParamError::NotFinite { name, .. } | ParamError::NotPositive { name, .. } => name,
+            ParamError::NotFinite { name, .. }
+            | ParamError::NotPositive { name, .. }
+            | ParamError::OutOfRange { name, .. } => name,
         }
     }
 }
@@ -99,6 +114,10 @@ impl fmt::Display for ParamError {
             ParamError::NotPositive { name, value } => {
                 write!(f, "{name} must be greater than 0, got {value}")
             }
+            ParamError::OutOfRange { name, value } => write!(
+                f,
+                "{name} = {value:e} is outside the range zeta computes with (|value| ≤ 1e50; m and k ≥ 1e-50)"
+            ),
         }
     }
 }
@@ -114,6 +133,14 @@ mod tests {
         assert_eq!(Params::new(0.0, 0.5, 40.0, 0.1, 10.0).unwrap_err().name(), "m");
         assert_eq!(Params::new(0.1, 0.5, -1.0, 0.1, 10.0).unwrap_err().name(), "k");
         assert_eq!(Params::new(0.1, f64::NAN, 40.0, 0.1, 10.0).unwrap_err().name(), "c");
+    }
+
+    #[test]
+    fn rejects_magnitudes_beyond_the_limit() {
+        let err = Params::new(0.1, 1e51, 40.0, 0.1, 10.0).unwrap_err();
+        assert_eq!(err, ParamError::OutOfRange { name: "c", value: 1e51 });
+        assert_eq!(Params::new(1e-51, 0.5, 40.0, 0.1, 10.0).unwrap_err().name(), "m");
+        assert!(Params::new(1e-50, 0.5, 1e50, -1e50, 1e50).is_ok());
     }
 
     #[test]

@@ -1,0 +1,216 @@
+//! The exact free response x(t), v(t), a(t), by one branch-free formula.
+//!
+//! With σ = c/(2m) (the decay rate ζωn), ωn² = k/m and q = σ² − ωn² = ωn²(ζ² − 1),
+//! every solution of m·ẍ + c·ẋ + k·x = 0 is
+//!
+//! ```text
+//! y(t) = y(0)·f(t) + (ẏ(0) + σ·y(0))·g(t),   f = e^(−σt)·C(t),  g = e^(−σt)·S(t)
+//! C(t) = cos(ωd t),  S(t) = sin(ωd t)/ωd       when q < 0 (ωd = √−q)
+//! C(t) = cosh(μt),   S(t) = sinh(μt)/μ         when q ≥ 0 (μ = √q, S → t as μ → 0)
+//! ```
+//!
+//! and y can be x, v or a, because each satisfies the same equation. The
+//! textbook forms (A·sin(ωd t + φ), a1·e^(λ1 t) + a2·e^(λ2 t), (a1 + a2 t)e^(−ωn t))
+//! are shown in the lessons but never evaluated: near ζ = 1 their constants
+//! carry 1/√(ζ² − 1) and cancel catastrophically, and for large ζωn·t the
+//! product e^(−σt)·cosh(μt) is 0·∞. Here, for real roots, the exponents are
+//! merged before exponentiating:
+//!
+//! ```text
+//! f = e^(r t)·(1 + e^(−2μt))/2,   g = e^(r t)·(1 − e^(−2μt))/(2μ),   r = −σ + μ
+//! ```
+//!
+//! with r, the larger root, computed as −ωn²/(σ + μ) when σ > 0 to avoid
+//! cancellation, and (1 − e^(−2μt))/(2μ) as −expm1(−2μt)/(2μ), which tends
+//! smoothly to t: the critically damped case is not a special case.
+
+use super::Params;
+
+/// Position, velocity and acceleration at one instant (m, m/s, m/s²).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct State {
+    pub x: f64,
+    pub v: f64,
+    pub a: f64,
+}
+
+/// The shape of the fundamental solutions, fixed by the sign of q = σ² − ωn².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Kernel {
+    /// q < 0: complex roots −σ ± jωd.
+    Oscillatory { omega_d: f64 },
+    /// q ≥ 0: real roots −σ ± μ; `larger_root` = −σ + μ (μ = 0: a double root).
+    Real { mu: f64, larger_root: f64 },
+}
+
+/// The closed-form free response of one system, ready to evaluate at any t.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Response {
+    params: Params,
+    sigma: f64,
+    omega_n_sq: f64,
+    kernel: Kernel,
+}
+
+/// q = σ² − ωn² = (c² − 4km)/(4m²), with c² − 4km formed by error-free
+/// products so that exactly critical inputs give exactly q = 0 and q keeps
+/// its relative precision close to ζ = 1.
+pub fn discriminant(params: &Params) -> f64 {
+    let Params { m, c, k, .. } = *params;
+    let cc = c * c;
+    let cc_err = c.mul_add(c, -cc);
+    let km = k * m;
+    let km_err = k.mul_add(m, -km);
+    let d = (cc - 4.0 * km) + (cc_err - 4.0 * km_err);
+    d / (4.0 * m * m)
+}
+
+impl Response {
+    /// The response of `params`, which must satisfy [`Params::validate`].
+    pub fn new(params: &Params) -> Response {
+        let sigma = params.c / (2.0 * params.m);
+        let omega_n_sq = params.k / params.m;
+        let q = discriminant(params);
+        let kernel = if q < 0.0 {
+            Kernel::Oscillatory { omega_d: (-q).sqrt() }
+        } else {
+            let mu = q.sqrt();
+            let larger_root = if sigma > 0.0 {
+                -omega_n_sq / (sigma + mu)
+            } else {
+                mu - sigma
+            };
+            Kernel::Real { mu, larger_root }
+        };
+        Response {
+            params: *params,
+            sigma,
+            omega_n_sq,
+            kernel,
+        }
+    }
+
+    /// The parameters this response was built from.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The decay rate σ = ζωn = c/(2m) in 1/s.
+    pub fn sigma(&self) -> f64 {
+        self.sigma
+    }
+
+    /// ωn² = k/m in 1/s².
+    pub fn omega_n_sq(&self) -> f64 {
+        self.omega_n_sq
+    }
+
+    /// The kind of fundamental solutions.
+    pub fn kernel(&self) -> Kernel {
+        self.kernel
+    }
+
+    /// x, v and a at time t (any real t; finite whenever the true values fit in an f64).
+    pub fn state(&self, t: f64) -> State {
+        let (f, g) = self.fundamentals(t);
+        let Params { x0, v0, .. } = self.params;
+        let a0 = self.acceleration_at(x0, v0);
+        let jerk0 = self.acceleration_at(v0, a0);
+        State {
+            x: combine(x0, v0, self.sigma, f, g),
+            v: combine(v0, a0, self.sigma, f, g),
+            a: combine(a0, jerk0, self.sigma, f, g),
+        }
+    }
+
+    /// x(t) in m.
+    pub fn x(&self, t: f64) -> f64 {
+        self.state(t).x
+    }
+
+    /// ÿ = −2σ·ẏ − ωn²·y: the next derivative of any solution y from y and ẏ.
+    fn acceleration_at(&self, y: f64, y_dot: f64) -> f64 {
+        -2.0 * self.sigma * y_dot - self.omega_n_sq * y
+    }
+
+    /// The fundamental solutions (f, g) = (e^(−σt)·C(t), e^(−σt)·S(t)) at t:
+    /// f(0) = 1, ḟ(0) = −σ; g(0) = 0, ġ(0) = 1.
+    pub fn fundamentals(&self, t: f64) -> (f64, f64) {
+        match self.kernel {
+            Kernel::Oscillatory { omega_d } => {
+                let decay = (-self.sigma * t).exp();
+                let (sin, cos) = (omega_d * t).sin_cos();
+                (decay * cos, decay * sin / omega_d)
+            }
+            Kernel::Real { mu, larger_root } => {
+                let growth = (larger_root * t).exp();
+                let y = 2.0 * mu * t;
+                let sinh_part = if y.abs() < 1e-250 {
+                    t
+                } else {
+                    -(-y).exp_m1() / (2.0 * mu)
+                };
+                let cosh_part = 1.0 + (-y).exp();
+                (growth * cosh_part / 2.0, growth * sinh_part)
+            }
+        }
+    }
+}
+
+/// y(t) = y0·f + (ẏ0 + σ·y0)·g.
+fn combine(y0: f64, y0_dot: f64, sigma: f64, f: f64, g: f64) -> f64 {
+    y0 * f + (y0_dot + sigma * y0) * g
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn starts_at_the_initial_conditions() {
+        for c in [0.0, 0.5, 4.0, 8.0, -0.5, -9.0] {
+            let p = Params { c, ..Params::REFERENCE };
+            let s = Response::new(&p).state(0.0);
+            assert_eq!((s.x, s.v), (p.x0, p.v0), "c = {c}");
+            assert!((p.m * s.a + p.c * s.v + p.k * s.x).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn exactly_critical_inputs_give_a_double_root() {
+        let p = Params { m: 0.5, c: 4.0, k: 8.0, x0: 1.0, v0: 0.0 };
+        assert_eq!(discriminant(&p), 0.0);
+        assert_eq!(
+            Response::new(&p).kernel(),
+            Kernel::Real { mu: 0.0, larger_root: -4.0 }
+        );
+    }
+
+    #[test]
+    fn discriminant_keeps_its_precision_next_to_critical() {
+        // 0.1 is not a dyadic number: 4·40·0.1 exceeds 16 by 8.88e-16 exactly,
+        // so c = 4 is (very slightly) underdamped and q = −8.88e-16/(4·0.1²).
+        let p = Params { c: 4.0, ..Params::REFERENCE };
+        let exact = -8.881784197001252e-16 / (4.0 * 0.1 * 0.1);
+        assert!((discriminant(&p) - exact).abs() <= 1e-15 * exact.abs());
+    }
+
+    #[test]
+    fn critical_response_matches_the_textbook_form() {
+        let p = Params { c: 4.0, ..Params::REFERENCE };
+        let r = Response::new(&p);
+        for t in [0.01_f64, 0.1, 0.5, 1.0] {
+            let textbook = (0.1 + (10.0 + 20.0 * 0.1) * t) * (-20.0 * t).exp();
+            assert!((r.x(t) - textbook).abs() < 1e-15, "t = {t}");
+        }
+    }
+
+    #[test]
+    fn large_damping_long_times_stay_finite() {
+        let p = Params { c: 200.0 * 4.0, ..Params::REFERENCE }; // ζ = 200
+        let r = Response::new(&p);
+        let s = r.state(500.0);
+        assert!(s.x.is_finite() && s.v.is_finite() && s.a.is_finite());
+        assert!(s.x > 0.0);
+    }
+}
