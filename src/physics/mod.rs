@@ -8,9 +8,11 @@ pub mod derived;
 pub mod params;
 pub mod regime;
 pub mod response;
+pub mod state_space;
 
 pub use closed_form::ClosedForm;
 pub use derived::Derived;
 pub use params::{ParamError, Params};
 pub use regime::Regime;
 pub use response::{Response, State};
+pub use state_space::StateSpace;
