@@ -5,9 +5,11 @@
 
 pub mod closed_form;
 pub mod derived;
+pub mod ode;
 pub mod params;
 pub mod regime;
 pub mod response;
+pub mod roots;
 pub mod state_space;
 
 pub use closed_form::ClosedForm;
