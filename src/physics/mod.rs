@@ -5,6 +5,7 @@
 
 pub mod closed_form;
 pub mod derived;
+pub mod figures;
 pub mod ode;
 pub mod params;
 pub mod regime;
@@ -14,6 +15,7 @@ pub mod state_space;
 
 pub use closed_form::ClosedForm;
 pub use derived::Derived;
+pub use figures::Figures;
 pub use params::{ParamError, Params};
 pub use regime::Regime;
 pub use response::{Response, State};

@@ -1,0 +1,439 @@
+//! The figures a student asks about: damped period, logarithmic decrement,
+//! quality factor, time constants, peak, overshoot and 2 % settling time.
+//!
+//! Peak, overshoot and settling time are read off the response itself, from
+//! the exact times at which x or v vanish (no sampling), so they hold for any
+//! initial conditions, not only for a release from rest.
+
+use std::f64::consts::PI;
+
+use super::derived::Derived;
+use super::regime::Regime;
+use super::response::{Kernel, Response};
+use super::roots::{self, DEFAULT_MAX_ITERATIONS, Tolerance};
+
+/// The band of the settling time: 2 % of the largest |x|.
+pub const SETTLING_BAND: f64 = 0.02;
+
+/// The time constants of the decay (s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TimeConstants {
+    /// c ≤ 0: nothing decays.
+    None,
+    /// Complex or double roots: the envelope decays as e^(−t/τ), τ = 1/(ζωn).
+    Envelope { tau: f64 },
+    /// Two real roots: τ1 = −1/λ1 (the fast mode), τ2 = −1/λ2 (the slow mode).
+    TwoModes { fast: f64, slow: f64 },
+}
+
+/// An instant and the value of |x| there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extremum {
+    /// s
+    pub time: f64,
+    /// m
+    pub value: f64,
+}
+
+/// How far the motion swings past equilibrium after it first crosses it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Overshoot {
+    /// The first extremum after the first crossing (s, and |x| in m).
+    pub extremum: Extremum,
+    /// Its size as a fraction of the largest |x| before the crossing; for
+    /// underdamped motion after a peak this is e^(−ζπ/√(1−ζ²)).
+    pub fraction: f64,
+}
+
+/// Every figure of merit of one free response; `None` where it does not exist.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Figures {
+    /// Td = 2π/ωd (s), when the motion oscillates.
+    pub damped_period: Option<f64>,
+    /// δ = ln(x(t)/x(t + Td)) = ζωn·Td = 2πζ/√(1 − ζ²), when the motion oscillates.
+    pub log_decrement: Option<f64>,
+    /// Q = 1/(2ζ), for c > 0.
+    pub quality_factor: Option<f64>,
+    /// The decay's time constants.
+    pub time_constants: TimeConstants,
+    /// The largest |x| over t ≥ 0 and when it happens (None at rest or when
+    /// the motion grows without bound).
+    pub peak: Option<Extremum>,
+    /// The swing past equilibrium (None when x never crosses 0, or c < 0).
+    pub overshoot: Option<Overshoot>,
+    /// The time after which |x| stays within 2 % of its peak (s), for c > 0.
+    pub settling_time: Option<f64>,
+    /// The rule of thumb 4/(ζωn) for the 2 % settling time (s), for c > 0.
+    pub settling_rule_of_thumb: Option<f64>,
+}
+
+impl Figures {
+    /// The figures of one response.
+    pub fn new(response: &Response) -> Figures {
+        let d = Derived::from_response(response);
+        let sigma = d.decay_rate;
+        let damped = sigma > 0.0;
+        let damped_period = d.omega_d.map(|omega_d| 2.0 * PI / omega_d);
+        let zeros = Zeros::new(response);
+        let peak = if d.regime == Regime::Unstable {
+            None
+        } else {
+            zeros.peak()
+        };
+        Figures {
+            damped_period,
+            log_decrement: damped_period.map(|period| sigma * period),
+            quality_factor: damped.then(|| 1.0 / (2.0 * d.zeta)),
+            time_constants: time_constants(&d),
+            peak,
+            overshoot: if d.regime == Regime::Unstable {
+                None
+            } else {
+                zeros.overshoot()
+            },
+            settling_time: if damped {
+                peak.map_or(Some(0.0), |peak| zeros.settling_time(peak))
+            } else {
+                None
+            },
+            settling_rule_of_thumb: damped.then(|| 4.0 / sigma),
+        }
+    }
+}
+
+fn time_constants(d: &Derived) -> TimeConstants {
+    if d.decay_rate <= 0.0 {
+        TimeConstants::None
+    } else if d.roots[0].im != 0.0 || d.roots[0].re == d.roots[1].re {
+        TimeConstants::Envelope {
+            tau: 1.0 / d.decay_rate,
+        }
+    } else {
+        TimeConstants::TwoModes {
+            fast: -1.0 / d.roots[0].re,
+            slow: -1.0 / d.roots[1].re,
+        }
+    }
+}
+
+/// The zeros of x(t) and v(t) for t > 0, from the fundamental solutions.
+struct Zeros<'a> {
+    response: &'a Response,
+    /// The first t > 0 with x = 0.
+    first_x_zero: Option<f64>,
+    /// The first t > 0 with v = 0.
+    first_v_zero: Option<f64>,
+}
+
+impl<'a> Zeros<'a> {
+    fn new(response: &'a Response) -> Zeros<'a> {
+        let p = response.params();
+        let sigma = response.sigma();
+        let x_slope = p.v0 + sigma * p.x0;
+        let v_slope = -sigma * p.v0 - response.omega_n_sq() * p.x0;
+        Zeros {
+            response,
+            first_x_zero: first_zero(response.kernel(), p.x0, x_slope),
+            first_v_zero: first_zero(response.kernel(), p.v0, v_slope),
+        }
+    }
+
+    /// π/ωd, the spacing of successive zeros, when the motion oscillates.
+    fn half_period(&self) -> Option<f64> {
+        match self.response.kernel() {
+            Kernel::Oscillatory { omega_d } => Some(PI / omega_d),
+            Kernel::Real { .. } => None,
+        }
+    }
+
+    fn abs_x(&self, t: f64) -> f64 {
+        self.response.x(t).abs()
+    }
+
+    /// The first zero of v after `t`, if any.
+    fn v_zero_after(&self, t: f64) -> Option<f64> {
+        let first = self.first_v_zero?;
+        match self.half_period() {
+            Some(half) if first <= t => Some(first + ((t - first) / half).floor() * half + half),
+            _ => (first > t).then_some(first),
+        }
+    }
+
+    /// The first zero of x after `t`, if any.
+    fn x_zero_after(&self, t: f64) -> Option<f64> {
+        let first = self.first_x_zero?;
+        match self.half_period() {
+            Some(half) if first <= t => Some(first + ((t - first) / half).floor() * half + half),
+            _ => (first > t).then_some(first),
+        }
+    }
+
+    /// The largest |x| for t ≥ 0: at t = 0 or at the first zero of v (later
+    /// extrema only shrink when c ≥ 0).
+    fn peak(&self) -> Option<Extremum> {
+        let start = Extremum {
+            time: 0.0,
+            value: self.abs_x(0.0),
+        };
+        let first_swing = self.first_v_zero.map(|time| Extremum {
+            time,
+            value: self.abs_x(time),
+        });
+        let peak = match first_swing {
+            Some(swing) if swing.value > start.value => swing,
+            _ => start,
+        };
+        (peak.value > 0.0).then_some(peak)
+    }
+
+    fn overshoot(&self) -> Option<Overshoot> {
+        let crossing = self.first_x_zero?;
+        let time = self.v_zero_after(crossing)?;
+        let before = match self.first_v_zero {
+            Some(swing) if swing < crossing => self.abs_x(swing).max(self.abs_x(0.0)),
+            _ => self.abs_x(0.0),
+        };
+        let value = self.abs_x(time);
+        Some(Overshoot {
+            extremum: Extremum { time, value },
+            fraction: value / before,
+        })
+    }
+
+    /// The last time |x| falls through the 2 % band of `peak`: it lies on the
+    /// last stretch where |x| decreases from above the band, which runs from
+    /// an extremum (or t = 0) to the next zero of x (or on to infinity).
+    /// `None` only if the bracket search fails, which the stretch's
+    /// construction rules out.
+    fn settling_time(&self, peak: Extremum) -> Option<f64> {
+        let band = SETTLING_BAND * peak.value;
+        let start = self.last_extremum_above(band);
+        let end = match self.x_zero_after(start) {
+            Some(zero) => zero,
+            None => self.time_below(start, band),
+        };
+        let above_band = |t: f64| self.abs_x(t) - band;
+        roots::brent(
+            above_band,
+            start,
+            end,
+            Tolerance::default(),
+            DEFAULT_MAX_ITERATIONS,
+        )
+        .ok()
+        .map(|root| root.x)
+    }
+
+    /// The start of the last decreasing stretch of |x| that starts above `band`.
+    fn last_extremum_above(&self, band: f64) -> f64 {
+        let Some(first) = self.first_v_zero else {
+            return 0.0;
+        };
+        if self.abs_x(first) <= band {
+            return 0.0;
+        }
+        let Some(half) = self.half_period() else {
+            return first;
+        };
+        // Successive extrema shrink by ρ = e^(−σ·π/ωd): jump to the last one
+        // above the band, then settle the rounding by evaluating.
+        let shrink_per_swing = self.response.sigma() * half;
+        let swings = ((self.abs_x(first) / band).ln() / shrink_per_swing).floor();
+        let mut n = swings.max(0.0);
+        while self.abs_x(first + (n + 1.0) * half) > band {
+            n += 1.0;
+        }
+        while n > 0.0 && self.abs_x(first + n * half) <= band {
+            n -= 1.0;
+        }
+        first + n * half
+    }
+
+    /// A time after `start` at which |x| is below `band`, for motion that
+    /// decays to 0 without crossing it again.
+    fn time_below(&self, start: f64, band: f64) -> f64 {
+        let slowest = match self.response.kernel() {
+            Kernel::Real { larger_root, .. } => -1.0 / larger_root,
+            Kernel::Oscillatory { .. } => 1.0 / self.response.sigma(),
+        };
+        let mut span = slowest;
+        let mut end = start + span;
+        for _ in 0..64 {
+            if self.abs_x(end) < band {
+                break;
+            }
+            span *= 2.0;
+            end = start + span;
+        }
+        end
+    }
+}
+
+/// The first t > 0 at which y(t) = e^(−σt)·(y0·C(t) + b·S(t)) vanishes, where
+/// b = ẏ(0) + σ·y(0). With complex roots y ∝ sin(ωd t + φ), φ = atan2(ωd·y0, b);
+/// with real roots y = 0 where tanh(μt)/μ = −y0/b, i.e. t = artanh(μu)/μ with
+/// u = −y0/b (→ u as μ → 0).
+fn first_zero(kernel: Kernel, y0: f64, b: f64) -> Option<f64> {
+    if y0 == 0.0 && b == 0.0 {
+        return None;
+    }
+    match kernel {
+        Kernel::Oscillatory { omega_d } => {
+            let phase = (omega_d * y0).atan2(b);
+            let angle = (-phase).rem_euclid(PI);
+            Some(if angle == 0.0 { PI } else { angle } / omega_d)
+        }
+        Kernel::Real { mu, .. } => {
+            if b == 0.0 {
+                return None; // y = y0·e^(rt)·(1 + e^(−2μt))/2 never vanishes
+            }
+            let u = -y0 / b;
+            let s = mu * u;
+            if u <= 0.0 || s >= 1.0 {
+                return None;
+            }
+            Some(if s < 1e-8 {
+                u * (1.0 + s * s / 3.0)
+            } else {
+                s.atanh() / mu
+            })
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::Params;
+
+    fn figures(c: f64, x0: f64, v0: f64) -> Figures {
+        Figures::new(&Response::new(&Params {
+            c,
+            x0,
+            v0,
+            ..Params::REFERENCE
+        }))
+    }
+
+    fn close(a: f64, b: f64, rel: f64) -> bool {
+        (a - b).abs() <= rel * b.abs().max(f64::MIN_POSITIVE)
+    }
+
+    #[test]
+    fn underdamped_reference_figures() {
+        let f = figures(0.5, 0.1, 10.0);
+        let zeta: f64 = 0.125;
+        let omega_d = 20.0 * (1.0 - zeta * zeta).sqrt();
+        assert!(close(f.damped_period.unwrap(), 2.0 * PI / omega_d, 1e-14));
+        let delta = 2.0 * PI * zeta / (1.0 - zeta * zeta).sqrt();
+        assert!(close(f.log_decrement.unwrap(), delta, 1e-14));
+        assert!(close(f.quality_factor.unwrap(), 4.0, 1e-15));
+        assert_eq!(f.time_constants, TimeConstants::Envelope { tau: 0.4 });
+        assert_eq!(f.settling_rule_of_thumb, Some(1.6));
+    }
+
+    #[test]
+    fn peak_is_where_the_velocity_first_vanishes() {
+        let f = figures(0.5, 0.1, 10.0);
+        let peak = f.peak.unwrap();
+        let r = Response::new(&Params::REFERENCE);
+        assert!(r.state(peak.time).v.abs() < 1e-12);
+        assert!(close(peak.value, r.x(peak.time), 1e-15));
+        for i in 0..2000 {
+            assert!(r.x(i as f64 * 1e-3).abs() <= peak.value * (1.0 + 1e-15));
+        }
+    }
+
+    #[test]
+    fn underdamped_overshoot_after_a_peak_is_the_classical_ratio() {
+        for zeta in [0.05, 0.125, 0.5, 0.9] {
+            let f = figures(zeta * 4.0, 0.1, 10.0);
+            let expected = (-zeta * PI / (1.0 - zeta * zeta).sqrt()).exp();
+            let fraction = f.overshoot.unwrap().fraction;
+            assert!(close(fraction, expected, 1e-12), "ζ = {zeta}: {fraction}");
+        }
+    }
+
+    #[test]
+    fn overdamped_overshoot_exists_only_when_x_crosses_zero() {
+        assert_eq!(figures(8.0, 0.1, 10.0).overshoot, None);
+        assert_eq!(figures(8.0, 0.0, -1.0).overshoot, None);
+        let crossing = figures(8.0, 0.1, -30.0).overshoot.unwrap();
+        let r = Response::new(&Params {
+            c: 8.0,
+            v0: -30.0,
+            ..Params::REFERENCE
+        });
+        assert!(r.x(crossing.extremum.time) < 0.0);
+        assert!(r.state(crossing.extremum.time).v.abs() < 1e-10);
+    }
+
+    #[test]
+    fn settling_time_is_the_last_exit_from_the_band() {
+        for (c, x0, v0) in [
+            (0.5, 0.1, 10.0),
+            (0.05, 0.1, 10.0),
+            (4.0, 0.1, 10.0),
+            (8.0, 0.1, 10.0),
+            (8.0, 0.1, -30.0),
+            (40.0, 1.0, 0.0),
+            (1.0, 1.0, -5.0),
+        ] {
+            let f = figures(c, x0, v0);
+            let r = Response::new(&Params {
+                c,
+                x0,
+                v0,
+                ..Params::REFERENCE
+            });
+            let band = SETTLING_BAND * f.peak.unwrap().value;
+            let ts = f.settling_time.unwrap();
+            assert!(close(r.x(ts).abs(), band, 1e-9), "c = {c}: |x(ts)| ≠ band");
+            // Never outside the band afterwards (sampled densely).
+            let horizon = 10.0 * ts.max(f.settling_rule_of_thumb.unwrap());
+            for i in 1..=20_000 {
+                let t = ts + horizon * i as f64 / 20_000.0;
+                assert!(
+                    r.x(t).abs() <= band * (1.0 + 1e-9),
+                    "c = {c}: out at t = {t}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn undamped_and_unstable_motion_never_settle() {
+        let undamped = figures(0.0, 0.1, 10.0);
+        assert_eq!(undamped.settling_time, None);
+        assert_eq!(undamped.quality_factor, None);
+        assert_eq!(undamped.log_decrement, Some(0.0));
+        assert!(close(undamped.overshoot.unwrap().fraction, 1.0, 1e-12));
+        let unstable = figures(-0.5, 0.1, 10.0);
+        assert_eq!((unstable.peak, unstable.settling_time), (None, None));
+        assert_eq!(unstable.time_constants, TimeConstants::None);
+    }
+
+    #[test]
+    fn critical_release_from_rest_with_no_slope_never_crosses() {
+        // b = v0 + σ·x0 = 0: x = x0·e^(−σt)·(1 + σt − σt) stays positive.
+        let p = Params {
+            m: 0.5,
+            c: 4.0,
+            k: 8.0,
+            x0: 1.0,
+            v0: -4.0,
+        };
+        let f = Figures::new(&Response::new(&p));
+        assert_eq!(f.overshoot, None);
+        assert!(f.settling_time.unwrap().is_finite());
+    }
+
+    #[test]
+    fn at_rest_has_settled_from_the_start() {
+        let f = figures(0.5, 0.0, 0.0);
+        assert_eq!(
+            (f.peak, f.overshoot, f.settling_time),
+            (None, None, Some(0.0))
+        );
+    }
+}
