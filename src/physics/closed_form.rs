@@ -4,9 +4,9 @@
 //! not a safe way to evaluate x(t) in floating point (see [`super::response`]);
 //! here they serve display, the lessons' checks and the tests.
 
+use super::Params;
 use super::derived::Derived;
 use super::regime::CRITICAL_TOLERANCE;
-use super::Params;
 
 /// The closed form of x(t) for one system, chosen by the kind of its roots.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -109,7 +109,10 @@ mod tests {
     #[test]
     fn constants_reproduce_the_initial_conditions() {
         for c in [0.0, 0.5, 3.9, 4.0, 8.0, 40.0, -0.5, -8.0] {
-            let p = Params { c, ..Params::REFERENCE };
+            let p = Params {
+                c,
+                ..Params::REFERENCE
+            };
             let (x, v) = ClosedForm::new(&p).position_velocity(0.0);
             assert!((x - p.x0).abs() < 1e-14, "c = {c}: x(0) = {x}");
             assert!((v - p.v0).abs() < 1e-12, "c = {c}: v(0) = {v}");
@@ -119,7 +122,10 @@ mod tests {
     #[test]
     fn phase_keeps_its_quadrant_when_the_denominator_is_negative() {
         // v0 + σ·x0 < 0: tan⁻¹ of the ratio would land in the wrong half-plane.
-        let p = Params { v0: -10.0, ..Params::REFERENCE };
+        let p = Params {
+            v0: -10.0,
+            ..Params::REFERENCE
+        };
         let ClosedForm::ComplexPair { phase, .. } = ClosedForm::new(&p) else {
             panic!("expected complex roots");
         };
@@ -131,13 +137,19 @@ mod tests {
     #[test]
     fn agrees_with_the_exact_response_away_from_critical() {
         for c in [0.5, 8.0, 20.0] {
-            let p = Params { c, ..Params::REFERENCE };
+            let p = Params {
+                c,
+                ..Params::REFERENCE
+            };
             let (form, exact) = (ClosedForm::new(&p), Response::new(&p));
             for i in 0..50 {
                 let t = i as f64 * 0.01;
                 let (x, v) = form.position_velocity(t);
                 let s = exact.state(t);
-                assert!((x - s.x).abs() < 1e-13 && (v - s.v).abs() < 1e-11, "c = {c}, t = {t}");
+                assert!(
+                    (x - s.x).abs() < 1e-13 && (v - s.v).abs() < 1e-11,
+                    "c = {c}, t = {t}"
+                );
             }
         }
     }

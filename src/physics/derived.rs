@@ -2,9 +2,9 @@
 
 use nalgebra::Complex;
 
+use super::Params;
 use super::regime::{CRITICAL_TOLERANCE, Regime};
 use super::response::{Kernel, Response};
-use super::Params;
 
 /// Everything the characteristic equation m·λ² + c·λ + k = 0 says about a system.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -52,7 +52,10 @@ impl Derived {
                 } else {
                     response.omega_n_sq() / larger_root
                 };
-                [Complex::new(smaller_root, 0.0), Complex::new(larger_root, 0.0)]
+                [
+                    Complex::new(smaller_root, 0.0),
+                    Complex::new(larger_root, 0.0),
+                ]
             }
         };
         let omega_d = match response.kernel() {
@@ -76,7 +79,10 @@ mod tests {
     use super::*;
 
     fn with_c(c: f64) -> Derived {
-        Derived::new(&Params { c, ..Params::REFERENCE })
+        Derived::new(&Params {
+            c,
+            ..Params::REFERENCE
+        })
     }
 
     #[test]
@@ -110,7 +116,10 @@ mod tests {
     #[test]
     fn roots_satisfy_the_characteristic_equation() {
         for c in [0.0, 0.5, 4.0, 8.0, 400.0, -0.5, -8.0, -400.0] {
-            let p = Params { c, ..Params::REFERENCE };
+            let p = Params {
+                c,
+                ..Params::REFERENCE
+            };
             for lambda in Derived::new(&p).roots {
                 let residual = p.m * lambda * lambda + p.c * lambda + p.k;
                 let scale = p.m * lambda.norm_sqr() + p.c.abs() * lambda.norm() + p.k;

@@ -7,10 +7,12 @@ pub mod closed_form;
 pub mod derived;
 pub mod figures;
 pub mod ode;
+pub mod oscillator;
 pub mod params;
 pub mod regime;
 pub mod response;
 pub mod roots;
+pub mod sampling;
 pub mod state_space;
 
 pub use closed_form::ClosedForm;
@@ -19,4 +21,5 @@ pub use figures::Figures;
 pub use params::{ParamError, Params};
 pub use regime::Regime;
 pub use response::{Response, State};
+pub use sampling::{Method, Sampler};
 pub use state_space::StateSpace;

@@ -130,16 +130,36 @@ mod tests {
 
     #[test]
     fn rejects_non_positive_mass_and_stiffness_by_name() {
-        assert_eq!(Params::new(0.0, 0.5, 40.0, 0.1, 10.0).unwrap_err().name(), "m");
-        assert_eq!(Params::new(0.1, 0.5, -1.0, 0.1, 10.0).unwrap_err().name(), "k");
-        assert_eq!(Params::new(0.1, f64::NAN, 40.0, 0.1, 10.0).unwrap_err().name(), "c");
+        assert_eq!(
+            Params::new(0.0, 0.5, 40.0, 0.1, 10.0).unwrap_err().name(),
+            "m"
+        );
+        assert_eq!(
+            Params::new(0.1, 0.5, -1.0, 0.1, 10.0).unwrap_err().name(),
+            "k"
+        );
+        assert_eq!(
+            Params::new(0.1, f64::NAN, 40.0, 0.1, 10.0)
+                .unwrap_err()
+                .name(),
+            "c"
+        );
     }
 
     #[test]
     fn rejects_magnitudes_beyond_the_limit() {
         let err = Params::new(0.1, 1e51, 40.0, 0.1, 10.0).unwrap_err();
-        assert_eq!(err, ParamError::OutOfRange { name: "c", value: 1e51 });
-        assert_eq!(Params::new(1e-51, 0.5, 40.0, 0.1, 10.0).unwrap_err().name(), "m");
+        assert_eq!(
+            err,
+            ParamError::OutOfRange {
+                name: "c",
+                value: 1e51
+            }
+        );
+        assert_eq!(
+            Params::new(1e-51, 0.5, 40.0, 0.1, 10.0).unwrap_err().name(),
+            "m"
+        );
         assert!(Params::new(1e-50, 0.5, 1e50, -1e50, 1e50).is_ok());
     }
 

@@ -72,7 +72,9 @@ impl Response {
         let omega_n_sq = params.k / params.m;
         let q = discriminant(params);
         let kernel = if q < 0.0 {
-            Kernel::Oscillatory { omega_d: (-q).sqrt() }
+            Kernel::Oscillatory {
+                omega_d: (-q).sqrt(),
+            }
         } else {
             let mu = q.sqrt();
             let larger_root = if sigma > 0.0 {
@@ -169,7 +171,10 @@ mod tests {
     #[test]
     fn starts_at_the_initial_conditions() {
         for c in [0.0, 0.5, 4.0, 8.0, -0.5, -9.0] {
-            let p = Params { c, ..Params::REFERENCE };
+            let p = Params {
+                c,
+                ..Params::REFERENCE
+            };
             let s = Response::new(&p).state(0.0);
             assert_eq!((s.x, s.v), (p.x0, p.v0), "c = {c}");
             assert!((p.m * s.a + p.c * s.v + p.k * s.x).abs() < 1e-12);
@@ -178,11 +183,20 @@ mod tests {
 
     #[test]
     fn exactly_critical_inputs_give_a_double_root() {
-        let p = Params { m: 0.5, c: 4.0, k: 8.0, x0: 1.0, v0: 0.0 };
+        let p = Params {
+            m: 0.5,
+            c: 4.0,
+            k: 8.0,
+            x0: 1.0,
+            v0: 0.0,
+        };
         assert_eq!(discriminant(&p), 0.0);
         assert_eq!(
             Response::new(&p).kernel(),
-            Kernel::Real { mu: 0.0, larger_root: -4.0 }
+            Kernel::Real {
+                mu: 0.0,
+                larger_root: -4.0
+            }
         );
     }
 
@@ -190,14 +204,20 @@ mod tests {
     fn discriminant_keeps_its_precision_next_to_critical() {
         // 0.1 is not a dyadic number: 4·40·0.1 exceeds 16 by 8.88e-16 exactly,
         // so c = 4 is (very slightly) underdamped and q = −8.88e-16/(4·0.1²).
-        let p = Params { c: 4.0, ..Params::REFERENCE };
+        let p = Params {
+            c: 4.0,
+            ..Params::REFERENCE
+        };
         let exact = -8.881784197001252e-16 / (4.0 * 0.1 * 0.1);
         assert!((discriminant(&p) - exact).abs() <= 1e-15 * exact.abs());
     }
 
     #[test]
     fn critical_response_matches_the_textbook_form() {
-        let p = Params { c: 4.0, ..Params::REFERENCE };
+        let p = Params {
+            c: 4.0,
+            ..Params::REFERENCE
+        };
         let r = Response::new(&p);
         for t in [0.01_f64, 0.1, 0.5, 1.0] {
             let textbook = (0.1 + (10.0 + 20.0 * 0.1) * t) * (-20.0 * t).exp();
@@ -207,7 +227,10 @@ mod tests {
 
     #[test]
     fn large_damping_long_times_stay_finite() {
-        let p = Params { c: 200.0 * 4.0, ..Params::REFERENCE }; // ζ = 200
+        let p = Params {
+            c: 200.0 * 4.0,
+            ..Params::REFERENCE
+        }; // ζ = 200
         let r = Response::new(&p);
         let s = r.state(500.0);
         assert!(s.x.is_finite() && s.v.is_finite() && s.a.is_finite());

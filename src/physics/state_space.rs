@@ -55,7 +55,11 @@ impl StateSpace {
     pub fn state(&self, t: f64) -> State {
         let y = (self.matrix * t).exp() * self.initial;
         let a = (self.matrix * y)[1];
-        State { x: y[0], v: y[1], a }
+        State {
+            x: y[0],
+            v: y[1],
+            a,
+        }
     }
 }
 
@@ -67,7 +71,10 @@ mod tests {
     #[test]
     fn eigenvalues_are_the_roots() {
         for c in [0.0, 0.5, 8.0, -0.5] {
-            let p = Params { c, ..Params::REFERENCE };
+            let p = Params {
+                c,
+                ..Params::REFERENCE
+            };
             let (eig, roots) = (StateSpace::new(&p).eigenvalues(), Derived::new(&p).roots);
             for (e, r) in eig.iter().zip(roots) {
                 assert!((e - r).norm() < 1e-12 * r.norm(), "c = {c}: {e} vs {r}");
@@ -78,7 +85,10 @@ mod tests {
     #[test]
     fn matrix_exponential_matches_the_closed_form() {
         for c in [0.0, 0.5, 4.0, 8.0] {
-            let p = Params { c, ..Params::REFERENCE };
+            let p = Params {
+                c,
+                ..Params::REFERENCE
+            };
             let (ss, exact) = (StateSpace::new(&p), Response::new(&p));
             for i in 0..=100 {
                 let t = i as f64 * 0.01;

@@ -1,0 +1,201 @@
+//! x, v and a sampled at t_i = i·T/(N−1), i = 0 … N−1, by one of three
+//! independent methods, as a stream whose memory does not grow with N.
+
+use std::fmt;
+
+use super::ode::{self, Dopri5, OdeError, Tolerances};
+use super::oscillator::Oscillator;
+use super::{Params, Response, State, StateSpace};
+
+/// How the response is computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// The branch-free closed form ([`Response`]).
+    Exact,
+    /// The matrix exponential y(t) = exp(A·t)·y(0) ([`StateSpace`]).
+    Expm,
+    /// Dormand–Prince 5(4) with error control ([`Dopri5`]) at rtol 1e-10.
+    Rk45,
+}
+
+impl Method {
+    /// Every method, in the order of the CLI's `--method` values.
+    pub const ALL: [Method; 3] = [Method::Exact, Method::Expm, Method::Rk45];
+
+    /// The name the CLI uses.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Exact => "exact",
+            Method::Expm => "expm",
+            Method::Rk45 => "rk45",
+        }
+    }
+}
+
+/// The relative tolerance of [`Method::Rk45`].
+pub const RK45_RTOL: f64 = 1e-10;
+
+/// Why a sampling request cannot be met.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SampleError {
+    /// N < 2: the end points alone need two samples.
+    TooFewSamples { samples: usize },
+    /// T must be finite and > 0.
+    InvalidEndTime { t_end: f64 },
+    /// The integrator failed.
+    Integrator(OdeError),
+}
+
+impl fmt::Display for SampleError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SampleError::TooFewSamples { samples } => {
+                write!(f, "samples must be at least 2, got {samples}")
+            }
+            SampleError::InvalidEndTime { t_end } => {
+                write!(
+                    f,
+                    "t-end must be a finite time greater than 0 s, got {t_end}"
+                )
+            }
+            SampleError::Integrator(error) => write!(f, "the integrator failed: {error}"),
+        }
+    }
+}
+
+impl std::error::Error for SampleError {}
+
+/// The samples of one run; yields `(t_i, state)`.
+pub enum Samples<'a> {
+    Exact(ClosedFormSamples<Response>),
+    Expm(ClosedFormSamples<StateSpace>),
+    Rk45 {
+        oscillator: Oscillator,
+        stream: ode::Samples<'a, Oscillator, 2>,
+    },
+}
+
+/// A method that gives the state at any t directly.
+pub trait StateAt {
+    fn state_at(&self, t: f64) -> State;
+}
+
+impl StateAt for Response {
+    fn state_at(&self, t: f64) -> State {
+        self.state(t)
+    }
+}
+
+impl StateAt for StateSpace {
+    fn state_at(&self, t: f64) -> State {
+        self.state(t)
+    }
+}
+
+/// Samples of a method without memory between samples.
+pub struct ClosedFormSamples<M> {
+    method: M,
+    index: usize,
+    samples: usize,
+    t_end: f64,
+}
+
+impl<M> ClosedFormSamples<M> {
+    fn new(method: M, samples: usize, t_end: f64) -> Self {
+        ClosedFormSamples {
+            method,
+            index: 0,
+            samples,
+            t_end,
+        }
+    }
+}
+
+impl<M: StateAt> Iterator for ClosedFormSamples<M> {
+    type Item = Result<(f64, State), SampleError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        (self.index < self.samples).then(|| {
+            let t = ode::sample_time(self.index, self.samples, self.t_end);
+            self.index += 1;
+            Ok((t, self.method.state_at(t)))
+        })
+    }
+}
+
+/// Holds the integrator that an [`Samples::Rk45`] stream borrows.
+pub struct Sampler {
+    params: Params,
+    integrator: Dopri5<Oscillator>,
+}
+
+impl Sampler {
+    /// A sampler for `params`, which must satisfy [`Params::validate`].
+    pub fn new(params: &Params) -> Sampler {
+        let scale = params.x0.abs().max(params.v0.abs()).max(f64::MIN_POSITIVE);
+        let tolerances = Tolerances {
+            rtol: RK45_RTOL,
+            atol: 1e-3 * RK45_RTOL * scale,
+        };
+        Sampler {
+            params: *params,
+            integrator: Dopri5::new(Oscillator::new(params), tolerances),
+        }
+    }
+
+    /// The N samples over [0, T] by `method`; checks N ≥ 2 and T > 0 first.
+    pub fn samples(
+        &self,
+        method: Method,
+        t_end: f64,
+        samples: usize,
+    ) -> Result<Samples<'_>, SampleError> {
+        if samples < 2 {
+            return Err(SampleError::TooFewSamples { samples });
+        }
+        if !(t_end.is_finite() && t_end > 0.0) {
+            return Err(SampleError::InvalidEndTime { t_end });
+        }
+        Ok(match method {
+            Method::Exact => Samples::Exact(ClosedFormSamples::new(
+                Response::new(&self.params),
+                samples,
+                t_end,
+            )),
+            Method::Expm => Samples::Expm(ClosedFormSamples::new(
+                StateSpace::new(&self.params),
+                samples,
+                t_end,
+            )),
+            Method::Rk45 => Samples::Rk45 {
+                oscillator: Oscillator::new(&self.params),
+                stream: self
+                    .integrator
+                    .samples([self.params.x0, self.params.v0], t_end, samples)
+                    .map_err(SampleError::Integrator)?,
+            },
+        })
+    }
+}
+
+impl Iterator for Samples<'_> {
+    type Item = Result<(f64, State), SampleError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        match self {
+            Samples::Exact(samples) => samples.next(),
+            Samples::Expm(samples) => samples.next(),
+            Samples::Rk45 { oscillator, stream } => Some(match stream.next()? {
+                Ok((t, [x, v])) => Ok((
+                    t,
+                    State {
+                        x,
+                        v,
+                        a: oscillator.acceleration(x, v),
+                    },
+                )),
+                Err(error) => Err(SampleError::Integrator(error)),
+            }),
+        }
+    }
+}
