@@ -6,4 +6,5 @@
 //! command line and the terminal UI.
 
 pub mod expr;
+pub mod format;
 pub mod physics;

@@ -1,0 +1,171 @@
+//! How zeta writes numbers for people: fixed precision, so that the same
+//! value always looks the same (and snapshots are stable), with the unit.
+//!
+//! Machine-readable output (CSV, JSON) does not use this module: it prints
+//! Rust's shortest round-trip form.
+
+/// Decimals shown for values of ordinary size.
+pub const DECIMALS: usize = 3;
+
+/// `value` with [`DECIMALS`] decimals when 0.01 ≤ |value| < 1e5 (or 0),
+/// otherwise in scientific notation with as many significant decimals:
+/// `19.843`, `0.125`, `1.250e-4`, `-3.000e6`. Never prints `-0`.
+///
+/// ```
+/// use zeta::format::number;
+/// assert_eq!(number(19.84313483298443), "19.843");
+/// assert_eq!(number(-0.000125), "-1.250e-4");
+/// assert_eq!(number(-0.0), "0.000");
+/// ```
+pub fn number(value: f64) -> String {
+    fixed(value, DECIMALS)
+}
+
+/// `value` with `decimals` decimals in the ordinary range, scientific outside it.
+pub fn fixed(value: f64, decimals: usize) -> String {
+    if !value.is_finite() {
+        return non_finite(value);
+    }
+    let magnitude = value.abs();
+    let text = if magnitude == 0.0 || (0.01..1e5).contains(&magnitude) {
+        format!("{value:.decimals$}")
+    } else {
+        scientific(value, decimals)
+    };
+    strip_negative_zero(text)
+}
+
+/// `value` as short as it can be while keeping up to [`DECIMALS`] decimals:
+/// `20`, `0.125`, `0.1`, `19.843`, `1.5e-5`; for formulas with numbers
+/// substituted, where trailing zeros would only add noise.
+///
+/// ```
+/// use zeta::format::compact;
+/// assert_eq!(compact(20.0), "20");
+/// assert_eq!(compact(0.1), "0.1");
+/// assert_eq!(compact(19.84313483298443), "19.843");
+/// assert_eq!(compact(0.000015), "1.5e-5");
+/// ```
+pub fn compact(value: f64) -> String {
+    let text = fixed(value, DECIMALS);
+    match text.split_once('e') {
+        Some((mantissa, exponent)) => format!("{}e{exponent}", trim_zeros(mantissa)),
+        None => strip_negative_zero(trim_zeros(&text).to_string()),
+    }
+}
+
+/// `value` followed by its unit (nothing for a pure number): `19.843 rad/s`.
+pub fn quantity(value: f64, unit: &str) -> String {
+    with_unit(number(value), unit)
+}
+
+/// `text` followed by `unit`, separated by a space when the unit is not empty.
+pub fn with_unit(text: String, unit: &str) -> String {
+    if unit.is_empty() {
+        text
+    } else {
+        format!("{text} {unit}")
+    }
+}
+
+/// A damping ratio: like [`number`], but with enough decimals to tell a
+/// value next to 1 from 1 itself (0.9999990, not 1.000).
+///
+/// ```
+/// use zeta::format::damping_ratio;
+/// assert_eq!(damping_ratio(0.125), "0.125");
+/// assert_eq!(damping_ratio(1.0), "1.000");
+/// assert_eq!(damping_ratio(0.999999), "0.9999990");
+/// ```
+pub fn damping_ratio(zeta: f64) -> String {
+    let plain = number(zeta);
+    let gap = (zeta - 1.0).abs();
+    if gap == 0.0 || plain != number(1.0) {
+        return plain;
+    }
+    let decimals = (-gap.log10()).ceil() as usize + 1;
+    fixed(zeta, decimals.clamp(DECIMALS, 15))
+}
+
+/// Rust's `{:e}` form: `1.250e-4`, `3.000e6`.
+fn scientific(value: f64, decimals: usize) -> String {
+    format!("{value:.decimals$e}")
+}
+
+fn trim_zeros(text: &str) -> &str {
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        text
+    }
+}
+
+fn strip_negative_zero(text: String) -> String {
+    let is_zero = text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.');
+    match text.strip_prefix('-') {
+        Some(rest) if is_zero => rest.to_string(),
+        _ => text,
+    }
+}
+
+fn non_finite(value: f64) -> String {
+    if value.is_nan() {
+        "undefined".to_string()
+    } else if value > 0.0 {
+        "∞".to_string()
+    } else {
+        "-∞".to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fixed_precision_in_the_ordinary_range() {
+        assert_eq!(number(20.0), "20.000");
+        assert_eq!(number(0.125), "0.125");
+        assert_eq!(number(-2.5), "-2.500");
+        assert_eq!(number(99999.0), "99999.000");
+        assert_eq!(number(0.0), "0.000");
+    }
+
+    #[test]
+    fn scientific_outside_it() {
+        assert_eq!(number(1e5), "1.000e5");
+        assert_eq!(number(0.001), "1.000e-3");
+        assert_eq!(number(-2.5e-12), "-2.500e-12");
+    }
+
+    #[test]
+    fn never_a_negative_zero() {
+        assert_eq!(number(-0.0), "0.000");
+        assert_eq!(compact(-0.0), "0");
+        assert_eq!(number(-0.0004), "-4.000e-4");
+    }
+
+    #[test]
+    fn compact_drops_trailing_zeros_only() {
+        assert_eq!(compact(40.0), "40");
+        assert_eq!(compact(-2.5), "-2.5");
+        assert_eq!(compact(1e6), "1e6");
+        assert_eq!(compact(547.7225575), "547.723");
+    }
+
+    #[test]
+    fn quantities_carry_their_unit() {
+        assert_eq!(quantity(19.843, "rad/s"), "19.843 rad/s");
+        assert_eq!(quantity(0.125, ""), "0.125");
+        assert_eq!(quantity(f64::NAN, "m"), "undefined m");
+    }
+
+    #[test]
+    fn damping_ratio_shows_how_far_from_one() {
+        assert_eq!(damping_ratio(1.0000001), "1.00000010");
+        assert_eq!(damping_ratio(2.0), "2.000");
+    }
+}

@@ -1,0 +1,175 @@
+//! The lesson file format, version 1: what a `lessons/*.toml` file may say.
+//!
+//! Every field is documented in `docs/lesson-format.md`; this file is the
+//! authority. Values that are numbers to the physics (parameters, answers)
+//! are written as expressions, either TOML numbers or strings such as
+//! `"2*sqrt(k*m)"`, and evaluated by [`crate::expr`].
+
+use serde::Deserialize;
+
+/// The format this version of zeta reads.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// One lesson file.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LessonFile {
+    /// Must equal [`FORMAT_VERSION`].
+    pub format_version: u32,
+    /// A unique, stable name (lowercase, digits and `-`): progress is kept by it.
+    pub id: String,
+    /// The title shown in the header and the lesson list.
+    pub title: String,
+    /// The lessons are listed by `order`, then by `id`.
+    #[serde(default)]
+    pub order: i64,
+    /// One sentence for the lesson list.
+    #[serde(default)]
+    pub summary: String,
+    /// The starting parameters; those left out take the defaults
+    /// m = 0.1, c = 0.5, k = 40, x0 = 0.1, v0 = 10.
+    #[serde(default)]
+    pub params: ParamValues,
+    /// The steps, in order (at least one).
+    pub steps: Vec<Step>,
+}
+
+/// Values for some of m, c, k, x0, v0, each a number or an expression that
+/// may refer to the others (`c = "2*sqrt(k*m)"`).
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParamValues {
+    pub m: Option<Value>,
+    pub c: Option<Value>,
+    pub k: Option<Value>,
+    pub x0: Option<Value>,
+    pub v0: Option<Value>,
+}
+
+/// A number, or an expression in a string.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum Value {
+    Number(f64),
+    Expression(String),
+}
+
+/// One step of a lesson: prose, live formulas, checks, a plot, presets and
+/// an exercise.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Step {
+    /// A short title.
+    pub title: String,
+    /// The prose. Blank lines separate paragraphs; a line starting with
+    /// `- ` is a bullet. `{formula N}` is not needed: formulas follow the text.
+    pub text: String,
+    /// Live formulas, shown after the text in order.
+    #[serde(default)]
+    pub formulas: Vec<Formula>,
+    /// Text shown after the formulas (optional).
+    #[serde(default)]
+    pub after: String,
+    /// Numeric checks proving the step's algebra at the current parameters.
+    #[serde(default)]
+    pub checks: Vec<CheckKind>,
+    /// What the plot pane shows.
+    #[serde(default)]
+    pub plot: PlotKind,
+    /// Named parameter sets the student can switch to.
+    #[serde(default)]
+    pub presets: Vec<Preset>,
+    /// A question to answer (optional).
+    pub exercise: Option<Exercise>,
+}
+
+/// A formula written once, shown three ways: symbolic, substituted, value.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Formula {
+    /// `name = expression`, e.g. `omega_d = omega_n*sqrt(1 - zeta^2)`. The
+    /// name is shown as its symbol (ωd); it becomes available to the
+    /// formulas after it in the same step.
+    pub expr: String,
+    /// The unit of the value, e.g. `rad/s`; empty for a pure number.
+    #[serde(default)]
+    pub unit: String,
+    /// An optional second term shown as `± term`, e.g. `omega_d` for the
+    /// roots −ζωn ± jωd.
+    pub plus_minus: Option<String>,
+    /// Whether the `±` term is imaginary (multiplied by j).
+    #[serde(default)]
+    pub imaginary: bool,
+    /// A short remark shown after the value.
+    #[serde(default)]
+    pub note: String,
+}
+
+/// The numeric checks a step can carry.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CheckKind {
+    /// Both roots satisfy m·λ² + c·λ + k = 0.
+    CharacteristicEquation,
+    /// The response satisfies m·ẍ + c·ẋ + k·x = 0 along the plotted span.
+    EquationOfMotion,
+    /// x(0) = x0 and ẋ(0) = v0.
+    InitialConditions,
+    /// The textbook constants (A and φ, or a1 and a2) reproduce x0 and v0.
+    Constants,
+}
+
+/// What the plot pane shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlotKind {
+    /// x(t), with the ±envelope when the motion oscillates.
+    #[default]
+    Response,
+    /// The three regimes overlaid for the current m, k, x0, v0.
+    Overlay,
+    /// The phase portrait (x, v).
+    Phase,
+    /// The roots in the complex plane and their locus as c runs from 0 to 3·c_cr.
+    Roots,
+    /// Kinetic, potential, total and dissipated energy.
+    Energy,
+}
+
+/// A named parameter set, e.g. the three damping coefficients of the tutorial.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Preset {
+    pub name: String,
+    pub m: Option<Value>,
+    pub c: Option<Value>,
+    pub k: Option<Value>,
+    pub x0: Option<Value>,
+    pub v0: Option<Value>,
+}
+
+/// A question whose answer is a number or an expression.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Exercise {
+    pub question: String,
+    /// The expected answer, an expression over the lesson's names at the
+    /// current parameters (e.g. `2*sqrt(k*m)`).
+    pub answer: Value,
+    /// Relative tolerance of the grading (default 1 %).
+    #[serde(default = "default_tolerance")]
+    pub tolerance: f64,
+    /// The unit of the answer, shown with the expected value.
+    #[serde(default)]
+    pub unit: String,
+    /// Up to two hints, revealed one at a time.
+    #[serde(default)]
+    pub hints: Vec<String>,
+    /// Shown once the answer is right or revealed.
+    #[serde(default)]
+    pub explanation: String,
+}
+
+fn default_tolerance() -> f64 {
+    0.01
+}
