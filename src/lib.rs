@@ -7,4 +7,5 @@
 
 pub mod expr;
 pub mod format;
+pub mod inputs;
 pub mod physics;
