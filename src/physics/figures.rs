@@ -65,6 +65,8 @@ pub struct Figures {
     pub settling_time: Option<f64>,
     /// The rule of thumb 4/(ζωn) for the 2 % settling time (s), for c > 0.
     pub settling_rule_of_thumb: Option<f64>,
+    /// A time span that shows the character of the motion (s): see [`natural_span`].
+    pub natural_span: f64,
 }
 
 impl Figures {
@@ -80,6 +82,11 @@ impl Figures {
         } else {
             zeros.peak()
         };
+        let settling_time = if damped {
+            peak.map_or(Some(0.0), |peak| zeros.settling_time(peak))
+        } else {
+            None
+        };
         Figures {
             damped_period,
             log_decrement: damped_period.map(|period| sigma * period),
@@ -91,13 +98,37 @@ impl Figures {
             } else {
                 zeros.overshoot()
             },
-            settling_time: if damped {
-                peak.map_or(Some(0.0), |peak| zeros.settling_time(peak))
-            } else {
-                None
-            },
+            settling_time,
             settling_rule_of_thumb: damped.then(|| 4.0 / sigma),
+            natural_span: natural_span(&d, damped_period, settling_time),
         }
+    }
+}
+
+/// Periods shown at most when the motion oscillates.
+const MAX_PERIODS_SHOWN: f64 = 20.0;
+
+/// The span plots show by default: a quarter beyond the 2 % settling time
+/// (at most [`MAX_PERIODS_SHOWN`] periods); 6 periods of undamped motion;
+/// for growing motion 5 e-folds of growth or 6 periods, whichever is shorter.
+pub fn natural_span(d: &Derived, damped_period: Option<f64>, settling_time: Option<f64>) -> f64 {
+    let period = damped_period.unwrap_or(2.0 * PI / d.omega_n);
+    let growth_rate = d.roots[1].re.max(d.roots[0].re);
+    let span = match settling_time {
+        Some(settling) if settling > 0.0 => {
+            let settled = 1.25 * settling;
+            match damped_period {
+                Some(period) => settled.min(MAX_PERIODS_SHOWN * period),
+                None => settled,
+            }
+        }
+        _ if growth_rate > 0.0 => (5.0 / growth_rate).min(6.0 * period),
+        _ => 6.0 * period,
+    };
+    if span.is_finite() && span > 0.0 {
+        span
+    } else {
+        6.0 * 2.0 * PI / d.omega_n
     }
 }
 
@@ -426,6 +457,36 @@ mod tests {
         let f = Figures::new(&Response::new(&p));
         assert_eq!(f.overshoot, None);
         assert!(f.settling_time.unwrap().is_finite());
+    }
+
+    #[test]
+    fn natural_span_covers_the_settling_of_each_regime() {
+        for c in [0.5, 4.0, 8.0] {
+            let f = figures(c, 0.1, 10.0);
+            assert!(
+                close(f.natural_span, 1.25 * f.settling_time.unwrap(), 1e-15),
+                "c = {c}"
+            );
+        }
+        let light = figures(0.001, 0.1, 10.0);
+        assert!(close(
+            light.natural_span,
+            20.0 * light.damped_period.unwrap(),
+            1e-15
+        ));
+        let undamped = figures(0.0, 0.1, 10.0);
+        assert!(close(
+            undamped.natural_span,
+            6.0 * undamped.damped_period.unwrap(),
+            1e-15
+        ));
+        let unstable = figures(-0.5, 0.1, 10.0);
+        let six_periods = 6.0 * unstable.damped_period.unwrap();
+        assert!(close(
+            unstable.natural_span,
+            six_periods.min(5.0 / 2.5),
+            1e-15
+        ));
     }
 
     #[test]
