@@ -418,7 +418,10 @@ fn deep_nesting_within_the_limit() {
     let unclosed = format!("{}k", "(".repeat(MAX_LEN - 1));
     assert_eq!(
         failure(&unclosed),
-        (ErrorKind::MissingClose { count: MAX_LEN - 1 }, Some(MAX_LEN - 2))
+        (
+            ErrorKind::MissingClose { count: MAX_LEN - 1 },
+            Some(MAX_LEN - 2)
+        )
     );
     let roots = format!("{}16", "√".repeat(MAX_LEN - 2));
     assert_eq!(value(&roots), 1.0);
