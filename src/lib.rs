@@ -5,6 +5,7 @@
 //! [`physics`] (pure maths) ← [`expr`] (user expressions) ← the lessons, the
 //! command line and the terminal UI.
 
+pub mod cli;
 pub mod expr;
 pub mod format;
 pub mod inputs;

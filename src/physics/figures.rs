@@ -5,7 +5,7 @@
 //! the exact times at which x or v vanish (no sampling), so they hold for any
 //! initial conditions, not only for a release from rest.
 
-use std::f64::consts::PI;
+use std::f64::consts::{FRAC_PI_2, PI};
 
 use super::derived::Derived;
 use super::regime::Regime;
@@ -76,7 +76,17 @@ impl Figures {
         let sigma = d.decay_rate;
         let damped = sigma > 0.0;
         let damped_period = d.omega_d.map(|omega_d| 2.0 * PI / omega_d);
-        let zeros = Zeros::new(response);
+        // Within the critical tolerance the figures are those of the double
+        // root the regime names (a residual ωd of 1e-7·ωn would otherwise
+        // put a "crossing" weeks away).
+        let kernel = match d.regime {
+            Regime::CriticallyDamped => Kernel::Real {
+                mu: 0.0,
+                larger_root: -sigma,
+            },
+            _ => response.kernel(),
+        };
+        let zeros = Zeros::new(response, kernel);
         let peak = if d.regime == Regime::Unstable {
             None
         } else {
@@ -150,6 +160,7 @@ fn time_constants(d: &Derived) -> TimeConstants {
 /// The zeros of x(t) and v(t) for t > 0, from the fundamental solutions.
 struct Zeros<'a> {
     response: &'a Response,
+    kernel: Kernel,
     /// The first t > 0 with x = 0.
     first_x_zero: Option<f64>,
     /// The first t > 0 with v = 0.
@@ -157,21 +168,22 @@ struct Zeros<'a> {
 }
 
 impl<'a> Zeros<'a> {
-    fn new(response: &'a Response) -> Zeros<'a> {
+    fn new(response: &'a Response, kernel: Kernel) -> Zeros<'a> {
         let p = response.params();
         let sigma = response.sigma();
         let x_slope = p.v0 + sigma * p.x0;
         let v_slope = -sigma * p.v0 - response.omega_n_sq() * p.x0;
         Zeros {
             response,
-            first_x_zero: first_zero(response.kernel(), p.x0, x_slope),
-            first_v_zero: first_zero(response.kernel(), p.v0, v_slope),
+            kernel,
+            first_x_zero: first_zero(kernel, p.x0, x_slope),
+            first_v_zero: first_zero(kernel, p.v0, v_slope),
         }
     }
 
     /// π/ωd, the spacing of successive zeros, when the motion oscillates.
     fn half_period(&self) -> Option<f64> {
-        match self.response.kernel() {
+        match self.kernel {
             Kernel::Oscillatory { omega_d } => Some(PI / omega_d),
             Kernel::Real { .. } => None,
         }
@@ -283,7 +295,7 @@ impl<'a> Zeros<'a> {
     /// A time after `start` at which |x| is below `band`, for motion that
     /// decays to 0 without crossing it again.
     fn time_below(&self, start: f64, band: f64) -> f64 {
-        let slowest = match self.response.kernel() {
+        let slowest = match self.kernel {
             Kernel::Real { larger_root, .. } => -1.0 / larger_root,
             Kernel::Oscillatory { .. } => 1.0 / self.response.sigma(),
         };
@@ -302,7 +314,7 @@ impl<'a> Zeros<'a> {
 
 /// The first t > 0 at which y(t) = e^(−σt)·(y0·C(t) + b·S(t)) vanishes, where
 /// b = ẏ(0) + σ·y(0). With complex roots y ∝ sin(ωd t + φ), φ = atan2(ωd·y0, b);
-/// with real roots y = 0 where tanh(μt)/μ = −y0/b, i.e. t = artanh(μu)/μ with
+/// tan(ωd·t) = −ωd·y0/b; with real roots y = 0 where tanh(μt)/μ = −y0/b, i.e. t = artanh(μu)/μ with
 /// u = −y0/b (→ u as μ → 0).
 fn first_zero(kernel: Kernel, y0: f64, b: f64) -> Option<f64> {
     if y0 == 0.0 && b == 0.0 {
@@ -310,9 +322,14 @@ fn first_zero(kernel: Kernel, y0: f64, b: f64) -> Option<f64> {
     }
     match kernel {
         Kernel::Oscillatory { omega_d } => {
-            let phase = (omega_d * y0).atan2(b);
-            let angle = (-phase).rem_euclid(PI);
-            Some(if angle == 0.0 { PI } else { angle } / omega_d)
+            // tan(ωd·t) = −ωd·y0/b; atan of the ratio keeps full relative
+            // precision even when the angle is tiny (ωd → 0).
+            let angle = if b == 0.0 {
+                FRAC_PI_2
+            } else {
+                (-omega_d * y0 / b).atan()
+            };
+            Some(if angle > 0.0 { angle } else { angle + PI } / omega_d)
         }
         Kernel::Real { mu, .. } => {
             if b == 0.0 {
@@ -487,6 +504,38 @@ mod tests {
             six_periods.min(5.0 / 2.5),
             1e-15
         ));
+    }
+
+    #[test]
+    fn critical_damping_within_tolerance_has_the_double_root_figures() {
+        // c = 4 with m = 0.1, k = 40 is 2.8e-17 short of critical in exact
+        // arithmetic: the figures must still be those of the double root.
+        let f = figures(4.0, 0.1, 10.0);
+        assert_eq!(f.overshoot, None);
+        // v = (a2 − σ(a1 + a2·t))·e^(−σt) = 0 at t = (a2 − σ·a1)/(σ·a2), a2 = v0 + σ·x0.
+        let (sigma, a1, a2) = (20.0, 0.1, 12.0);
+        let peak_time = (a2 - sigma * a1) / (sigma * a2);
+        assert!(
+            close(f.peak.unwrap().time, peak_time, 1e-14),
+            "{:?}",
+            f.peak
+        );
+    }
+
+    #[test]
+    fn peak_time_keeps_its_precision_next_to_critical() {
+        let zeta = 1.0 - 1e-8; // beyond the tolerance: underdamped, ωd ≈ 1.4e-4·ωn
+        let f = figures(zeta * 4.0, 0.1, 10.0);
+        let r = Response::new(&Params {
+            c: zeta * 4.0,
+            ..Params::REFERENCE
+        });
+        let t = f.peak.unwrap().time;
+        assert!(
+            r.state(t).v.abs() <= 1e-13 * 10.0,
+            "v(t_p) = {}",
+            r.state(t).v
+        );
     }
 
     #[test]

@@ -1,0 +1,74 @@
+//! The PARAMS every physics subcommand takes: --m --c --k --x0 --v0.
+
+use clap::Args;
+
+use super::CliError;
+use crate::expr::{self, Scope};
+use crate::inputs::ParamTexts;
+use crate::physics::Params;
+
+/// m, c, k, x0, v0: each a number or an expression, which may use the others
+/// (e.g. --c "2*sqrt(k*m)").
+#[derive(Debug, Clone, Default, Args)]
+pub struct ParamArgs {
+    /// Mass m in kg [default: 0.1]
+    #[arg(long, value_name = "EXPR", allow_hyphen_values = true)]
+    pub m: Option<String>,
+    /// Damping coefficient c in N·s/m; negative damping is allowed [default: 0.5]
+    #[arg(long, value_name = "EXPR", allow_hyphen_values = true)]
+    pub c: Option<String>,
+    /// Stiffness k in N/m [default: 40]
+    #[arg(long, value_name = "EXPR", allow_hyphen_values = true)]
+    pub k: Option<String>,
+    /// Initial displacement x0 in m [default: 0.1]
+    #[arg(long, value_name = "EXPR", allow_hyphen_values = true)]
+    pub x0: Option<String>,
+    /// Initial velocity v0 in m/s [default: 10]
+    #[arg(long, value_name = "EXPR", allow_hyphen_values = true)]
+    pub v0: Option<String>,
+}
+
+impl ParamArgs {
+    /// The texts given, the defaults for the rest.
+    pub fn texts(&self) -> ParamTexts {
+        let mut texts = ParamTexts::default();
+        let given = [
+            ("m", &self.m),
+            ("c", &self.c),
+            ("k", &self.k),
+            ("x0", &self.x0),
+            ("v0", &self.v0),
+        ];
+        for (name, text) in given {
+            if let Some(text) = text {
+                texts.set(name, text.as_str());
+            }
+        }
+        texts
+    }
+
+    /// The validated parameters, or an error naming the option at fault.
+    pub fn resolve(&self) -> Result<Params, CliError> {
+        Ok(self.texts().resolve()?)
+    }
+}
+
+/// The names m, c, k, x0, v0 with their values, for expressions such as --t-end.
+pub fn scope(params: &Params) -> impl Scope {
+    params.named()
+}
+
+/// A positive, finite time given as a number or an expression over the
+/// parameters (e.g. --t-end "20*pi*sqrt(m/k)").
+pub fn positive_time(option: &str, text: &str, params: &Params) -> Result<f64, CliError> {
+    let value =
+        expr::eval_str(text, &scope(params)).map_err(|error| CliError::option(option, error))?;
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(CliError::option(
+            option,
+            format!("must be a time greater than 0 s, got {value}"),
+        ))
+    }
+}

@@ -1,0 +1,122 @@
+//! `zeta plot`: a textplots chart of x(t) on stdout, with the ±envelope when
+//! the motion oscillates and a caption with ζ and the regime.
+
+use clap::Args;
+use textplots::{Chart, LabelBuilder, LabelFormat, Plot, Shape};
+
+use super::CliError;
+use super::params::ParamArgs;
+use super::response::{check_representable, end_time};
+use crate::format::{compact, damping_ratio};
+use crate::physics::{ClosedForm, Derived, Params, Response};
+
+/// textplots draws with Braille: 2 dots a column, 4 dots a row.
+const DOTS_PER_COLUMN: u32 = 2;
+const DOTS_PER_ROW: u32 = 4;
+/// textplots panics below 32 dots (16 columns) wide.
+const MIN_COLUMNS: u32 = 16;
+const MAX_COLUMNS: u32 = 1000;
+const MIN_ROWS: u32 = 3;
+const MAX_ROWS: u32 = 500;
+/// Points sampled along x(t) per dot of width.
+const SAMPLES_PER_DOT: u32 = 4;
+
+/// A chart of x(t) in the terminal.
+#[derive(Debug, Clone, Args)]
+#[command(
+    after_help = "Examples:\n  zeta plot --t-end 2\n  zeta plot --c 8 --width 60 --height 15"
+)]
+pub struct PlotArgs {
+    #[command(flatten)]
+    pub params: ParamArgs,
+    /// End time T in s, a number or an expression over m, c, k, x0, v0
+    /// [default: a span that shows the motion settle]
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    pub t_end: Option<String>,
+    /// Width of the plot area in columns (16 to 1000)
+    #[arg(long, value_name = "COLUMNS", default_value_t = 80)]
+    pub width: u32,
+    /// Height of the plot area in rows (3 to 500)
+    #[arg(long, value_name = "ROWS", default_value_t = 20)]
+    pub height: u32,
+}
+
+pub fn run(args: &PlotArgs) -> Result<String, CliError> {
+    let params = args.params.resolve()?;
+    let t_end = end_time(args.t_end.as_deref(), &params)?;
+    check_representable(&params, t_end)?;
+    let columns = args.width.clamp(MIN_COLUMNS, MAX_COLUMNS);
+    let rows = args.height.clamp(MIN_ROWS, MAX_ROWS);
+    Ok(format!(
+        "{}\n{}",
+        caption(&params, t_end),
+        chart(&params, t_end, columns, rows)
+    ))
+}
+
+/// The ±A·e^(−ζωn t) envelope, when the roots are complex and the motion decays.
+fn envelope(params: &Params) -> Option<(f64, f64)> {
+    match ClosedForm::new(params) {
+        ClosedForm::ComplexPair {
+            amplitude,
+            decay_rate,
+            ..
+        } if params.c > 0.0 => Some((amplitude, decay_rate)),
+        _ => None,
+    }
+}
+
+fn caption(params: &Params, t_end: f64) -> String {
+    let d = Derived::new(params);
+    let mut caption = format!(
+        "x(t) in m for t from 0 to {} s · ζ = {} · {}",
+        compact(t_end),
+        damping_ratio(d.zeta),
+        d.regime
+    );
+    if envelope(params).is_some() {
+        caption.push_str(" · outer curves: the envelope ±A·e^(−ζωn·t)");
+    }
+    caption
+}
+
+fn chart(params: &Params, t_end: f64, columns: u32, rows: u32) -> String {
+    let (width, height) = (columns * DOTS_PER_COLUMN, rows * DOTS_PER_ROW);
+    let response = Response::new(params);
+    let count = width * SAMPLES_PER_DOT;
+    let points: Vec<(f32, f32)> = (0..=count)
+        .map(|i| {
+            let t = t_end * f64::from(i) / f64::from(count);
+            (t as f32, response.x(t) as f32)
+        })
+        .collect();
+    let envelope = envelope(params);
+    let bound =
+        |t: f32| envelope.map_or(0.0, |(a, sigma)| a * (-sigma * f64::from(t)).exp()) as f32;
+    let largest = points
+        .iter()
+        .map(|&(t, x)| x.abs().max(bound(t)))
+        .fold(0.0f32, f32::max);
+    let y_max = if largest > 0.0 && largest.is_finite() {
+        largest * 1.05
+    } else {
+        1.0
+    };
+    let upper = Shape::Continuous(Box::new(bound));
+    let lower = Shape::Continuous(Box::new(move |t| -bound(t)));
+    let curve = Shape::Lines(&points);
+    let seconds = |v: f32| format!("{} s", compact(f64::from(v)));
+    let metres = |v: f32| format!("{} m", compact(f64::from(v)));
+    let mut chart = Chart::new_with_y_range(width, height, 0.0, t_end as f32, -y_max, y_max);
+    let labelled = chart
+        .x_label_format(LabelFormat::Custom(Box::new(seconds)))
+        .y_label_format(LabelFormat::Custom(Box::new(metres)));
+    let chart = if envelope.is_some() {
+        labelled.lineplot(&curve).lineplot(&upper).lineplot(&lower)
+    } else {
+        labelled.lineplot(&curve)
+    };
+    chart.axis();
+    chart.figures();
+    chart.to_string()
+}

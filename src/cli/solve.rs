@@ -1,0 +1,355 @@
+//! `zeta solve`: the derived quantities, regime, roots, closed form and
+//! figures of one system, as a readable report or as JSON.
+
+use std::fmt::Write as _;
+
+use clap::Args;
+use nalgebra::Complex;
+use serde_json::{Value, json};
+
+use super::CliError;
+use super::params::ParamArgs;
+use crate::format::{compact, damping_ratio, number, quantity};
+use crate::physics::figures::{Extremum, TimeConstants};
+use crate::physics::{ClosedForm, Derived, Figures, Params, Regime, Response};
+
+/// Derived quantities, regime, roots, closed form and figures of one system.
+#[derive(Debug, Clone, Args)]
+#[command(
+    after_help = "Examples:\n  zeta solve\n  zeta solve --c 8\n  zeta solve --c \"2*sqrt(k*m)\" --json"
+)]
+pub struct SolveArgs {
+    #[command(flatten)]
+    pub params: ParamArgs,
+    /// Print one JSON object instead of the report
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Everything `solve` reports about one system.
+pub struct Solution {
+    pub params: Params,
+    pub derived: Derived,
+    pub closed_form: ClosedForm,
+    pub figures: Figures,
+}
+
+impl Solution {
+    pub fn new(params: &Params) -> Solution {
+        let response = Response::new(params);
+        Solution {
+            params: *params,
+            derived: Derived::from_response(&response),
+            closed_form: ClosedForm::new(params),
+            figures: Figures::new(&response),
+        }
+    }
+}
+
+pub fn run(args: &SolveArgs) -> Result<String, CliError> {
+    let solution = Solution::new(&args.params.resolve()?);
+    Ok(if args.json {
+        let mut text = serde_json::to_string_pretty(&to_json(&solution))
+            .map_err(|error| CliError::failure(error.to_string()))?;
+        text.push('\n');
+        text
+    } else {
+        report(&solution)
+    })
+}
+
+/// What each regime means, in a phrase.
+pub fn regime_meaning(regime: Regime) -> &'static str {
+    match regime {
+        Regime::Undamped => "c = 0: the mass oscillates at ωn forever",
+        Regime::Underdamped => "0 < ζ < 1: the mass oscillates at ωd inside a decaying envelope",
+        Regime::CriticallyDamped => "ζ = 1: the fastest return to rest without oscillating",
+        Regime::Overdamped => "ζ > 1: a slow return to rest without oscillating",
+        Regime::Unstable => "c < 0: negative damping feeds energy in and the motion grows",
+    }
+}
+
+fn complex(z: Complex<f64>) -> String {
+    if z.im == 0.0 {
+        number(z.re)
+    } else {
+        let sign = if z.im < 0.0 { '-' } else { '+' };
+        format!("{} {sign} {}j", number(z.re), number(z.im.abs()))
+    }
+}
+
+/// A row of the report: symbol, value with unit, meaning.
+fn row(out: &mut String, symbol: &str, value: &str, meaning: &str) {
+    let _ = writeln!(out, "  {symbol:<5} = {value:<22} {meaning}");
+}
+
+fn report(s: &Solution) -> String {
+    let (p, d, f) = (&s.params, &s.derived, &s.figures);
+    let mut out = String::from("m·ẍ + c·ẋ + k·x = 0, x(0) = x0, ẋ(0) = v0\n\nparameters\n");
+    row(&mut out, "m", &quantity(p.m, "kg"), "mass");
+    row(
+        &mut out,
+        "c",
+        &quantity(p.c, "N·s/m"),
+        "damping coefficient",
+    );
+    row(&mut out, "k", &quantity(p.k, "N/m"), "stiffness");
+    row(&mut out, "x0", &quantity(p.x0, "m"), "initial displacement");
+    row(&mut out, "v0", &quantity(p.v0, "m/s"), "initial velocity");
+    out.push_str("\nderived\n");
+    row(
+        &mut out,
+        "ωn",
+        &quantity(d.omega_n, "rad/s"),
+        "natural frequency √(k/m)",
+    );
+    row(
+        &mut out,
+        "c_cr",
+        &quantity(d.c_cr, "N·s/m"),
+        "critical damping 2√(km)",
+    );
+    row(
+        &mut out,
+        "ζ",
+        &damping_ratio(d.zeta),
+        "damping ratio c/c_cr",
+    );
+    row(
+        &mut out,
+        "ζωn",
+        &quantity(d.decay_rate, "1/s"),
+        "decay rate c/(2m)",
+    );
+    match d.omega_d {
+        Some(omega_d) => row(
+            &mut out,
+            "ωd",
+            &quantity(omega_d, "rad/s"),
+            "damped natural frequency ωn√(1 − ζ²)",
+        ),
+        None => row(&mut out, "ωd", "none", "the motion does not oscillate"),
+    }
+    row(
+        &mut out,
+        "λ1",
+        &format!("{} 1/s", complex(d.roots[0])),
+        "root of m·λ² + c·λ + k = 0",
+    );
+    row(
+        &mut out,
+        "λ2",
+        &format!("{} 1/s", complex(d.roots[1])),
+        "root of m·λ² + c·λ + k = 0",
+    );
+    let _ = writeln!(out, "\nregime: {} ({})", d.regime, regime_meaning(d.regime));
+    out.push_str("\nclosed form\n");
+    for line in closed_form_lines(&s.closed_form) {
+        let _ = writeln!(out, "  {line}");
+    }
+    out.push_str("\nfigures\n");
+    for (label, value) in figure_rows(f) {
+        let _ = writeln!(out, "  {label:<24} {value}");
+    }
+    out
+}
+
+/// The textbook form, the same with numbers, and its constants.
+pub fn closed_form_lines(form: &ClosedForm) -> Vec<String> {
+    match *form {
+        ClosedForm::ComplexPair {
+            amplitude,
+            phase,
+            omega_d,
+            decay_rate,
+        } => vec![
+            "x(t) = A·e^(−ζωn·t)·sin(ωd·t + φ)   (Eqs. 12, 16, 17)".to_string(),
+            format!(
+                "     = {}·e^({}·t)·sin({}·t {}) m",
+                compact(amplitude),
+                compact(-decay_rate),
+                compact(omega_d),
+                signed(phase)
+            ),
+            format!(
+                "A = √(x0² + ((v0 + ζωn·x0)/ωd)²) = {},  φ = atan2(ωd·x0, v0 + ζωn·x0) = {}",
+                quantity(amplitude, "m"),
+                quantity(phase, "rad")
+            ),
+        ],
+        ClosedForm::DoubleRoot { a1, a2, decay_rate } => vec![
+            "x(t) = (a1 + a2·t)·e^(−ωn·t)   (Eqs. 23–25)".to_string(),
+            format!(
+                "     = ({} {}·t)·e^({}·t) m",
+                compact(a1),
+                signed(a2),
+                compact(-decay_rate)
+            ),
+            format!(
+                "a1 = x0 = {},  a2 = v0 + ωn·x0 = {}",
+                quantity(a1, "m"),
+                quantity(a2, "m/s")
+            ),
+        ],
+        ClosedForm::RealPair {
+            a1,
+            a2,
+            lambda1,
+            lambda2,
+        } => vec![
+            "x(t) = a1·e^(λ1·t) + a2·e^(λ2·t)   (Eqs. 19–21)".to_string(),
+            format!(
+                "     = {}·e^({}·t) {}·e^({}·t) m",
+                compact(a1),
+                compact(lambda1),
+                signed(a2),
+                compact(lambda2)
+            ),
+            format!("a1 = {},  a2 = {}", quantity(a1, "m"), quantity(a2, "m")),
+        ],
+    }
+}
+
+/// `+ 0.191` or `- 0.191`, for a term after the first.
+fn signed(value: f64) -> String {
+    if value < 0.0 {
+        format!("- {}", compact(-value))
+    } else {
+        format!("+ {}", compact(value))
+    }
+}
+
+fn optional(value: Option<f64>, unit: &str, absent: &str) -> String {
+    value.map_or_else(|| absent.to_string(), |v| quantity(v, unit))
+}
+
+fn extremum(e: &Extremum) -> String {
+    format!(
+        "{} at t = {}",
+        quantity(e.value, "m"),
+        quantity(e.time, "s")
+    )
+}
+
+/// The figures as (label, value) rows, with "none" and a reason where one does not exist.
+pub fn figure_rows(f: &Figures) -> Vec<(&'static str, String)> {
+    let time_constants = match f.time_constants {
+        TimeConstants::None => "none (nothing decays)".to_string(),
+        TimeConstants::Envelope { tau } => format!("τ = 1/(ζωn) = {}", quantity(tau, "s")),
+        TimeConstants::TwoModes { fast, slow } => format!(
+            "τ1 = {} (fast), τ2 = {} (slow)",
+            quantity(fast, "s"),
+            quantity(slow, "s")
+        ),
+    };
+    let overshoot = match &f.overshoot {
+        Some(o) => format!(
+            "{} ({} % of the swing before)",
+            extremum(&o.extremum),
+            compact(100.0 * o.fraction)
+        ),
+        None => "none (x never crosses 0)".to_string(),
+    };
+    let settling = match (f.settling_time, f.settling_rule_of_thumb) {
+        (Some(ts), Some(rule)) => format!(
+            "{}   (rule of thumb 4/(ζωn) = {})",
+            quantity(ts, "s"),
+            quantity(rule, "s")
+        ),
+        _ => "never (the motion does not decay)".to_string(),
+    };
+    vec![
+        (
+            "damped period Td",
+            optional(f.damped_period, "s", "none (no oscillation)"),
+        ),
+        (
+            "log decrement δ",
+            optional(f.log_decrement, "", "none (no oscillation)"),
+        ),
+        (
+            "quality factor Q",
+            optional(f.quality_factor, "", "none (c ≤ 0)"),
+        ),
+        ("time constants", time_constants),
+        (
+            "peak |x|",
+            f.peak.as_ref().map_or_else(|| "none".to_string(), extremum),
+        ),
+        ("overshoot", overshoot),
+        ("settling time (2 %)", settling),
+    ]
+}
+
+fn to_json(s: &Solution) -> Value {
+    let (p, d, f) = (&s.params, &s.derived, &s.figures);
+    let roots: Vec<Value> = d
+        .roots
+        .iter()
+        .map(|r| json!({"re": r.re, "im": r.im}))
+        .collect();
+    let closed_form = match s.closed_form {
+        ClosedForm::ComplexPair {
+            amplitude, phase, ..
+        } => json!({
+            "form": "complex pair",
+            "equation": "x(t) = A*exp(-zeta*omega_n*t)*sin(omega_d*t + phi)",
+            "A": amplitude,
+            "phi": phase,
+        }),
+        ClosedForm::DoubleRoot { a1, a2, .. } => json!({
+            "form": "double root",
+            "equation": "x(t) = (a1 + a2*t)*exp(-omega_n*t)",
+            "a1": a1,
+            "a2": a2,
+        }),
+        ClosedForm::RealPair {
+            a1,
+            a2,
+            lambda1,
+            lambda2,
+        } => json!({
+            "form": "real pair",
+            "equation": "x(t) = a1*exp(lambda1*t) + a2*exp(lambda2*t)",
+            "a1": a1,
+            "a2": a2,
+            "lambda1": lambda1,
+            "lambda2": lambda2,
+        }),
+    };
+    let time_constants = match f.time_constants {
+        TimeConstants::None => Value::Null,
+        TimeConstants::Envelope { tau } => json!({ "tau": tau }),
+        TimeConstants::TwoModes { fast, slow } => json!({ "fast": fast, "slow": slow }),
+    };
+    let extremum = |e: &Extremum| json!({"time": e.time, "value": e.value});
+    json!({
+        "m": p.m,
+        "c": p.c,
+        "k": p.k,
+        "x0": p.x0,
+        "v0": p.v0,
+        "omega_n": d.omega_n,
+        "zeta": d.zeta,
+        "c_cr": d.c_cr,
+        "omega_d": d.omega_d,
+        "decay_rate": d.decay_rate,
+        "regime": d.regime.name(),
+        "roots": roots,
+        "closed_form": closed_form,
+        "figures": {
+            "damped_period": f.damped_period,
+            "log_decrement": f.log_decrement,
+            "quality_factor": f.quality_factor,
+            "time_constants": time_constants,
+            "peak": f.peak.as_ref().map(extremum),
+            "overshoot": f.overshoot.as_ref().map(|o| json!({
+                "time": o.extremum.time,
+                "value": o.extremum.value,
+                "fraction": o.fraction,
+            })),
+            "settling_time": f.settling_time,
+            "settling_rule_of_thumb": f.settling_rule_of_thumb,
+        },
+    })
+}
