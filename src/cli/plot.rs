@@ -13,10 +13,11 @@ use crate::physics::{ClosedForm, Derived, Params, Response};
 /// textplots draws with Braille: 2 dots a column, 4 dots a row.
 const DOTS_PER_COLUMN: u32 = 2;
 const DOTS_PER_ROW: u32 = 4;
-/// textplots panics below 32 dots (16 columns) wide.
-const MIN_COLUMNS: u32 = 16;
+/// textplots panics below 32 dots wide (17 columns: it draws one column and
+/// one row more than its dots divide into) and below 3 dots high.
+const MIN_COLUMNS: u32 = 17;
 const MAX_COLUMNS: u32 = 1000;
-const MIN_ROWS: u32 = 3;
+const MIN_ROWS: u32 = 2;
 const MAX_ROWS: u32 = 500;
 /// Points sampled along x(t) per dot of width.
 const SAMPLES_PER_DOT: u32 = 4;
@@ -33,11 +34,21 @@ pub struct PlotArgs {
     /// [default: a span that shows the motion settle]
     #[arg(long, value_name = "T", allow_hyphen_values = true)]
     pub t_end: Option<String>,
-    /// Width of the plot area in columns (16 to 1000)
-    #[arg(long, value_name = "COLUMNS", default_value_t = 80)]
+    /// Width of the plot area in columns (17 to 1000)
+    #[arg(
+        long,
+        value_name = "COLUMNS",
+        default_value_t = 80,
+        allow_hyphen_values = true
+    )]
     pub width: u32,
-    /// Height of the plot area in rows (3 to 500)
-    #[arg(long, value_name = "ROWS", default_value_t = 20)]
+    /// Height of the plot area in rows (2 to 500)
+    #[arg(
+        long,
+        value_name = "ROWS",
+        default_value_t = 20,
+        allow_hyphen_values = true
+    )]
     pub height: u32,
 }
 
@@ -81,7 +92,7 @@ fn caption(params: &Params, t_end: f64) -> String {
 }
 
 fn chart(params: &Params, t_end: f64, columns: u32, rows: u32) -> String {
-    let (width, height) = (columns * DOTS_PER_COLUMN, rows * DOTS_PER_ROW);
+    let (width, height) = ((columns - 1) * DOTS_PER_COLUMN, (rows - 1) * DOTS_PER_ROW);
     let response = Response::new(params);
     let count = width * SAMPLES_PER_DOT;
     let points: Vec<(f32, f32)> = (0..=count)

@@ -23,7 +23,12 @@ pub struct ResponseArgs {
     #[arg(long, value_name = "T", allow_hyphen_values = true)]
     pub t_end: Option<String>,
     /// Number of samples N ≥ 2, at t_i = i·T/(N−1)
-    #[arg(long, value_name = "N", default_value_t = 1000)]
+    #[arg(
+        long,
+        value_name = "N",
+        default_value_t = 1000,
+        allow_hyphen_values = true
+    )]
     pub samples: usize,
     /// How x(t) is computed: the closed form, the matrix exponential, or Runge–Kutta
     #[arg(long, value_enum, default_value_t = MethodArg::Exact)]

@@ -1,0 +1,274 @@
+//! The headless command line as scripts see it: the `zeta` binary's output,
+//! exit status and error lines (DESIGN.md, "Interfaces others rely on").
+
+use std::process::{Command, Output};
+
+use serde_json::Value;
+use zeta::physics::{Params, Response};
+
+fn zeta(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_zeta"))
+        .args(args)
+        .output()
+        .expect("the zeta binary runs")
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8(output.stdout.clone()).expect("UTF-8 output")
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8(output.stderr.clone()).expect("UTF-8 errors")
+}
+
+fn solve_json(args: &[&str]) -> Value {
+    let mut all = vec!["solve", "--json"];
+    all.extend_from_slice(args);
+    let output = zeta(&all);
+    assert!(output.status.success(), "{}", stderr(&output));
+    serde_json::from_str(&stdout(&output)).expect("one JSON object")
+}
+
+#[test]
+fn solve_json_has_every_contracted_key() {
+    let json = solve_json(&[]);
+    for key in [
+        "m", "c", "k", "x0", "v0", "omega_n", "zeta", "c_cr", "omega_d", "regime", "roots",
+    ] {
+        assert!(json.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(json["m"], 0.1);
+    assert_eq!(json["c"], 0.5);
+    assert_eq!(json["k"], 40.0);
+    assert_eq!(json["x0"], 0.1);
+    assert_eq!(json["v0"], 10.0);
+    assert_eq!(json["omega_n"], 20.0);
+    assert_eq!(json["c_cr"], 4.0);
+    assert_eq!(json["zeta"], 0.125);
+    assert_eq!(json["regime"], "underdamped");
+    let omega_d = json["omega_d"].as_f64().unwrap();
+    assert!((omega_d - 19.84313483298443).abs() < 1e-13);
+    let roots = json["roots"].as_array().unwrap();
+    assert_eq!(roots.len(), 2);
+    assert_eq!(roots[0]["re"], -2.5);
+    assert!((roots[0]["im"].as_f64().unwrap() + omega_d).abs() < 1e-13);
+    assert!((roots[1]["im"].as_f64().unwrap() - omega_d).abs() < 1e-13);
+}
+
+#[test]
+fn solve_json_names_every_regime() {
+    let cases = [
+        ("0", "undamped", true),
+        ("0.5", "underdamped", true),
+        ("4", "critically damped", false),
+        ("2*sqrt(k*m)", "critically damped", false),
+        ("8", "overdamped", false),
+        ("-0.5", "unstable", true),
+    ];
+    for (c, regime, oscillates) in cases {
+        let json = solve_json(&["--c", c]);
+        assert_eq!(json["regime"], regime, "c = {c}");
+        assert_eq!(json["omega_d"].is_null(), !oscillates, "c = {c}");
+        for root in json["roots"].as_array().unwrap() {
+            assert!(root["re"].is_number() && root["im"].is_number());
+        }
+    }
+    assert_eq!(solve_json(&["--c", "8"])["zeta"], 2.0);
+    assert_eq!(solve_json(&["--c", "2*sqrt(k*m)"])["zeta"], 1.0);
+}
+
+#[test]
+fn solve_report_shows_each_quantity_with_its_unit() {
+    let output = zeta(&["solve"]);
+    assert!(output.status.success());
+    let text = stdout(&output);
+    for line in [
+        "ωn    = 20.000 rad/s",
+        "c_cr  = 4.000 N·s/m",
+        "ζ     = 0.125",
+        "ωd    = 19.843 rad/s",
+        "regime: underdamped",
+        "x(t) = A·e^(−ζωn·t)·sin(ωd·t + φ)",
+        "= 0.526·e^(-2.5·t)·sin(19.843·t + 0.191) m",
+        "settling time (2 %)",
+        "rule of thumb 4/(ζωn) = 1.600 s",
+    ] {
+        assert!(text.contains(line), "missing {line:?} in\n{text}");
+    }
+}
+
+#[test]
+fn response_csv_follows_the_contract_to_the_letter() {
+    let output = zeta(&["response", "--t-end", "0.7", "--samples", "8"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("t,x,v,a"));
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 8);
+    let response = Response::new(&Params::REFERENCE);
+    for (i, row) in rows.iter().enumerate() {
+        let t = i as f64 * 0.7 / 7.0;
+        let s = response.state(t);
+        // Shortest round-trip form of the very values the library computes.
+        assert_eq!(*row, format!("{t},{},{},{}", s.x, s.v, s.a));
+    }
+    assert!(rows[7].starts_with("0.7,"), "the last sample is exactly T");
+}
+
+#[test]
+fn response_json_holds_the_same_samples() {
+    let output = zeta(&[
+        "response",
+        "--t-end",
+        "1",
+        "--samples",
+        "3",
+        "--format",
+        "json",
+        "--method",
+        "expm",
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let json: Value = serde_json::from_str(&stdout(&output)).unwrap();
+    assert_eq!(json["method"], "expm");
+    assert_eq!(json["params"]["k"], 40.0);
+    let samples = json["samples"].as_array().unwrap();
+    assert_eq!(samples.len(), 3);
+    assert_eq!(samples[1]["t"], 0.5);
+    let exact = Response::new(&Params::REFERENCE).state(0.5);
+    assert!((samples[1]["x"].as_f64().unwrap() - exact.x).abs() < 1e-12);
+}
+
+#[test]
+fn response_methods_agree() {
+    let run = |method: &str| {
+        let output = zeta(&[
+            "response",
+            "--c",
+            "8",
+            "--t-end",
+            "0.5",
+            "--samples",
+            "11",
+            "--method",
+            method,
+        ]);
+        assert!(output.status.success(), "{}", stderr(&output));
+        stdout(&output)
+            .lines()
+            .skip(1)
+            .map(|row| {
+                row.split(',')
+                    .map(|v| v.parse::<f64>().unwrap())
+                    .collect::<Vec<_>>()
+            })
+            .collect::<Vec<_>>()
+    };
+    let (exact, expm, rk45) = (run("exact"), run("expm"), run("rk45"));
+    for ((e, m), r) in exact.iter().zip(&expm).zip(&rk45) {
+        assert_eq!(e[0], m[0]);
+        assert_eq!(e[0], r[0]);
+        assert!(
+            (e[1] - m[1]).abs() < 1e-12 && (e[1] - r[1]).abs() < 1e-9,
+            "{e:?} {m:?} {r:?}"
+        );
+    }
+}
+
+#[test]
+fn bad_input_is_one_line_naming_the_parameter_and_exit_status_2() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["solve", "--m", "0"], "--m"),
+        (&["solve", "--m", "-1"], "--m"),
+        (&["solve", "--k", "0"], "--k"),
+        (&["solve", "--k", "-40"], "--k"),
+        (&["solve", "--c", "kk*2"], "--c"),
+        (&["solve", "--c", " "], "--c"),
+        (&["solve", "--c", ""], "--c"),
+        (&["solve", "--c", "1/0"], "--c"),
+        (&["solve", "--x0", "sqrt(-1)"], "--x0"),
+        (&["solve", "--v0", "1e999"], "--v0"),
+        (&["solve", "--c", "c+1"], "--c"),
+        (&["solve", "--m", "k", "--k", "m"], "--m"),
+        (&["solve", "--c", "((1"], "--c"),
+        (&["solve", "--c", "1e60"], "--c"),
+        (&["solve", "--json", "--k", "nan"], "--k"),
+        (&["response", "--samples", "1"], "--samples"),
+        (&["response", "--samples", "abc"], "--samples"),
+        (&["response", "--samples", "-3"], "--samples"),
+        (&["response", "--t-end", "0"], "--t-end"),
+        (&["response", "--t-end", "-1"], "--t-end"),
+        (&["response", "--t-end", "inf"], "--t-end"),
+        (&["response", "--c", "-5", "--t-end", "1000"], "--t-end"),
+        (&["response", "--method", "euler"], "--method"),
+        (&["response", "--format", "xml"], "--format"),
+        (&["plot", "--t-end", "x"], "--t-end"),
+        (&["plot", "--width", "wide"], "--width"),
+        (&["solve", "--mass", "1"], "--mass"),
+        (&["transmogrify"], "transmogrify"),
+    ];
+    for (args, parameter) in cases {
+        let output = zeta(args);
+        let err = stderr(&output);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {err}");
+        assert!(output.stdout.is_empty(), "{args:?} wrote to stdout");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(
+            err.contains(parameter),
+            "{args:?}: {err:?} does not name {parameter}"
+        );
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn expression_errors_say_where() {
+    let output = zeta(&["solve", "--c", "2*sqrt(kk*m)"]);
+    assert_eq!(
+        stderr(&output).trim(),
+        "zeta: --c: unknown name 'kk' at column 7"
+    );
+}
+
+#[test]
+fn every_subcommand_has_help_with_an_example() {
+    for command in ["solve", "response", "plot"] {
+        let output = zeta(&[command, "--help"]);
+        assert!(output.status.success());
+        let text = stdout(&output);
+        assert!(
+            text.contains("Examples:") && text.contains("zeta "),
+            "{command}: {text}"
+        );
+    }
+    let output = zeta(&["--help"]);
+    assert!(stdout(&output).contains("solve") && stdout(&output).contains("PARAMS"));
+}
+
+#[test]
+fn plot_has_a_caption_and_the_requested_size() {
+    let output = zeta(&["plot", "--t-end", "2", "--width", "40", "--height", "10"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(lines[0].contains("ζ = 0.125") && lines[0].contains("underdamped"));
+    assert!(lines[0].contains("envelope"));
+    // Caption, 10 rows of chart, the time axis labels.
+    assert_eq!(lines.len(), 12, "{text}");
+    assert!(lines[1].ends_with(" m") && lines[11].contains("2 s"));
+    assert!(lines[1..11].iter().all(|l| l.chars().count() <= 40 + 12));
+    let overdamped = stdout(&zeta(&["plot", "--c", "8"]));
+    assert!(overdamped.lines().next().unwrap().contains("overdamped"));
+    assert!(!overdamped.contains("envelope"));
+}
+
+#[test]
+fn plot_sizes_are_clamped_not_fatal() {
+    for (w, h) in [("0", "0"), ("1", "1"), ("5000", "2")] {
+        let output = zeta(&["plot", "--width", w, "--height", h]);
+        assert!(output.status.success(), "{w}×{h}: {}", stderr(&output));
+    }
+    let at_rest = zeta(&["plot", "--x0", "0", "--v0", "0"]);
+    assert!(at_rest.status.success(), "{}", stderr(&at_rest));
+}
