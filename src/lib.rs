@@ -10,3 +10,4 @@ pub mod expr;
 pub mod format;
 pub mod inputs;
 pub mod physics;
+pub mod ui;

@@ -1,0 +1,4 @@
+//! The view: `view(&Model, &mut Frame)` draws one frame; it never mutates.
+
+pub mod ascii;
+pub mod theme;

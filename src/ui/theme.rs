@@ -1,0 +1,214 @@
+//! Every style and symbol of the view, in one place. With `NO_COLOR` set (or
+//! colour off) nothing is coloured: focus, regime and selection are always
+//! also shown by a symbol or a modifier, never by colour alone.
+
+use std::borrow::Cow;
+
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::symbols::border;
+
+use super::ascii;
+
+/// The roles a style is chosen by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// Ordinary prose.
+    Text,
+    /// Secondary text: units, hints, axis labels.
+    Muted,
+    /// Panel titles and headings.
+    Title,
+    /// A formula in symbols.
+    Symbolic,
+    /// A formula with numbers substituted.
+    Substituted,
+    /// A computed value.
+    Value,
+    /// The damping ratio readout.
+    Zeta,
+    /// A passed check, a right answer.
+    Good,
+    /// An error, a failed check, a wrong answer.
+    Bad,
+    /// The selected row of a list.
+    Selected,
+    /// Keys in the footer and help.
+    Key,
+}
+
+/// The curves of a plot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Series {
+    /// The main curve (x(t), v(t), θ(t) …).
+    Primary,
+    /// A second curve compared with the first (e.g. the linear model).
+    Secondary,
+    /// Envelopes, bands and guide lines.
+    Guide,
+    Underdamped,
+    Critical,
+    Overdamped,
+    Kinetic,
+    Potential,
+    Total,
+    Dissipated,
+    /// A highlighted point: the current roots, a target.
+    Marker,
+}
+
+/// Colour on or off, Unicode or ASCII.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Theme {
+    pub color: bool,
+    pub ascii: bool,
+}
+
+impl Theme {
+    pub fn new(color: bool, ascii: bool) -> Theme {
+        Theme { color, ascii }
+    }
+
+    /// Colour unless the `NO_COLOR` environment variable is set to anything
+    /// non-empty (<https://no-color.org>).
+    pub fn from_env(ascii: bool) -> Theme {
+        let no_color = std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty());
+        Theme::new(!no_color, ascii)
+    }
+
+    fn paint(&self, style: Style, color: Color) -> Style {
+        if self.color { style.fg(color) } else { style }
+    }
+
+    /// The style of a role.
+    pub fn style(&self, role: Role) -> Style {
+        let plain = Style::default();
+        match role {
+            Role::Text => plain,
+            Role::Muted => self.paint(plain, Color::DarkGray),
+            Role::Title => plain.add_modifier(Modifier::BOLD),
+            Role::Symbolic => self.paint(plain, Color::Yellow),
+            Role::Substituted => self.paint(plain, Color::Gray),
+            Role::Value => self.paint(plain.add_modifier(Modifier::BOLD), Color::White),
+            Role::Zeta => self.paint(plain.add_modifier(Modifier::BOLD), Color::LightCyan),
+            Role::Good => self.paint(plain, Color::Green),
+            Role::Bad => self.paint(plain.add_modifier(Modifier::BOLD), Color::LightRed),
+            Role::Selected => plain.add_modifier(Modifier::REVERSED),
+            Role::Key => self.paint(plain.add_modifier(Modifier::BOLD), Color::Cyan),
+        }
+    }
+
+    /// The style of a curve.
+    pub fn series(&self, series: Series) -> Style {
+        let color = match series {
+            Series::Primary => Color::LightCyan,
+            Series::Secondary => Color::LightMagenta,
+            Series::Guide => Color::DarkGray,
+            Series::Underdamped => Color::LightCyan,
+            Series::Critical => Color::LightGreen,
+            Series::Overdamped => Color::LightYellow,
+            Series::Kinetic => Color::LightRed,
+            Series::Potential => Color::LightBlue,
+            Series::Total => Color::White,
+            Series::Dissipated => Color::Yellow,
+            Series::Marker => Color::LightRed,
+        };
+        self.paint(Style::default(), color)
+    }
+
+    /// The border style of a panel; the focused one is bold (and coloured).
+    pub fn border(&self, focused: bool) -> Style {
+        if focused {
+            self.paint(Style::default().add_modifier(Modifier::BOLD), Color::Cyan)
+        } else {
+            self.paint(Style::default(), Color::DarkGray)
+        }
+    }
+
+    /// The border characters: thick for the focused panel, ASCII in ASCII mode.
+    pub fn border_set(&self, focused: bool) -> border::Set<'static> {
+        match (self.ascii, focused) {
+            (true, false) => ASCII_BORDER,
+            (true, true) => ASCII_FOCUSED_BORDER,
+            (false, false) => border::PLAIN,
+            (false, true) => border::THICK,
+        }
+    }
+
+    /// `text` as this theme writes it: unchanged, or spelled in ASCII.
+    pub fn text<'a>(&self, text: &'a str) -> Cow<'a, str> {
+        if self.ascii {
+            ascii::transliterate(text)
+        } else {
+            Cow::Borrowed(text)
+        }
+    }
+
+    /// The mark in front of a focused panel's title and a selected row.
+    pub fn pointer(&self) -> &'static str {
+        if self.ascii { ">" } else { "▸" }
+    }
+}
+
+const ASCII_BORDER: border::Set<'static> = border::Set {
+    top_left: "+",
+    top_right: "+",
+    bottom_left: "+",
+    bottom_right: "+",
+    vertical_left: "|",
+    vertical_right: "|",
+    horizontal_top: "-",
+    horizontal_bottom: "-",
+};
+
+const ASCII_FOCUSED_BORDER: border::Set<'static> = border::Set {
+    top_left: "#",
+    top_right: "#",
+    bottom_left: "#",
+    bottom_right: "#",
+    vertical_left: "#",
+    vertical_right: "#",
+    horizontal_top: "=",
+    horizontal_bottom: "=",
+};
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn without_colour_no_style_has_a_colour() {
+        let theme = Theme::new(false, false);
+        let roles = [
+            Role::Text,
+            Role::Muted,
+            Role::Title,
+            Role::Value,
+            Role::Zeta,
+            Role::Good,
+            Role::Bad,
+        ];
+        for role in roles {
+            assert_eq!(theme.style(role).fg, None, "{role:?}");
+        }
+        assert_eq!(theme.series(Series::Critical).fg, None);
+        // Focus is still visible: bold border, thick lines.
+        assert!(theme.border(true).add_modifier.contains(Modifier::BOLD));
+        assert_ne!(theme.border_set(true), theme.border_set(false));
+    }
+
+    #[test]
+    fn ascii_borders_are_ascii() {
+        let theme = Theme::new(true, true);
+        for set in [theme.border_set(true), theme.border_set(false)] {
+            let all = [
+                set.top_left,
+                set.top_right,
+                set.bottom_left,
+                set.bottom_right,
+                set.vertical_left,
+                set.horizontal_top,
+            ];
+            assert!(all.iter().all(|s| s.is_ascii()));
+        }
+    }
+}
