@@ -77,8 +77,8 @@ impl Figures {
         let damped = sigma > 0.0;
         let damped_period = d.omega_d.map(|omega_d| 2.0 * PI / omega_d);
         // Within the critical tolerance the figures are those of the double
-        // root the regime names (a residual ωd of 1e-7·ωn would otherwise
-        // put a "crossing" weeks away).
+        // root the regime names (a residual ωd of up to 4.5e-5·ωn would
+        // otherwise put a "crossing" some 10⁴ periods away).
         let kernel = match d.regime {
             Regime::CriticallyDamped => Kernel::Real {
                 mu: 0.0,

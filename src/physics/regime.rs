@@ -3,8 +3,8 @@
 use std::fmt;
 
 /// How close to 1 the damping ratio must be to count as critical damping:
-/// |ζ − 1| ≤ 1e-9. Within it the damped period exceeds 10⁵ natural periods,
-/// so no oscillation could ever be seen; the response itself is still
+/// |ζ − 1| ≤ 1e-9. Within it ωd ≤ ωn·√(2e-9) ≈ 4.5e-5·ωn, so the damped
+/// period exceeds 2·10⁴ natural periods and no oscillation could ever be seen; the response itself is still
 /// evaluated exactly, not by the critical formula.
 pub const CRITICAL_TOLERANCE: f64 = 1e-9;
 
