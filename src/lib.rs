@@ -9,5 +9,6 @@ pub mod cli;
 pub mod expr;
 pub mod format;
 pub mod inputs;
+pub mod lesson;
 pub mod physics;
 pub mod ui;

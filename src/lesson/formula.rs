@@ -1,0 +1,394 @@
+//! A formula written once (`omega_d = omega_n*sqrt(1 - zeta^2)`) and shown
+//! three ways, live: symbolic (`ωd = ωn·√(1 − ζ²)`), with the current
+//! numbers substituted (`20·√(1 − 0.125²)`) and as a value with its unit
+//! (`19.843 rad/s`), or the reason there is none.
+//!
+//! ```
+//! use zeta::lesson::{Formula, PhysicsScope, StepScope};
+//! use zeta::physics::Params;
+//!
+//! let mut formula = Formula::parse("omega_d = omega_n*sqrt(1 - zeta^2)", None).unwrap();
+//! formula.unit = "rad/s".to_string();
+//! let physics = PhysicsScope::new(&Params::REFERENCE).unwrap();
+//! let shown = formula.render(&StepScope::new(&physics));
+//! assert_eq!(shown.symbolic, "ωd = ωn·√(1 − ζ²)");
+//! assert_eq!(shown.substituted.as_deref(), Some("20·√(1 − 0.125²)"));
+//! assert_eq!(shown.value, Ok("19.843 rad/s".to_string()));
+//! ```
+
+use crate::expr::{Expr, builtin_constant};
+use crate::format;
+
+use super::names::display_name;
+use super::pretty::{self, Style};
+use super::scope::{Binding, Cause, EvalError, PhysicsScope, StepScope};
+
+/// One live formula of a step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Formula {
+    name: Option<String>,
+    expr: Expr,
+    /// Characters of the formula's text before `expr` (`name =`).
+    expr_offset: usize,
+    plus_minus: Option<Expr>,
+    /// Whether the `±` term is imaginary (shown `± j·term`).
+    pub imaginary: bool,
+    /// The unit of the value; empty for a pure number.
+    pub unit: String,
+    /// A remark shown after the value.
+    pub note: String,
+}
+
+/// Which text of a formula an error is in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    /// `expr`, the `name = expression` text; positions count from its start.
+    Expr,
+    /// The `plus_minus` term.
+    PlusMinus,
+}
+
+/// A formula that does not parse or has no value here.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FormulaError {
+    pub part: Part,
+    pub error: EvalError,
+}
+
+/// The value of a formula: its expression and its `±` term.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FormulaValue {
+    pub center: f64,
+    pub plus_minus: Option<f64>,
+}
+
+/// A formula as text for people; nothing here knows about terminals.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RenderedFormula {
+    /// `ωd = ωn·√(1 − ζ²)`, or `λ1,2 = −ζ·ωn ± j·ωd`.
+    pub symbolic: String,
+    /// `20·√(1 − 0.125²)`: `None` when it would only repeat a number, or a
+    /// name has no value here.
+    pub substituted: Option<String>,
+    /// `19.843 rad/s`, `−2.500 ± j19.843 1/s`, or why there is no value
+    /// ("ωd is undefined: the motion does not oscillate (ζ ≥ 1)").
+    pub value: Result<String, String>,
+    pub note: String,
+}
+
+impl Formula {
+    /// Reads `name = expression` (the name may be typed as its symbol, `ωd`)
+    /// or a bare expression, and an optional `±` term.
+    pub fn parse(text: &str, plus_minus: Option<&str>) -> Result<Formula, FormulaError> {
+        let (name, expr_text, expr_offset) = match text.split_once('=') {
+            Some((left, right)) => (Some(defined_name(left)?), right, left.chars().count() + 1),
+            None => (None, text, 0),
+        };
+        let expr = Expr::parse(expr_text).map_err(|e| FormulaError {
+            part: Part::Expr,
+            error: EvalError::from(e).shifted(expr_offset),
+        })?;
+        let plus_minus = plus_minus
+            .map(|term| {
+                Expr::parse(term).map_err(|e| FormulaError {
+                    part: Part::PlusMinus,
+                    error: e.into(),
+                })
+            })
+            .transpose()?;
+        Ok(Formula {
+            name,
+            expr,
+            expr_offset,
+            plus_minus,
+            imaginary: false,
+            unit: String::new(),
+            note: String::new(),
+        })
+    }
+
+    /// The name it defines for later formulas: its left side, unless it has
+    /// a `±` term (its value is then a pair).
+    pub fn defines(&self) -> Option<&str> {
+        match self.plus_minus {
+            None => self.name.as_deref(),
+            Some(_) => None,
+        }
+    }
+
+    /// The left side, if any.
+    pub fn name(&self) -> Option<&str> {
+        self.name.as_deref()
+    }
+
+    /// The right side.
+    pub fn expr(&self) -> &Expr {
+        &self.expr
+    }
+
+    pub fn plus_minus(&self) -> Option<&Expr> {
+        self.plus_minus.as_ref()
+    }
+
+    /// The value in `scope`. When it fails and the formula's name is a
+    /// physics quantity undefined here, the error is that quantity's reason
+    /// (`omega_d = omega_n*sqrt(1 - zeta^2)` at ζ = 2 says the motion does
+    /// not oscillate, not that √(−3) is not a number).
+    pub fn evaluate(&self, scope: &StepScope) -> Result<FormulaValue, FormulaError> {
+        let center = scope
+            .evaluate(&self.expr)
+            .map_err(|e| self.explain(scope, Part::Expr, e.shifted(self.expr_offset)))?;
+        let plus_minus = match &self.plus_minus {
+            Some(term) => Some(
+                scope
+                    .evaluate(term)
+                    .map_err(|e| self.explain(scope, Part::PlusMinus, e))?,
+            ),
+            None => None,
+        };
+        Ok(FormulaValue { center, plus_minus })
+    }
+
+    fn explain(&self, scope: &StepScope, part: Part, error: EvalError) -> FormulaError {
+        let undefined = self
+            .name
+            .as_deref()
+            .and_then(|name| match scope.physics().binding(name) {
+                Some(Binding::Undefined(message)) => Some(message),
+                _ => None,
+            });
+        FormulaError {
+            part,
+            error: match undefined {
+                Some(message) => EvalError::new(message, None, Cause::UndefinedHere),
+                None => error,
+            },
+        }
+    }
+
+    /// The three forms in `scope` (the names defined before this formula).
+    pub fn render(&self, scope: &StepScope) -> RenderedFormula {
+        self.render_value(scope, &self.evaluate(scope))
+    }
+
+    /// The three forms, given the formula's value in `scope`.
+    fn render_value(
+        &self,
+        scope: &StepScope,
+        value: &Result<FormulaValue, FormulaError>,
+    ) -> RenderedFormula {
+        let right = self
+            .right_side(Style::Symbolic)
+            .unwrap_or_else(|| self.expr.source().trim().to_string());
+        let symbolic = match &self.name {
+            Some(name) => format!("{} = {right}", display_name(name)),
+            None => right,
+        };
+        let lookup = |name: &str| match scope.binding(name) {
+            Some(Binding::Value(value)) => Some(value),
+            _ => None,
+        };
+        let only_leaves =
+            pretty::is_leaf(&self.expr) && self.plus_minus.as_ref().is_none_or(pretty::is_leaf);
+        let has_variables = pretty::has_variables(&self.expr)
+            || self.plus_minus.as_ref().is_some_and(pretty::has_variables);
+        let substituted = if only_leaves || !has_variables {
+            None
+        } else {
+            self.right_side(Style::Substituted(&lookup))
+        };
+        RenderedFormula {
+            symbolic,
+            substituted,
+            value: match value {
+                Ok(value) => Ok(self.value_text(value)),
+                Err(e) => Err(e.error.message().to_string()),
+            },
+            note: self.note.clone(),
+        }
+    }
+
+    fn right_side(&self, style: Style) -> Option<String> {
+        match &self.plus_minus {
+            Some(term) => pretty::plus_minus(&self.expr, term, self.imaginary, style),
+            None => pretty::write(&self.expr, style),
+        }
+    }
+
+    /// `19.843 rad/s`, `−2.500 ± j19.843 1/s`.
+    fn value_text(&self, value: &FormulaValue) -> String {
+        let center = pretty::value(value.center);
+        let text = match value.plus_minus {
+            Some(term) => {
+                let j = if self.imaginary { "j" } else { "" };
+                format!("{center} ± {j}{}", pretty::value(term.abs()))
+            }
+            None => center,
+        };
+        format::with_unit(text, &self.unit)
+    }
+}
+
+/// The name on the left of `=`: a single name, not a built-in constant.
+fn defined_name(left: &str) -> Result<String, FormulaError> {
+    let invalid = |message: String| FormulaError {
+        part: Part::Expr,
+        error: EvalError::new(message, Some(0), Cause::Expression),
+    };
+    let parsed = Expr::parse(left).map_err(|_| {
+        invalid(
+            "the left side of '=' must be a name, e.g. omega_d = omega_n*sqrt(1 - zeta^2)"
+                .to_string(),
+        )
+    })?;
+    match parsed.rpn() {
+        [crate::expr::Token::Var(name)] if builtin_constant(name).is_some() => Err(invalid(
+            format!("'{name}' is a built-in constant and cannot be redefined"),
+        )),
+        [crate::expr::Token::Var(name)] => Ok(name.clone()),
+        _ => Err(invalid(
+            "the left side of '=' must be a name, e.g. omega_d = omega_n*sqrt(1 - zeta^2)"
+                .to_string(),
+        )),
+    }
+}
+
+/// Evaluates `formulas` in order over `physics`, each seeing the names the
+/// ones before it define, and calls `visit` with each formula, the scope it
+/// was evaluated in and its value. Returns the scope after the last one
+/// (for the step's exercise).
+pub fn run<'a>(
+    formulas: &[Formula],
+    physics: &'a PhysicsScope,
+    mut visit: impl FnMut(&Formula, &StepScope, &Result<FormulaValue, FormulaError>),
+) -> StepScope<'a> {
+    let mut scope = StepScope::new(physics);
+    for formula in formulas {
+        let value = formula.evaluate(&scope);
+        visit(formula, &scope, &value);
+        if let Some(name) = formula.defines() {
+            let center = value.map(|v| v.center).map_err(|e| e.error);
+            scope.define(name, &center);
+        }
+    }
+    scope
+}
+
+/// Every formula rendered at `physics`, in order.
+pub fn render_all(formulas: &[Formula], physics: &PhysicsScope) -> Vec<RenderedFormula> {
+    let mut rendered = Vec::with_capacity(formulas.len());
+    run(formulas, physics, |formula, scope, value| {
+        rendered.push(formula.render_value(scope, value));
+    });
+    rendered
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::Params;
+
+    fn physics(c: f64) -> PhysicsScope {
+        PhysicsScope::new(&Params {
+            c,
+            ..Params::REFERENCE
+        })
+        .unwrap()
+    }
+
+    fn formula(text: &str, unit: &str) -> Formula {
+        let mut f = Formula::parse(text, None).unwrap();
+        f.unit = unit.to_string();
+        f
+    }
+
+    fn render(f: &Formula, c: f64) -> RenderedFormula {
+        let p = physics(c);
+        f.render(&StepScope::new(&p))
+    }
+
+    #[test]
+    fn reference_damped_frequency_three_ways() {
+        let shown = render(&formula("omega_d = omega_n*sqrt(1 - zeta^2)", "rad/s"), 0.5);
+        assert_eq!(shown.symbolic, "ωd = ωn·√(1 − ζ²)");
+        assert_eq!(shown.substituted.as_deref(), Some("20·√(1 − 0.125²)"));
+        assert_eq!(shown.value, Ok("19.843 rad/s".to_string()));
+    }
+
+    #[test]
+    fn undefined_here_shows_the_physical_reason() {
+        let shown = render(&formula("omega_d = omega_n*sqrt(1 - zeta^2)", "rad/s"), 8.0);
+        assert_eq!(shown.substituted.as_deref(), Some("20·√(1 − 2²)"));
+        assert_eq!(
+            shown.value,
+            Err("ωd is undefined: the motion does not oscillate (ζ ≥ 1)".to_string())
+        );
+        let period = render(&formula("T = 2*pi/omega_d", "s"), 8.0);
+        assert_eq!(period.substituted, None);
+        assert_eq!(
+            period.value,
+            Err("ωd is undefined: the motion does not oscillate (ζ ≥ 1)".to_string())
+        );
+    }
+
+    #[test]
+    fn roots_with_an_imaginary_plus_minus_term() {
+        let mut roots = Formula::parse("lambda1_2 = -zeta*omega_n", Some("omega_d")).unwrap();
+        roots.imaginary = true;
+        roots.unit = "1/s".to_string();
+        let shown = render(&roots, 0.5);
+        assert_eq!(shown.symbolic, "λ1,2 = −ζ·ωn ± j·ωd");
+        assert_eq!(shown.substituted.as_deref(), Some("−0.125·20 ± j·19.843"));
+        assert_eq!(shown.value, Ok("−2.500 ± j19.843 1/s".to_string()));
+        assert_eq!(roots.defines(), None);
+    }
+
+    #[test]
+    fn negative_values_are_bracketed_when_substituted() {
+        let shown = render(&formula("s = lambda_re^2", "1/s²"), 0.5);
+        assert_eq!(shown.substituted.as_deref(), Some("(−2.5)²"));
+        assert_eq!(shown.value, Ok("6.250 1/s²".to_string()));
+    }
+
+    #[test]
+    fn no_substituted_form_for_a_lone_name_or_plain_numbers() {
+        assert_eq!(render(&formula("z = zeta", ""), 0.5).substituted, None);
+        assert_eq!(render(&formula("q = 2*pi", ""), 0.5).substituted, None);
+        assert_eq!(
+            render(&formula("q = 2*pi", ""), 0.5).value,
+            Ok("6.283".to_string())
+        );
+        assert_eq!(render(&formula("c/c_cr", ""), 0.5).symbolic, "c/c_cr");
+    }
+
+    #[test]
+    fn later_formulas_see_earlier_definitions() {
+        let formulas = [
+            formula("omega_d = 3", "rad/s"),
+            formula("T_d = 2*pi/omega_d", "s"),
+        ];
+        let shown = render_all(&formulas, &physics(8.0));
+        assert_eq!(shown[1].substituted.as_deref(), Some("2·π/3"));
+        assert_eq!(shown[1].value, Ok("2.094 s".to_string()));
+    }
+
+    #[test]
+    fn errors_never_panic_and_keep_their_columns() {
+        let error = Formula::parse("omega_d = omega_n*sqrt(1 - zetaa^2)", None).map(|f| {
+            let p = physics(0.5);
+            f.evaluate(&StepScope::new(&p)).unwrap_err()
+        });
+        let error = error.unwrap();
+        assert_eq!(error.part, Part::Expr);
+        assert_eq!(error.error.message(), "unknown name 'zetaa'");
+        assert_eq!(error.error.position(), Some(27));
+        let unparsable = Formula::parse("x = 1 +", None).unwrap_err();
+        assert_eq!(unparsable.error.message(), "expected a value after '+'");
+        assert!(Formula::parse("2*x = 1", None).is_err());
+        assert!(Formula::parse("pi = 3", None).is_err());
+        assert_eq!(
+            Formula::parse("ωd = 1", None).unwrap().name(),
+            Some("omega_d")
+        );
+    }
+}
