@@ -130,40 +130,34 @@ impl Formula {
         self.plus_minus.as_ref()
     }
 
-    /// The value in `scope`. When it fails and the formula's name is a
-    /// physics quantity undefined here, the error is that quantity's reason
-    /// (`omega_d = omega_n*sqrt(1 - zeta^2)` at ζ = 2 says the motion does
-    /// not oscillate, not that √(−3) is not a number).
+    /// The value in `scope`. A formula whose name is a physics quantity
+    /// that does not exist here has that quantity's reason instead, whatever
+    /// its expression gives (`omega_d = omega_n*sqrt(1 - zeta^2)` at ζ ≥ 1
+    /// says the motion does not oscillate, not that it is 0 or that √(−3)
+    /// is not a number).
     pub fn evaluate(&self, scope: &StepScope) -> Result<FormulaValue, FormulaError> {
-        let center = scope
-            .evaluate(&self.expr)
-            .map_err(|e| self.explain(scope, Part::Expr, e.shifted(self.expr_offset)))?;
+        if let Some(Binding::Undefined(reason)) = self
+            .name
+            .as_deref()
+            .and_then(|name| scope.physics().binding(name))
+        {
+            return Err(FormulaError {
+                part: Part::Expr,
+                error: EvalError::new(reason, None, Cause::UndefinedHere),
+            });
+        }
+        let center = scope.evaluate(&self.expr).map_err(|e| FormulaError {
+            part: Part::Expr,
+            error: e.shifted(self.expr_offset),
+        })?;
         let plus_minus = match &self.plus_minus {
-            Some(term) => Some(
-                scope
-                    .evaluate(term)
-                    .map_err(|e| self.explain(scope, Part::PlusMinus, e))?,
-            ),
+            Some(term) => Some(scope.evaluate(term).map_err(|error| FormulaError {
+                part: Part::PlusMinus,
+                error,
+            })?),
             None => None,
         };
         Ok(FormulaValue { center, plus_minus })
-    }
-
-    fn explain(&self, scope: &StepScope, part: Part, error: EvalError) -> FormulaError {
-        let undefined = self
-            .name
-            .as_deref()
-            .and_then(|name| match scope.physics().binding(name) {
-                Some(Binding::Undefined(message)) => Some(message),
-                _ => None,
-            });
-        FormulaError {
-            part,
-            error: match undefined {
-                Some(message) => EvalError::new(message, None, Cause::UndefinedHere),
-                None => error,
-            },
-        }
     }
 
     /// The three forms in `scope` (the names defined before this formula).
@@ -316,6 +310,18 @@ mod tests {
     }
 
     #[test]
+    fn a_formula_for_a_quantity_that_does_not_exist_here_says_so() {
+        // At ζ = 1 exactly the expression gives 0, but there is no ωd.
+        let shown = render(&formula("omega_d = omega_n*sqrt(1 - zeta^2)", "rad/s"), 4.0);
+        assert_eq!(
+            shown.value,
+            Err("ωd is undefined: the motion does not oscillate (ζ ≥ 1)".to_string())
+        );
+        let zero = render(&formula("w = omega_n*sqrt(1 - zeta^2)", "rad/s"), 4.0);
+        assert_eq!(zero.value, Ok("0.000 rad/s".to_string()));
+    }
+
+    #[test]
     fn undefined_here_shows_the_physical_reason() {
         let shown = render(&formula("omega_d = omega_n*sqrt(1 - zeta^2)", "rad/s"), 8.0);
         assert_eq!(shown.substituted.as_deref(), Some("20·√(1 − 2²)"));
@@ -363,10 +369,7 @@ mod tests {
 
     #[test]
     fn later_formulas_see_earlier_definitions() {
-        let formulas = [
-            formula("omega_d = 3", "rad/s"),
-            formula("T_d = 2*pi/omega_d", "s"),
-        ];
+        let formulas = [formula("w = 3", "rad/s"), formula("T = 2*pi/w", "s")];
         let shown = render_all(&formulas, &physics(8.0));
         assert_eq!(shown[1].substituted.as_deref(), Some("2·π/3"));
         assert_eq!(shown[1].value, Ok("2.094 s".to_string()));

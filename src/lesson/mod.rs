@@ -18,7 +18,9 @@
 //! let lessons = loader::load_embedded().expect("the shipped lessons are valid");
 //! let step = &lessons[0].steps[0];
 //! let physics = PhysicsScope::new(&lessons[0].params).unwrap();
-//! for formula in step.render(&physics) {
+//! let shown = step.render(&physics);
+//! assert_eq!(shown.len(), step.formulas.len());
+//! for formula in &shown {
 //!     println!("{}  {:?}", formula.symbolic, formula.value);
 //! }
 //! ```

@@ -46,8 +46,8 @@ const fn name(
 }
 
 const ALWAYS: &str = "always";
-const OSCILLATES: &str = "the motion oscillates (|ζ| < 1)";
-const REAL_ROOTS: &str = "the roots are real (|ζ| ≥ 1)";
+const OSCILLATES: &str = "the motion oscillates (−1 < ζ < 1)";
+const REAL_ROOTS: &str = "the roots are real (ζ ≥ 1 or ζ ≤ −1)";
 const DAMPED: &str = "c > 0";
 
 /// The variables, in the order of the documentation.
@@ -88,7 +88,7 @@ pub const VARIABLES: &[NameInfo] = &[
     ),
     name(
         "lambda_im",
-        "|imaginary part| of the roots: ωd, or 0 for real roots",
+        "size of the imaginary part of the roots: ωd, or 0 for real roots",
         "rad/s",
         ALWAYS,
     ),
@@ -130,19 +130,19 @@ pub const VARIABLES: &[NameInfo] = &[
     ),
     name(
         "t_p",
-        "time of the largest |x|",
+        "time of the largest swing, where abs(x) peaks",
         "s",
         "c ≥ 0 and not at rest",
     ),
     name(
         "t_s",
-        "2 % settling time: |x| stays within 2 % of its peak",
+        "2 % settling time: after it abs(x) stays within 2 % of its peak",
         "s",
         DAMPED,
     ),
     name(
         "overshoot",
-        "first swing past 0, as a fraction of the largest |x| before it",
+        "first swing past 0, as a fraction of the largest swing before it",
         "—",
         "c ≥ 0 and x crosses 0",
     ),

@@ -390,8 +390,10 @@ impl Checker<'_> {
                 self.at(
                     span.start,
                     format!(
-                        "check '{}' fails at the lesson's starting parameters (residual {:e})",
-                        result.label, result.residual
+                        "at the starting parameters: check '{}' fails (residual {:e} > {:e})",
+                        result.label,
+                        result.residual,
+                        checks::THRESHOLD
                     ),
                 );
             }
@@ -467,7 +469,7 @@ impl Checker<'_> {
         let message = match (at, error.cause()) {
             (_, Cause::EarlierFormula) | (At::Preset { .. }, Cause::UndefinedHere) => return,
             (At::Start, Cause::UndefinedHere) => {
-                format!("{} at the lesson's starting parameters", error.message())
+                format!("at the starting parameters: {}", error.message())
             }
             (At::Start, Cause::Expression) => error.message().to_string(),
             (At::Preset { name, .. }, Cause::Expression) => {
