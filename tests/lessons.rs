@@ -207,3 +207,89 @@ fn a_folder_without_lessons_is_a_problem() {
             .ends_with("no lesson files (*.toml) in this folder")
     );
 }
+
+/// Runs the zeta binary with `args`.
+fn zeta(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_zeta"))
+        .args(args)
+        .output()
+        .expect("the zeta binary runs")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+#[test]
+fn check_lessons_passes_a_good_folder_and_the_built_in_lessons() {
+    let good = format!("{FIXTURES}/good");
+    let output = zeta(&["check-lessons", &good]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    assert_eq!(text(&output.stdout), "2 lessons, 2 steps: no problems\n");
+    assert_eq!(text(&output.stderr), "");
+
+    let built_in = zeta(&["check-lessons"]);
+    assert_eq!(
+        built_in.status.code(),
+        Some(0),
+        "{}",
+        text(&built_in.stderr)
+    );
+    assert!(text(&built_in.stdout).ends_with("steps: no problems\n"));
+}
+
+#[test]
+fn check_lessons_lists_every_problem_and_exits_2() {
+    let broken = format!("{FIXTURES}/broken");
+    let output = zeta(&["check-lessons", &broken]);
+    assert_eq!(output.status.code(), Some(2));
+    assert_eq!(text(&output.stdout), "");
+    let stderr = text(&output.stderr);
+    let lines: Vec<&str> = stderr.lines().collect();
+    let expected = load_fixtures("broken").unwrap_err();
+    assert_eq!(lines.len(), expected.len() + 1, "{stderr}");
+    for (line, problem) in lines.iter().zip(&expected) {
+        assert_eq!(*line, problem.to_string());
+    }
+    assert_eq!(
+        lines[expected.len()],
+        format!("zeta: {} problems in the lesson files", expected.len())
+    );
+}
+
+#[test]
+fn lessons_lists_id_steps_and_title_and_honours_the_lessons_option() {
+    let good = format!("{FIXTURES}/good");
+    let output = zeta(&["--lessons", &good, "lessons"]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    assert_eq!(
+        text(&output.stdout),
+        "first   1 step  Listed first: order 1\nsecond  1 step  Listed second: order 2\n"
+    );
+}
+
+#[test]
+fn lessons_json_is_an_array_with_id_title_and_step_count() {
+    let output = zeta(&["lessons", "--json"]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    let listed: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    let lessons = loader::load_embedded().unwrap();
+    let array = listed.as_array().expect("an array");
+    assert_eq!(array.len(), lessons.len());
+    for (entry, lesson) in array.iter().zip(&lessons) {
+        assert_eq!(entry["id"], lesson.id.as_str());
+        assert_eq!(entry["title"], lesson.title.as_str());
+        assert_eq!(entry["steps"], lesson.steps.len());
+        assert_eq!(entry["order"], lesson.order);
+        assert_eq!(entry["summary"], lesson.summary.as_str());
+    }
+}
+
+#[test]
+fn lessons_from_a_broken_folder_exit_2_with_the_problems() {
+    let broken = format!("{FIXTURES}/broken");
+    let output = zeta(&["lessons", "--lessons", &broken]);
+    assert_eq!(output.status.code(), Some(2));
+    assert_eq!(text(&output.stdout), "");
+    assert!(text(&output.stderr).contains("unknown-name.toml:10:36: unknown name 'zetaa'"));
+}

@@ -5,6 +5,7 @@
 //! for anything else); nothing is written on stdout then.
 
 mod error;
+pub mod lessons;
 pub mod params;
 pub mod plot;
 pub mod response;
@@ -34,6 +35,9 @@ pub use error::CliError;
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// Read the lessons of this folder (*.toml) instead of the built-in ones
+    #[arg(long, global = true, value_name = "DIR")]
+    pub lessons: Option<std::path::PathBuf>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -44,6 +48,10 @@ pub enum Command {
     Response(response::ResponseArgs),
     /// A chart of x(t) in the terminal
     Plot(plot::PlotArgs),
+    /// The lessons: id, number of steps, title
+    Lessons(lessons::LessonsArgs),
+    /// Validate lesson files (exit 2 listing every problem as file:line:column)
+    CheckLessons(lessons::CheckLessonsArgs),
 }
 
 /// Parses `args` (the first is the program name) and runs the command.
@@ -58,6 +66,10 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Some(Command::Solve(args)) => solve::run(args).and_then(print),
         Some(Command::Response(args)) => response::run(args, &mut stdout.lock()),
         Some(Command::Plot(args)) => plot::run(args).and_then(print),
+        Some(Command::Lessons(args)) => lessons::list(args, cli.lessons.as_deref()).and_then(print),
+        Some(Command::CheckLessons(args)) => {
+            lessons::check(args, cli.lessons.as_deref()).and_then(print)
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -88,7 +100,9 @@ fn usage() -> String {
      commands:\n  \
        solve      derived quantities, regime, roots, closed form and figures\n  \
        response   the response x, v, a sampled at N times (CSV or JSON)\n  \
-       plot       a chart of x(t) in the terminal\n\n\
+       plot       a chart of x(t) in the terminal\n  \
+       lessons    the lessons: id, number of steps, title\n  \
+       check-lessons  validate lesson files\n\n\
      Run `zeta <COMMAND> --help` for the options of each, or `zeta --help`.\n"
         .to_string()
 }
