@@ -1,0 +1,142 @@
+//! x(t) over the span the regime needs, with the ±A·e^(−ζωn·t) envelope when
+//! the motion is a decaying oscillation and a guide at the 2 % settling time.
+
+use crate::physics::{ClosedForm, Figures, Params, Response};
+use crate::ui::plot::figure::{Axis, Bounds, Curve, Figure, Guide, Stroke};
+use crate::ui::theme::Series;
+
+use super::times;
+
+/// The legend's name of the envelope.
+pub const ENVELOPE_LABEL: &str = "±A·e^(−ζ·ωn·t)";
+
+/// The label of the guide at the 2 % settling time.
+pub const SETTLED_LABEL: &str = "ts 2%";
+
+pub fn figure(params: &Params, samples: usize) -> Figure {
+    let response = Response::new(params);
+    let figures = Figures::new(&response);
+    let span = figures.natural_span;
+    let position = times(span, samples).map(|t| (t, response.x(t))).collect();
+    let mut curves = vec![Curve::new("x(t)", Series::Primary, Stroke::Solid, position)];
+    if let Some(envelope) = envelope(params, span, samples) {
+        curves.push(envelope);
+    }
+    let mut guides = vec![Guide::horizontal(0.0)];
+    if let Some(settled) = figures.settling_time.filter(|&t| t > 0.0 && t <= span) {
+        guides.push(Guide::vertical(settled).labelled(SETTLED_LABEL));
+    }
+    let values = curves.iter().flat_map(|c| c.points.iter().map(|p| p.1));
+    Figure {
+        x_axis: Axis::new("t", "s", Bounds::default().with(0.0).with(span).range()),
+        y_axis: Axis::new(
+            "x",
+            "m",
+            Bounds::default().with(0.0).with_all(values).range(),
+        ),
+        curves,
+        guides,
+        markers: Vec::new(),
+        equal_aspect: false,
+    }
+}
+
+/// ±A·e^(−σt) as one curve of two pieces, when the roots are complex, c > 0
+/// and the system is not at rest (A > 0).
+fn envelope(params: &Params, span: f64, samples: usize) -> Option<Curve> {
+    let ClosedForm::ComplexPair {
+        amplitude,
+        decay_rate,
+        ..
+    } = ClosedForm::new(params)
+    else {
+        return None;
+    };
+    if params.c <= 0.0 || amplitude == 0.0 {
+        return None;
+    }
+    let upper = |t: f64| (t, amplitude * (-decay_rate * t).exp());
+    let lower = |(t, a): (f64, f64)| (t, -a);
+    let half: Vec<(f64, f64)> = times(span, samples).map(upper).collect();
+    let points = half
+        .iter()
+        .copied()
+        .chain([Curve::BREAK])
+        .chain(half.iter().copied().map(lower))
+        .collect();
+    Some(Curve::new(
+        ENVELOPE_LABEL,
+        Series::Guide,
+        Stroke::Dashed,
+        points,
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ui::plot::figure::GuideLine;
+
+    #[test]
+    fn reference_response_has_its_envelope_and_units() {
+        let figure = figure(&Params::REFERENCE, 400);
+        assert_eq!(figure.x_axis.title(), "t [s]");
+        assert_eq!(figure.y_axis.title(), "x [m]");
+        let labels: Vec<&str> = figure.curves.iter().map(|c| c.label.as_str()).collect();
+        assert_eq!(labels, ["x(t)", ENVELOPE_LABEL]);
+        let x = &figure.curves[0];
+        assert_eq!(x.points.len(), 400);
+        assert_eq!(x.points[0], (0.0, 0.1));
+        let span = Figures::new(&Response::new(&Params::REFERENCE)).natural_span;
+        assert_eq!(figure.x_axis.range.high, span);
+        // The envelope bounds the curve at every sample.
+        let envelope = &figure.curves[1];
+        assert_eq!(envelope.points.len(), 2 * 400 + 1);
+        for (i, &(t, x)) in x.points.iter().enumerate() {
+            let (te, upper) = envelope.points[i];
+            let (_, lower) = envelope.points[400 + 1 + i];
+            assert_eq!(t, te);
+            assert!(lower <= x && x <= upper * (1.0 + 1e-12), "t = {t}");
+        }
+    }
+
+    #[test]
+    fn the_settling_time_is_marked_inside_the_span() {
+        let figure = figure(&Params::REFERENCE, 100);
+        let settling = figure
+            .guides
+            .iter()
+            .find_map(|g| match g.line {
+                GuideLine::Vertical(t) => Some(t),
+                GuideLine::Horizontal(_) => None,
+            })
+            .unwrap();
+        // natural_span = 1.25 × the 2 % settling time.
+        assert!((settling * 1.25 - figure.x_axis.range.high).abs() < 1e-12);
+    }
+
+    #[test]
+    fn no_envelope_without_oscillation_or_without_damping() {
+        for c in [4.0, 8.0, 0.0, -0.5] {
+            let params = Params {
+                c,
+                ..Params::REFERENCE
+            };
+            let figure = figure(&params, 50);
+            assert_eq!(figure.curves.len(), 1, "c = {c}");
+        }
+    }
+
+    #[test]
+    fn at_rest_the_range_is_symmetric_about_zero() {
+        let params = Params {
+            x0: 0.0,
+            v0: 0.0,
+            ..Params::REFERENCE
+        };
+        let figure = figure(&params, 50);
+        assert_eq!(figure.curves.len(), 1, "no envelope of amplitude 0");
+        assert_eq!(figure.y_axis.range.low, -figure.y_axis.range.high);
+        assert!(figure.y_axis.range.high > 0.0);
+    }
+}
