@@ -100,10 +100,3 @@ impl Step {
         formula::run(&self.formulas, physics, |_, _, _| {})
     }
 }
-
-impl Lesson {
-    /// The number of exercises in the lesson.
-    pub fn exercise_count(&self) -> usize {
-        self.steps.iter().filter(|s| s.exercise.is_some()).count()
-    }
-}

@@ -2,7 +2,8 @@
 //! each value a number or an expression over m, c, k, x0, v0
 //! (`c = "2*sqrt(k*m)"`); the values it leaves out keep theirs.
 
-use crate::inputs::{InputError, ParamTexts};
+use crate::expr;
+use crate::inputs::InputError;
 use crate::physics::Params;
 
 /// Some of m, c, k, x0, v0, as expression texts.
@@ -25,11 +26,21 @@ impl ParamValues {
     /// `base` with these values applied; an expression sees the other
     /// values set here and the rest of `base`. Names the parameter at fault.
     pub fn apply(&self, base: &Params) -> Result<Params, InputError> {
-        let mut texts = ParamTexts::from_params(base);
-        for (name, text) in &self.values {
-            texts.set(name, text.clone());
+        let resolved =
+            expr::resolve(&self.values, &base.named()).map_err(InputError::Expression)?;
+        let mut params = *base;
+        for (name, value) in resolved {
+            match name.as_str() {
+                "m" => params.m = value,
+                "c" => params.c = value,
+                "k" => params.k = value,
+                "x0" => params.x0 = value,
+                "v0" => params.v0 = value,
+                _ => {}
+            }
         }
-        texts.resolve()
+        params.validate().map_err(InputError::Physics)?;
+        Ok(params)
     }
 }
 
@@ -70,6 +81,16 @@ mod tests {
             },
             current
         );
+    }
+
+    #[test]
+    fn tiny_current_values_are_no_obstacle() {
+        let current = Params {
+            c: 5e-324,
+            ..Params::REFERENCE
+        };
+        let preset = ParamValues::new(vec![("x0", "c*1e300".to_string())]);
+        assert_eq!(preset.apply(&current).unwrap().c, 5e-324);
     }
 
     #[test]
