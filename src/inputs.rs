@@ -19,10 +19,11 @@ pub struct ParamTexts {
 }
 
 impl ParamTexts {
-    /// The texts of `params`, in Rust's shortest round-trip form.
+    /// The texts of `params`, in Rust's shortest round-trip form (in
+    /// exponent form when that is shorter, e.g. `1e-7`).
     pub fn from_params(params: &Params) -> ParamTexts {
         ParamTexts {
-            texts: params.named().map(|(_, value)| value.to_string()),
+            texts: params.named().map(|(_, value)| number_text(value)),
         }
     }
 
@@ -61,6 +62,17 @@ impl ParamTexts {
         };
         params.validate().map_err(InputError::Physics)?;
         Ok(params)
+    }
+}
+
+/// `value` as short as possible while reading back exactly: `40`, `0.1`, `1e-7`.
+pub fn number_text(value: f64) -> String {
+    let plain = value.to_string();
+    let exponent = format!("{value:e}");
+    if exponent.len() < plain.len() {
+        exponent
+    } else {
+        plain
     }
 }
 
@@ -107,6 +119,18 @@ mod tests {
     #[test]
     fn defaults_are_the_reference_system() {
         assert_eq!(ParamTexts::default().resolve(), Ok(Params::REFERENCE));
+    }
+
+    #[test]
+    fn number_texts_are_short_and_exact() {
+        assert_eq!(number_text(40.0), "40");
+        assert_eq!(number_text(0.1), "0.1");
+        assert_eq!(number_text(1e-7), "1e-7");
+        assert_eq!(number_text(5e-324), "5e-324");
+        assert_eq!(number_text(-2.5e20), "-2.5e20");
+        for value in [5e-324, 1e-50, 0.1, 1e50, -3.0e-9] {
+            assert_eq!(crate::expr::eval_str(&number_text(value), &()), Ok(value));
+        }
     }
 
     #[test]

@@ -11,7 +11,7 @@ use super::CliError;
 use super::params::ParamArgs;
 use crate::format::{compact, damping_ratio, number, quantity};
 use crate::physics::figures::{Extremum, TimeConstants};
-use crate::physics::{ClosedForm, Derived, Figures, Params, Regime, Response};
+use crate::physics::{Analysis, ClosedForm, Figures, Regime};
 
 /// Derived quantities, regime, roots, closed form and figures of one system.
 #[derive(Debug, Clone, Args)]
@@ -26,28 +26,9 @@ pub struct SolveArgs {
     pub json: bool,
 }
 
-/// Everything `solve` reports about one system.
-pub struct Solution {
-    pub params: Params,
-    pub derived: Derived,
-    pub closed_form: ClosedForm,
-    pub figures: Figures,
-}
-
-impl Solution {
-    pub fn new(params: &Params) -> Solution {
-        let response = Response::new(params);
-        Solution {
-            params: *params,
-            derived: Derived::from_response(&response),
-            closed_form: ClosedForm::new(params),
-            figures: Figures::new(&response),
-        }
-    }
-}
-
 pub fn run(args: &SolveArgs) -> Result<String, CliError> {
-    let solution = Solution::new(&args.params.resolve()?);
+    let params = args.params.resolve()?;
+    let solution = Analysis::new(&params).map_err(|error| CliError::option(error.name(), error))?;
     Ok(if args.json {
         let mut text = serde_json::to_string_pretty(&to_json(&solution))
             .map_err(|error| CliError::failure(error.to_string()))?;
@@ -83,7 +64,7 @@ fn row(out: &mut String, symbol: &str, value: &str, meaning: &str) {
     let _ = writeln!(out, "  {symbol:<5} = {value:<22} {meaning}");
 }
 
-fn report(s: &Solution) -> String {
+fn report(s: &Analysis) -> String {
     let (p, d, f) = (&s.params, &s.derived, &s.figures);
     let mut out = String::from("m·ẍ + c·ẋ + k·x = 0, x(0) = x0, ẋ(0) = v0\n\nparameters\n");
     row(&mut out, "m", &quantity(p.m, "kg"), "mass");
@@ -281,7 +262,7 @@ pub fn figure_rows(f: &Figures) -> Vec<(&'static str, String)> {
     ]
 }
 
-fn to_json(s: &Solution) -> Value {
+fn to_json(s: &Analysis) -> Value {
     let (p, d, f) = (&s.params, &s.derived, &s.figures);
     let roots: Vec<Value> = d
         .roots

@@ -15,7 +15,7 @@ use crate::expr::{
 use crate::physics::closed_form::ClosedForm;
 use crate::physics::figures::TimeConstants;
 use crate::physics::response::{Kernel, discriminant};
-use crate::physics::{Derived, Figures, ParamError, Params, Regime, Response};
+use crate::physics::{Analysis, Derived, Figures, ParamError, Params, Regime, Response};
 
 use super::names::display_name;
 
@@ -248,57 +248,52 @@ impl std::error::Error for EvalError {}
 /// Everything the physics layer says about one set of parameters, by name.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PhysicsScope {
-    params: Params,
-    derived: Derived,
-    response: Response,
-    closed_form: ClosedForm,
-    figures: Figures,
+    analysis: Analysis,
 }
 
 impl PhysicsScope {
     /// The scope of `params`, once they pass [`Params::validate`].
     pub fn new(params: &Params) -> Result<PhysicsScope, ParamError> {
-        params.validate()?;
-        let response = Response::new(params);
         Ok(PhysicsScope {
-            params: *params,
-            derived: Derived::from_response(&response),
-            closed_form: ClosedForm::new(params),
-            figures: Figures::new(&response),
-            response,
+            analysis: Analysis::new(params)?,
         })
     }
 
+    /// Everything the physics layer computed for these parameters.
+    pub fn analysis(&self) -> &Analysis {
+        &self.analysis
+    }
+
     pub fn params(&self) -> &Params {
-        &self.params
+        &self.analysis.params
     }
 
     pub fn derived(&self) -> &Derived {
-        &self.derived
+        &self.analysis.derived
     }
 
     pub fn response(&self) -> &Response {
-        &self.response
+        &self.analysis.response
     }
 
     pub fn closed_form(&self) -> &ClosedForm {
-        &self.closed_form
+        &self.analysis.closed_form
     }
 
     pub fn figures(&self) -> &Figures {
-        &self.figures
+        &self.analysis.figures
     }
 
     pub fn regime(&self) -> Regime {
-        self.derived.regime
+        self.derived().regime
     }
 
     /// The binding of variable `name` (one of [`VARIABLES`]); `None` for a
     /// name the lessons do not know.
     pub fn binding(&self, name: &str) -> Option<Binding> {
-        let p = &self.params;
-        let d = &self.derived;
-        let f = &self.figures;
+        let p = self.params();
+        let d = self.derived();
+        let f = self.figures();
         let value = match name {
             "m" => Ok(p.m),
             "c" => Ok(p.c),
@@ -310,14 +305,14 @@ impl PhysicsScope {
             "zeta" => Ok(d.zeta),
             "sigma" => Ok(d.decay_rate),
             "omega_d" => d.omega_d.ok_or_else(|| self.not_oscillating()),
-            "mu" => self.real_roots().map(|_| match self.response.kernel() {
+            "mu" => self.real_roots().map(|_| match self.response().kernel() {
                 Kernel::Real { mu, .. } => mu,
                 Kernel::Oscillatory { .. } => 0.0,
             }),
             "lambda1" => self.real_roots().map(|_| d.roots[0].re),
             "lambda2" => self.real_roots().map(|_| d.roots[1].re),
             "lambda_re" => Ok(-d.decay_rate),
-            "lambda_im" => Ok(match self.closed_form {
+            "lambda_im" => Ok(match *self.closed_form() {
                 ClosedForm::ComplexPair { omega_d, .. } => omega_d,
                 _ => 0.0,
             }),
@@ -368,14 +363,14 @@ impl PhysicsScope {
         let &[t] = args else {
             return Some(Err(CallError::WrongArgCount(Arity::Exactly(1))));
         };
-        let state = self.response.state(t);
+        let state = self.response().state(t);
         Some(match name {
             "x" => Ok(state.x),
             "v" => Ok(state.v),
             "a" => Ok(state.a),
-            "E" => Ok(energy(&self.params, state.x, state.v)),
+            "E" => Ok(energy(self.params(), state.x, state.v)),
             _ => match self.complex_pair() {
-                Ok((amplitude, _)) => Ok(amplitude * (-self.derived.decay_rate * t).exp()),
+                Ok((amplitude, _)) => Ok(amplitude * (-self.derived().decay_rate * t).exp()),
                 Err(reason) => Err(CallError::Failed(reason)),
             },
         })
@@ -394,7 +389,7 @@ impl PhysicsScope {
 
     /// (A, φ) when the roots are complex.
     fn complex_pair(&self) -> Result<(f64, f64), String> {
-        match self.closed_form {
+        match *self.closed_form() {
             ClosedForm::ComplexPair {
                 amplitude, phase, ..
             } => Ok((amplitude, phase)),
@@ -404,7 +399,7 @@ impl PhysicsScope {
 
     /// (a1, a2) when the roots are real.
     fn real_constants(&self) -> Result<(f64, f64), String> {
-        match self.closed_form {
+        match *self.closed_form() {
             ClosedForm::DoubleRoot { a1, a2, .. } | ClosedForm::RealPair { a1, a2, .. } => {
                 Ok((a1, a2))
             }
@@ -417,17 +412,17 @@ impl PhysicsScope {
     }
 
     fn not_oscillating(&self) -> String {
-        let range = zeta_range(self.derived.zeta, "ζ ≥ 1", "ζ ≤ −1");
+        let range = zeta_range(self.derived().zeta, "ζ ≥ 1", "ζ ≤ −1");
         format!("the motion does not oscillate ({range})")
     }
 
     fn complex_roots(&self) -> String {
-        let range = zeta_range(self.derived.zeta, "ζ < 1", "|ζ| < 1");
+        let range = zeta_range(self.derived().zeta, "ζ < 1", "|ζ| < 1");
         format!("the roots are complex ({range})")
     }
 
     fn no_peak(&self) -> String {
-        if self.derived.regime == Regime::Unstable {
+        if self.derived().regime == Regime::Unstable {
             growing()
         } else {
             "the system is at rest (x0 = v0 = 0)".to_string()
@@ -435,7 +430,7 @@ impl PhysicsScope {
     }
 
     fn no_overshoot(&self) -> String {
-        if self.derived.regime == Regime::Unstable {
+        if self.derived().regime == Regime::Unstable {
             growing()
         } else {
             "x never crosses 0".to_string()

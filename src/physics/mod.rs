@@ -3,6 +3,7 @@
 //! Nothing in here knows about lessons, the terminal or the command line: the
 //! module could be published as a crate of its own.
 
+pub mod analysis;
 pub mod closed_form;
 pub mod derived;
 pub mod figures;
@@ -15,6 +16,7 @@ pub mod roots;
 pub mod sampling;
 pub mod state_space;
 
+pub use analysis::Analysis;
 pub use closed_form::ClosedForm;
 pub use derived::Derived;
 pub use figures::Figures;
