@@ -5,10 +5,12 @@
 //! [`physics`] (pure maths) ← [`expr`] (user expressions) ← the lessons, the
 //! command line and the terminal UI.
 
+pub mod app;
 pub mod cli;
 pub mod expr;
 pub mod format;
 pub mod inputs;
+pub mod keymap;
 pub mod lesson;
 pub mod physics;
 pub mod ui;

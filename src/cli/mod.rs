@@ -8,6 +8,7 @@ mod error;
 pub mod lessons;
 pub mod params;
 pub mod plot;
+pub mod render;
 pub mod response;
 pub mod solve;
 
@@ -48,6 +49,8 @@ pub enum Command {
     Response(response::ResponseArgs),
     /// A chart of x(t) in the terminal
     Plot(plot::PlotArgs),
+    /// One frame of the workbook as plain text
+    Render(render::RenderArgs),
     /// The lessons: id, number of steps, title
     Lessons(lessons::LessonsArgs),
     /// Validate lesson files (exit 2 listing every problem as file:line:column)
@@ -66,6 +69,7 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Some(Command::Solve(args)) => solve::run(args).and_then(print),
         Some(Command::Response(args)) => response::run(args, &mut stdout.lock()),
         Some(Command::Plot(args)) => plot::run(args).and_then(print),
+        Some(Command::Render(args)) => render::run(args, cli.lessons.as_deref()).and_then(print),
         Some(Command::Lessons(args)) => lessons::list(args, cli.lessons.as_deref()).and_then(print),
         Some(Command::CheckLessons(args)) => {
             lessons::check(args, cli.lessons.as_deref()).and_then(print)

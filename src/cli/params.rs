@@ -31,7 +31,12 @@ pub struct ParamArgs {
 impl ParamArgs {
     /// The texts given, the defaults for the rest.
     pub fn texts(&self) -> ParamTexts {
-        let mut texts = ParamTexts::default();
+        self.over(&ParamTexts::default())
+    }
+
+    /// `base` with the texts given replacing its own.
+    pub fn over(&self, base: &ParamTexts) -> ParamTexts {
+        let mut texts = base.clone();
         let given = [
             ("m", &self.m),
             ("c", &self.c),

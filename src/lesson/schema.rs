@@ -206,6 +206,17 @@ pub enum PlotKind {
     Energy,
 }
 
+impl PlotKind {
+    /// Every plot, in the order the student cycles through them.
+    pub const ALL: [PlotKind; 5] = [
+        PlotKind::Response,
+        PlotKind::Overlay,
+        PlotKind::Phase,
+        PlotKind::Roots,
+        PlotKind::Energy,
+    ];
+}
+
 /// A named parameter set, e.g. the three damping coefficients of the tutorial.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -1,5 +1,140 @@
-//! The view: `view(&Model, &mut Frame)` draws one frame; it never mutates.
+//! The view: [`view`] draws one frame of the workbook from the [`Model`]; it
+//! never changes the model. One module per panel; styles in [`theme`].
+//!
+//! ```text
+//! header   zeta · 7 Underdamped motion …                 step 2 of 7 ■■□□□□□
+//! ┌ Lesson ──────────────────┐┌ x(t) ────────────────────┐
+//! │ prose, live formulas,    ││ the plot                 │
+//! │ checks, exercise         ││                          │
+//! └──────────────────────────┘└ g: [x(t)] overlay … ─────┘
+//! ┌ Parameters ──────────────┐┌ Readouts ────────────────┐
+//! │ ▸ m   0.1            kg  ││ ζ = 0.125  underdamped   │
+//! └──────────────────────────┘└──────────────────────────┘
+//! footer   n/p step · Tab focus · g plot · ? help · q quit
+//! ```
 
 pub mod ascii;
+mod chrome;
+mod lesson_pane;
+mod overlay;
+mod panel;
+mod params_panel;
 pub mod plot;
+mod plot_pane;
+mod readouts;
+pub mod render;
 pub mod theme;
+pub mod wrap;
+
+use ratatui::Frame;
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Constraint, Layout, Position, Rect};
+use ratatui::text::Line;
+use ratatui::widgets::{Paragraph, Widget, Wrap};
+
+use crate::app::model::Mode;
+use crate::app::{Focus, Model};
+
+use theme::{Role, Theme};
+
+/// The smallest frame the workbook draws; below it, a message says so.
+pub const MIN_WIDTH: u16 = 40;
+pub const MIN_HEIGHT: u16 = 12;
+
+/// Rows of the parameter and readout panels, borders included.
+const BOTTOM_ROWS: u16 = 7;
+
+/// What the view measured while drawing, for the next update.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ViewInfo {
+    /// How far the lesson pane can scroll.
+    pub scroll_limit: usize,
+}
+
+/// Draws the whole frame.
+pub fn view(model: &Model, theme: &Theme, frame: &mut Frame) -> ViewInfo {
+    let area = frame.area();
+    let (info, cursor) = draw(model, theme, area, frame.buffer_mut());
+    if let Some(cursor) = cursor {
+        frame.set_cursor_position(cursor);
+    }
+    info
+}
+
+/// Draws the frame into `buf`; returns what was measured and where the text
+/// cursor belongs, if a value is being typed.
+pub fn draw(
+    model: &Model,
+    theme: &Theme,
+    area: Rect,
+    buf: &mut Buffer,
+) -> (ViewInfo, Option<Position>) {
+    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        too_small(theme, area, buf);
+        return (ViewInfo::default(), None);
+    }
+    let [header, body, footer] = Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Min(0),
+        Constraint::Length(1),
+    ])
+    .areas(area);
+    let [left, right] =
+        Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(body);
+    let [lesson, params] =
+        Layout::vertical([Constraint::Min(0), Constraint::Length(BOTTOM_ROWS)]).areas(left);
+    let [plot, readouts] =
+        Layout::vertical([Constraint::Min(0), Constraint::Length(BOTTOM_ROWS)]).areas(right);
+
+    chrome::header(model, theme, header, buf);
+    let info = lesson_pane(model, theme, lesson, buf);
+    let cursor = params_panel::render(model, theme, params, buf);
+    plot_pane::render(model, theme, plot, buf);
+    readouts::render(model, theme, readouts, buf);
+    chrome::footer(model, theme, footer, buf);
+    match model.mode {
+        Mode::Help => overlay::help(theme, body, buf),
+        Mode::LessonList { selected } => overlay::lesson_list(model, selected, theme, body, buf),
+        _ => {}
+    }
+    if theme.ascii {
+        ascii::downgrade(buf);
+    }
+    (info, cursor)
+}
+
+fn lesson_pane(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) -> ViewInfo {
+    let focused = model.focus == Focus::Lesson && model.mode == Mode::Browse;
+    let block = panel::block(theme, "Lesson", focused);
+    let inner = block.inner(area);
+    let lines = lesson_pane::lines(model, theme, inner.width as usize);
+    let scroll_limit = lines.len().saturating_sub(inner.height as usize);
+    let scroll = model.scroll.min(scroll_limit);
+    let block = if scroll < scroll_limit {
+        block.title_bottom(Line::styled(
+            theme.text(" ↓ more ").into_owned(),
+            theme.style(Role::Muted),
+        ))
+    } else {
+        block
+    };
+    block.render(area, buf);
+    Paragraph::new(lines)
+        .scroll((scroll.min(u16::MAX as usize) as u16, 0))
+        .render(inner, buf);
+    ViewInfo { scroll_limit }
+}
+
+fn too_small(theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let message = format!(
+        "zeta needs a terminal of at least {MIN_WIDTH}×{MIN_HEIGHT}; this one is {}×{}",
+        area.width, area.height
+    );
+    Paragraph::new(theme.text(&message).into_owned())
+        .style(theme.style(Role::Text))
+        .wrap(Wrap { trim: true })
+        .render(area, buf);
+    if theme.ascii {
+        ascii::downgrade(buf);
+    }
+}

@@ -143,6 +143,11 @@ impl Theme {
         }
     }
 
+    /// Between items of a list in one line: ` · `, or ` | ` in ASCII.
+    pub fn separator(&self) -> &'static str {
+        if self.ascii { " | " } else { " · " }
+    }
+
     /// The mark in front of a focused panel's title and a selected row.
     pub fn pointer(&self) -> &'static str {
         if self.ascii { ">" } else { "▸" }

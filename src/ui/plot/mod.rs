@@ -21,13 +21,7 @@ use crate::physics::Params;
 use crate::ui::theme::Theme;
 
 /// The order in which `g` cycles through the plots.
-pub const KINDS: [PlotKind; 5] = [
-    PlotKind::Response,
-    PlotKind::Overlay,
-    PlotKind::Phase,
-    PlotKind::Roots,
-    PlotKind::Energy,
-];
+pub const KINDS: [PlotKind; 5] = PlotKind::ALL;
 
 /// Points sampled per dot across, enough for a smooth line.
 pub const SAMPLES_PER_DOT: usize = 4;

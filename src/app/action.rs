@@ -1,0 +1,53 @@
+//! What the student means by a key: intents, with no terminal types in them.
+
+pub use super::editor::EditorAction;
+
+/// One intent; [`super::update`] is the only place that acts on it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Action {
+    NextStep,
+    PrevStep,
+    NextLesson,
+    PrevLesson,
+    /// Open the list of lessons to jump to.
+    OpenLessonList,
+    /// Move the selection in the lesson list.
+    ListMove(isize),
+    /// Open the lesson selected in the list.
+    ListOpen,
+    FocusNext,
+    FocusPrev,
+    /// Show the next (or previous) plot.
+    CyclePlot(isize),
+    ToggleHelp,
+    /// Close what is open (help, list, editor); at the top, focus the lesson.
+    Back,
+    /// Quit (only offered when no text field has focus).
+    Quit,
+    /// Quit from anywhere (Ctrl-C).
+    ForceQuit,
+    /// Move the parameter selection.
+    SelectParam(isize),
+    /// Scroll the lesson pane by lines.
+    Scroll(isize),
+    /// Start editing the selected parameter.
+    EditParam,
+    /// Change the selected parameter by this fraction of its size (±0.01, ±0.1).
+    Nudge(f64),
+    /// Back to the lesson's parameters.
+    ResetParams,
+    /// Apply preset N (0-based) of the current step.
+    Preset(usize),
+    /// Start typing an answer to the step's exercise.
+    StartAnswer,
+    /// Show the exercise's next hint.
+    Hint,
+    /// Show the exercise's answer.
+    Reveal,
+    /// Edit the text being typed.
+    Editor(EditorAction),
+    /// Commit the text being typed.
+    Commit,
+    /// The view's limit of lesson scrolling, after a redraw.
+    ScrollLimit(usize),
+}

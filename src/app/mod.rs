@@ -1,0 +1,12 @@
+//! The workbook's state and behaviour, as The Elm Architecture has them:
+//! a [`Model`], the [`Action`]s a student can take (no terminal types), and
+//! [`update`], the only function that changes the model.
+
+pub mod action;
+pub mod editor;
+pub mod model;
+pub mod update;
+
+pub use action::Action;
+pub use model::{Focus, Mode, Model};
+pub use update::update;

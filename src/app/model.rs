@@ -1,0 +1,265 @@
+//! All the workbook's state. The view reads it; only [`super::update`]
+//! changes it. Every number shown is computed from it at draw time, so no
+//! readout can go stale.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use crate::inputs::{InputError, NAMES, ParamTexts};
+use crate::lesson::{Attempt, Grade, Lesson, PhysicsScope, PlotKind, Step};
+use crate::physics::{ParamError, Params};
+
+use super::editor::LineEditor;
+
+/// The panel keys go to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Focus {
+    Lesson,
+    Params,
+    Plot,
+}
+
+impl Focus {
+    /// The order Tab moves through.
+    pub const ALL: [Focus; 3] = [Focus::Lesson, Focus::Params, Focus::Plot];
+
+    /// The next (`+1`) or previous (`-1`) panel, wrapping around.
+    pub fn cycle(self, by: isize) -> Focus {
+        let index = Focus::ALL.iter().position(|&f| f == self).unwrap_or(0);
+        Focus::ALL[wrap(index, by, Focus::ALL.len())]
+    }
+}
+
+/// `index + by`, wrapped into `0..len` (`len > 0`).
+pub fn wrap(index: usize, by: isize, len: usize) -> usize {
+    let len = len as isize;
+    ((index as isize + by) % len + len) as usize % len as usize
+}
+
+/// What is being typed into.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EditTarget {
+    /// Parameter N of [`NAMES`].
+    Param(usize),
+    /// The answer to the step's exercise.
+    Answer,
+}
+
+/// A text field with focus.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Editing {
+    pub target: EditTarget,
+    pub editor: LineEditor,
+    /// Why the last commit was refused; the text stays for the student to fix.
+    pub error: Option<String>,
+}
+
+/// What the screen is doing besides showing the lesson.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Mode {
+    Browse,
+    Editing(Editing),
+    Help,
+    /// The lesson list, with the row selected.
+    LessonList {
+        selected: usize,
+    },
+}
+
+/// The verdict on the last answer to the current step's exercise.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct AnswerFeedback {
+    pub answer: String,
+    pub grade: Grade,
+}
+
+/// The workbook.
+#[derive(Debug, Clone)]
+pub struct Model {
+    lessons: Vec<Lesson>,
+    lesson: usize,
+    step: usize,
+    texts: ParamTexts,
+    /// The committed texts' values and what the physics says of them;
+    /// replaced only together with the texts, so never stale.
+    physics: PhysicsScope,
+    /// The selected parameter (index into [`NAMES`]).
+    pub selected: usize,
+    pub focus: Focus,
+    /// What the plot pane shows.
+    pub plot: PlotKind,
+    /// Lines scrolled off the top of the lesson pane.
+    pub scroll: usize,
+    /// The most the lesson pane can scroll, as the view last measured it.
+    pub scroll_limit: usize,
+    pub mode: Mode,
+    attempts: BTreeMap<String, Attempt>,
+    solved: BTreeSet<String>,
+    feedback: Option<AnswerFeedback>,
+    /// A one-line message for the student (a preset applied, a refused nudge…).
+    pub notice: Option<String>,
+    pub quit: bool,
+}
+
+impl Model {
+    /// The workbook at the first step of the first lesson; `None` without lessons.
+    pub fn new(lessons: Vec<Lesson>) -> Option<Model> {
+        let first = lessons.first()?;
+        let physics = PhysicsScope::new(&first.params).ok()?;
+        let plot = first.steps.first()?.plot;
+        Some(Model {
+            texts: ParamTexts::from_params(&first.params),
+            physics,
+            lessons,
+            lesson: 0,
+            step: 0,
+            selected: 1,
+            focus: Focus::Lesson,
+            plot,
+            scroll: 0,
+            scroll_limit: 0,
+            mode: Mode::Browse,
+            attempts: BTreeMap::new(),
+            solved: BTreeSet::new(),
+            feedback: None,
+            notice: None,
+            quit: false,
+        })
+    }
+
+    pub fn lessons(&self) -> &[Lesson] {
+        &self.lessons
+    }
+
+    pub fn lesson_index(&self) -> usize {
+        self.lesson
+    }
+
+    pub fn step_index(&self) -> usize {
+        self.step
+    }
+
+    pub fn lesson(&self) -> &Lesson {
+        &self.lessons[self.lesson]
+    }
+
+    pub fn step(&self) -> &Step {
+        &self.lesson().steps[self.step]
+    }
+
+    /// The committed parameter texts (numbers or expressions).
+    pub fn texts(&self) -> &ParamTexts {
+        &self.texts
+    }
+
+    /// The values of the committed texts: always a valid system.
+    pub fn params(&self) -> &Params {
+        self.physics.params()
+    }
+
+    /// Everything the physics layer says about the current parameters.
+    pub fn physics(&self) -> &PhysicsScope {
+        &self.physics
+    }
+
+    /// Replaces the parameter texts if they resolve to a valid system;
+    /// otherwise nothing changes and the error names the parameter.
+    pub fn set_texts(&mut self, texts: ParamTexts) -> Result<(), InputError> {
+        let params = texts.resolve()?;
+        self.set_params(texts, &params).map_err(InputError::Physics)
+    }
+
+    /// Replaces the parameters and their texts, if the values are a valid
+    /// system; otherwise nothing changes and the error says why.
+    pub(super) fn set_params(
+        &mut self,
+        texts: ParamTexts,
+        params: &Params,
+    ) -> Result<(), ParamError> {
+        self.physics = PhysicsScope::new(params)?;
+        self.texts = texts;
+        Ok(())
+    }
+
+    /// Goes to step `step` of lesson `lesson` (both clamped); a new lesson
+    /// starts from its own parameters.
+    pub fn open(&mut self, lesson: usize, step: usize) {
+        let lesson = lesson.min(self.lessons.len() - 1);
+        if lesson != self.lesson {
+            self.lesson = lesson;
+            // Lesson parameters passed validation when the lesson was loaded.
+            let params = self.lessons[lesson].params;
+            let _ = self.set_params(ParamTexts::from_params(&params), &params);
+        }
+        self.step = step.min(self.lesson().steps.len() - 1);
+        self.plot = self.step().plot;
+        self.scroll = 0;
+        self.feedback = None;
+    }
+
+    /// The key progress keeps an exercise by: lesson id and step title, so
+    /// reordering steps or lessons never mixes them up.
+    pub fn exercise_key(&self) -> String {
+        format!("{}/{}", self.lesson().id, self.step().title)
+    }
+
+    /// The student's attempt at the current step's exercise.
+    pub fn attempt(&self) -> Attempt {
+        self.attempts
+            .get(&self.exercise_key())
+            .copied()
+            .unwrap_or_default()
+    }
+
+    pub(super) fn attempt_mut(&mut self) -> &mut Attempt {
+        let key = self.exercise_key();
+        self.attempts.entry(key).or_default()
+    }
+
+    /// Whether the current step's exercise was ever answered right.
+    pub fn is_solved(&self) -> bool {
+        self.solved.contains(&self.exercise_key())
+    }
+
+    /// The exercises answered right, by key.
+    pub fn solved(&self) -> &BTreeSet<String> {
+        &self.solved
+    }
+
+    pub(super) fn mark_solved(&mut self) {
+        let key = self.exercise_key();
+        self.solved.insert(key);
+    }
+
+    /// Exercises solved before this session (restored from progress).
+    pub fn restore_solved(&mut self, keys: impl IntoIterator<Item = String>) {
+        self.solved.extend(keys);
+    }
+
+    pub fn feedback(&self) -> Option<&AnswerFeedback> {
+        self.feedback.as_ref()
+    }
+
+    pub(super) fn set_feedback(&mut self, feedback: Option<AnswerFeedback>) {
+        self.feedback = feedback;
+    }
+
+    /// The name of the selected parameter.
+    pub fn selected_name(&self) -> &'static str {
+        NAMES[self.selected]
+    }
+
+    /// The plots the student can cycle through here: all of them, and the
+    /// step's own if it is not among them.
+    pub fn plots(&self) -> Vec<PlotKind> {
+        let mut plots = PlotKind::ALL.to_vec();
+        if !plots.contains(&self.step().plot) {
+            plots.push(self.step().plot);
+        }
+        plots
+    }
+
+    /// Whether a text field has focus (then `q` types a q).
+    pub fn is_editing(&self) -> bool {
+        matches!(self.mode, Mode::Editing(_))
+    }
+}

@@ -1,0 +1,250 @@
+//! `update(&mut Model, Action)`: the only place the workbook's state changes.
+
+use crate::inputs::{NAMES, ParamTexts, number_text};
+use crate::lesson::Grade;
+use crate::physics::Params;
+
+use super::action::Action;
+use super::editor::LineEditor;
+use super::model::{AnswerFeedback, EditTarget, Editing, Focus, Mode, Model, wrap};
+
+/// Significant digits kept when a nudge rewrites a value, so that 0.5
+/// nudged by 1 % reads 0.505, not 0.50500000000000001.
+const NUDGE_DIGITS: usize = 12;
+
+/// Applies one action.
+pub fn update(model: &mut Model, action: Action) {
+    model.notice = None;
+    match action {
+        Action::NextStep => next_step(model),
+        Action::PrevStep => prev_step(model),
+        Action::NextLesson => {
+            let next = (model.lesson_index() + 1).min(model.lessons().len() - 1);
+            model.open(next, 0);
+        }
+        Action::PrevLesson => model.open(model.lesson_index().saturating_sub(1), 0),
+        Action::OpenLessonList => {
+            model.mode = Mode::LessonList {
+                selected: model.lesson_index(),
+            }
+        }
+        Action::ListMove(by) => {
+            let last = model.lessons().len() as isize - 1;
+            if let Mode::LessonList { selected } = &mut model.mode {
+                *selected = (*selected as isize + by).clamp(0, last) as usize;
+            }
+        }
+        Action::ListOpen => {
+            if let Mode::LessonList { selected } = model.mode {
+                model.mode = Mode::Browse;
+                model.open(selected, 0);
+            }
+        }
+        Action::FocusNext => model.focus = model.focus.cycle(1),
+        Action::FocusPrev => model.focus = model.focus.cycle(-1),
+        Action::CyclePlot(by) => {
+            let plots = model.plots();
+            let index = plots.iter().position(|&p| p == model.plot).unwrap_or(0);
+            model.plot = plots[wrap(index, by, plots.len())];
+        }
+        Action::ToggleHelp => {
+            model.mode = match model.mode {
+                Mode::Help => Mode::Browse,
+                _ => Mode::Help,
+            }
+        }
+        Action::Back => match model.mode {
+            Mode::Browse => model.focus = Focus::Lesson,
+            _ => model.mode = Mode::Browse,
+        },
+        Action::Quit | Action::ForceQuit => model.quit = true,
+        Action::SelectParam(by) => model.selected = wrap(model.selected, by, NAMES.len()),
+        Action::Scroll(by) => {
+            let scrolled = (model.scroll as isize + by).max(0) as usize;
+            model.scroll = scrolled.min(model.scroll_limit);
+        }
+        Action::ScrollLimit(limit) => {
+            model.scroll_limit = limit;
+            model.scroll = model.scroll.min(limit);
+        }
+        Action::EditParam => {
+            let text = model.texts().texts[model.selected].clone();
+            model.mode = editing(EditTarget::Param(model.selected), &text);
+        }
+        Action::Nudge(fraction) => nudge(model, fraction),
+        Action::ResetParams => {
+            let params = model.lesson().params;
+            if model
+                .set_params(ParamTexts::from_params(&params), &params)
+                .is_ok()
+            {
+                model.notice = Some("parameters reset to the lesson's values".to_string());
+            }
+        }
+        Action::Preset(index) => apply_preset(model, index),
+        Action::StartAnswer => {
+            if model.step().exercise.is_some() {
+                let last = model
+                    .feedback()
+                    .map(|f| f.answer.clone())
+                    .unwrap_or_default();
+                model.mode = editing(EditTarget::Answer, &last);
+            }
+        }
+        Action::Hint => hint(model),
+        Action::Reveal => {
+            if model.step().exercise.is_some() {
+                model.attempt_mut().reveal();
+            }
+        }
+        Action::Editor(edit) => {
+            if let Mode::Editing(editing) = &mut model.mode {
+                editing.editor.apply(&edit);
+                editing.error = None;
+            }
+        }
+        Action::Commit => commit(model),
+    }
+}
+
+fn editing(target: EditTarget, text: &str) -> Mode {
+    Mode::Editing(Editing {
+        target,
+        editor: LineEditor::new(text),
+        error: None,
+    })
+}
+
+/// Next step; past the last step, the next lesson's first.
+fn next_step(model: &mut Model) {
+    let (lesson, step) = (model.lesson_index(), model.step_index());
+    if step + 1 < model.lesson().steps.len() {
+        model.open(lesson, step + 1);
+    } else if lesson + 1 < model.lessons().len() {
+        model.open(lesson + 1, 0);
+    } else {
+        model.notice = Some("this is the last step of the last lesson".to_string());
+    }
+}
+
+/// Previous step; before the first, the previous lesson's last.
+fn prev_step(model: &mut Model) {
+    let (lesson, step) = (model.lesson_index(), model.step_index());
+    if step > 0 {
+        model.open(lesson, step - 1);
+    } else if lesson > 0 {
+        let last = model.lessons()[lesson - 1].steps.len() - 1;
+        model.open(lesson - 1, last);
+    }
+}
+
+fn commit(model: &mut Model) {
+    let Mode::Editing(editing) = &model.mode else {
+        return;
+    };
+    let text = editing.editor.text();
+    let result = match editing.target {
+        EditTarget::Param(index) => commit_param(model, index, &text),
+        EditTarget::Answer => commit_answer(model, &text),
+    };
+    match result {
+        Ok(()) => model.mode = Mode::Browse,
+        Err(message) => {
+            if let Mode::Editing(editing) = &mut model.mode {
+                editing.error = Some(message);
+            }
+        }
+    }
+}
+
+/// Sets parameter `index` to `text` if every parameter still resolves to a
+/// valid system; otherwise the message names what is wrong.
+fn commit_param(model: &mut Model, index: usize, text: &str) -> Result<(), String> {
+    let mut texts = model.texts().clone();
+    texts.texts[index] = text.trim().to_string();
+    model.set_texts(texts).map_err(|e| e.to_string())
+}
+
+fn commit_answer(model: &mut Model, text: &str) -> Result<(), String> {
+    let Some(exercise) = model.step().exercise.clone() else {
+        return Ok(());
+    };
+    let scope = model.step().scope(model.physics());
+    let mut attempt = model.attempt();
+    let grade = attempt.submit(&exercise, text, &scope);
+    drop(scope);
+    *model.attempt_mut() = attempt;
+    if let Grade::Invalid(message) = &grade {
+        return Err(message.clone());
+    }
+    if grade == Grade::Right {
+        model.mark_solved();
+    }
+    model.set_feedback(Some(AnswerFeedback {
+        answer: text.trim().to_string(),
+        grade,
+    }));
+    Ok(())
+}
+
+/// Changes the selected value by `fraction` of its size; a zero value moves
+/// by that fraction of a scale natural to it (c_cr for c, the amplitude
+/// scale for x0 and v0).
+fn nudge(model: &mut Model, fraction: f64) {
+    let index = model.selected;
+    let params = *model.params();
+    let value = params.named()[index].1;
+    let size = if value != 0.0 {
+        value.abs()
+    } else {
+        natural_scale(model, index)
+    };
+    let nudged = round_to_digits(value + fraction * size, NUDGE_DIGITS);
+    let result = commit_param(model, index, &number_text(nudged));
+    if let Err(message) = result {
+        model.notice = Some(format!("cannot nudge {}: {message}", NAMES[index]));
+    }
+}
+
+/// The size a nudge of a zero value is measured against.
+fn natural_scale(model: &Model, index: usize) -> f64 {
+    let d = model.physics().derived();
+    let Params { x0, v0, .. } = *model.params();
+    let scale = match NAMES[index] {
+        "c" => d.c_cr,
+        "x0" => v0.abs() / d.omega_n,
+        "v0" => x0.abs() * d.omega_n,
+        _ => 1.0,
+    };
+    if scale > 0.0 { scale } else { 1.0 }
+}
+
+fn round_to_digits(value: f64, digits: usize) -> f64 {
+    format!("{value:.*e}", digits - 1).parse().unwrap_or(value)
+}
+
+fn apply_preset(model: &mut Model, index: usize) {
+    let Some(preset) = model.step().presets.get(index).cloned() else {
+        return;
+    };
+    match preset.apply(model.params()) {
+        Ok(params) => match model.set_params(ParamTexts::from_params(&params), &params) {
+            Ok(()) => model.notice = Some(format!("preset: {}", preset.name)),
+            Err(error) => model.notice = Some(format!("preset {}: {error}", preset.name)),
+        },
+        Err(error) => model.notice = Some(format!("preset {}: {error}", preset.name)),
+    }
+}
+
+fn hint(model: &mut Model) {
+    let Some(exercise) = model.step().exercise.clone() else {
+        return;
+    };
+    if model.attempt_mut().next_hint(&exercise).is_none() {
+        model.notice = Some(if exercise.hints.is_empty() {
+            "this exercise has no hints".to_string()
+        } else {
+            "no more hints".to_string()
+        });
+    }
+}

@@ -1,0 +1,647 @@
+//! The only place that knows terminal keys: each binding maps a key, in the
+//! contexts where it works, to an [`Action`]. The footer and the help
+//! overlay are generated from the same table, so they cannot drift.
+
+use ratatui::crossterm::event::{
+    Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseEvent, MouseEventKind,
+};
+
+use crate::app::action::EditorAction;
+use crate::app::{Action, Focus, Mode, Model};
+
+/// Where a binding works.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Context {
+    /// Everywhere.
+    Always,
+    /// Browsing, whatever has focus.
+    Browse,
+    /// Browsing with this panel focused.
+    Focused(Focus),
+    /// Typing into a text field.
+    Editing,
+    Help,
+    LessonList,
+}
+
+impl Context {
+    /// Whether a binding for this context applies to `model` now.
+    fn applies(self, model: &Model) -> bool {
+        match (self, &model.mode) {
+            (Context::Always, _) => true,
+            (Context::Browse, Mode::Browse) => true,
+            (Context::Focused(focus), Mode::Browse) => model.focus == focus,
+            (Context::Editing, Mode::Editing(_)) => true,
+            (Context::Help, Mode::Help) => true,
+            (Context::LessonList, Mode::LessonList { .. }) => true,
+            _ => false,
+        }
+    }
+
+    /// The heading of the context in the help overlay.
+    pub fn heading(self) -> &'static str {
+        match self {
+            Context::Always => "anywhere",
+            Context::Browse => "reading a lesson",
+            Context::Focused(Focus::Lesson) => "lesson pane",
+            Context::Focused(Focus::Params) => "parameter panel",
+            Context::Focused(Focus::Plot) => "plot pane",
+            Context::Editing => "typing a value or an answer",
+            Context::Help => "help",
+            Context::LessonList => "lesson list",
+        }
+    }
+}
+
+/// A key: a code and the modifiers that must be held.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Key {
+    pub code: KeyCode,
+    pub modifiers: KeyModifiers,
+}
+
+const fn key(code: KeyCode) -> Key {
+    Key {
+        code,
+        modifiers: KeyModifiers::NONE,
+    }
+}
+
+const fn ch(c: char) -> Key {
+    key(KeyCode::Char(c))
+}
+
+const fn shift(code: KeyCode) -> Key {
+    Key {
+        code,
+        modifiers: KeyModifiers::SHIFT,
+    }
+}
+
+const fn ctrl(c: char) -> Key {
+    Key {
+        code: KeyCode::Char(c),
+        modifiers: KeyModifiers::CONTROL,
+    }
+}
+
+impl Key {
+    /// Whether `event` is this key. Shift is part of a character (`N`, `+`),
+    /// so it is ignored for character keys.
+    fn matches(&self, event: &KeyEvent) -> bool {
+        let held = if matches!(event.code, KeyCode::Char(_)) {
+            event.modifiers - KeyModifiers::SHIFT
+        } else {
+            event.modifiers
+        };
+        let wanted = if matches!(self.code, KeyCode::Char(_)) {
+            self.modifiers - KeyModifiers::SHIFT
+        } else {
+            self.modifiers
+        };
+        self.code == event.code && held == wanted
+    }
+}
+
+/// One entry of the table.
+pub struct Binding {
+    pub context: Context,
+    pub keys: &'static [Key],
+    /// How the keys are written in the footer and help: `n/p`, `←→`.
+    pub label: &'static str,
+    /// What they do, for the help overlay.
+    pub help: &'static str,
+    /// The few words shown in the footer; empty to leave it out of the footer.
+    pub footer: &'static str,
+    pub action: Action,
+}
+
+/// Every binding, in the order the footer and help list them.
+pub static BINDINGS: &[Binding] = &[
+    Binding {
+        context: Context::Always,
+        keys: &[ctrl('c')],
+        label: "Ctrl-C",
+        help: "quit at once",
+        footer: "",
+        action: Action::ForceQuit,
+    },
+    Binding {
+        context: Context::Editing,
+        keys: &[key(KeyCode::Enter)],
+        label: "Enter",
+        help: "commit the text (an error keeps it for you to fix)",
+        footer: "commit",
+        action: Action::Commit,
+    },
+    Binding {
+        context: Context::Editing,
+        keys: &[key(KeyCode::Esc)],
+        label: "Esc",
+        help: "cancel: the last good value stays",
+        footer: "cancel",
+        action: Action::Back,
+    },
+    Binding {
+        context: Context::Editing,
+        keys: &[key(KeyCode::Left)],
+        label: "←→",
+        help: "move the cursor",
+        footer: "move",
+        action: Action::Editor(EditorAction::Left),
+    },
+    Binding {
+        context: Context::Editing,
+        keys: &[key(KeyCode::Right)],
+        label: "→",
+        help: "",
+        footer: "",
+        action: Action::Editor(EditorAction::Right),
+    },
+    Binding {
+        context: Context::Editing,
+        keys: &[key(KeyCode::Home), ctrl('a')],
+        label: "Home/End",
+        help: "to the start or the end",
+        footer: "",
+        action: Action::Editor(EditorAction::Home),
+    },
+    Binding {
+        context: Context::Editing,
+        keys: &[key(KeyCode::End), ctrl('e')],
+        label: "End",
+        help: "",
+        footer: "",
+        action: Action::Editor(EditorAction::End),
+    },
+    Binding {
+        context: Context::Editing,
+        keys: &[key(KeyCode::Backspace)],
+        label: "Bksp/Del",
+        help: "delete before or after the cursor",
+        footer: "",
+        action: Action::Editor(EditorAction::Backspace),
+    },
+    Binding {
+        context: Context::Editing,
+        keys: &[key(KeyCode::Delete)],
+        label: "Del",
+        help: "",
+        footer: "",
+        action: Action::Editor(EditorAction::Delete),
+    },
+    Binding {
+        context: Context::Help,
+        keys: &[key(KeyCode::Esc), ch('?'), ch('q')],
+        label: "Esc/?",
+        help: "close the help",
+        footer: "close help",
+        action: Action::ToggleHelp,
+    },
+    Binding {
+        context: Context::LessonList,
+        keys: &[key(KeyCode::Up), ch('k')],
+        label: "↑↓",
+        help: "choose a lesson",
+        footer: "choose",
+        action: Action::ListMove(-1),
+    },
+    Binding {
+        context: Context::LessonList,
+        keys: &[key(KeyCode::Down), ch('j')],
+        label: "↓",
+        help: "",
+        footer: "",
+        action: Action::ListMove(1),
+    },
+    Binding {
+        context: Context::LessonList,
+        keys: &[key(KeyCode::Enter)],
+        label: "Enter",
+        help: "open the lesson",
+        footer: "open",
+        action: Action::ListOpen,
+    },
+    Binding {
+        context: Context::LessonList,
+        keys: &[key(KeyCode::Esc), ch('L')],
+        label: "Esc",
+        help: "close the list",
+        footer: "close",
+        action: Action::Back,
+    },
+    Binding {
+        context: Context::Focused(Focus::Lesson),
+        keys: &[key(KeyCode::Right), ch('l')],
+        label: "←→/hl",
+        help: "previous or next step",
+        footer: "step",
+        action: Action::NextStep,
+    },
+    Binding {
+        context: Context::Focused(Focus::Lesson),
+        keys: &[key(KeyCode::Left), ch('h')],
+        label: "←",
+        help: "",
+        footer: "",
+        action: Action::PrevStep,
+    },
+    Binding {
+        context: Context::Focused(Focus::Lesson),
+        keys: &[key(KeyCode::Up), ch('k')],
+        label: "↑↓/jk",
+        help: "scroll the lesson",
+        footer: "scroll",
+        action: Action::Scroll(-1),
+    },
+    Binding {
+        context: Context::Focused(Focus::Lesson),
+        keys: &[key(KeyCode::Down), ch('j')],
+        label: "↓",
+        help: "",
+        footer: "",
+        action: Action::Scroll(1),
+    },
+    Binding {
+        context: Context::Focused(Focus::Lesson),
+        keys: &[key(KeyCode::PageUp)],
+        label: "PgUp/PgDn",
+        help: "scroll by a page",
+        footer: "",
+        action: Action::Scroll(-10),
+    },
+    Binding {
+        context: Context::Focused(Focus::Lesson),
+        keys: &[key(KeyCode::PageDown), ch(' ')],
+        label: "PgDn",
+        help: "",
+        footer: "",
+        action: Action::Scroll(10),
+    },
+    Binding {
+        context: Context::Focused(Focus::Params),
+        keys: &[key(KeyCode::Up), ch('k')],
+        label: "↑↓/jk",
+        help: "select a parameter",
+        footer: "select",
+        action: Action::SelectParam(-1),
+    },
+    Binding {
+        context: Context::Focused(Focus::Params),
+        keys: &[key(KeyCode::Down), ch('j')],
+        label: "↓",
+        help: "",
+        footer: "",
+        action: Action::SelectParam(1),
+    },
+    Binding {
+        context: Context::Focused(Focus::Params),
+        keys: &[key(KeyCode::Enter), ch('e')],
+        label: "Enter",
+        help: "type a value or an expression (e.g. 2*sqrt(k*m))",
+        footer: "edit",
+        action: Action::EditParam,
+    },
+    Binding {
+        context: Context::Focused(Focus::Params),
+        keys: &[key(KeyCode::Right), ch('+'), ch('=')],
+        label: "←→/+−",
+        help: "nudge the value by 1 % (with Shift: 10 %)",
+        footer: "nudge",
+        action: Action::Nudge(0.01),
+    },
+    Binding {
+        context: Context::Focused(Focus::Params),
+        keys: &[key(KeyCode::Left), ch('-')],
+        label: "←",
+        help: "",
+        footer: "",
+        action: Action::Nudge(-0.01),
+    },
+    Binding {
+        context: Context::Focused(Focus::Params),
+        keys: &[shift(KeyCode::Right), ch('>')],
+        label: "⇧→",
+        help: "",
+        footer: "",
+        action: Action::Nudge(0.1),
+    },
+    Binding {
+        context: Context::Focused(Focus::Params),
+        keys: &[shift(KeyCode::Left), ch('<')],
+        label: "⇧←",
+        help: "",
+        footer: "",
+        action: Action::Nudge(-0.1),
+    },
+    Binding {
+        context: Context::Focused(Focus::Params),
+        keys: &[ch('r')],
+        label: "r",
+        help: "reset the parameters to the lesson's values",
+        footer: "reset",
+        action: Action::ResetParams,
+    },
+    Binding {
+        context: Context::Focused(Focus::Plot),
+        keys: &[key(KeyCode::Right), ch('l')],
+        label: "←→",
+        help: "the next or previous plot",
+        footer: "plot",
+        action: Action::CyclePlot(1),
+    },
+    Binding {
+        context: Context::Focused(Focus::Plot),
+        keys: &[key(KeyCode::Left), ch('h')],
+        label: "←",
+        help: "",
+        footer: "",
+        action: Action::CyclePlot(-1),
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('n')],
+        label: "n/p",
+        help: "next or previous step",
+        footer: "step",
+        action: Action::NextStep,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('p')],
+        label: "p",
+        help: "",
+        footer: "",
+        action: Action::PrevStep,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch(']'), ch('N')],
+        label: "[ ]",
+        help: "previous or next lesson",
+        footer: "",
+        action: Action::NextLesson,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('['), ch('P')],
+        label: "[",
+        help: "",
+        footer: "",
+        action: Action::PrevLesson,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('L')],
+        label: "L",
+        help: "the list of lessons",
+        footer: "lessons",
+        action: Action::OpenLessonList,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[
+            ch('1'),
+            ch('2'),
+            ch('3'),
+            ch('4'),
+            ch('5'),
+            ch('6'),
+            ch('7'),
+            ch('8'),
+            ch('9'),
+        ],
+        label: "1-9",
+        help: "apply one of the step's presets",
+        footer: "preset",
+        action: Action::Preset(0),
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('a')],
+        label: "a",
+        help: "answer the step's exercise",
+        footer: "answer",
+        action: Action::StartAnswer,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('t')],
+        label: "t",
+        help: "a tip: the exercise's next hint",
+        footer: "hint",
+        action: Action::Hint,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('R')],
+        label: "R",
+        help: "reveal the exercise's answer",
+        footer: "",
+        action: Action::Reveal,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('g')],
+        label: "g",
+        help: "the next plot (G: the previous)",
+        footer: "plot",
+        action: Action::CyclePlot(1),
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('G')],
+        label: "G",
+        help: "",
+        footer: "",
+        action: Action::CyclePlot(-1),
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[key(KeyCode::Tab)],
+        label: "Tab",
+        help: "move focus: lesson, parameters, plot (Shift-Tab: back)",
+        footer: "focus",
+        action: Action::FocusNext,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[key(KeyCode::BackTab)],
+        label: "⇧Tab",
+        help: "",
+        footer: "",
+        action: Action::FocusPrev,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[key(KeyCode::Esc)],
+        label: "Esc",
+        help: "back to the lesson pane",
+        footer: "",
+        action: Action::Back,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('?')],
+        label: "?",
+        help: "this help",
+        footer: "help",
+        action: Action::ToggleHelp,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('q')],
+        label: "q",
+        help: "quit (your place is saved)",
+        footer: "quit",
+        action: Action::Quit,
+    },
+];
+
+/// The action for a key press in the model's current context; key releases
+/// and repeats of nothing bound give `None`.
+pub fn action_for_key(model: &Model, event: &KeyEvent) -> Option<Action> {
+    if event.kind == KeyEventKind::Release {
+        return None;
+    }
+    let binding = BINDINGS
+        .iter()
+        .filter(|b| b.context.applies(model))
+        .find(|b| b.keys.iter().any(|k| k.matches(event)));
+    if let Some(binding) = binding {
+        return Some(specialise(&binding.action, event));
+    }
+    match (event.code, &model.mode) {
+        (KeyCode::Char(c), Mode::Editing(_))
+            if !event
+                .modifiers
+                .intersects(KeyModifiers::CONTROL | KeyModifiers::ALT) =>
+        {
+            Some(Action::Editor(EditorAction::Insert(c)))
+        }
+        _ => None,
+    }
+}
+
+/// Fills in what the key itself says: which preset a digit names.
+fn specialise(action: &Action, event: &KeyEvent) -> Action {
+    match (action, event.code) {
+        (Action::Preset(_), KeyCode::Char(digit)) => {
+            Action::Preset(digit.to_digit(10).map_or(0, |d| d as usize - 1))
+        }
+        _ => action.clone(),
+    }
+}
+
+/// Lines the mouse wheel scrolls the lesson pane by.
+const WHEEL_LINES: isize = 3;
+
+/// The action for any terminal event: keys, pasted text, the mouse wheel.
+pub fn action_for_event(model: &Model, event: &Event) -> Option<Action> {
+    match event {
+        Event::Key(key) => action_for_key(model, key),
+        Event::Paste(text) if model.is_editing() => {
+            Some(Action::Editor(EditorAction::Paste(text.clone())))
+        }
+        Event::Mouse(MouseEvent { kind, .. }) if model.mode == Mode::Browse => match kind {
+            MouseEventKind::ScrollUp => Some(Action::Scroll(-WHEEL_LINES)),
+            MouseEventKind::ScrollDown => Some(Action::Scroll(WHEEL_LINES)),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+/// The footer: the keys that work now, as `(keys, what they do)`.
+pub fn footer(model: &Model) -> Vec<(&'static str, &'static str)> {
+    let mut hints: Vec<(&str, &str)> = BINDINGS
+        .iter()
+        .filter(|b| !b.footer.is_empty() && b.context.applies(model))
+        .filter(|b| offered(model, &b.action))
+        .map(|b| (b.label, b.footer))
+        .collect();
+    let mut seen = Vec::new();
+    hints.retain(|(_, what)| {
+        let first = !seen.contains(what);
+        seen.push(*what);
+        first
+    });
+    hints
+}
+
+/// Whether an action has anything to act on at the current step.
+fn offered(model: &Model, action: &Action) -> bool {
+    let step = model.step();
+    match action {
+        Action::Preset(_) => !step.presets.is_empty(),
+        Action::StartAnswer | Action::Hint => step.exercise.is_some(),
+        _ => true,
+    }
+}
+
+/// Every binding with a description, grouped by context, for the help overlay.
+pub fn help() -> Vec<(Context, Vec<(&'static str, &'static str)>)> {
+    let mut groups: Vec<(Context, Vec<(&str, &str)>)> = Vec::new();
+    for binding in BINDINGS.iter().filter(|b| !b.help.is_empty()) {
+        match groups.iter_mut().find(|(c, _)| *c == binding.context) {
+            Some((_, rows)) => rows.push((binding.label, binding.help)),
+            None => groups.push((binding.context, vec![(binding.label, binding.help)])),
+        }
+    }
+    groups
+}
+
+/// Parses a key script such as `"jj<tab>c<enter>2*sqrt(k*m)<enter>"` into
+/// key presses, for journey tests and demos: a character is its key;
+/// `<name>` is a named key (`enter esc tab backtab up down left right home
+/// end bksp del pgup pgdn space lt gt`) and `<c-x>`, `<s-right>` add Ctrl or
+/// Shift. An unknown `<name>` is an error naming it.
+pub fn parse_script(script: &str) -> Result<Vec<KeyEvent>, String> {
+    let mut keys = Vec::new();
+    let mut rest = script;
+    while let Some(c) = rest.chars().next() {
+        if c == '<' {
+            let end = rest
+                .find('>')
+                .ok_or_else(|| format!("unclosed '<' in {rest:?}"))?;
+            keys.push(named_key(&rest[1..end])?);
+            rest = &rest[end + 1..];
+        } else {
+            keys.push(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
+            rest = &rest[c.len_utf8()..];
+        }
+    }
+    Ok(keys)
+}
+
+fn named_key(name: &str) -> Result<KeyEvent, String> {
+    let (modifiers, base) = match name.split_once('-') {
+        Some(("c", base)) => (KeyModifiers::CONTROL, base),
+        Some(("s", base)) => (KeyModifiers::SHIFT, base),
+        _ => (KeyModifiers::NONE, name),
+    };
+    let code = match base {
+        "enter" => KeyCode::Enter,
+        "esc" => KeyCode::Esc,
+        "tab" => KeyCode::Tab,
+        "backtab" => KeyCode::BackTab,
+        "up" => KeyCode::Up,
+        "down" => KeyCode::Down,
+        "left" => KeyCode::Left,
+        "right" => KeyCode::Right,
+        "home" => KeyCode::Home,
+        "end" => KeyCode::End,
+        "bksp" => KeyCode::Backspace,
+        "del" => KeyCode::Delete,
+        "pgup" => KeyCode::PageUp,
+        "pgdn" => KeyCode::PageDown,
+        "space" => KeyCode::Char(' '),
+        "lt" => KeyCode::Char('<'),
+        "gt" => KeyCode::Char('>'),
+        single if single.chars().count() == 1 => {
+            KeyCode::Char(single.chars().next().unwrap_or(' '))
+        }
+        other => return Err(format!("unknown key <{other}>")),
+    };
+    Ok(KeyEvent::new(code, modifiers))
+}

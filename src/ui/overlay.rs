@@ -1,0 +1,94 @@
+//! Boxes drawn over the frame: the help (generated from the keymap) and the
+//! lesson list.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Clear, Paragraph, Widget};
+
+use crate::app::Model;
+use crate::keymap;
+
+use super::panel;
+use super::theme::{Role, Theme};
+use super::wrap::{truncate, width};
+
+/// A box of at most `columns`×`rows` centred in `area`.
+fn centred(area: Rect, columns: u16, rows: u16) -> Rect {
+    let w = columns.min(area.width);
+    let h = rows.min(area.height);
+    Rect::new(
+        area.x + (area.width - w) / 2,
+        area.y + (area.height - h) / 2,
+        w,
+        h,
+    )
+}
+
+/// Draws `lines` in a bordered box titled `title`, centred in `area`.
+fn boxed(theme: &Theme, title: &str, lines: Vec<Line<'static>>, area: Rect, buf: &mut Buffer) {
+    let wanted_width = lines.iter().map(|l| l.width()).max().unwrap_or(0) as u16 + 4;
+    let rect = centred(area, wanted_width.max(24), lines.len() as u16 + 2);
+    Clear.render(rect, buf);
+    let block = panel::block(theme, title, true);
+    let inner = block.inner(rect);
+    block.render(rect, buf);
+    Paragraph::new(lines).render(inner, buf);
+}
+
+pub fn help(theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let columns = area.width.saturating_sub(4) as usize;
+    let mut lines = Vec::new();
+    for (context, rows) in keymap::help() {
+        if !lines.is_empty() {
+            lines.push(Line::default());
+        }
+        lines.push(Line::styled(
+            context.heading().to_string(),
+            theme.style(Role::Title),
+        ));
+        for (keys, what) in rows {
+            let keys = format!("  {:<10} ", theme.text(keys));
+            let what = truncate(
+                &theme.text(what),
+                columns.saturating_sub(width(&keys)),
+                theme.ascii,
+            );
+            lines.push(Line::from(vec![
+                Span::styled(keys, theme.style(Role::Key)),
+                Span::styled(what, theme.style(Role::Text)),
+            ]));
+        }
+    }
+    boxed(theme, "Keys", lines, area, buf);
+}
+
+pub fn lesson_list(model: &Model, selected: usize, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let columns = area.width.saturating_sub(4) as usize;
+    let rows = area.height.saturating_sub(2) as usize;
+    let first = selected.saturating_sub(rows.saturating_sub(1));
+    let lines = model
+        .lessons()
+        .iter()
+        .enumerate()
+        .skip(first)
+        .take(rows)
+        .map(|(i, lesson)| {
+            let pointer = if i == selected { theme.pointer() } else { " " };
+            let current = if i == model.lesson_index() { "*" } else { " " };
+            let text = format!(
+                "{pointer}{current}{:>2} {} ({} steps)",
+                i + 1,
+                theme.text(&lesson.title),
+                lesson.steps.len()
+            );
+            let style = if i == selected {
+                theme.style(Role::Selected)
+            } else {
+                theme.style(Role::Text)
+            };
+            Line::styled(truncate(&text, columns, theme.ascii), style)
+        })
+        .collect();
+    boxed(theme, "Lessons (* current)", lines, area, buf);
+}

@@ -1,0 +1,90 @@
+//! The parameter panel: m, c, k, x0, v0 with their units; the selected row
+//! marked `▸` and reversed; the one being edited shows the text and cursor.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Position, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Paragraph, Widget};
+
+use crate::app::model::{EditTarget, Mode};
+use crate::app::{Focus, Model};
+use crate::format::compact;
+use crate::inputs::{NAMES, UNITS};
+
+use super::panel;
+use super::theme::{Role, Theme};
+use super::wrap::{truncate, width};
+
+/// Draws the panel; returns where the text cursor goes when a value is being typed.
+pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) -> Option<Position> {
+    let focused =
+        model.focus == Focus::Params && model.mode == Mode::Browse || editing_row(model).is_some();
+    let block = panel::block(theme, "Parameters", focused);
+    let inner = block.inner(area);
+    block.render(area, buf);
+    let columns = inner.width as usize;
+    let values = model.params().named();
+    let mut lines = Vec::new();
+    let mut cursor = None;
+    for (i, name) in NAMES.iter().enumerate() {
+        let selected = i == model.selected;
+        let pointer = if selected { theme.pointer() } else { " " };
+        let unit = theme.text(UNITS[i]).into_owned();
+        let head = format!("{pointer} {name:<3}");
+        let room = columns.saturating_sub(width(&head) + width(&unit) + 2);
+        let body = match editing_row(model) {
+            Some((row, text, at)) if row == i => {
+                let shown = truncate(&text, room, theme.ascii);
+                let column = width(&head) + 1 + at.min(width(&shown));
+                cursor = Some(Position::new(inner.x + column as u16, inner.y + i as u16));
+                shown
+            }
+            _ => {
+                let text = &model.texts().texts[i];
+                let value = values[i].1;
+                let shown = if crate::expr::eval_str(text, &()).ok() == Some(value) {
+                    text.clone()
+                } else {
+                    format!("{text} = {}", compact(value))
+                };
+                truncate(&theme.text(&shown), room, theme.ascii)
+            }
+        };
+        let gap = columns.saturating_sub(width(&head) + 1 + width(&body) + width(&unit));
+        let row_style = if selected {
+            theme.style(Role::Selected)
+        } else {
+            theme.style(Role::Text)
+        };
+        lines.push(Line::from(vec![
+            Span::styled(head, row_style),
+            Span::styled(" ", row_style),
+            Span::styled(body, row_style.patch(theme.style(Role::Value))),
+            Span::styled(" ".repeat(gap), row_style),
+            Span::styled(unit, row_style.patch(theme.style(Role::Muted))),
+        ]));
+    }
+    if let Mode::Editing(editing) = &model.mode
+        && let Some(error) = &editing.error
+        && matches!(editing.target, EditTarget::Param(_))
+    {
+        let error = format!("✗ {}", theme.text(error));
+        lines.push(Line::styled(
+            truncate(&error, columns, theme.ascii),
+            theme.style(Role::Bad),
+        ));
+    }
+    Paragraph::new(lines).render(inner, buf);
+    cursor.filter(|p| inner.contains(*p))
+}
+
+/// The row being edited, its text and the cursor (in characters).
+fn editing_row(model: &Model) -> Option<(usize, String, usize)> {
+    match &model.mode {
+        Mode::Editing(editing) => match editing.target {
+            EditTarget::Param(row) => Some((row, editing.editor.text(), editing.editor.cursor())),
+            EditTarget::Answer => None,
+        },
+        _ => None,
+    }
+}

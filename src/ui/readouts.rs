@@ -1,0 +1,64 @@
+//! The readouts: ζ first and prominent, the regime in words, ωn, ωd, c_cr
+//! and the roots, each with its unit.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Paragraph, Widget};
+
+use crate::app::Model;
+use crate::format::{damping_ratio, quantity};
+
+use super::panel;
+use super::theme::{Role, Theme};
+use super::wrap::truncate;
+
+pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let block = panel::block(theme, "Readouts", false);
+    let inner = block.inner(area);
+    block.render(area, buf);
+    let d = model.physics().derived();
+    let columns = inner.width as usize;
+    let row = |symbol: &str, value: String| {
+        let text = theme.text(&format!("{symbol:<5}{value}")).into_owned();
+        Line::styled(
+            truncate(&text, columns, theme.ascii),
+            theme.style(Role::Text),
+        )
+    };
+    let roots = &d.roots;
+    let root_text = if roots[0].im == 0.0 {
+        format!(
+            "{} , {} 1/s",
+            crate::format::number(roots[0].re),
+            crate::format::number(roots[1].re)
+        )
+    } else {
+        format!(
+            "{} ± {}j 1/s",
+            crate::format::number(roots[0].re),
+            crate::format::number(roots[1].im.abs())
+        )
+    };
+    let zeta = theme
+        .text(&format!("ζ = {}", damping_ratio(d.zeta)))
+        .into_owned();
+    let regime = format!("  {}", d.regime);
+    let lines = vec![
+        Line::from(vec![
+            Span::styled(zeta, theme.style(Role::Zeta)),
+            Span::styled(regime, theme.style(Role::Title)),
+        ]),
+        row("ωn", quantity(d.omega_n, "rad/s")),
+        row(
+            "ωd",
+            d.omega_d.map_or_else(
+                || "none (no oscillation)".to_string(),
+                |w| quantity(w, "rad/s"),
+            ),
+        ),
+        row("c_cr", quantity(d.c_cr, "N·s/m")),
+        row("λ1,2", root_text),
+    ];
+    Paragraph::new(lines).render(inner, buf);
+}
