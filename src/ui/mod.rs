@@ -38,8 +38,8 @@ use crate::app::{Focus, Model};
 use theme::{Role, Theme};
 
 /// The smallest frame the workbook draws; below it, a message says so.
-pub const MIN_WIDTH: u16 = 40;
-pub const MIN_HEIGHT: u16 = 12;
+pub const MIN_WIDTH: u16 = 60;
+pub const MIN_HEIGHT: u16 = 18;
 
 /// Rows of the parameter and readout panels, borders included.
 const BOTTOM_ROWS: u16 = 7;

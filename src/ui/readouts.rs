@@ -7,7 +7,8 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
 
 use crate::app::Model;
-use crate::format::{damping_ratio, quantity};
+use crate::format::{damping_ratio, number, quantity};
+use crate::physics::Regime;
 
 use super::panel;
 use super::theme::{Role, Theme};
@@ -27,17 +28,15 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
         )
     };
     let roots = &d.roots;
-    let root_text = if roots[0].im == 0.0 {
-        format!(
-            "{} , {} 1/s",
-            crate::format::number(roots[0].re),
-            crate::format::number(roots[1].re)
-        )
+    let root_text = if d.regime == Regime::CriticallyDamped {
+        format!("{} (double) 1/s", number(-d.decay_rate))
+    } else if roots[0].im == 0.0 {
+        format!("{}, {} 1/s", number(roots[0].re), number(roots[1].re))
     } else {
         format!(
             "{} ± {}j 1/s",
-            crate::format::number(roots[0].re),
-            crate::format::number(roots[1].im.abs())
+            number(roots[0].re),
+            number(roots[1].im.abs())
         )
     };
     let zeta = theme

@@ -1,0 +1,68 @@
+//! What the frame and journey tests share: the shipped lessons in a Model,
+//! key scripts played through the real keymap, frames as text with their
+//! styles summarised.
+
+#![allow(dead_code)]
+
+use zeta::app::{Action, Model, update};
+use zeta::keymap;
+use zeta::lesson::loader;
+use zeta::ui::render;
+use zeta::ui::theme::Theme;
+
+/// The workbook with the shipped lessons, at the first step.
+pub fn model() -> Model {
+    let lessons = loader::load_embedded().expect("the shipped lessons load");
+    Model::new(lessons).expect("there are lessons")
+}
+
+/// The workbook at step `step` (from 1) of lesson `id`.
+pub fn model_at(id: &str, step: usize) -> Model {
+    let mut model = model();
+    let index = model
+        .lessons()
+        .iter()
+        .position(|l| l.id == id)
+        .unwrap_or_else(|| panic!("no lesson {id}"));
+    model.open(index, step - 1);
+    model
+}
+
+/// Colour on, Unicode: the theme the snapshots record styles for.
+pub fn colour() -> Theme {
+    Theme::new(true, false)
+}
+
+/// Draws the frame as the terminal would, feeding what the view measured
+/// back to the model (as the event loop does).
+pub fn redraw(model: &mut Model, theme: &Theme, width: u16, height: u16) -> String {
+    let (buf, info) = render::frame(model, theme, width, height);
+    if info.scroll_limit != model.scroll_limit {
+        update(model, Action::ScrollLimit(info.scroll_limit));
+    }
+    render::text(&buf)
+}
+
+/// Plays `script` (see [`keymap::parse_script`]) key by key through the
+/// keymap and update, redrawing after each key; returns the last frame.
+pub fn play(model: &mut Model, script: &str, width: u16, height: u16) -> String {
+    let theme = colour();
+    let mut frame = redraw(model, &theme, width, height);
+    for key in keymap::parse_script(script).expect("a valid key script") {
+        if let Some(action) = keymap::action_for_key(model, &key) {
+            update(model, action);
+        }
+        frame = redraw(model, &theme, width, height);
+    }
+    frame
+}
+
+/// The frame's text followed by its style summary, for a snapshot.
+pub fn snapshot(model: &Model, theme: &Theme, width: u16, height: u16) -> String {
+    let (buf, _) = render::frame(model, theme, width, height);
+    format!(
+        "{}--- styles ---\n{}",
+        render::text(&buf),
+        render::style_summary(&buf)
+    )
+}

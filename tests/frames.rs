@@ -1,0 +1,124 @@
+//! Every frame of every lesson step, as a student would see it: insta
+//! snapshots at 80×24 and 120×40 (with a summary of the styles, so a colour
+//! change is caught), plain assertions for the sweeps.
+
+mod common;
+
+use proptest::prelude::*;
+use zeta::lesson::PlotKind;
+use zeta::ui::render;
+use zeta::ui::theme::Theme;
+
+use common::{colour, model, model_at, snapshot};
+
+const SIZES: [(u16, u16); 2] = [(80, 24), (120, 40)];
+
+#[test]
+fn every_step_of_every_lesson() {
+    let mut model = model();
+    let steps: Vec<(usize, String, usize)> = model
+        .lessons()
+        .iter()
+        .enumerate()
+        .map(|(i, l)| (i, l.id.clone(), l.steps.len()))
+        .collect();
+    for (lesson, id, count) in steps {
+        for step in 0..count {
+            model.open(lesson, step);
+            for (width, height) in SIZES {
+                let name = format!("{id}-{:02}-{width}x{height}", step + 1);
+                insta::assert_snapshot!(name, snapshot(&model, &colour(), width, height));
+            }
+        }
+    }
+}
+
+#[test]
+fn ascii_frames_are_pure_ascii() {
+    let theme = Theme::new(false, true);
+    let mut model = model();
+    for lesson in 0..model.lessons().len() {
+        for step in 0..model.lessons()[lesson].steps.len() {
+            model.open(lesson, step);
+            for (width, height) in SIZES {
+                let (buf, _) = render::frame(&model, &theme, width, height);
+                let text = render::text(&buf);
+                assert!(text.is_ascii(), "lesson {lesson} step {step}:\n{text}");
+            }
+        }
+    }
+    insta::assert_snapshot!(
+        "ascii-underdamped-02-80x24",
+        snapshot(&model_at("underdamped", 2), &theme, 80, 24)
+    );
+}
+
+#[test]
+fn no_colour_means_no_colour() {
+    let theme = Theme::new(false, false);
+    let (buf, _) = render::frame(&model_at("three-regimes", 1), &theme, 120, 40);
+    for cell in buf.content.iter() {
+        assert!(cell.fg == ratatui::style::Color::Reset && cell.bg == ratatui::style::Color::Reset);
+    }
+    // Regime and focus stay readable: in words and by the ▸ mark.
+    let text = render::text(&buf);
+    assert!(text.contains("underdamped") && text.contains("▸ Lesson"));
+}
+
+#[test]
+fn critical_damping_typed_as_an_expression_turns_every_readout() {
+    let mut model = model_at("underdamped", 1);
+    let mut texts = model.texts().clone();
+    texts.set("c", "2*sqrt(k*m)");
+    model.set_texts(texts).expect("a valid expression");
+    assert_eq!(model.params().c, 4.0);
+    let text = render::text(&render::frame(&model, &colour(), 120, 40).0);
+    assert!(text.contains("ζ = 1.000  critically damped"), "{text}");
+    assert!(text.contains("ωd   none (no oscillation)"), "{text}");
+    assert!(text.contains("λ1,2 -20.000 (double) 1/s"), "{text}");
+    // The lesson's formulas follow: ζ = c/(2·√(k·m)) now evaluates to 1.
+    assert!(
+        text.contains("  = 1.000\n") || text.contains("  = 1.000 "),
+        "{text}"
+    );
+    assert!(!text.contains("0.125"), "a stale ζ is left:\n{text}");
+    // The plot pane title and readouts agree with the lesson pane.
+    model.plot = PlotKind::Overlay;
+    let text = render::text(&render::frame(&model, &colour(), 120, 40).0);
+    assert!(text.contains("ζ=1 critical"), "{text}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn any_size_renders_within_its_bounds(width in 0u16..=300, height in 0u16..=100, lesson in 0usize..64, step in 0usize..16, ascii: bool) {
+        let mut model = model();
+        let lesson = lesson % model.lessons().len();
+        let step = step % model.lessons()[lesson].steps.len();
+        model.open(lesson, step);
+        let (buf, _) = render::frame(&model, &Theme::new(true, ascii), width, height);
+        let text = render::text(&buf);
+        prop_assert_eq!(text.lines().count(), height as usize);
+        for line in text.lines() {
+            prop_assert!(zeta::ui::wrap::width(line) <= width as usize, "{}×{}: {:?}", width, height, line);
+        }
+        if ascii {
+            prop_assert!(text.is_ascii());
+        }
+    }
+}
+
+#[test]
+fn tiny_sizes_render() {
+    let model = model();
+    for (width, height) in [(0, 0), (1, 1), (2, 2), (1, 30), (30, 1), (59, 17)] {
+        let (buf, _) = render::frame(&model, &colour(), width, height);
+        assert_eq!(render::text(&buf).lines().count(), height as usize);
+    }
+    let text = render::text(&render::frame(&model, &colour(), 50, 10).0);
+    assert!(
+        text.contains("zeta needs a terminal of at least 60×18"),
+        "{text}"
+    );
+}
