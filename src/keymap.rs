@@ -191,12 +191,52 @@ pub static BINDINGS: &[Binding] = &[
         action: Action::Editor(EditorAction::Delete),
     },
     Binding {
+        context: Context::Editing,
+        keys: &[ctrl('u')],
+        label: "Ctrl-U",
+        help: "clear the text",
+        footer: "clear",
+        action: Action::Editor(EditorAction::Clear),
+    },
+    Binding {
         context: Context::Help,
         keys: &[key(KeyCode::Esc), ch('?'), ch('q')],
         label: "Esc/?",
         help: "close the help",
         footer: "close help",
         action: Action::ToggleHelp,
+    },
+    Binding {
+        context: Context::Help,
+        keys: &[key(KeyCode::Up), ch('k')],
+        label: "↑↓",
+        help: "scroll the help",
+        footer: "scroll",
+        action: Action::Scroll(-1),
+    },
+    Binding {
+        context: Context::Help,
+        keys: &[key(KeyCode::Down), ch('j')],
+        label: "↓",
+        help: "",
+        footer: "",
+        action: Action::Scroll(1),
+    },
+    Binding {
+        context: Context::Help,
+        keys: &[key(KeyCode::PageUp)],
+        label: "PgUp",
+        help: "",
+        footer: "",
+        action: Action::Scroll(-10),
+    },
+    Binding {
+        context: Context::Help,
+        keys: &[key(KeyCode::PageDown), ch(' ')],
+        label: "PgDn",
+        help: "",
+        footer: "",
+        action: Action::Scroll(10),
     },
     Binding {
         context: Context::LessonList,
@@ -552,20 +592,63 @@ pub fn action_for_event(model: &Model, event: &Event) -> Option<Action> {
     }
 }
 
-/// The footer: the keys that work now, as `(keys, what they do)`.
-pub fn footer(model: &Model) -> Vec<(&'static str, &'static str)> {
-    let mut hints: Vec<(&str, &str)> = BINDINGS
-        .iter()
-        .filter(|b| !b.footer.is_empty() && b.context.applies(model))
-        .filter(|b| offered(model, &b.action))
-        .map(|b| (b.label, b.footer))
-        .collect();
-    let mut seen = Vec::new();
-    hints.retain(|(_, what)| {
-        let first = !seen.contains(what);
-        seen.push(*what);
-        first
-    });
+/// Footer words, most important first: when the footer is too narrow, the
+/// hints at the end of this list are left out first.
+const FOOTER_PRIORITY: &[&str] = &[
+    "quit",
+    "commit",
+    "cancel",
+    "close help",
+    "close",
+    "open",
+    "help",
+    "step",
+    "edit",
+    "choose",
+    "focus",
+    "plot",
+    "nudge",
+    "clear",
+    "answer",
+    "select",
+    "preset",
+    "move",
+    "hint",
+    "reset",
+    "scroll",
+    "lessons",
+];
+
+/// One hint of the footer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Hint {
+    /// The keys, as written in the footer: `n/p`.
+    pub keys: &'static str,
+    /// What they do: `step`.
+    pub what: &'static str,
+    /// 0 for the most important; see [`FOOTER_PRIORITY`].
+    pub priority: usize,
+}
+
+/// The footer: the keys that work now, in table order, each word once.
+pub fn footer(model: &Model) -> Vec<Hint> {
+    let mut hints: Vec<Hint> = Vec::new();
+    for binding in BINDINGS {
+        let shown = !binding.footer.is_empty()
+            && binding.context.applies(model)
+            && offered(model, &binding.action)
+            && !hints.iter().any(|h| h.what == binding.footer);
+        if shown {
+            hints.push(Hint {
+                keys: binding.label,
+                what: binding.footer,
+                priority: FOOTER_PRIORITY
+                    .iter()
+                    .position(|&w| w == binding.footer)
+                    .unwrap_or(FOOTER_PRIORITY.len()),
+            });
+        }
+    }
     hints
 }
 
@@ -579,16 +662,32 @@ fn offered(model: &Model, action: &Action) -> bool {
     }
 }
 
+/// The order of the help's sections: what a reader needs first.
+const HELP_ORDER: [Context; 8] = [
+    Context::Browse,
+    Context::Focused(Focus::Lesson),
+    Context::Focused(Focus::Params),
+    Context::Focused(Focus::Plot),
+    Context::Editing,
+    Context::LessonList,
+    Context::Help,
+    Context::Always,
+];
+
 /// Every binding with a description, grouped by context, for the help overlay.
 pub fn help() -> Vec<(Context, Vec<(&'static str, &'static str)>)> {
-    let mut groups: Vec<(Context, Vec<(&str, &str)>)> = Vec::new();
-    for binding in BINDINGS.iter().filter(|b| !b.help.is_empty()) {
-        match groups.iter_mut().find(|(c, _)| *c == binding.context) {
-            Some((_, rows)) => rows.push((binding.label, binding.help)),
-            None => groups.push((binding.context, vec![(binding.label, binding.help)])),
-        }
-    }
-    groups
+    HELP_ORDER
+        .iter()
+        .map(|&context| {
+            let rows = BINDINGS
+                .iter()
+                .filter(|b| b.context == context && !b.help.is_empty())
+                .map(|b| (b.label, b.help))
+                .collect();
+            (context, rows)
+        })
+        .filter(|(_, rows): &(Context, Vec<_>)| !rows.is_empty())
+        .collect()
 }
 
 /// Parses a key script such as `"jj<tab>c<enter>2*sqrt(k*m)<enter>"` into
@@ -644,4 +743,41 @@ fn named_key(name: &str) -> Result<KeyEvent, String> {
         other => return Err(format!("unknown key <{other}>")),
     };
     Ok(KeyEvent::new(code, modifiers))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_binding_is_in_the_help_order() {
+        for binding in BINDINGS {
+            assert!(HELP_ORDER.contains(&binding.context), "{}", binding.label);
+        }
+        for binding in BINDINGS.iter().filter(|b| !b.footer.is_empty()) {
+            assert!(
+                FOOTER_PRIORITY.contains(&binding.footer),
+                "{}",
+                binding.footer
+            );
+        }
+    }
+
+    #[test]
+    fn scripts_parse_into_keys() {
+        let keys = parse_script("a<enter><c-u><s-right><lt>").unwrap();
+        assert_eq!(keys[0].code, KeyCode::Char('a'));
+        assert_eq!(keys[1].code, KeyCode::Enter);
+        assert_eq!(
+            (keys[2].code, keys[2].modifiers),
+            (KeyCode::Char('u'), KeyModifiers::CONTROL)
+        );
+        assert_eq!(
+            (keys[3].code, keys[3].modifiers),
+            (KeyCode::Right, KeyModifiers::SHIFT)
+        );
+        assert_eq!(keys[4].code, KeyCode::Char('<'));
+        assert!(parse_script("<nope>").unwrap_err().contains("<nope>"));
+        assert!(parse_script("<enter").is_err());
+    }
 }

@@ -12,6 +12,8 @@ pub enum EditorAction {
     Right,
     Home,
     End,
+    /// Delete everything (Ctrl-U).
+    Clear,
 }
 
 /// The longest text the editor holds: as much as an expression may be.
@@ -60,6 +62,10 @@ impl LineEditor {
             EditorAction::Right => self.cursor = (self.cursor + 1).min(self.chars.len()),
             EditorAction::Home => self.cursor = 0,
             EditorAction::End => self.cursor = self.chars.len(),
+            EditorAction::Clear => {
+                self.chars.clear();
+                self.cursor = 0;
+            }
         }
     }
 
@@ -99,6 +105,7 @@ mod tests {
         assert_eq!(edit("0.5", &[Left, Backspace]), ("05".into(), 1));
         assert_eq!(edit("0.5", &[Home, Delete, End]), (".5".into(), 2));
         assert_eq!(edit("ζ·2", &[Left, Left, Backspace]), ("·2".into(), 0));
+        assert_eq!(edit("0.5", &[Clear, Insert('4')]), ("4".into(), 1));
     }
 
     #[test]

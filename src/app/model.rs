@@ -91,6 +91,12 @@ pub struct Model {
     pub scroll: usize,
     /// The most the lesson pane can scroll, as the view last measured it.
     pub scroll_limit: usize,
+    /// Keep the lesson pane scrolled to its end (where the exercise is),
+    /// as it grows: set by answering, hints and reveals; cleared by scrolling.
+    pub follow_end: bool,
+    /// Lines of the help scrolled off its top, and the most it can scroll.
+    pub help_scroll: usize,
+    pub help_scroll_limit: usize,
     pub mode: Mode,
     attempts: BTreeMap<String, Attempt>,
     solved: BTreeSet<String>,
@@ -117,6 +123,9 @@ impl Model {
             plot,
             scroll: 0,
             scroll_limit: 0,
+            follow_end: false,
+            help_scroll: 0,
+            help_scroll_limit: 0,
             mode: Mode::Browse,
             attempts: BTreeMap::new(),
             solved: BTreeSet::new(),
@@ -193,6 +202,7 @@ impl Model {
         self.step = step.min(self.lesson().steps.len() - 1);
         self.plot = self.step().plot;
         self.scroll = 0;
+        self.follow_end = false;
         self.feedback = None;
     }
 

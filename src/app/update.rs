@@ -48,6 +48,7 @@ pub fn update(model: &mut Model, action: Action) {
             model.plot = plots[wrap(index, by, plots.len())];
         }
         Action::ToggleHelp => {
+            model.help_scroll = 0;
             model.mode = match model.mode {
                 Mode::Help => Mode::Browse,
                 _ => Mode::Help,
@@ -59,13 +60,24 @@ pub fn update(model: &mut Model, action: Action) {
         },
         Action::Quit | Action::ForceQuit => model.quit = true,
         Action::SelectParam(by) => model.selected = wrap(model.selected, by, NAMES.len()),
+        Action::Scroll(by) if model.mode == Mode::Help => {
+            model.help_scroll = scrolled(model.help_scroll, by, model.help_scroll_limit);
+        }
         Action::Scroll(by) => {
-            let scrolled = (model.scroll as isize + by).max(0) as usize;
-            model.scroll = scrolled.min(model.scroll_limit);
+            model.follow_end = false;
+            model.scroll = scrolled(model.scroll, by, model.scroll_limit);
+        }
+        Action::ScrollLimit(limit) if model.mode == Mode::Help => {
+            model.help_scroll_limit = limit;
+            model.help_scroll = model.help_scroll.min(limit);
         }
         Action::ScrollLimit(limit) => {
             model.scroll_limit = limit;
-            model.scroll = model.scroll.min(limit);
+            model.scroll = if model.follow_end {
+                limit
+            } else {
+                model.scroll.min(limit)
+            };
         }
         Action::EditParam => {
             let text = model.texts().texts[model.selected].clone();
@@ -84,6 +96,7 @@ pub fn update(model: &mut Model, action: Action) {
         Action::Preset(index) => apply_preset(model, index),
         Action::StartAnswer => {
             if model.step().exercise.is_some() {
+                show_exercise(model);
                 let last = model
                     .feedback()
                     .map(|f| f.answer.clone())
@@ -94,6 +107,7 @@ pub fn update(model: &mut Model, action: Action) {
         Action::Hint => hint(model),
         Action::Reveal => {
             if model.step().exercise.is_some() {
+                show_exercise(model);
                 model.attempt_mut().reveal();
             }
         }
@@ -105,6 +119,17 @@ pub fn update(model: &mut Model, action: Action) {
         }
         Action::Commit => commit(model),
     }
+}
+
+/// `position + by`, kept within `0..=limit`.
+fn scrolled(position: usize, by: isize, limit: usize) -> usize {
+    (position as isize + by).clamp(0, limit as isize) as usize
+}
+
+/// Scrolls the lesson pane to its end, where the exercise is, and keeps it there.
+fn show_exercise(model: &mut Model) {
+    model.follow_end = true;
+    model.scroll = model.scroll_limit;
 }
 
 fn editing(target: EditTarget, text: &str) -> Mode {
@@ -240,6 +265,7 @@ fn hint(model: &mut Model) {
     let Some(exercise) = model.step().exercise.clone() else {
         return;
     };
+    show_exercise(model);
     if model.attempt_mut().next_hint(&exercise).is_none() {
         model.notice = Some(if exercise.hints.is_empty() {
             "this exercise has no hints".to_string()

@@ -53,28 +53,53 @@ pub fn header(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     Paragraph::new(line).render(area, buf);
 }
 
-/// The notice, if any, then `n/p step · Tab focus · … · q quit`, cut to fit.
+/// The notice, if any, then `n/p step · Tab focus · … · q quit`: the hints
+/// that fit, the least important left out first.
 pub fn footer(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let columns = area.width as usize;
+    let sep = theme.separator();
     let mut spans = Vec::new();
-    let mut used = 0;
+    let mut room = columns;
     if let Some(notice) = &model.notice {
         let notice = truncate(&theme.text(notice), columns, theme.ascii);
-        used += width(&notice) + 3;
+        room = room.saturating_sub(width(&notice) + width(sep));
         spans.push(Span::styled(notice, theme.style(Role::Value)));
-        spans.push(Span::styled(theme.separator(), theme.style(Role::Muted)));
+        spans.push(Span::styled(sep, theme.style(Role::Muted)));
     }
-    for (i, (keys, what)) in keymap::footer(model).iter().enumerate() {
-        let keys = theme.text(keys).into_owned();
-        let sep = if i == 0 { "" } else { theme.separator() };
-        let item = width(sep) + width(&keys) + 1 + width(what);
-        if used + item > columns {
+    let hints: Vec<(String, &str, usize)> = keymap::footer(model)
+        .iter()
+        .map(|h| (theme.text(h.keys).into_owned(), h.what, h.priority))
+        .collect();
+    let cost = |(keys, what, _): &(String, &str, usize)| width(keys) + 1 + width(what);
+    let mut kept: Vec<bool> = vec![true; hints.len()];
+    let total = |kept: &[bool]| -> usize {
+        let shown: Vec<usize> = hints
+            .iter()
+            .zip(kept)
+            .filter(|(_, k)| **k)
+            .map(|(h, _)| cost(h))
+            .collect();
+        shown.iter().sum::<usize>() + width(sep) * shown.len().saturating_sub(1)
+    };
+    let mut by_priority: Vec<usize> = (0..hints.len()).collect();
+    by_priority.sort_by_key(|&i| std::cmp::Reverse(hints[i].2));
+    for i in by_priority {
+        if total(&kept) <= room {
             break;
         }
-        used += item;
-        spans.push(Span::styled(sep, theme.style(Role::Muted)));
-        spans.push(Span::styled(keys, theme.style(Role::Key)));
-        spans.push(Span::styled(format!(" {what}"), theme.style(Role::Muted)));
+        kept[i] = false;
+    }
+    let mut first = true;
+    for (hint, _) in hints.iter().zip(&kept).filter(|(_, k)| **k) {
+        if !first {
+            spans.push(Span::styled(sep, theme.style(Role::Muted)));
+        }
+        first = false;
+        spans.push(Span::styled(hint.0.clone(), theme.style(Role::Key)));
+        spans.push(Span::styled(
+            format!(" {}", hint.1),
+            theme.style(Role::Muted),
+        ));
     }
     Paragraph::new(Line::from(spans)).render(area, buf);
 }

@@ -47,7 +47,7 @@ const BOTTOM_ROWS: u16 = 7;
 /// What the view measured while drawing, for the next update.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct ViewInfo {
-    /// How far the lesson pane can scroll.
+    /// How far the lesson pane (or the help, when it is open) can scroll.
     pub scroll_limit: usize,
 }
 
@@ -87,13 +87,13 @@ pub fn draw(
         Layout::vertical([Constraint::Min(0), Constraint::Length(BOTTOM_ROWS)]).areas(right);
 
     chrome::header(model, theme, header, buf);
-    let info = lesson_pane(model, theme, lesson, buf);
+    let mut info = lesson_pane(model, theme, lesson, buf);
     let cursor = params_panel::render(model, theme, params, buf);
     plot_pane::render(model, theme, plot, buf);
     readouts::render(model, theme, readouts, buf);
     chrome::footer(model, theme, footer, buf);
     match model.mode {
-        Mode::Help => overlay::help(theme, body, buf),
+        Mode::Help => info.scroll_limit = overlay::help(model.help_scroll, theme, body, buf),
         Mode::LessonList { selected } => overlay::lesson_list(model, selected, theme, body, buf),
         _ => {}
     }
@@ -109,7 +109,11 @@ fn lesson_pane(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) -> Vi
     let inner = block.inner(area);
     let lines = lesson_pane::lines(model, theme, inner.width as usize);
     let scroll_limit = lines.len().saturating_sub(inner.height as usize);
-    let scroll = model.scroll.min(scroll_limit);
+    let scroll = if model.follow_end {
+        scroll_limit
+    } else {
+        model.scroll.min(scroll_limit)
+    };
     let block = if scroll < scroll_limit {
         block.title_bottom(Line::styled(
             theme.text(" ↓ more ").into_owned(),

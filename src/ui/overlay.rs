@@ -36,7 +36,8 @@ fn boxed(theme: &Theme, title: &str, lines: Vec<Line<'static>>, area: Rect, buf:
     Paragraph::new(lines).render(inner, buf);
 }
 
-pub fn help(theme: &Theme, area: Rect, buf: &mut Buffer) {
+/// Draws the help scrolled by `scroll` lines; returns how far it can scroll.
+pub fn help(scroll: usize, theme: &Theme, area: Rect, buf: &mut Buffer) -> usize {
     let columns = area.width.saturating_sub(4) as usize;
     let mut lines = Vec::new();
     for (context, rows) in keymap::help() {
@@ -60,7 +61,17 @@ pub fn help(theme: &Theme, area: Rect, buf: &mut Buffer) {
             ]));
         }
     }
-    boxed(theme, "Keys", lines, area, buf);
+    let rows = area.height.saturating_sub(2) as usize;
+    let limit = lines.len().saturating_sub(rows);
+    let first = scroll.min(limit);
+    let title = if limit > 0 {
+        "Keys (↑↓ scroll)"
+    } else {
+        "Keys"
+    };
+    let shown: Vec<Line<'static>> = lines.into_iter().skip(first).take(rows).collect();
+    boxed(theme, title, shown, area, buf);
+    limit
 }
 
 pub fn lesson_list(model: &Model, selected: usize, theme: &Theme, area: Rect, buf: &mut Buffer) {

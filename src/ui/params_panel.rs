@@ -19,7 +19,13 @@ use super::wrap::{truncate, width};
 pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) -> Option<Position> {
     let focused =
         model.focus == Focus::Params && model.mode == Mode::Browse || editing_row(model).is_some();
-    let block = panel::block(theme, "Parameters", focused);
+    let mut block = panel::block(theme, "Parameters", focused);
+    if let Some(error) = entry_error(model) {
+        // In the bottom border, where it cannot be scrolled or cut off.
+        let room = area.width.saturating_sub(2) as usize;
+        let error = truncate(&theme.text(&format!(" ✗ {error} ")), room, theme.ascii);
+        block = block.title_bottom(Line::styled(error, theme.style(Role::Bad)));
+    }
     let inner = block.inner(area);
     block.render(area, buf);
     let columns = inner.width as usize;
@@ -64,18 +70,18 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opt
             Span::styled(unit, row_style.patch(theme.style(Role::Muted))),
         ]));
     }
-    if let Mode::Editing(editing) = &model.mode
-        && let Some(error) = &editing.error
-        && matches!(editing.target, EditTarget::Param(_))
-    {
-        let error = format!("✗ {}", theme.text(error));
-        lines.push(Line::styled(
-            truncate(&error, columns, theme.ascii),
-            theme.style(Role::Bad),
-        ));
-    }
     Paragraph::new(lines).render(inner, buf);
     cursor.filter(|p| inner.contains(*p))
+}
+
+/// Why the value being typed was refused, if it was.
+fn entry_error(model: &Model) -> Option<&str> {
+    match &model.mode {
+        Mode::Editing(editing) if matches!(editing.target, EditTarget::Param(_)) => {
+            editing.error.as_deref()
+        }
+        _ => None,
+    }
 }
 
 /// The row being edited, its text and the cursor (in characters).

@@ -1,0 +1,235 @@
+//! A student's journeys through the workbook: key scripts played through the
+//! real keymap into the real update and view at 80×24, as the terminal
+//! would show them (snapshots), with plain assertions on the Model.
+
+mod common;
+
+use zeta::app::model::Mode;
+use zeta::app::{Focus, Model};
+use zeta::lesson::PlotKind;
+
+use common::{model, model_at, play, snapshot};
+
+const W: u16 = 80;
+const H: u16 = 24;
+
+fn frame(model: &Model) -> String {
+    snapshot(model, &common::colour(), W, H)
+}
+
+#[test]
+fn typing_critical_damping_as_an_expression() {
+    let mut m = model_at("damping-ratio", 1);
+    let text = play(&mut m, "<tab><enter><c-u>2*sqrt(k*m)<enter>", W, H);
+    assert_eq!(m.params().c, 4.0);
+    assert_eq!(m.texts().get("c"), Some("2*sqrt(k*m)"));
+    assert!(text.contains("ζ = 1.000  critically damped"), "{text}");
+    assert!(!text.contains("ζ = 0.125"), "{text}");
+    insta::assert_snapshot!("critical-by-expression", frame(&m));
+}
+
+#[test]
+fn a_bad_entry_keeps_the_last_good_value_and_says_why() {
+    let mut m = model_at("damping-ratio", 1);
+    let text = play(&mut m, "<tab><enter><c-u>2*kk<enter>", W, H);
+    assert_eq!(m.params().c, 0.5, "the last good value stays");
+    assert!(
+        matches!(m.mode, Mode::Editing(_)),
+        "the text stays for fixing"
+    );
+    assert!(
+        text.contains("✗ c: unknown name 'kk' at column 2"),
+        "{text}"
+    );
+    assert!(text.contains("ζ = 0.125"), "{text}");
+    insta::assert_snapshot!("bad-entry", frame(&m));
+    // Esc gives up: back to browsing with the old value.
+    let text = play(&mut m, "<esc>", W, H);
+    assert_eq!(m.mode, Mode::Browse);
+    assert!(text.contains("▸ c   0.5") && !text.contains("kk"), "{text}");
+    // A physically impossible value is refused the same way.
+    play(&mut m, "<up><enter><c-u>-1<enter>", W, H);
+    assert_eq!(m.params().m, 0.1);
+    assert!(play(&mut m, "", W, H).contains("m must be greater than 0"));
+}
+
+#[test]
+fn an_exercise_answered_wrong_then_right() {
+    let mut m = model_at("underdamped", 2);
+    let text = play(&mut m, "a0.2<enter>", W, H);
+    assert!(!m.is_solved());
+    assert!(text.contains("✗ not yet: 0.2"), "{text}");
+    assert!(
+        !text.contains("expected:"),
+        "no answer before it is earned:\n{text}"
+    );
+    let text = play(&mut m, "tt", W, H);
+    assert_eq!(
+        m.attempt().hints(m.step().exercise.as_ref().unwrap()).len(),
+        2
+    );
+    assert!(text.contains("hint 1:"), "{text}");
+    play(&mut m, "a<c-u>0.5/4<enter>", W, H);
+    assert!(m.is_solved());
+    let text = play(&mut m, "", W, H);
+    assert!(text.contains("✓ right: 0.5/4"), "{text}");
+    insta::assert_snapshot!("exercise-right", frame(&m));
+    // Solved is remembered after moving away and back.
+    play(&mut m, "np", W, H);
+    assert!(m.is_solved());
+}
+
+#[test]
+fn revealing_shows_the_expected_value_with_its_unit() {
+    let mut m = model_at("critical-damping", 3);
+    play(&mut m, "R", W, H);
+    assert!(m.attempt().answer_shown() && !m.is_solved());
+    let mut text = String::new();
+    for _ in 0..m.scroll_limit + 1 {
+        text.push_str(&play(&mut m, "j", W, H));
+    }
+    assert!(text.contains("expected: "), "{text}");
+}
+
+#[test]
+fn the_help_overlay_lists_the_keys() {
+    let mut m = model();
+    let text = play(&mut m, "?", W, H);
+    assert_eq!(m.mode, Mode::Help);
+    assert!(text.contains("n/p") && text.contains("next or previous step"), "{text}");
+    insta::assert_snapshot!("help", frame(&m));
+    // The help scrolls to show the rest.
+    let text = play(&mut m, &"j".repeat(60), W, H);
+    assert!(m.help_scroll > 0 && m.help_scroll == m.help_scroll_limit);
+    assert!(text.contains("Ctrl-C") && text.contains("quit at once"), "{text}");
+    play(&mut m, "?", W, H);
+    assert_eq!(m.mode, Mode::Browse);
+}
+
+#[test]
+fn the_lesson_list_jumps_to_a_lesson() {
+    let mut m = model();
+    let text = play(&mut m, "L<down><down>", W, H);
+    assert!(text.contains("Lessons (* current)"), "{text}");
+    insta::assert_snapshot!("lesson-list", frame(&m));
+    play(&mut m, "<enter>", W, H);
+    assert_eq!((m.lesson_index(), m.step_index()), (2, 0));
+    assert_eq!(m.mode, Mode::Browse);
+}
+
+#[test]
+fn nudging_changes_the_value_by_one_and_ten_percent() {
+    let mut m = model_at("explorer", 1);
+    play(&mut m, "<tab><right>", W, H);
+    assert_eq!(m.params().c, 0.505);
+    play(&mut m, "<left>", W, H);
+    assert_eq!(m.params().c, 0.49995);
+    play(&mut m, "r<s-right>", W, H);
+    assert_eq!(m.params().c, 0.55);
+    play(&mut m, "<down><s-left>", W, H);
+    assert_eq!(m.params().k, 36.0);
+    // A zero value moves by a natural scale (1 % of c_cr for c).
+    play(&mut m, "r<up><enter><c-u>0<enter><right>", W, H);
+    assert_eq!(m.params().c, 0.04);
+}
+
+#[test]
+fn presets_switch_the_parameters() {
+    let mut m = model_at("three-regimes", 1);
+    let presets = m.step().presets.clone();
+    assert!(
+        presets.len() >= 3,
+        "the overlay step offers the tutorial's three c"
+    );
+    let text = play(&mut m, "2", W, H);
+    assert_eq!(
+        *m.params(),
+        presets[1].apply(&zeta::physics::Params::REFERENCE).unwrap()
+    );
+    assert!(text.contains("preset: "), "{text}");
+    play(&mut m, "9", W, H); // no ninth preset: nothing happens
+    assert_eq!(
+        *m.params(),
+        presets[1].apply(&zeta::physics::Params::REFERENCE).unwrap()
+    );
+}
+
+#[test]
+fn steps_lessons_focus_and_plots() {
+    let mut m = model();
+    play(&mut m, "nn", W, H);
+    assert_eq!(m.step_index(), 2);
+    play(&mut m, "p<left>", W, H);
+    assert_eq!(m.step_index(), 0);
+    // Past the last step: the next lesson's first.
+    let steps = m.lesson().steps.len();
+    play(&mut m, &"l".repeat(steps), W, H);
+    assert_eq!((m.lesson_index(), m.step_index()), (1, 0));
+    play(&mut m, "]][", W, H);
+    assert_eq!(m.lesson_index(), 2);
+    // Tab cycles focus; ←→ then act on the focused panel.
+    play(&mut m, "<tab><tab>", W, H);
+    assert_eq!(m.focus, Focus::Plot);
+    let before = m.plot;
+    play(&mut m, "<right>", W, H);
+    assert_ne!(m.plot, before);
+    play(&mut m, "<left>", W, H);
+    assert_eq!(m.plot, before);
+    play(&mut m, "<backtab><esc>", W, H);
+    assert_eq!(m.focus, Focus::Lesson);
+    // g cycles through all five plots and back.
+    let start = m.plot;
+    let mut seen = vec![start];
+    for _ in 0..5 {
+        play(&mut m, "g", W, H);
+        seen.push(m.plot);
+    }
+    assert_eq!(m.plot, start);
+    for kind in PlotKind::ALL {
+        assert!(seen.contains(&kind));
+    }
+}
+
+#[test]
+fn scrolling_stops_at_the_end_of_the_step() {
+    let mut m = model_at("underdamped", 3);
+    play(&mut m, &"j".repeat(200), W, H);
+    assert!(m.scroll_limit > 0);
+    assert_eq!(m.scroll, m.scroll_limit);
+    play(&mut m, "k", W, H);
+    assert_eq!(m.scroll, m.scroll_limit - 1);
+}
+
+#[test]
+fn q_quits_but_types_a_q_in_a_text_field() {
+    let mut m = model();
+    play(&mut m, "<tab><enter>q", W, H);
+    assert!(!m.quit);
+    let Mode::Editing(editing) = &m.mode else {
+        panic!("editing")
+    };
+    assert!(editing.editor.text().ends_with('q'));
+    play(&mut m, "<c-c>", W, H);
+    assert!(m.quit, "Ctrl-C always quits");
+    let mut m = model();
+    play(&mut m, "q", W, H);
+    assert!(m.quit);
+}
+
+#[test]
+fn the_footer_shows_the_keys_that_work_now() {
+    let mut m = model_at("three-regimes", 1);
+    let browse = play(&mut m, "", W, H);
+    let footer = browse.lines().last().unwrap().to_string();
+    assert!(
+        footer.contains("preset") && footer.contains("q quit"),
+        "{footer}"
+    );
+    let editing = play(&mut m, "<tab><enter>", W, H);
+    let footer = editing.lines().last().unwrap();
+    assert!(
+        footer.contains("Enter commit") && footer.contains("Esc cancel"),
+        "{footer}"
+    );
+    assert!(!footer.contains("quit"), "{footer}");
+}
