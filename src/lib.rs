@@ -13,4 +13,6 @@ pub mod inputs;
 pub mod keymap;
 pub mod lesson;
 pub mod physics;
+pub mod progress;
+pub mod tui;
 pub mod ui;

@@ -12,9 +12,12 @@ use super::model::{AnswerFeedback, EditTarget, Editing, Focus, Mode, Model, wrap
 /// nudged by 1 % reads 0.505, not 0.50500000000000001.
 const NUDGE_DIGITS: usize = 12;
 
-/// Applies one action.
+/// Applies one action. A student's action clears the last notice; the
+/// view's report of its scroll limit is not one, so the notice stays.
 pub fn update(model: &mut Model, action: Action) {
-    model.notice = None;
+    if !matches!(action, Action::ScrollLimit(_)) {
+        model.notice = None;
+    }
     match action {
         Action::NextStep => next_step(model),
         Action::PrevStep => prev_step(model),
@@ -272,5 +275,24 @@ fn hint(model: &mut Model) {
         } else {
             "no more hints".to_string()
         });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lesson::loader;
+
+    #[test]
+    fn a_notice_outlives_the_views_scroll_report_but_not_the_next_action() {
+        let lessons = loader::load_embedded().unwrap_or_default();
+        let Some(mut model) = Model::new(lessons) else {
+            panic!("the built-in lessons load");
+        };
+        model.notice = Some("saved".to_string());
+        update(&mut model, Action::ScrollLimit(4));
+        assert_eq!(model.notice.as_deref(), Some("saved"));
+        update(&mut model, Action::Scroll(1));
+        assert_eq!(model.notice, None);
     }
 }

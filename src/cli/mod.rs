@@ -1,5 +1,6 @@
-//! The headless command line: `zeta solve`, `response`, `plot`, … Each
-//! subcommand is one file; this one parses arguments and dispatches.
+//! The command line: bare `zeta` opens the workbook; `zeta solve`,
+//! `response`, `plot`, … are headless. Each subcommand is one file; this one
+//! parses arguments and dispatches.
 //!
 //! Every failure is one line on stderr and exit status 2 for bad input (1
 //! for anything else); nothing is written on stdout then.
@@ -11,6 +12,7 @@ pub mod plot;
 pub mod render;
 pub mod response;
 pub mod solve;
+pub mod workbook;
 
 use std::ffi::OsString;
 use std::io::{self, Write};
@@ -28,10 +30,12 @@ pub use error::CliError;
     name = "zeta",
     version,
     about = "A terminal workbook on the free vibration of a damped spring-mass system",
-    after_help = "PARAMS (for solve, response, plot): --m --c --k --x0 --v0, each a number or an\n\
+    after_help = "Without a command, zeta opens the workbook in the terminal, where you left off\n\
+                  (zeta --lesson ID: at that lesson; the keys are in docs/user-guide.md and behind ?).\n\n\
+                  PARAMS (for solve, response, plot): --m --c --k --x0 --v0, each a number or an\n\
                   expression that may use the others, e.g. --c \"2*sqrt(k*m)\".\n\
                   Defaults: m = 0.1 kg, c = 0.5 N·s/m, k = 40 N/m, x0 = 0.1 m, v0 = 10 m/s.\n\n\
-                  Examples:\n  zeta solve --c 4\n  zeta response --t-end 2 --samples 5\n  zeta plot --c 8"
+                  Examples:\n  zeta\n  zeta --lesson underdamped --ascii\n  zeta solve --c 4\n  zeta response --t-end 2 --samples 5\n  zeta plot --c 8"
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -39,6 +43,12 @@ pub struct Cli {
     /// Read the lessons of this folder (*.toml) instead of the built-in ones
     #[arg(long, global = true, value_name = "DIR")]
     pub lessons: Option<std::path::PathBuf>,
+    /// Open the workbook at this lesson, step 1 (see `zeta lessons`)
+    #[arg(long, value_name = "ID")]
+    pub lesson: Option<String>,
+    /// Draw the workbook with ASCII only: no Braille, no box drawing
+    #[arg(long)]
+    pub ascii: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -63,17 +73,30 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Ok(cli) => cli,
         Err(error) => return clap_error(error),
     };
+    let Some(command) = &cli.command else {
+        let args = workbook::WorkbookArgs {
+            lesson: cli.lesson.as_deref(),
+            ascii: cli.ascii,
+            lessons_dir: cli.lessons.as_deref(),
+        };
+        return workbook::run(args).unwrap_or_else(|error| error.report());
+    };
+    if cli.lesson.is_some() || cli.ascii {
+        let option = if cli.ascii { "ascii" } else { "lesson" };
+        return CliError::option(
+            option,
+            "opens the workbook: give it without a command (zeta render takes its own)",
+        )
+        .report();
+    }
     let stdout = io::stdout();
-    let result = match &cli.command {
-        None => print(usage()),
-        Some(Command::Solve(args)) => solve::run(args).and_then(print),
-        Some(Command::Response(args)) => response::run(args, &mut stdout.lock()),
-        Some(Command::Plot(args)) => plot::run(args).and_then(print),
-        Some(Command::Render(args)) => render::run(args, cli.lessons.as_deref()).and_then(print),
-        Some(Command::Lessons(args)) => lessons::list(args, cli.lessons.as_deref()).and_then(print),
-        Some(Command::CheckLessons(args)) => {
-            lessons::check(args, cli.lessons.as_deref()).and_then(print)
-        }
+    let result = match command {
+        Command::Solve(args) => solve::run(args).and_then(print),
+        Command::Response(args) => response::run(args, &mut stdout.lock()),
+        Command::Plot(args) => plot::run(args).and_then(print),
+        Command::Render(args) => render::run(args, cli.lessons.as_deref()).and_then(print),
+        Command::Lessons(args) => lessons::list(args, cli.lessons.as_deref()).and_then(print),
+        Command::CheckLessons(args) => lessons::check(args, cli.lessons.as_deref()).and_then(print),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -95,20 +118,6 @@ fn clap_error(error: clap::Error) -> ExitCode {
             CliError::input(first.trim_start_matches("error: ")).report()
         }
     }
-}
-
-/// The short usage printed by a bare `zeta`.
-fn usage() -> String {
-    "zeta: a terminal workbook on the free vibration of a damped spring-mass system\n\n\
-     usage: zeta <COMMAND> [OPTIONS]\n\n\
-     commands:\n  \
-       solve      derived quantities, regime, roots, closed form and figures\n  \
-       response   the response x, v, a sampled at N times (CSV or JSON)\n  \
-       plot       a chart of x(t) in the terminal\n  \
-       lessons    the lessons: id, number of steps, title\n  \
-       check-lessons  validate lesson files\n\n\
-     Run `zeta <COMMAND> --help` for the options of each, or `zeta --help`.\n"
-        .to_string()
 }
 
 /// Writes `text` to stdout; a closed pipe is not an error.

@@ -8,9 +8,9 @@ use clap::Args;
 
 use super::CliError;
 use super::params::ParamArgs;
+use super::workbook;
 use crate::app::Model;
 use crate::inputs::ParamTexts;
-use crate::lesson::loader;
 use crate::ui::render;
 use crate::ui::theme::Theme;
 
@@ -59,24 +59,8 @@ pub fn run(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<String, CliE
 
 /// The model at the requested lesson, step and parameters.
 pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, CliError> {
-    let lessons = loader::load_from(lessons_dir).map_err(|problems| {
-        let first = problems.first().map_or_else(String::new, ToString::to_string);
-        CliError::input(format!(
-            "the lessons have {} problem(s), the first: {first} (zeta check-lessons lists them all)",
-            problems.len()
-        ))
-    })?;
-    let Some(index) = lessons.iter().position(|l| l.id == args.lesson) else {
-        let ids: Vec<&str> = lessons.iter().map(|l| l.id.as_str()).collect();
-        return Err(CliError::option(
-            "lesson",
-            format!(
-                "no lesson '{}'; the lessons are: {}",
-                args.lesson,
-                ids.join(", ")
-            ),
-        ));
-    };
+    let lessons = workbook::load_lessons(lessons_dir)?;
+    let index = workbook::lesson_index(&lessons, &args.lesson)?;
     let steps = lessons[index].steps.len();
     if args.step < 1 || args.step as usize > steps {
         return Err(CliError::option(

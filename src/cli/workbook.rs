@@ -1,0 +1,79 @@
+//! Bare `zeta`: the workbook in the terminal, where the student left off or
+//! at `--lesson ID`; and the lesson loading it shares with `zeta render`.
+
+use std::io::{self, Write};
+use std::path::Path;
+use std::process::ExitCode;
+
+use super::CliError;
+use crate::app::Model;
+use crate::lesson::{Lesson, loader};
+use crate::progress::{Autosave, Place, Store};
+use crate::tui;
+use crate::ui::theme::Theme;
+
+/// What bare `zeta` was asked for.
+#[derive(Debug, Clone, Copy)]
+pub struct WorkbookArgs<'a> {
+    /// `--lesson ID`: open this lesson at step 1.
+    pub lesson: Option<&'a str>,
+    /// `--ascii`.
+    pub ascii: bool,
+    /// `--lessons DIR`.
+    pub lessons_dir: Option<&'a Path>,
+}
+
+/// Opens the workbook; returns when the student quits or the terminal goes.
+pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
+    let lessons = load_lessons(args.lessons_dir)?;
+    let index = args
+        .lesson
+        .map(|id| lesson_index(&lessons, id))
+        .transpose()?;
+    if !tui::has_terminal() {
+        return Err(CliError::input(
+            "the workbook needs a terminal (stdin and stdout must be a TTY); for headless use see zeta --help",
+        ));
+    }
+    let mut model = Model::new(lessons).ok_or_else(|| CliError::input("there are no lessons"))?;
+    let place = match index {
+        Some(index) => {
+            model.open(index, 0);
+            Place::Keep
+        }
+        None => Place::Resume,
+    };
+    let store = Store::locate(args.lessons_dir);
+    let mut autosave = Autosave::start(&mut model, store, place);
+    let theme = Theme::from_env(args.ascii);
+    match tui::run(&mut model, &theme, |model| autosave.after_update(model)) {
+        Ok(exit) => Ok(ExitCode::from(exit.status())),
+        Err(error) => {
+            // The terminal may be gone with stdout; stderr may be too.
+            let _ = writeln!(io::stderr(), "zeta: the terminal failed: {error}");
+            Ok(ExitCode::from(super::error::FAILURE))
+        }
+    }
+}
+
+/// The lessons of `dir`, or the built-in ones; problems are bad input.
+pub fn load_lessons(dir: Option<&Path>) -> Result<Vec<Lesson>, CliError> {
+    loader::load_from(dir).map_err(|problems| {
+        let first = problems.first().map_or_else(String::new, ToString::to_string);
+        CliError::input(format!(
+            "the lessons have {} problem(s), the first: {first} (zeta check-lessons lists them all)",
+            problems.len()
+        ))
+    })
+}
+
+/// The index of lesson `id`; an unknown id names `--lesson` and lists the ids.
+pub fn lesson_index(lessons: &[Lesson], id: &str) -> Result<usize, CliError> {
+    lessons.iter().position(|l| l.id == id).ok_or_else(|| {
+        let ids: Vec<&str> = lessons.iter().map(|l| l.id.as_str()).collect();
+        CliError::option(
+            "lesson",
+            format!("no lesson '{id}'; the lessons are: {}", ids.join(", ")),
+        )
+    })
+}

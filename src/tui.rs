@@ -1,0 +1,328 @@
+//! The terminal UI: the only event loop. Draw, read an event, map it to an
+//! [`Action`] with the keymap, [`update`], draw again.
+//!
+//! The terminal is put in raw mode on the alternate screen, with mouse
+//! capture (the wheel scrolls the lesson) and bracketed paste (a paste goes
+//! into the editor whole). It is restored on every way out: quit, error,
+//! SIGTERM, SIGHUP, SIGINT, SIGQUIT and panic. When the terminal goes away
+//! (hang-up, end of input, a failed write) the loop ends at once.
+//!
+//! Events are read on a thread of their own and arrive over a channel,
+//! together with the signals: the loop sleeps in the channel and wakes
+//! for an event, a signal, or every [`TICK`] to check that the terminal is
+//! still there (crossterm's reader does not report a hung-up terminal: it
+//! retries the read), so it never spins and never outlives its terminal.
+
+use std::io::{self, IsTerminal, Write};
+use std::sync::Once;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
+use std::thread;
+use std::time::Duration;
+
+use ratatui::Terminal;
+use ratatui::backend::CrosstermBackend;
+use ratatui::crossterm::event::{
+    self, DisableBracketedPaste, DisableMouseCapture, EnableBracketedPaste, EnableMouseCapture,
+    Event,
+};
+use ratatui::crossterm::terminal::{
+    EnterAlternateScreen, LeaveAlternateScreen, disable_raw_mode, enable_raw_mode,
+};
+use ratatui::crossterm::{cursor, execute};
+
+use crate::app::{Action, Model, update};
+use crate::keymap;
+use crate::ui::{self, theme::Theme};
+
+/// How often the loop wakes without input to check that the terminal is
+/// still there.
+pub const TICK: Duration = Duration::from_millis(250);
+
+/// Why the loop ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Exit {
+    /// The student quit (`q`, Ctrl-C).
+    Quit,
+    /// A signal asked zeta to stop (its number).
+    Signal(i32),
+    /// The terminal went away: hang-up or end of input.
+    HungUp,
+}
+
+impl Exit {
+    /// The exit status: 0 for a quit, 128 + the signal's number for a
+    /// signal (as a shell reports a process the signal ended), 129 (as for
+    /// SIGHUP) for a terminal that went away.
+    pub fn status(self) -> u8 {
+        match self {
+            Exit::Quit => 0,
+            Exit::Signal(number) => 128u8.saturating_add(u8::try_from(number).unwrap_or(0)),
+            Exit::HungUp => 129,
+        }
+    }
+}
+
+/// Whether stdin and stdout are both terminals, as the workbook needs.
+pub fn has_terminal() -> bool {
+    io::stdin().is_terminal() && io::stdout().is_terminal()
+}
+
+/// Runs the workbook on the terminal until the student quits or the
+/// terminal goes away. `after_update` runs after every update (the caller
+/// saves progress there); it may set `model.notice`.
+///
+/// Call only when [`has_terminal`] holds. An error means the terminal could
+/// not be set up or written to; it is restored before this returns.
+pub fn run(
+    model: &mut Model,
+    theme: &Theme,
+    mut after_update: impl FnMut(&mut Model),
+) -> io::Result<Exit> {
+    let (sender, inputs) = mpsc::channel();
+    let _signals = signals::forward(sender.clone())?;
+    // Declared before the session, so dropped after it has restored the
+    // terminal: ratatui's Terminal shows the cursor when dropped.
+    let mut terminal = Terminal::new(CrosstermBackend::new(FrameWriter::default()))?;
+    let _session = Session::enter()?;
+    spawn_event_reader(sender);
+    draw(&mut terminal, model, theme)?;
+    event_loop(&mut terminal, model, theme, &inputs, &mut after_update)
+}
+
+type Screen = Terminal<CrosstermBackend<FrameWriter>>;
+
+/// Stdout for the frames: a frame is collected and written in one go when
+/// ratatui flushes. Once the terminal is restored, whatever ratatui still
+/// writes is dropped: ratatui's Terminal shows the cursor when dropped and,
+/// if that fails, prints to stderr, which may be the same dead terminal.
+#[derive(Default)]
+struct FrameWriter {
+    frame: Vec<u8>,
+}
+
+impl Write for FrameWriter {
+    fn write(&mut self, bytes: &[u8]) -> io::Result<usize> {
+        if ACTIVE.load(Ordering::SeqCst) {
+            self.frame.extend_from_slice(bytes);
+        }
+        Ok(bytes.len())
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        let frame = std::mem::take(&mut self.frame);
+        if !ACTIVE.load(Ordering::SeqCst) {
+            return Ok(());
+        }
+        let mut stdout = io::stdout().lock();
+        stdout.write_all(&frame)?;
+        stdout.flush()
+    }
+}
+
+fn event_loop(
+    terminal: &mut Screen,
+    model: &mut Model,
+    theme: &Theme,
+    inputs: &Receiver<Input>,
+    after_update: &mut impl FnMut(&mut Model),
+) -> io::Result<Exit> {
+    while !model.quit {
+        let event = match inputs.recv_timeout(TICK) {
+            Ok(Input::Event(event)) => event,
+            Ok(Input::Signal(number)) => return Ok(Exit::Signal(number)),
+            Ok(Input::ReadFailed) | Err(RecvTimeoutError::Disconnected) => {
+                return Ok(Exit::HungUp);
+            }
+            Err(RecvTimeoutError::Timeout) if stdin_hung_up() => return Ok(Exit::HungUp),
+            Err(RecvTimeoutError::Timeout) => continue,
+        };
+        let action = keymap::action_for_event(model, &event);
+        let changed = action.is_some();
+        if let Some(action) = action {
+            update(model, action);
+            after_update(model);
+        }
+        if changed || matches!(event, Event::Resize(..)) {
+            draw(terminal, model, theme)?;
+        }
+    }
+    Ok(Exit::Quit)
+}
+
+/// Draws a frame, then tells the model how far the lesson can scroll.
+fn draw(terminal: &mut Screen, model: &mut Model, theme: &Theme) -> io::Result<()> {
+    let mut info = ui::ViewInfo::default();
+    terminal.draw(|frame| info = ui::view(model, theme, frame))?;
+    update(model, Action::ScrollLimit(info.scroll_limit));
+    Ok(())
+}
+
+/// What the loop wakes for.
+enum Input {
+    Event(Event),
+    /// Reading the terminal failed: it is gone.
+    ReadFailed,
+    Signal(i32),
+}
+
+/// Reads terminal events on a thread of its own, forever; the thread ends
+/// when a read fails or the loop has gone (and with the process).
+fn spawn_event_reader(sender: Sender<Input>) {
+    thread::spawn(move || {
+        loop {
+            let input = match event::read() {
+                Ok(event) => Input::Event(event),
+                Err(_) => Input::ReadFailed,
+            };
+            let failed = matches!(input, Input::ReadFailed);
+            if sender.send(input).is_err() || failed {
+                return;
+            }
+        }
+    });
+}
+
+/// Whether the terminal on stdin has hung up.
+#[cfg(unix)]
+fn stdin_hung_up() -> bool {
+    use rustix::event::{PollFd, PollFlags, Timespec, poll};
+    let stdin = rustix::stdio::stdin();
+    let mut fds = [PollFd::from_borrowed_fd(stdin, PollFlags::IN)];
+    let now = Timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    poll(&mut fds, Some(&now)).is_ok() && fds[0].revents().contains(PollFlags::HUP)
+}
+
+#[cfg(not(unix))]
+fn stdin_hung_up() -> bool {
+    false
+}
+
+/// Whether the terminal is in the workbook's modes, so that restoring
+/// happens once whichever way out comes first.
+static ACTIVE: AtomicBool = AtomicBool::new(false);
+
+/// The terminal in the workbook's modes; dropping it restores the terminal.
+struct Session;
+
+impl Session {
+    fn enter() -> io::Result<Session> {
+        install_panic_hook();
+        enable_raw_mode()?;
+        ACTIVE.store(true, Ordering::SeqCst);
+        let session = Session;
+        execute!(
+            io::stdout(),
+            EnterAlternateScreen,
+            EnableMouseCapture,
+            EnableBracketedPaste
+        )?;
+        Ok(session)
+    }
+}
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        restore();
+    }
+}
+
+/// Leaves the workbook's modes, if the terminal is in them: paste and
+/// mouse off, back to the main screen, cursor shown, raw mode off. Errors
+/// are ignored: the terminal may be gone.
+pub fn restore() {
+    if ACTIVE.swap(false, Ordering::SeqCst) {
+        let _ = execute!(
+            io::stdout(),
+            DisableBracketedPaste,
+            DisableMouseCapture,
+            LeaveAlternateScreen,
+            cursor::Show
+        );
+        let _ = io::stdout().flush();
+        let _ = disable_raw_mode();
+    }
+}
+
+/// Restores the terminal before any panic message is printed (there should
+/// be none: a panic is a bug).
+fn install_panic_hook() {
+    static HOOK: Once = Once::new();
+    HOOK.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            restore();
+            previous(info);
+        }));
+    });
+}
+
+#[cfg(unix)]
+mod signals {
+    //! The signals that end the workbook, forwarded into the loop's channel.
+
+    use std::io;
+    use std::sync::mpsc::Sender;
+    use std::thread;
+
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+    use signal_hook::iterator::{Handle, Signals};
+
+    use super::Input;
+
+    /// Stops forwarding (and handling) when dropped.
+    pub struct Forwarding(Handle);
+
+    impl Drop for Forwarding {
+        fn drop(&mut self) {
+            self.0.close();
+        }
+    }
+
+    /// Forwards SIGTERM, SIGHUP, SIGINT and SIGQUIT to `sender`.
+    pub fn forward(sender: Sender<Input>) -> io::Result<Forwarding> {
+        let mut signals = Signals::new([SIGTERM, SIGHUP, SIGINT, SIGQUIT])?;
+        let handle = signals.handle();
+        thread::spawn(move || {
+            for number in signals.forever() {
+                if sender.send(Input::Signal(number)).is_err() {
+                    return;
+                }
+            }
+        });
+        Ok(Forwarding(handle))
+    }
+}
+
+#[cfg(not(unix))]
+mod signals {
+    //! No POSIX signals here: Ctrl-C is a key in raw mode.
+
+    use std::io;
+    use std::sync::mpsc::Sender;
+
+    use super::Input;
+
+    pub struct Forwarding;
+
+    pub fn forward(_sender: Sender<Input>) -> io::Result<Forwarding> {
+        Ok(Forwarding)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exit_statuses_follow_the_shell_convention() {
+        assert_eq!(Exit::Quit.status(), 0);
+        assert_eq!(Exit::Signal(15).status(), 143);
+        assert_eq!(Exit::Signal(1).status(), 129);
+        assert_eq!(Exit::HungUp.status(), 129);
+        assert_eq!(Exit::Signal(-3).status(), 128);
+    }
+}

@@ -1,0 +1,382 @@
+//! End to end: the real `zeta` binary in a pseudo-terminal the test creates
+//! (no real TTY is needed), its output fed into a vt100 screen by a reader
+//! thread. Waiting is by polling the screen for a text under a generous
+//! deadline; no assertion depends on timing.
+
+#![cfg(unix)]
+
+use std::io::{Read, Write};
+use std::num::NonZeroU16;
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, Receiver};
+use std::sync::{Arc, Mutex};
+use std::thread;
+use std::time::{Duration, Instant};
+
+use portable_pty::{Child, CommandBuilder, MasterPty, PtySize, native_pty_system};
+use zeta::progress::{Progress, Store};
+
+const BIN: &str = env!("CARGO_BIN_EXE_zeta");
+const ROWS: u16 = 30;
+const COLS: u16 = 100;
+/// How long anything may take before the test gives up (a loaded CI
+/// machine is slow; a working zeta answers in milliseconds).
+const DEADLINE: Duration = Duration::from_secs(20);
+/// How often waits look again.
+const POLL: Duration = Duration::from_millis(10);
+
+/// A program running in a pseudo-terminal, and the screen it drew.
+struct Pty {
+    child: Box<dyn Child + Send + Sync>,
+    master: Option<Box<dyn MasterPty + Send>>,
+    writer: Option<Box<dyn Write + Send>>,
+    screen: Arc<Mutex<vt100::Parser>>,
+    /// Asks the reader to stop at its next read.
+    stop: Arc<AtomicBool>,
+    /// Says the reader has seen the end of the output (and dropped its end).
+    reader_done: Receiver<()>,
+}
+
+impl Pty {
+    /// Starts `program args` at 100×30 with the state directory `state`.
+    fn spawn(program: &str, args: &[&str], state: &Path) -> Pty {
+        let pair = native_pty_system()
+            .openpty(PtySize {
+                rows: ROWS,
+                cols: COLS,
+                pixel_width: 0,
+                pixel_height: 0,
+            })
+            .expect("a pseudo-terminal opens");
+        let mut command = CommandBuilder::new(program);
+        command.args(args);
+        command.env("TERM", "xterm-256color");
+        command.env("ZETA_STATE_DIR", state);
+        command.env_remove("NO_COLOR");
+        let child = pair.slave.spawn_command(command).expect("zeta starts");
+        drop(pair.slave);
+        let reader = pair.master.try_clone_reader().expect("a reader");
+        let writer = pair.master.take_writer().expect("a writer");
+        let screen = Arc::new(Mutex::new(vt100::Parser::new(
+            NonZeroU16::new(ROWS).expect("rows"),
+            NonZeroU16::new(COLS).expect("columns"),
+            0,
+        )));
+        let stop = Arc::new(AtomicBool::new(false));
+        let (done, reader_done) = mpsc::channel();
+        {
+            let screen = Arc::clone(&screen);
+            let stop = Arc::clone(&stop);
+            thread::spawn(move || feed(reader, &screen, &stop, &done));
+        }
+        Pty {
+            child,
+            master: Some(pair.master),
+            writer: Some(writer),
+            screen,
+            stop,
+            reader_done,
+        }
+    }
+
+    fn zeta(args: &[&str], state: &Path) -> Pty {
+        Pty::spawn(BIN, args, state)
+    }
+
+    fn contents(&self) -> String {
+        self.screen.lock().expect("screen").screen().contents()
+    }
+
+    /// Waits until the screen shows `text`; fails with the screen if it never does.
+    fn wait_for(&self, text: &str) {
+        let start = Instant::now();
+        while !self.contents().contains(text) {
+            assert!(
+                start.elapsed() < DEADLINE,
+                "the screen never showed {text:?}; it shows:\n{}",
+                self.contents()
+            );
+            thread::sleep(POLL);
+        }
+    }
+
+    fn send(&mut self, keys: &str) {
+        let writer = self.writer.as_mut().expect("the terminal is open");
+        writer.write_all(keys.as_bytes()).expect("keys are sent");
+        writer.flush().expect("keys are flushed");
+    }
+
+    fn pid(&self) -> u32 {
+        self.child.process_id().expect("a process id")
+    }
+
+    /// Waits for the program to exit; its exit code.
+    fn exit_code(&mut self) -> u32 {
+        let start = Instant::now();
+        loop {
+            if let Some(status) = self.child.try_wait().expect("the child can be waited for") {
+                return status.exit_code();
+            }
+            assert!(
+                start.elapsed() < DEADLINE,
+                "zeta did not exit; the screen shows:\n{}",
+                self.contents()
+            );
+            thread::sleep(POLL);
+        }
+    }
+
+    /// Waits until the reader has seen all of the program's output.
+    fn drain(&self) {
+        self.reader_done
+            .recv_timeout(DEADLINE)
+            .expect("the output ends when zeta exits");
+    }
+
+    /// Closes the terminal from the test's side: the reader stops at the
+    /// next output (`poke` makes some), and the master is dropped.
+    fn close(&mut self, poke: &str) {
+        self.stop.store(true, Ordering::SeqCst);
+        self.send(poke);
+        self.drain();
+        self.writer = None;
+        self.master = None;
+    }
+
+    fn assert_restored(&self) {
+        let parser = self.screen.lock().expect("screen");
+        let screen = parser.screen();
+        assert!(!screen.alternate_screen(), "still on the alternate screen");
+        assert!(!screen.hide_cursor(), "the cursor is still hidden");
+        assert!(!screen.bracketed_paste(), "bracketed paste is still on");
+        assert_eq!(
+            screen.mouse_protocol_mode(),
+            vt100::MouseProtocolMode::None,
+            "the mouse is still captured"
+        );
+    }
+}
+
+impl Drop for Pty {
+    fn drop(&mut self) {
+        if let Ok(None) = self.child.try_wait() {
+            let _ = self.child.kill();
+        }
+    }
+}
+
+/// Reads the terminal's output into the screen until it ends (or `stop`
+/// is set and a read returns), then says so.
+fn feed(
+    mut reader: Box<dyn Read + Send>,
+    screen: &Mutex<vt100::Parser>,
+    stop: &AtomicBool,
+    done: &mpsc::Sender<()>,
+) {
+    let mut buf = [0u8; 8192];
+    loop {
+        match reader.read(&mut buf) {
+            Ok(0) | Err(_) => break,
+            Ok(n) => screen.lock().expect("screen").process(&buf[..n]),
+        }
+        if stop.load(Ordering::SeqCst) {
+            break;
+        }
+    }
+    drop(reader);
+    let _ = done.send(());
+}
+
+fn kill(signal: &str, pid: u32) {
+    let status = Command::new("kill")
+        .args([signal, &pid.to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(status.success(), "kill {signal} {pid} failed");
+}
+
+const ENTER: &str = "\r";
+const TAB: &str = "\t";
+const CTRL_U: &str = "\x15";
+const CTRL_C: &str = "\x03";
+
+#[test]
+fn a_student_makes_c_critical_quits_and_resumes_at_the_same_step() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = Pty::zeta(&[], state.path());
+    zeta.wait_for("step 1 of");
+    zeta.send("n");
+    zeta.wait_for("step 2 of");
+    zeta.send(TAB);
+    zeta.wait_for("▸ c");
+    zeta.send(ENTER);
+    zeta.wait_for("commit");
+    zeta.send(CTRL_U);
+    zeta.send("2*sqrt(k*m)");
+    zeta.wait_for("2*sqrt(k*m)");
+    zeta.send(ENTER);
+    zeta.wait_for("ζ = 1.000");
+    zeta.wait_for("critically damped");
+    zeta.send("q");
+    assert_eq!(zeta.exit_code(), 0);
+    zeta.drain();
+    zeta.assert_restored();
+
+    let saved = Store::at(state.path().join("progress.json"))
+        .load()
+        .expect("the progress file reads")
+        .expect("the progress file exists");
+    assert_eq!(saved.step, 2, "{saved:?}");
+    let first_lesson = saved.lesson.clone();
+
+    let mut again = Pty::zeta(&[], state.path());
+    again.wait_for("step 2 of");
+    again.send(CTRL_C);
+    assert_eq!(again.exit_code(), 0);
+    again.drain();
+    again.assert_restored();
+    let resaved = Store::at(state.path().join("progress.json")).load();
+    assert_eq!(
+        resaved.ok().flatten().map(|p: Progress| (p.lesson, p.step)),
+        Some((first_lesson, 2))
+    );
+}
+
+#[test]
+fn a_lesson_asked_for_opens_at_its_first_step() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = Pty::zeta(&["--lesson", "underdamped", "--ascii"], state.path());
+    zeta.wait_for("Underdamped motion");
+    zeta.wait_for("step 1 of 7");
+    let contents = zeta.contents();
+    assert!(
+        !contents.contains('│') && !contents.contains('■'),
+        "--ascii draws no box drawing:\n{contents}"
+    );
+    zeta.send("q");
+    assert_eq!(zeta.exit_code(), 0);
+}
+
+#[test]
+fn sigterm_ends_zeta_at_once_and_restores_the_terminal() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = Pty::zeta(&[], state.path());
+    zeta.wait_for("step 1 of");
+    kill("-TERM", zeta.pid());
+    assert_eq!(zeta.exit_code(), 128 + 15);
+    zeta.drain();
+    zeta.assert_restored();
+}
+
+#[test]
+fn sighup_ends_zeta_at_once() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = Pty::zeta(&[], state.path());
+    zeta.wait_for("step 1 of");
+    kill("-HUP", zeta.pid());
+    assert_eq!(zeta.exit_code(), 128 + 1);
+    zeta.drain();
+    zeta.assert_restored();
+}
+
+/// The terminal closes under zeta without a SIGHUP reaching it: a shell
+/// that ignores SIGHUP is the session leader, so the kernel's hang-up
+/// signal goes to the shell only. zeta must notice the dead terminal by
+/// itself and exit; the shell records its status.
+#[test]
+fn a_closed_terminal_ends_zeta_even_without_sighup() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let status_file = state.path().join("status");
+    let script = "trap '' HUP; \"$0\"; echo $? > \"$1\"";
+    let mut shell = Pty::spawn(
+        "sh",
+        &["-c", script, BIN, &status_file.to_string_lossy()],
+        state.path(),
+    );
+    shell.wait_for("step 1 of");
+    shell.close("g");
+    assert_eq!(shell.exit_code(), 0, "the shell ends once zeta has");
+    let status = std::fs::read_to_string(&status_file).expect("the shell wrote zeta's status");
+    assert_eq!(status.trim(), "129");
+}
+
+#[test]
+fn with_stdout_not_a_terminal_nothing_is_written_to_it() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let out = state.path().join("stdout");
+    let status_file = state.path().join("status");
+    let script = "\"$0\" > \"$1\"; echo $? > \"$2\"";
+    let mut shell = Pty::spawn(
+        "sh",
+        &[
+            "-c",
+            script,
+            BIN,
+            &out.to_string_lossy(),
+            &status_file.to_string_lossy(),
+        ],
+        state.path(),
+    );
+    assert_eq!(shell.exit_code(), 0);
+    shell.drain();
+    let status = std::fs::read_to_string(&status_file).expect("the status");
+    assert_eq!(status.trim(), "2");
+    assert_eq!(std::fs::read(&out).expect("the stdout file"), b"");
+    assert!(shell.contents().contains("the workbook needs a terminal"));
+}
+
+#[test]
+fn with_stdin_not_a_terminal_zeta_exits_2_and_writes_nothing_to_stdout() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let output = Command::new(BIN)
+        .env("ZETA_STATE_DIR", state.path())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .output()
+        .expect("zeta runs");
+    assert_eq!(output.status.code(), Some(2));
+    assert_eq!(output.stdout, b"");
+    assert_eq!(
+        String::from_utf8_lossy(&output.stderr),
+        "zeta: the workbook needs a terminal (stdin and stdout must be a TTY); for headless use see zeta --help\n"
+    );
+    assert!(
+        std::fs::read_dir(state.path())
+            .expect("the state dir")
+            .next()
+            .is_none(),
+        "no progress is written"
+    );
+}
+
+#[test]
+fn an_unknown_lesson_names_the_option_and_lists_the_lessons() {
+    let output = Command::new(BIN)
+        .args(["--lesson", "nope"])
+        .stdin(Stdio::null())
+        .output()
+        .expect("zeta runs");
+    assert_eq!(output.status.code(), Some(2));
+    assert_eq!(output.stdout, b"");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.starts_with("zeta: --lesson: no lesson 'nope'; the lessons are: viscous-damping, "),
+        "{stderr}"
+    );
+    assert!(stderr.contains("underdamped"), "{stderr}");
+}
+
+#[test]
+fn workbook_options_with_a_command_are_refused() {
+    let output = Command::new(BIN)
+        .args(["--lesson", "roots", "solve"])
+        .output()
+        .expect("zeta runs");
+    assert_eq!(output.status.code(), Some(2));
+    assert_eq!(output.stdout, b"");
+    assert!(String::from_utf8_lossy(&output.stderr).starts_with("zeta: --lesson: "));
+}
