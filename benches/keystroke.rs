@@ -5,7 +5,7 @@
 
 use std::hint::black_box;
 
-use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
@@ -42,25 +42,31 @@ fn key(code: KeyCode) -> Event {
     Event::Key(KeyEvent::new(code, KeyModifiers::NONE))
 }
 
-/// `+` then `-` (c up 1 %, then down 1 %, so the model does not drift),
-/// each mapped, applied and drawn at 120×40: the time per keystroke is
-/// half of each iteration.
+/// One keystroke, `+` (c up 1 %), mapped by the keymap, applied by update
+/// and drawn at 120×40. The model before the key is a fresh copy of one of
+/// two (c = 0.5 and c = 0.6, taken in turn, copied outside the timing), so
+/// every frame differs from the one before, as after a real keystroke.
 fn keystroke(criterion: &mut Criterion) {
     let theme = Theme::new(true, false);
-    let mut model = model();
+    let starts = [with_c(model(), "0.5"), with_c(model(), "0.6")];
     let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("a test terminal");
-    draw(&mut terminal, &mut model, &theme);
-    let keys = [key(KeyCode::Char('+')), key(KeyCode::Char('-'))];
-    criterion.bench_function("keystroke/nudge c and draw 120x40 (two keys)", |bencher| {
-        bencher.iter(|| {
-            for event in &keys {
-                if let Some(action) = action_for_event(&model, event) {
-                    update(&mut model, action);
+    let nudge = key(KeyCode::Char('+'));
+    let mut turn = 0;
+    criterion.bench_function("keystroke/nudge c and draw 120x40", |bencher| {
+        bencher.iter_batched_ref(
+            || {
+                turn += 1;
+                starts[turn % 2].clone()
+            },
+            |model| {
+                if let Some(action) = action_for_event(model, &nudge) {
+                    update(model, action);
                 }
-                draw(&mut terminal, &mut model, &theme);
-            }
-            black_box(terminal.backend().buffer().area)
-        })
+                draw(&mut terminal, model, &theme);
+                black_box(terminal.backend().buffer().area)
+            },
+            BatchSize::SmallInput,
+        )
     });
 }
 
@@ -88,6 +94,14 @@ fn frame(criterion: &mut Criterion) {
         );
     }
     group.finish();
+}
+
+/// `model` with c set to `text`.
+fn with_c(mut model: Model, text: &str) -> Model {
+    let mut texts = model.texts().clone();
+    texts.texts[1] = text.to_string();
+    model.set_texts(texts).expect("c is valid");
+    model
 }
 
 criterion_group!(benches, keystroke, frame);

@@ -204,6 +204,11 @@ const CTRL_C: &str = "\x03";
 
 #[test]
 fn a_student_makes_c_critical_quits_and_resumes_at_the_same_step() {
+    // The journey relies on c being selected when the workbook opens.
+    let lessons = zeta::lesson::loader::load_embedded().expect("the lessons load");
+    let fresh = zeta::app::Model::new(lessons).expect("there are lessons");
+    assert_eq!((fresh.selected, fresh.selected_name()), (1, "c"));
+
     let state = tempfile::tempdir().expect("a temporary directory");
     let mut zeta = Pty::zeta(&[], state.path());
     zeta.wait_for("step 1 of");
