@@ -6,6 +6,7 @@
 pub mod analysis;
 pub mod closed_form;
 pub mod derived;
+pub mod examples;
 pub mod figures;
 pub mod ode;
 pub mod oscillator;
