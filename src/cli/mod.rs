@@ -11,6 +11,7 @@ pub mod params;
 pub mod plot;
 pub mod render;
 pub mod response;
+pub mod simulate;
 pub mod solve;
 pub mod workbook;
 
@@ -59,6 +60,8 @@ pub enum Command {
     Response(response::ResponseArgs),
     /// A chart of x(t) in the terminal
     Plot(plot::PlotArgs),
+    /// A worked example simulated (spring-pendulum, bicycle-suspension), as CSV or JSON
+    Simulate(simulate::SimulateArgs),
     /// One frame of the workbook as plain text
     Render(render::RenderArgs),
     /// The lessons: id, number of steps, title
@@ -94,6 +97,7 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::Solve(args) => solve::run(args).and_then(print),
         Command::Response(args) => response::run(args, &mut stdout.lock()),
         Command::Plot(args) => plot::run(args).and_then(print),
+        Command::Simulate(args) => simulate::run(args, &mut stdout.lock()),
         Command::Render(args) => render::run(args, cli.lessons.as_deref()).and_then(print),
         Command::Lessons(args) => lessons::list(args, cli.lessons.as_deref()).and_then(print),
         Command::CheckLessons(args) => lessons::check(args, cli.lessons.as_deref()).and_then(print),
