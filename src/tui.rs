@@ -46,7 +46,8 @@ pub enum Exit {
     Quit,
     /// A signal asked zeta to stop (its number).
     Signal(i32),
-    /// The terminal went away: hang-up or end of input.
+    /// The terminal went away: hang-up, end of input, or a frame that
+    /// could not be written.
     HungUp,
 }
 
@@ -73,7 +74,7 @@ pub fn has_terminal() -> bool {
 /// saves progress there); it may set `model.notice`.
 ///
 /// Call only when [`has_terminal`] holds. An error means the terminal could
-/// not be set up or written to; it is restored before this returns.
+/// not be set up; it is restored before this returns.
 pub fn run(
     model: &mut Model,
     theme: &Theme,
@@ -85,9 +86,17 @@ pub fn run(
     // terminal: ratatui's Terminal shows the cursor when dropped.
     let mut terminal = Terminal::new(CrosstermBackend::new(FrameWriter::default()))?;
     let _session = Session::enter()?;
+    // Opens crossterm's event source (it registers for SIGWINCH) before the
+    // first frame, so that a resize right after it is not lost.
+    event::poll(Duration::ZERO)?;
     spawn_event_reader(sender);
-    draw(&mut terminal, model, theme)?;
-    event_loop(&mut terminal, model, theme, &inputs, &mut after_update)
+    Ok(event_loop(
+        &mut terminal,
+        model,
+        theme,
+        &inputs,
+        &mut after_update,
+    ))
 }
 
 type Screen = Terminal<CrosstermBackend<FrameWriter>>;
@@ -120,21 +129,24 @@ impl Write for FrameWriter {
     }
 }
 
+/// Draws, then reads, maps, updates and draws until the student quits or
+/// the terminal goes; a frame that cannot be written means the latter.
 fn event_loop(
     terminal: &mut Screen,
     model: &mut Model,
     theme: &Theme,
     inputs: &Receiver<Input>,
     after_update: &mut impl FnMut(&mut Model),
-) -> io::Result<Exit> {
+) -> Exit {
+    if draw(terminal, model, theme).is_err() {
+        return Exit::HungUp;
+    }
     while !model.quit {
         let event = match inputs.recv_timeout(TICK) {
             Ok(Input::Event(event)) => event,
-            Ok(Input::Signal(number)) => return Ok(Exit::Signal(number)),
-            Ok(Input::ReadFailed) | Err(RecvTimeoutError::Disconnected) => {
-                return Ok(Exit::HungUp);
-            }
-            Err(RecvTimeoutError::Timeout) if stdin_hung_up() => return Ok(Exit::HungUp),
+            Ok(Input::Signal(number)) => return Exit::Signal(number),
+            Ok(Input::ReadFailed) | Err(RecvTimeoutError::Disconnected) => return Exit::HungUp,
+            Err(RecvTimeoutError::Timeout) if stdin_hung_up() => return Exit::HungUp,
             Err(RecvTimeoutError::Timeout) => continue,
         };
         let action = keymap::action_for_event(model, &event);
@@ -143,11 +155,12 @@ fn event_loop(
             update(model, action);
             after_update(model);
         }
-        if changed || matches!(event, Event::Resize(..)) {
-            draw(terminal, model, theme)?;
+        let redraw = changed || matches!(event, Event::Resize(..));
+        if redraw && draw(terminal, model, theme).is_err() {
+            return Exit::HungUp;
         }
     }
-    Ok(Exit::Quit)
+    Exit::Quit
 }
 
 /// Draws a frame, then tells the model how far the lesson can scroll.

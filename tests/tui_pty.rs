@@ -91,15 +91,49 @@ impl Pty {
 
     /// Waits until the screen shows `text`; fails with the screen if it never does.
     fn wait_for(&self, text: &str) {
+        self.wait_until(&format!("{text:?}"), |pty| pty.contents().contains(text));
+    }
+
+    /// Waits until `done` holds; fails with the screen if it never does.
+    fn wait_until(&self, what: &str, done: impl Fn(&Pty) -> bool) {
         let start = Instant::now();
-        while !self.contents().contains(text) {
+        while !done(self) {
             assert!(
                 start.elapsed() < DEADLINE,
-                "the screen never showed {text:?}; it shows:\n{}",
+                "the screen never showed {what}; it shows:\n{}",
                 self.contents()
             );
             thread::sleep(POLL);
         }
+    }
+
+    /// The columns the header fills (it ends at the right edge).
+    fn header_width(&self) -> usize {
+        let parser = self.screen.lock().expect("screen");
+        let (_, columns) = parser.screen().size();
+        let header = parser
+            .screen()
+            .rows(0, columns.get())
+            .next()
+            .unwrap_or_default();
+        header.trim_end().chars().count()
+    }
+
+    /// Resizes the terminal (zeta gets SIGWINCH) and the screen with it.
+    fn resize(&self, cols: u16, rows: u16) {
+        let size = PtySize {
+            rows,
+            cols,
+            pixel_width: 0,
+            pixel_height: 0,
+        };
+        let master = self.master.as_ref().expect("the terminal is open");
+        let mut parser = self.screen.lock().expect("screen");
+        parser.set_size(
+            NonZeroU16::new(rows).expect("rows"),
+            NonZeroU16::new(cols).expect("columns"),
+        );
+        master.resize(size).expect("the terminal resizes");
     }
 
     fn send(&mut self, keys: &str) {
@@ -250,7 +284,7 @@ fn a_student_makes_c_critical_quits_and_resumes_at_the_same_step() {
 }
 
 #[test]
-fn a_lesson_asked_for_opens_at_its_first_step() {
+fn a_lesson_asked_for_opens_at_its_first_step_and_takes_a_paste() {
     let state = tempfile::tempdir().expect("a temporary directory");
     let mut zeta = Pty::zeta(&["--lesson", "underdamped", "--ascii"], state.path());
     zeta.wait_for("Underdamped motion");
@@ -260,6 +294,32 @@ fn a_lesson_asked_for_opens_at_its_first_step() {
         !contents.contains('│') && !contents.contains('■'),
         "--ascii draws no box drawing:\n{contents}"
     );
+    zeta.send(TAB);
+    zeta.send(ENTER);
+    zeta.wait_for("commit");
+    zeta.send(CTRL_U);
+    // A bracketed paste, line break included, arrives as one text.
+    zeta.send("\x1b[200~2*sqrt(\nk*m)\x1b[201~");
+    zeta.wait_for("2*sqrt(k*m)");
+    zeta.send(ENTER);
+    zeta.wait_for("critically damped");
+    // Ctrl-C quits even while a value is being typed.
+    zeta.send(ENTER);
+    zeta.wait_for("commit");
+    zeta.send(CTRL_C);
+    assert_eq!(zeta.exit_code(), 0);
+    zeta.drain();
+    zeta.assert_restored();
+}
+
+#[test]
+fn a_resized_terminal_gets_a_frame_of_its_new_size() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = Pty::zeta(&[], state.path());
+    zeta.wait_for("step 1 of");
+    assert_eq!(zeta.header_width(), COLS as usize);
+    zeta.resize(120, 40);
+    zeta.wait_until("a header 120 columns wide", |pty| pty.header_width() == 120);
     zeta.send("q");
     assert_eq!(zeta.exit_code(), 0);
 }

@@ -49,8 +49,8 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
     match tui::run(&mut model, &theme, |model| autosave.after_update(model)) {
         Ok(exit) => Ok(ExitCode::from(exit.status())),
         Err(error) => {
-            // The terminal may be gone with stdout; stderr may be too.
-            let _ = writeln!(io::stderr(), "zeta: the terminal failed: {error}");
+            // stderr may be the terminal that failed: a failed write is not news.
+            let _ = writeln!(io::stderr(), "zeta: cannot set up the terminal: {error}");
             Ok(ExitCode::from(super::error::FAILURE))
         }
     }
