@@ -137,6 +137,7 @@ fn nudging_changes_the_value_by_one_and_ten_percent() {
 fn presets_switch_the_parameters() {
     let mut m = model_at("three-regimes", 1);
     let presets = m.step().presets.clone();
+    let reference = zeta::lesson::Setting::theory(&zeta::physics::Params::REFERENCE).unwrap();
     assert!(
         presets.len() >= 3,
         "the overlay step offers the tutorial's three c"
@@ -144,13 +145,19 @@ fn presets_switch_the_parameters() {
     let text = play(&mut m, "2", W, H);
     assert_eq!(
         *m.params(),
-        presets[1].apply(&zeta::physics::Params::REFERENCE).unwrap()
+        *presets[1]
+            .apply(&m.lesson().inputs, &reference)
+            .unwrap()
+            .params()
     );
     assert!(text.contains("preset: "), "{text}");
     play(&mut m, "9", W, H); // no ninth preset: nothing happens
     assert_eq!(
         *m.params(),
-        presets[1].apply(&zeta::physics::Params::REFERENCE).unwrap()
+        *presets[1]
+            .apply(&m.lesson().inputs, &reference)
+            .unwrap()
+            .params()
     );
 }
 

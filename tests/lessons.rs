@@ -1,12 +1,14 @@
-//! The lesson engine end to end: the shipped lessons, the documented example
-//! and tables, broken fixtures and their `file:line:column` messages.
+//! The lesson engine end to end: the shipped lessons, the documented
+//! examples (a theory lesson and a model with goals) and tables, broken
+//! fixtures and their `file:line:column` messages.
 
 use std::path::Path;
 
 use zeta::expr::Expr;
+use zeta::format;
 use zeta::lesson::pretty::{self, Style};
-use zeta::lesson::scope::{FUNCTIONS, NameInfo, VARIABLES};
-use zeta::lesson::{Lesson, PhysicsScope, Problem, Source, loader};
+use zeta::lesson::scope::{Binding, EQUIVALENT, FUNCTIONS, NameInfo, VARIABLES};
+use zeta::lesson::{GoalError, Lesson, ModelKind, PhysicsScope, PlotKind, Problem, Source, loader};
 use zeta::physics::Params;
 
 const DOC: &str = include_str!("../docs/lesson-format.md");
@@ -29,32 +31,40 @@ fn shipped_lessons_load_and_validate_without_problems() {
     }
 }
 
-/// The one ```toml block of the format documentation.
-fn documented_example() -> Source {
-    let start = DOC.find("```toml\n").expect("the doc has a ```toml block") + "```toml\n".len();
-    let end = start + DOC[start..].find("```").expect("the block is closed");
-    assert!(
-        !DOC[end + 3..].contains("```toml"),
-        "only one ```toml block"
-    );
-    Source {
-        name: "docs/lesson-format.md".to_string(),
-        text: DOC[start..end].to_string(),
-    }
+/// The ```toml blocks of the format documentation, in order.
+fn documented_examples() -> Vec<Source> {
+    DOC.split("```toml\n")
+        .skip(1)
+        .map(|block| Source {
+            name: "docs/lesson-format.md".to_string(),
+            text: block[..block.find("```").expect("the block is closed")].to_string(),
+        })
+        .collect()
+}
+
+/// The lesson of the `index`th ```toml block of the documentation.
+fn documented_lesson(index: usize) -> Lesson {
+    let sources = documented_examples();
+    assert_eq!(sources.len(), 2, "a theory lesson and an example lesson");
+    let mut lessons = loader::load(&sources[index..=index])
+        .unwrap_or_else(|problems| panic!("{}", listed(&problems)));
+    lessons.remove(0)
+}
+
+/// Whether `a` and `b` agree to `relative`.
+fn close(a: f64, b: f64, relative: f64) -> bool {
+    (a - b).abs() <= relative * b.abs()
 }
 
 #[test]
 fn documented_example_loads_and_renders_as_documented() {
-    let lessons = loader::load(&[documented_example()])
-        .unwrap_or_else(|problems| panic!("{}", listed(&problems)));
-    let lesson = &lessons[0];
+    let lesson = documented_lesson(0);
     assert_eq!(
         (lesson.id.as_str(), lesson.steps.len()),
         ("damped-frequency", 2)
     );
-    let physics = PhysicsScope::new(&lesson.params).unwrap();
     let step = &lesson.steps[0];
-    let rendered = step.render(&physics);
+    let rendered = step.render(&lesson.start);
     for formula in &rendered {
         let value = formula.value.as_ref().unwrap();
         let substituted = formula.substituted.as_ref().unwrap();
@@ -67,13 +77,212 @@ fn documented_example_loads_and_renders_as_documented() {
     }
     assert_eq!(rendered[0].value, Ok("19.843 rad/s".to_string()));
     assert_eq!(rendered[1].value, Ok("−2.500 ± j19.843 1/s".to_string()));
-    assert!(step.run_checks(&physics).iter().all(|check| check.passed));
+    assert!(
+        step.run_checks(&lesson.start)
+            .iter()
+            .all(|check| check.passed)
+    );
+    assert_eq!(lesson.plots(), PlotKind::ALL);
 
-    let critical = step.presets[1].apply(&lesson.params).unwrap();
-    let physics = PhysicsScope::new(&critical).unwrap();
+    let critical = step.presets[1]
+        .apply(&lesson.inputs, &lesson.start)
+        .unwrap();
     let undefined = "ωd is undefined: the motion does not oscillate (ζ ≥ 1)";
-    assert_eq!(step.render(&physics)[0].value, Err(undefined.to_string()));
+    assert_eq!(step.render(&critical)[0].value, Err(undefined.to_string()));
     assert!(DOC.contains(undefined));
+}
+
+#[test]
+fn a_theory_lesson_edits_m_c_k_x0_v0_with_their_units() {
+    let lesson = documented_lesson(0);
+    let shown: Vec<(&str, &str, &str)> = lesson
+        .inputs
+        .parameters()
+        .iter()
+        .map(|p| (p.name.as_str(), p.unit.as_str(), p.start.as_str()))
+        .collect();
+    assert_eq!(
+        shown,
+        [
+            ("m", "kg", "0.1"),
+            ("c", "N·s/m", "0.5"),
+            ("k", "N/m", "40"),
+            ("x0", "m", "0.1"),
+            ("v0", "m/s", "10")
+        ]
+    );
+    assert_eq!(*lesson.start.params(), Params::REFERENCE);
+    assert_eq!(lesson.start.binding("m_eq"), None);
+    assert!(lesson.inputs.goals().is_empty() && lesson.inputs.kind().is_none());
+}
+
+#[test]
+fn the_pendulum_maps_to_its_equivalent_system_and_solves_its_goal() {
+    let lesson = documented_lesson(1);
+    let start = &lesson.start;
+    let names: Vec<&str> = lesson
+        .inputs
+        .parameters()
+        .iter()
+        .map(|p| p.name.as_str())
+        .collect();
+    assert_eq!(names, ["m", "l", "k", "g", "c", "theta0", "theta_dot0"]);
+    assert_eq!(lesson.inputs.kind(), Some(ModelKind::SpringPendulum));
+    let equivalent = start.params();
+    assert_eq!((equivalent.m, equivalent.c), (0.5, 10.0 * 0.0625));
+    assert!(close(equivalent.k, 20.0 * 0.0625 + 2.0 * 9.81 * 0.5, 1e-15));
+    assert_eq!((equivalent.x0, equivalent.v0), (0.175, 0.0));
+    // ωn = √(k_eq/m_eq); the tutorial's 4.703190407, and mpmath's digits.
+    let omega_n = start.physics().derived().omega_n;
+    assert!(close(omega_n, 4.703190407, 1e-9), "{omega_n}");
+    assert!(close(omega_n, 4.703_190_406_521_939, 1e-14), "{omega_n}");
+    let c_cr_damper = lesson.steps[0]
+        .scope(start)
+        .evaluate_str("c_cr_damper")
+        .unwrap();
+    assert!(close(c_cr_damper, 75.25104651, 1e-9), "{c_cr_damper}");
+
+    // The goal: the tutorial's 21.0820942 (it prints 21.08209418 from
+    // 10-digit arithmetic), and the root mpmath finds at 40 digits.
+    let goal = &start.goals()[0];
+    assert_eq!(
+        (
+            goal.name.as_str(),
+            goal.unit.as_str(),
+            goal.description.as_str()
+        ),
+        (
+            "c_design",
+            "N·s/m",
+            "c for an envelope of 0.0035 rad at t = 3 s"
+        )
+    );
+    let c_design = goal.value.clone().unwrap();
+    assert!(close(c_design, 21.0820942, 1e-9), "{c_design}");
+    assert!(close(c_design, 21.082_094_196_067_315, 1e-11), "{c_design}");
+    assert_eq!(start.binding("c_design"), Some(Binding::Value(c_design)));
+    // The numbers the documentation quotes are the ones shown.
+    for formula in lesson.steps[0].render(start) {
+        let value = formula.value.unwrap();
+        assert!(DOC.contains(&value), "the doc does not show {value}");
+    }
+    assert!(DOC.contains(&format::quantity(c_design, &goal.unit)));
+    assert_eq!(
+        lesson.plots(),
+        [PlotKind::ALL.as_slice(), &PlotKind::MODEL].concat()
+    );
+}
+
+#[test]
+fn example_lesson_names_resolve_model_first_then_equivalent_physics_goals() {
+    let lesson = documented_lesson(1);
+    let scope = lesson.steps[1].scope(&lesson.start);
+    let value = |name: &str| scope.evaluate_str(name).unwrap();
+    // The model's own m, c, k shadow the equivalent system's.
+    assert_eq!((value("m"), value("c"), value("k")), (2.0, 10.0, 20.0));
+    assert_eq!((value("m_eq"), value("c_eq")), (0.5, 0.625));
+    // x0 is no model parameter here: it is the equivalent system's.
+    assert_eq!((value("x0"), value("x0_eq")), (0.175, 0.175));
+    // c_cr and ζ are the equivalent system's.
+    let omega_n = value("omega_n");
+    assert!(close(value("c_cr"), 2.0 * 0.5 * omega_n, 1e-15));
+    assert!(close(value("zeta"), 0.625 / value("c_cr"), 1e-15));
+    assert!(close(value("env(0)"), value("A"), 1e-15));
+    assert_eq!(
+        value("c_design"),
+        lesson.start.goals()[0].value.clone().unwrap()
+    );
+}
+
+#[test]
+fn the_pendulums_target_and_time_plot_follow_the_preset_of_the_design() {
+    let lesson = documented_lesson(1);
+    let step = &lesson.steps[1];
+    let before = &step.targets(&lesson.start)[0];
+    assert!(!before.met());
+    assert!(DOC.contains(&before.summary()), "{}", before.summary());
+    let design = step.presets[0]
+        .apply(&lesson.inputs, &lesson.start)
+        .unwrap();
+    assert_eq!(
+        design.value("c"),
+        lesson.start.goals()[0].value.clone().ok()
+    );
+    let after = &step.targets(&design)[0];
+    assert!(after.met(), "{}", after.summary());
+    assert!(DOC.contains(&after.summary()), "{}", after.summary());
+    let plot = step.time_plot(&design);
+    assert_eq!(
+        (plot.band, plot.at, plot.span),
+        (Some(0.0035), Some(3.0), Some(4.0))
+    );
+    assert_eq!(
+        design.texts()[4],
+        zeta::inputs::number_text(design.value("c").unwrap())
+    );
+}
+
+#[test]
+fn a_goal_without_a_sign_change_says_so_and_its_name_is_undefined() {
+    let lesson = documented_lesson(1);
+    let mut texts = lesson.inputs.start_texts();
+    texts[5] = "0.001".to_string(); // θ0: the envelope is below 0.0035 for every c
+    let setting = lesson.inputs.resolve(&texts).unwrap();
+    let Err(GoalError::NoSignChange(message)) = &setting.goals()[0].value else {
+        panic!("{:?}", setting.goals()[0].value);
+    };
+    assert!(
+        message.starts_with("no c between 1 and 70 N·s/m makes env(3) = 0.0035: lhs − rhs is −"),
+        "{message}"
+    );
+    assert!(message.ends_with("at c = 70, the same sign"), "{message}");
+    let shown = &lesson.steps[1].render(&setting);
+    assert!(shown.iter().all(|f| f.value.is_ok()));
+    let scope = lesson.steps[1].scope(&setting);
+    assert_eq!(
+        scope.evaluate_str("c_design").unwrap_err().message(),
+        format!("c_design is undefined: {message}")
+    );
+}
+
+#[test]
+fn an_example_lessons_errors_name_the_parameter_or_the_equivalent_quantity() {
+    let lesson = documented_lesson(1);
+    let with = |index: usize, text: &str| {
+        let mut texts = lesson.inputs.start_texts();
+        texts[index] = text.to_string();
+        lesson.inputs.resolve(&texts).unwrap_err()
+    };
+    let unknown = with(1, "2*ll");
+    assert_eq!(unknown.name(), "l");
+    assert_eq!(unknown.to_string(), "l: unknown name 'll' at column 2");
+    let no_mass = with(0, "0");
+    assert_eq!(no_mass.name(), "m_eq");
+    assert_eq!(
+        no_mass.to_string(),
+        "m_eq = m*l^2 must be greater than 0, got 0"
+    );
+    assert_eq!(with(2, "-1000").name(), "k_eq");
+    let wrong = lesson.inputs.resolve(&[]).unwrap_err();
+    assert_eq!(wrong.to_string(), "expected 7 parameter texts, got 0");
+}
+
+#[test]
+fn the_bicycle_suspension_needs_c1_of_100_sqrt_30_not_to_oscillate() {
+    let lessons = load_fixtures("good").unwrap();
+    let bicycle = &lessons[2];
+    assert_eq!(bicycle.inputs.kind(), Some(ModelKind::BicycleSuspension));
+    let c1_min = bicycle.start.goals()[0].value.clone().unwrap();
+    assert!(close(c1_min, 547.7225575, 1e-9), "{c1_min}");
+    assert!(close(c1_min, 100.0 * 30f64.sqrt(), 1e-12), "{c1_min}");
+    assert!(DOC.contains(&format::quantity(c1_min, "N·s/m")));
+    let step = &bicycle.steps[0];
+    assert!(!step.targets(&bicycle.start)[0].met());
+    let just_enough = step.presets[0]
+        .apply(&bicycle.inputs, &bicycle.start)
+        .unwrap();
+    assert!(step.targets(&just_enough)[0].met());
+    assert_eq!(just_enough.physics().regime().name(), "critically damped");
 }
 
 /// The markdown table the documentation must show for `names`.
@@ -91,7 +300,7 @@ fn table(names: &[NameInfo]) -> String {
 
 #[test]
 fn documented_names_are_the_names_of_the_scope() {
-    for names in [VARIABLES, FUNCTIONS] {
+    for names in [VARIABLES, FUNCTIONS, EQUIVALENT] {
         let expected = table(names);
         assert!(
             DOC.contains(&expected),
@@ -121,7 +330,7 @@ fn documented_rendering_rules_hold() {
         .take_while(|l| l.starts_with('|'));
     let physics = PhysicsScope::new(&Params::REFERENCE).unwrap();
     let values = |name: &str| match physics.binding(name) {
-        Some(zeta::lesson::scope::Binding::Value(value)) => Some(value),
+        Some(Binding::Value(value)) => Some(value),
         _ => None,
     };
     let mut checked = 0;
@@ -150,19 +359,19 @@ fn documented_rendering_rules_hold() {
 fn good_fixtures_load_sorted_by_order_then_id() {
     let lessons = load_fixtures("good").unwrap_or_else(|problems| panic!("{}", listed(&problems)));
     let ids: Vec<&str> = lessons.iter().map(|l| l.id.as_str()).collect();
-    assert_eq!(ids, ["first", "second"]);
+    assert_eq!(ids, ["first", "second", "bicycle"]);
 }
 
 #[test]
 fn an_expression_for_c_makes_the_system_critically_damped() {
     let lessons = load_fixtures("good").unwrap();
     let lesson = &lessons[1];
-    assert_eq!(lesson.params.c, 4.0);
-    let physics = PhysicsScope::new(&lesson.params).unwrap();
-    let zeta = &lesson.steps[0].render(&physics)[0];
+    assert_eq!(lesson.start.params().c, 4.0);
+    assert_eq!(lesson.inputs.parameters()[1].start, "2*sqrt(k*m)");
+    let zeta = &lesson.steps[0].render(&lesson.start)[0];
     assert_eq!(zeta.symbolic, "ζ = c/c_cr");
     assert_eq!(zeta.value, Ok("1.000".to_string()));
-    assert_eq!(physics.regime().name(), "critically damped");
+    assert_eq!(lesson.start.physics().regime().name(), "critically damped");
 }
 
 #[test]
@@ -182,16 +391,42 @@ fn every_broken_fixture_is_reported_at_its_place() {
         "bad-tolerance.toml:18:13: tolerance must be greater than 0, got 0",
         "bad-toml.toml:3:27: invalid basic string, expected `\"`",
         "duplicate-id-b.toml:2:6: duplicate id 'twin': duplicate-id-a.toml:2:6 uses it too",
+        "equivalent-not-a-system.toml:46:5: k_eq = k*(l/2)^2 + m*g*l must be greater than 0, got −2.69",
+        "goal-bracket.toml:54:11: the bracket must be [low, high] with low < high, got [70, 1]",
+        "goal-bracket.toml:61:11: the bracket's ends must be finite numbers, got [1, inf]",
+        "goal-bracket.toml:68:11: the bracket needs two numbers [low, high], got 1",
+        "goal-equation.toml:53:13: the equation needs exactly one '=' (lhs = rhs), found 0",
+        "goal-equation.toml:60:29: the equation needs exactly one '=' (lhs = rhs), found 2",
+        "goal-equation.toml:67:13: unknown function 'envv'",
+        "goal-name.toml:51:8: 'c' is a parameter of the model: a goal needs a name of its own",
+        "goal-name.toml:60:22: 'c_three' is a goal: an equation cannot use the goals",
+        "goal-no-sign-change.toml:54:11: at the starting parameters: no c between 30 and 70 N·s/m makes env(3) = 0.0035: lhs − rhs is −2.812e−3 at c = 30 and −3.499e−3 at c = 70, the same sign",
+        "goal-unknown.toml:52:11: the unknown 'q' is not a parameter of the model (m, l, k, g, c, theta0, theta_dot0)",
         "missing-exercise.toml:2:6: lesson 'missing-exercise' has no exercise: give at least one step a [steps.exercise]",
         "missing-id.toml:1:1: missing field `id`",
+        "model-and-params.toml:8:1: a lesson has either [params] (a theory lesson) or [model] (an example lesson), not both",
+        "model-bad-mapping.toml:46:20: k_eq: unknown name 'gg': the mapping may use only the model's parameters (m, l, k, g, c, theta0, theta_dot0)",
+        "model-bad-names.toml:44:8: parameter 'l' is declared twice",
+        "model-bad-names.toml:48:8: 'zeta' is a name zeta computes for the equivalent system and cannot be a parameter",
+        "model-bad-names.toml:52:8: '2x' is not a valid name (use letters, digits and _, not starting with a digit)",
+        "model-no-params.toml:5:1: the model needs at least one parameter: add a [[model.params]] table",
         "no-steps.toml:4:9: a lesson needs at least one step",
+        "plot-needs-kind.toml:59:8: plot 'simulation' shows a mechanism: it needs a [model] with kind = \"spring-pendulum\" or \"bicycle-suspension\"",
+        "plot-needs-model.toml:8:8: plot 'animation' shows a mechanism: it needs a [model] with kind = \"spring-pendulum\" or \"bicycle-suspension\"",
+        "plot-option-range.toml:10:8: band must be greater than 0, got −0.1",
+        "plot-option-range.toml:11:8: span must be greater than 0, got 0",
         "preset-division.toml:14:10: with preset 'c = 8': division by zero",
+        "preset-not-a-parameter.toml:63:1: preset 'swing less': 'theta' is not a parameter of this lesson (m, l, k, g, c, theta0, theta_dot0)",
+        "preset-theory-name.toml:11:1: preset 'longer': 'l' is not a parameter of this lesson (m, c, k, x0, v0)",
+        "target-bounds.toml:61:1: a target needs exactly one of at_most and at_least, found both",
+        "target-bounds.toml:67:1: a target needs exactly one of at_most and at_least, found neither",
+        "target-bounds.toml:73:9: unknown function 'envv'",
         "too-many-hints.toml:18:24: too many hints: at most 2, found 3",
         "undefined-at-start.toml:13:8: at the starting parameters: ωd is undefined: the motion does not oscillate (ζ ≥ 1)",
         "unknown-check.toml:8:11: unknown variant `energy_balance`, expected one of `characteristic_equation`, `equation_of_motion`, `initial_conditions`, `constants`",
-        "unknown-field.toml:8:1: unknown field `colour`, expected one of `title`, `text`, `formulas`, `after`, `checks`, `plot`, `presets`, `exercise`",
+        "unknown-field.toml:8:1: unknown field `colour`, expected one of `title`, `text`, `formulas`, `after`, `checks`, `targets`, `plot`, `plot_options`, `presets`, `exercise`",
         "unknown-name.toml:10:36: unknown name 'zetaa'",
-        "unknown-plot.toml:8:8: unknown variant `spectrum`, expected one of `response`, `overlay`, `phase`, `roots`, `energy`",
+        "unknown-plot.toml:8:8: unknown variant `spectrum`, expected one of `response`, `overlay`, `phase`, `roots`, `energy`, `simulation`, `animation`",
         "wrong-version.toml:1:18: format_version 2 is not supported: this zeta reads format_version 1",
     ];
     assert_eq!(shown, expected);
@@ -225,7 +460,7 @@ fn check_lessons_passes_a_good_folder_and_the_built_in_lessons() {
     let good = format!("{FIXTURES}/good");
     let output = zeta(&["check-lessons", &good]);
     assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
-    assert_eq!(text(&output.stdout), "2 lessons, 2 steps: no problems\n");
+    assert_eq!(text(&output.stdout), "3 lessons, 3 steps: no problems\n");
     assert_eq!(text(&output.stderr), "");
 
     let built_in = zeta(&["check-lessons"]);
@@ -264,7 +499,7 @@ fn lessons_lists_id_steps_and_title_and_honours_the_lessons_option() {
     assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
     assert_eq!(
         text(&output.stdout),
-        "first   1 step  Listed first: order 1\nsecond  1 step  Listed second: order 2\n"
+        "first    1 step  Listed first: order 1\nsecond   1 step  Listed second: order 2\nbicycle  1 step  Listed third: a bicycle suspension\n"
     );
 }
 

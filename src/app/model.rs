@@ -5,7 +5,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 
 use crate::inputs::{InputError, NAMES, ParamTexts};
-use crate::lesson::{Attempt, Grade, Lesson, PhysicsScope, PlotKind, Step};
+use crate::lesson::{Attempt, Grade, Lesson, PhysicsScope, PlotKind, Setting, Step};
 use crate::physics::{ParamError, Params};
 
 use super::editor::LineEditor;
@@ -81,7 +81,7 @@ pub struct Model {
     texts: ParamTexts,
     /// The committed texts' values and what the physics says of them;
     /// replaced only together with the texts, so never stale.
-    physics: PhysicsScope,
+    setting: Setting,
     /// The selected parameter (index into [`NAMES`]).
     pub selected: usize,
     pub focus: Focus,
@@ -110,11 +110,11 @@ impl Model {
     /// The workbook at the first step of the first lesson; `None` without lessons.
     pub fn new(lessons: Vec<Lesson>) -> Option<Model> {
         let first = lessons.first()?;
-        let physics = PhysicsScope::new(&first.params).ok()?;
+        let setting = first.start.clone();
         let plot = first.steps.first()?.plot;
         Some(Model {
-            texts: ParamTexts::from_params(&first.params),
-            physics,
+            texts: ParamTexts::from_params(setting.params()),
+            setting,
             lessons,
             lesson: 0,
             step: 0,
@@ -162,12 +162,17 @@ impl Model {
 
     /// The values of the committed texts: always a valid system.
     pub fn params(&self) -> &Params {
-        self.physics.params()
+        self.setting.params()
     }
 
     /// Everything the physics layer says about the current parameters.
     pub fn physics(&self) -> &PhysicsScope {
-        &self.physics
+        self.setting.physics()
+    }
+
+    /// The current parameters as the lesson engine evaluates them.
+    pub fn setting(&self) -> &Setting {
+        &self.setting
     }
 
     /// Replaces the parameter texts if they resolve to a valid system;
@@ -184,7 +189,7 @@ impl Model {
         texts: ParamTexts,
         params: &Params,
     ) -> Result<(), ParamError> {
-        self.physics = PhysicsScope::new(params)?;
+        self.setting = Setting::theory(params)?;
         self.texts = texts;
         Ok(())
     }
@@ -196,7 +201,7 @@ impl Model {
         if lesson != self.lesson {
             self.lesson = lesson;
             // Lesson parameters passed validation when the lesson was loaded.
-            let params = self.lessons[lesson].params;
+            let params = *self.lessons[lesson].start.params();
             let _ = self.set_params(ParamTexts::from_params(&params), &params);
         }
         self.step = step.min(self.lesson().steps.len() - 1);

@@ -88,7 +88,7 @@ pub fn update(model: &mut Model, action: Action) {
         }
         Action::Nudge(fraction) => nudge(model, fraction),
         Action::ResetParams => {
-            let params = model.lesson().params;
+            let params = *model.lesson().start.params();
             if model
                 .set_params(ParamTexts::from_params(&params), &params)
                 .is_ok()
@@ -197,7 +197,7 @@ fn commit_answer(model: &mut Model, text: &str) -> Result<(), String> {
     let Some(exercise) = model.step().exercise.clone() else {
         return Ok(());
     };
-    let scope = model.step().scope(model.physics());
+    let scope = model.step().scope(model.setting());
     let mut attempt = model.attempt();
     let grade = attempt.submit(&exercise, text, &scope);
     drop(scope);
@@ -255,11 +255,13 @@ fn apply_preset(model: &mut Model, index: usize) {
     let Some(preset) = model.step().presets.get(index).cloned() else {
         return;
     };
-    match preset.apply(model.params()) {
-        Ok(params) => match model.set_params(ParamTexts::from_params(&params), &params) {
-            Ok(()) => model.notice = Some(format!("preset: {}", preset.name)),
-            Err(error) => model.notice = Some(format!("preset {}: {error}", preset.name)),
-        },
+    match preset.apply(&model.lesson().inputs, model.setting()) {
+        Ok(setting) => {
+            match model.set_params(ParamTexts::from_params(setting.params()), setting.params()) {
+                Ok(()) => model.notice = Some(format!("preset: {}", preset.name)),
+                Err(error) => model.notice = Some(format!("preset {}: {error}", preset.name)),
+            }
+        }
         Err(error) => model.notice = Some(format!("preset {}: {error}", preset.name)),
     }
 }

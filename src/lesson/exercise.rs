@@ -145,7 +145,7 @@ impl Attempt {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::scope::PhysicsScope;
+    use crate::lesson::Setting;
     use crate::physics::Params;
 
     fn critical_damping() -> Exercise {
@@ -161,7 +161,7 @@ mod tests {
 
     #[test]
     fn grades_numbers_and_expressions_within_the_tolerance() {
-        let physics = PhysicsScope::new(&Params::REFERENCE).unwrap();
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
         let scope = StepScope::new(&physics);
         let exercise = critical_damping();
         assert_eq!(exercise.grade("4", &scope), Grade::Right);
@@ -186,7 +186,7 @@ mod tests {
 
     #[test]
     fn a_zero_answer_is_graded_with_an_absolute_tolerance() {
-        let physics = PhysicsScope::new(&Params::REFERENCE).unwrap();
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
         let scope = StepScope::new(&physics);
         let exercise = Exercise {
             answer: Expr::parse("x0 - 0.1").unwrap(),
@@ -198,7 +198,7 @@ mod tests {
 
     #[test]
     fn hints_in_turn_and_the_answer_once_solved_or_revealed() {
-        let physics = PhysicsScope::new(&Params::REFERENCE).unwrap();
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
         let scope = StepScope::new(&physics);
         let exercise = critical_damping();
         let mut attempt = Attempt::default();

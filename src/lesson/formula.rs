@@ -4,13 +4,13 @@
 //! (`19.843 rad/s`), or the reason there is none.
 //!
 //! ```
-//! use zeta::lesson::{Formula, PhysicsScope, StepScope};
+//! use zeta::lesson::{Formula, Setting, StepScope};
 //! use zeta::physics::Params;
 //!
 //! let mut formula = Formula::parse("omega_d = omega_n*sqrt(1 - zeta^2)", None).unwrap();
 //! formula.unit = "rad/s".to_string();
-//! let physics = PhysicsScope::new(&Params::REFERENCE).unwrap();
-//! let shown = formula.render(&StepScope::new(&physics));
+//! let setting = Setting::theory(&Params::REFERENCE).unwrap();
+//! let shown = formula.render(&StepScope::new(&setting));
 //! assert_eq!(shown.symbolic, "ωd = ωn·√(1 − ζ²)");
 //! assert_eq!(shown.substituted.as_deref(), Some("20·√(1 − 0.125²)"));
 //! assert_eq!(shown.value, Ok("19.843 rad/s".to_string()));
@@ -21,7 +21,8 @@ use crate::format;
 
 use super::names::display_name;
 use super::pretty::{self, Style};
-use super::scope::{Binding, Cause, EvalError, PhysicsScope, StepScope};
+use super::scope::{Binding, Cause, EvalError, StepScope};
+use super::setting::Setting;
 
 /// One live formula of a step.
 #[derive(Debug, Clone, PartialEq)]
@@ -130,8 +131,8 @@ impl Formula {
         self.plus_minus.as_ref()
     }
 
-    /// The value in `scope`. A formula whose name is a physics quantity
-    /// that does not exist here has that quantity's reason instead, whatever
+    /// The value in `scope`. A formula whose name is a quantity of the
+    /// setting that does not exist here has that quantity's reason instead, whatever
     /// its expression gives (`omega_d = omega_n*sqrt(1 - zeta^2)` at ζ ≥ 1
     /// says the motion does not oscillate, not that it is 0 or that √(−3)
     /// is not a number).
@@ -139,7 +140,7 @@ impl Formula {
         if let Some(Binding::Undefined(reason)) = self
             .name
             .as_deref()
-            .and_then(|name| scope.physics().binding(name))
+            .and_then(|name| scope.setting().binding(name))
         {
             return Err(FormulaError {
                 part: Part::Expr,
@@ -247,16 +248,16 @@ fn defined_name(left: &str) -> Result<String, FormulaError> {
     }
 }
 
-/// Evaluates `formulas` in order over `physics`, each seeing the names the
+/// Evaluates `formulas` in order in `setting`, each seeing the names the
 /// ones before it define, and calls `visit` with each formula, the scope it
 /// was evaluated in and its value. Returns the scope after the last one
-/// (for the step's exercise).
+/// (for the step's exercise and targets).
 pub fn run<'a>(
     formulas: &[Formula],
-    physics: &'a PhysicsScope,
+    setting: &'a Setting,
     mut visit: impl FnMut(&Formula, &StepScope, &Result<FormulaValue, FormulaError>),
 ) -> StepScope<'a> {
-    let mut scope = StepScope::new(physics);
+    let mut scope = StepScope::new(setting);
     for formula in formulas {
         let value = formula.evaluate(&scope);
         visit(formula, &scope, &value);
@@ -268,10 +269,10 @@ pub fn run<'a>(
     scope
 }
 
-/// Every formula rendered at `physics`, in order.
-pub fn render_all(formulas: &[Formula], physics: &PhysicsScope) -> Vec<RenderedFormula> {
+/// Every formula rendered in `setting`, in order.
+pub fn render_all(formulas: &[Formula], setting: &Setting) -> Vec<RenderedFormula> {
     let mut rendered = Vec::with_capacity(formulas.len());
-    run(formulas, physics, |formula, scope, value| {
+    run(formulas, setting, |formula, scope, value| {
         rendered.push(formula.render_value(scope, value));
     });
     rendered
@@ -282,8 +283,8 @@ mod tests {
     use super::*;
     use crate::physics::Params;
 
-    fn physics(c: f64) -> PhysicsScope {
-        PhysicsScope::new(&Params {
+    fn physics(c: f64) -> Setting {
+        Setting::theory(&Params {
             c,
             ..Params::REFERENCE
         })

@@ -1,52 +1,69 @@
 //! Lessons as data: `lessons/*.toml` files (format in
 //! `docs/lesson-format.md`, schema in [`schema`]) read into [`Lesson`]s whose
-//! formulas, checks and exercises follow the current parameters live.
+//! formulas, checks, targets and exercises follow the current parameters live.
 //!
 //! - [`loader`]: the lessons embedded in the binary, or a teacher's folder;
 //!   every problem reported as `file:line:column: message`.
 //! - [`validate`]: what makes a lesson file correct, checked all at once.
+//! - [`parameters`]: the parameters the student edits ([`Inputs`]): m, c,
+//!   k, x0, v0 in a theory lesson, a model's in an example lesson, mapped to
+//!   the equivalent system; [`Inputs::resolve`] gives a [`Setting`].
+//! - [`setting`]: one resolved setting and the names it binds (the model's,
+//!   the equivalent system's, the physics names, the goals').
+//! - [`goal`]: design goals solved by Brent's method.
 //! - [`scope`]: the names an expression can use ([`scope::VARIABLES`],
-//!   [`scope::FUNCTIONS`]), computed by the physics layer.
+//!   [`scope::FUNCTIONS`], [`scope::EQUIVALENT`]), computed by the physics layer.
 //! - [`formula`]: one formula shown three ways (symbolic, substituted, value).
-//! - [`checks`], [`exercise`], [`preset`]: the rest of a step.
+//! - [`checks`], [`target`], [`time_plot`], [`exercise`], [`preset`]: the rest of a step.
 //!
 //! Nothing here knows about the terminal: every result is plain text.
 //!
 //! ```
-//! use zeta::lesson::{PhysicsScope, loader};
+//! use zeta::lesson::loader;
 //!
 //! let lessons = loader::load_embedded().expect("the shipped lessons are valid");
-//! let step = &lessons[0].steps[0];
-//! let physics = PhysicsScope::new(&lessons[0].params).unwrap();
-//! let shown = step.render(&physics);
+//! let lesson = &lessons[0];
+//! let step = &lesson.steps[0];
+//! let shown = step.render(&lesson.start);
 //! assert_eq!(shown.len(), step.formulas.len());
 //! for formula in &shown {
 //!     println!("{}  {:?}", formula.symbolic, formula.value);
 //! }
+//! let texts = lesson.inputs.start_texts();
+//! let setting = lesson.inputs.resolve(&texts).unwrap();
+//! assert_eq!(setting, lesson.start);
 //! ```
 
 pub mod checks;
 pub mod exercise;
 pub mod formula;
+pub mod goal;
 pub mod loader;
 mod names;
+pub mod parameters;
 pub mod preset;
 pub mod pretty;
 pub mod schema;
 pub mod scope;
+pub mod setting;
 pub mod source;
+pub mod target;
+pub mod time_plot;
 pub mod validate;
 
 pub use checks::CheckResult;
 pub use exercise::{Attempt, Exercise, Grade};
 pub use formula::{Formula, RenderedFormula};
+pub use goal::{Goal, GoalError, Solved};
 pub use names::display_name;
-pub use preset::{ParamValues, Preset};
-pub use schema::{CheckKind, PlotKind};
+pub use parameters::{Equivalent, Inputs, ParameterSpec, SettingError};
+pub use preset::Preset;
+pub use schema::{CheckKind, ModelKind, PlotKind};
 pub use scope::{EvalError, PhysicsScope, StepScope};
+pub use setting::Setting;
 pub use source::{Location, Problem, Source};
-
-use crate::physics::Params;
+pub use target::{Bound, Target, TargetResult};
+pub use time_plot::{PlotOption, PlotOptions, TimePlot};
 
 /// A lesson, checked and ready to show.
 #[derive(Debug, Clone, PartialEq)]
@@ -58,12 +75,24 @@ pub struct Lesson {
     pub order: i64,
     /// One sentence for the lesson list.
     pub summary: String,
-    /// The starting parameters.
-    pub params: Params,
+    /// The parameters the student edits (m, c, k, x0, v0, or a model's)
+    /// and how they become the equivalent system.
+    pub inputs: Inputs,
+    /// The setting of the starting texts (valid: it was checked when the
+    /// lesson was loaded).
+    pub start: Setting,
     /// At least one.
     pub steps: Vec<Step>,
     /// The file it was read from (a [`Source::name`]).
     pub file: String,
+}
+
+impl Lesson {
+    /// The plots the student can cycle through: the theory plots, then the
+    /// simulation and animation when the model names a kind.
+    pub fn plots(&self) -> Vec<PlotKind> {
+        self.inputs.plots()
+    }
 }
 
 /// One step of a lesson.
@@ -76,27 +105,41 @@ pub struct Step {
     /// Prose after the formulas.
     pub after: String,
     pub checks: Vec<CheckKind>,
+    pub targets: Vec<Target>,
     pub plot: PlotKind,
+    pub plot_options: PlotOptions,
     pub presets: Vec<Preset>,
     pub exercise: Option<Exercise>,
 }
 
 impl Step {
-    /// The formulas rendered at `physics`, in order.
-    pub fn render(&self, physics: &PhysicsScope) -> Vec<RenderedFormula> {
-        formula::render_all(&self.formulas, physics)
+    /// The formulas rendered in `setting`, in order.
+    pub fn render(&self, setting: &Setting) -> Vec<RenderedFormula> {
+        formula::render_all(&self.formulas, setting)
     }
 
-    /// The step's checks evaluated at `physics`.
-    pub fn run_checks(&self, physics: &PhysicsScope) -> Vec<CheckResult> {
+    /// The step's checks evaluated on the equivalent system of `setting`.
+    pub fn run_checks(&self, setting: &Setting) -> Vec<CheckResult> {
         self.checks
             .iter()
-            .map(|&kind| checks::run(kind, physics))
+            .map(|&kind| checks::run(kind, setting.physics()))
             .collect()
     }
 
-    /// The names the exercise sees: the physics names and the step's formulas.
-    pub fn scope<'a>(&self, physics: &'a PhysicsScope) -> StepScope<'a> {
-        formula::run(&self.formulas, physics, |_, _, _| {})
+    /// The names the exercise, targets and plot options see: those of
+    /// `setting` and the step's formulas.
+    pub fn scope<'a>(&self, setting: &'a Setting) -> StepScope<'a> {
+        formula::run(&self.formulas, setting, |_, _, _| {})
+    }
+
+    /// The step's targets evaluated in `setting`, in order.
+    pub fn targets(&self, setting: &Setting) -> Vec<TargetResult> {
+        let scope = self.scope(setting);
+        self.targets.iter().map(|t| t.evaluate(&scope)).collect()
+    }
+
+    /// The step's options for its time plots, evaluated in `setting`.
+    pub fn time_plot(&self, setting: &Setting) -> TimePlot {
+        self.plot_options.evaluate(&self.scope(setting))
     }
 }

@@ -1,103 +1,151 @@
-//! Parameter values a lesson sets: its starting parameters and its presets,
-//! each value a number or an expression over m, c, k, x0, v0
-//! (`c = "2*sqrt(k*m)"`); the values it leaves out keep theirs.
+//! Presets: named parameter sets the student can switch to, each value a
+//! number or an expression (`c = "2*sqrt(k*m)"`, `c = "c_design"`); the
+//! parameters a preset leaves out keep their current values.
 
-use crate::expr;
-use crate::inputs::InputError;
-use crate::physics::Params;
+use crate::expr::{self, Expr};
+use crate::inputs::number_text;
 
-/// Some of m, c, k, x0, v0, as expression texts.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
-pub struct ParamValues {
-    values: Vec<(&'static str, String)>,
-}
+use super::parameters::{Inputs, SettingError};
+use super::scope::{Binding, StepScope};
+use super::setting::Setting;
 
-impl ParamValues {
-    /// The values; `name` is one of m, c, k, x0, v0.
-    pub fn new(values: Vec<(&'static str, String)>) -> ParamValues {
-        ParamValues { values }
-    }
-
-    /// The values set, with their names.
-    pub fn values(&self) -> &[(&'static str, String)] {
-        &self.values
-    }
-
-    /// `base` with these values applied; an expression sees the other
-    /// values set here and the rest of `base`. Names the parameter at fault.
-    pub fn apply(&self, base: &Params) -> Result<Params, InputError> {
-        let resolved =
-            expr::resolve(&self.values, &base.named()).map_err(InputError::Expression)?;
-        let mut params = *base;
-        for (name, value) in resolved {
-            match name.as_str() {
-                "m" => params.m = value,
-                "c" => params.c = value,
-                "k" => params.k = value,
-                "x0" => params.x0 = value,
-                "v0" => params.v0 = value,
-                _ => {}
-            }
-        }
-        params.validate().map_err(InputError::Physics)?;
-        Ok(params)
-    }
-}
-
-/// A named parameter set the student can switch to, e.g. `c = 4`.
+/// A named parameter set, e.g. `c = 4`.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Preset {
     pub name: String,
-    pub values: ParamValues,
+    values: Vec<(String, String)>,
 }
 
 impl Preset {
-    /// The current parameters with the preset applied.
-    pub fn apply(&self, current: &Params) -> Result<Params, InputError> {
-        self.values.apply(current)
+    /// The preset `name` setting each named parameter to its text.
+    pub fn new(name: impl Into<String>, values: Vec<(String, String)>) -> Preset {
+        Preset {
+            name: name.into(),
+            values,
+        }
+    }
+
+    /// The parameters it sets, with their texts, in the order written.
+    pub fn values(&self) -> &[(String, String)] {
+        &self.values
+    }
+
+    /// `current` with the preset applied: each value is evaluated over the
+    /// others it sets and every name of `current` (a name it sets means its
+    /// new value, so `k = "2*k"` is circular; any other name, such as
+    /// `c_cr` or a goal, has its current value); the parameters it does not
+    /// set keep their current values. The error names the parameter at fault.
+    pub fn apply(&self, inputs: &Inputs, current: &Setting) -> Result<Setting, SettingError> {
+        self.check_defined(current)?;
+        let resolved = expr::resolve(&self.values, &StepScope::new(current))
+            .map_err(SettingError::Expression)?;
+        let texts: Vec<String> = current
+            .values()
+            .iter()
+            .map(|(name, value)| {
+                let new = resolved.iter().find(|(n, _)| n == name).map(|&(_, v)| v);
+                number_text(new.unwrap_or(*value))
+            })
+            .collect();
+        inputs.resolve(&texts)
+    }
+
+    /// An error for the first value that uses a name of `current` that has
+    /// no value there (a goal without a solution, ωd when nothing oscillates).
+    fn check_defined(&self, current: &Setting) -> Result<(), SettingError> {
+        for (parameter, text) in &self.values {
+            let Ok(expr) = Expr::parse(text) else {
+                continue; // resolving reports it
+            };
+            for name in expr.variables() {
+                if self.values.iter().any(|(n, _)| *n == name) {
+                    continue;
+                }
+                if let Some(Binding::Undefined(message)) = current.binding(&name) {
+                    return Err(SettingError::Undefined {
+                        name: parameter.clone(),
+                        message,
+                    });
+                }
+            }
+        }
+        Ok(())
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::Params;
+
+    fn theory() -> Inputs {
+        Inputs::theory(["0.1", "0.5", "40", "0.1", "10"].map(String::from))
+    }
+
+    fn preset(values: &[(&str, &str)]) -> Preset {
+        let values = values
+            .iter()
+            .map(|&(name, text)| (name.to_string(), text.to_string()))
+            .collect();
+        Preset::new("p", values)
+    }
+
+    fn current(params: Params) -> Setting {
+        Setting::theory(&params).unwrap()
+    }
 
     #[test]
     fn presets_change_only_what_they_set_and_may_refer_to_the_rest() {
-        let critical = Preset {
-            name: "critical".to_string(),
-            values: ParamValues::new(vec![("c", "2*sqrt(k*m)".to_string())]),
-        };
-        let current = Params {
+        let critical = preset(&[("c", "2*sqrt(k*m)")]);
+        let now = current(Params {
             k: 100.0,
             ..Params::REFERENCE
-        };
-        let applied = critical.apply(&current).unwrap();
-        assert_eq!(applied.c, 2.0 * 10.0_f64.sqrt());
+        });
+        let applied = critical.apply(&theory(), &now).unwrap();
+        assert_eq!(applied.params().c, 2.0 * 10.0_f64.sqrt());
         assert_eq!(
             Params {
-                c: current.c,
-                ..applied
+                c: now.params().c,
+                ..*applied.params()
             },
-            current
+            *now.params()
         );
     }
 
     #[test]
     fn tiny_current_values_are_no_obstacle() {
-        let current = Params {
+        let now = current(Params {
             c: 5e-324,
             ..Params::REFERENCE
-        };
-        let preset = ParamValues::new(vec![("x0", "c*1e300".to_string())]);
-        assert_eq!(preset.apply(&current).unwrap().c, 5e-324);
+        });
+        let applied = preset(&[("x0", "c*1e300")]).apply(&theory(), &now).unwrap();
+        assert_eq!(applied.params().c, 5e-324);
+    }
+
+    #[test]
+    fn values_may_use_every_name_of_the_current_setting() {
+        let now = current(Params {
+            c: 8.0,
+            ..Params::REFERENCE
+        });
+        let critical = preset(&[("c", "c_cr")]).apply(&theory(), &now).unwrap();
+        assert_eq!(critical.params().c, 4.0);
+        let undefined = preset(&[("c", "omega_d")])
+            .apply(&theory(), &now)
+            .unwrap_err();
+        assert_eq!(
+            undefined.to_string(),
+            "c: ωd is undefined: the motion does not oscillate (ζ ≥ 1)"
+        );
+        assert_eq!(undefined.name(), "c");
     }
 
     #[test]
     fn errors_name_the_parameter() {
-        let bad = ParamValues::new(vec![("k", "0".to_string())]);
-        assert_eq!(bad.apply(&Params::REFERENCE).unwrap_err().name(), "k");
-        let circular = ParamValues::new(vec![("c", "k".to_string()), ("k", "c".to_string())]);
-        assert!(circular.apply(&Params::REFERENCE).is_err());
+        let now = current(Params::REFERENCE);
+        let bad = preset(&[("k", "0")]).apply(&theory(), &now).unwrap_err();
+        assert_eq!(bad.name(), "k");
+        let circular = preset(&[("c", "k"), ("k", "c")]).apply(&theory(), &now);
+        assert!(circular.is_err());
     }
 }

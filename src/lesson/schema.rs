@@ -13,8 +13,10 @@
 use std::fmt;
 
 use serde::Deserialize;
-use serde::de::{self, Deserializer, Visitor};
+use serde::de::{self, Deserializer, MapAccess, Visitor};
 use toml::Spanned;
+
+use crate::inputs::number_text;
 
 /// The format this version of zeta reads.
 pub const FORMAT_VERSION: u32 = 1;
@@ -35,10 +37,11 @@ pub struct LessonFile {
     /// One sentence for the lesson list.
     #[serde(default)]
     pub summary: String,
-    /// The starting parameters; those left out take the defaults
-    /// m = 0.1, c = 0.5, k = 40, x0 = 0.1, v0 = 10.
-    #[serde(default)]
-    pub params: ParamValues,
+    /// A theory lesson's starting parameters; those left out take the
+    /// defaults m = 0.1, c = 0.5, k = 40, x0 = 0.1, v0 = 10. Not with `model`.
+    pub params: Option<Spanned<ParamValues>>,
+    /// An example lesson's physical model. Not with `params`.
+    pub model: Option<Spanned<Model>>,
     /// The steps, in order (at least one); each spanned by its `[[steps]]` header.
     pub steps: Spanned<Vec<Spanned<Step>>>,
 }
@@ -58,17 +61,13 @@ pub struct ParamValues {
 impl ParamValues {
     /// The values given, with their parameter names, in the order m, c, k, x0, v0.
     pub fn given(&self) -> Vec<(&'static str, &Spanned<Value>)> {
-        given([&self.m, &self.c, &self.k, &self.x0, &self.v0])
+        let values = [&self.m, &self.c, &self.k, &self.x0, &self.v0];
+        ["m", "c", "k", "x0", "v0"]
+            .into_iter()
+            .zip(values)
+            .filter_map(|(name, value)| Some((name, value.as_ref()?)))
+            .collect()
     }
-}
-
-/// The values present among those of m, c, k, x0, v0, with their names.
-fn given(values: [&Option<Spanned<Value>>; 5]) -> Vec<(&'static str, &Spanned<Value>)> {
-    ["m", "c", "k", "x0", "v0"]
-        .into_iter()
-        .zip(values)
-        .filter_map(|(name, value)| Some((name, value.as_ref()?)))
-        .collect()
 }
 
 /// A number, or an expression in a string.
@@ -79,11 +78,11 @@ pub enum Value {
 }
 
 impl Value {
-    /// The value as expression text: a number in a form that reads back
-    /// exactly (`0.1`, `4e1`), an expression as written.
+    /// The value as expression text: a number in its shortest form that
+    /// reads back exactly (`0.1`, `40`, `1e-7`), an expression as written.
     pub fn text(&self) -> String {
         match self {
-            Value::Number(x) => format!("{x:e}"),
+            Value::Number(x) => number_text(*x),
             Value::Expression(text) => text.clone(),
         }
     }
@@ -123,8 +122,108 @@ impl<'de> Deserialize<'de> for Value {
     }
 }
 
-/// One step of a lesson: prose, live formulas, checks, a plot, presets and
-/// an exercise.
+/// An example lesson's physical model: its own parameters, the equivalent
+/// single-degree-of-freedom system they give, and design goals solved for.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Model {
+    /// Names the nonlinear simulation and animation of the mechanism; the
+    /// `simulation` and `animation` plots need it.
+    pub kind: Option<Spanned<ModelKind>>,
+    /// The model's parameters, in the order the parameter panel shows them
+    /// (at least one).
+    pub params: Vec<ModelParam>,
+    /// The equivalent m·ẍ + c·ẋ + k·x = 0, x(0) = x0, ẋ(0) = v0, as
+    /// expressions over the model's parameters.
+    pub equivalent: Equivalent,
+    /// Values of one parameter that meet an equation, solved numerically.
+    #[serde(default)]
+    pub goals: Vec<Spanned<Goal>>,
+}
+
+/// The mechanisms zeta can simulate and animate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ModelKind {
+    /// The damped spring-pendulum of the tutorial's Example 1.
+    SpringPendulum,
+    /// The bicycle wheel on two parallel spring-dampers of Example 2.
+    BicycleSuspension,
+}
+
+impl ModelKind {
+    /// Every kind, in the order of the tutorial.
+    pub const ALL: [ModelKind; 2] = [ModelKind::SpringPendulum, ModelKind::BicycleSuspension];
+
+    /// As written in a lesson file: `spring-pendulum`, `bicycle-suspension`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelKind::SpringPendulum => "spring-pendulum",
+            ModelKind::BicycleSuspension => "bicycle-suspension",
+        }
+    }
+}
+
+/// One parameter of a model, e.g. the length `l` of a pendulum.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelParam {
+    /// A name for expressions: letters, digits and `_`, not starting with a digit.
+    pub name: Spanned<String>,
+    /// The starting value: a number, or an expression over the other
+    /// parameters of the model.
+    pub value: Spanned<Value>,
+    /// Its unit, e.g. `kg`; empty for a pure number.
+    #[serde(default)]
+    pub unit: String,
+    /// What it is, in a few words, for the parameter panel.
+    #[serde(default)]
+    pub meaning: String,
+}
+
+/// The equivalent system's m, c, k, x0 and v0 as expressions over the
+/// model's parameters, e.g. `m = "m*l^2"` for a pendulum.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Equivalent {
+    pub m: Spanned<Value>,
+    pub c: Spanned<Value>,
+    pub k: Spanned<Value>,
+    pub x0: Spanned<Value>,
+    pub v0: Spanned<Value>,
+}
+
+impl Equivalent {
+    /// The expressions in the order m, c, k, x0, v0 (m_eq … v0_eq).
+    pub fn quantities(&self) -> [&Spanned<Value>; 5] {
+        [&self.m, &self.c, &self.k, &self.x0, &self.v0]
+    }
+}
+
+/// A design goal: the value of one model parameter that makes an
+/// equation hold, e.g. the c for which `env(3) = 0.0035`.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Goal {
+    /// The name the solution gets in expressions, e.g. `c_design`.
+    pub name: Spanned<String>,
+    /// The model parameter solved for.
+    pub unknown: Spanned<String>,
+    /// `lhs = rhs`, both over the lesson's names (with the unknown varied).
+    pub equation: Spanned<String>,
+    /// `[low, high]`: the values of the unknown searched; the two sides
+    /// must differ with opposite signs at the two ends.
+    pub bracket: Spanned<Vec<f64>>,
+    /// The unit of the solution.
+    #[serde(default)]
+    pub unit: String,
+    /// What the solution means, in one line.
+    #[serde(default)]
+    pub description: String,
+}
+
+/// One step of a lesson: prose, live formulas, checks, targets, a plot,
+/// presets and an exercise.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Step {
@@ -142,9 +241,13 @@ pub struct Step {
     /// Numeric checks proving the step's algebra at the current parameters.
     #[serde(default)]
     pub checks: Vec<Spanned<CheckKind>>,
-    /// What the plot pane shows.
+    /// Design targets, shown as met (✓) or not (✗) at the current parameters.
     #[serde(default)]
-    pub plot: PlotKind,
+    pub targets: Vec<Spanned<Target>>,
+    /// What the plot pane shows; `response` when left out.
+    pub plot: Option<Spanned<PlotKind>>,
+    /// Guides and the time span of the step's time plots.
+    pub plot_options: Option<PlotOptions>,
     /// Named parameter sets the student can switch to.
     #[serde(default)]
     pub presets: Vec<Preset>,
@@ -173,6 +276,36 @@ pub struct Formula {
     /// A short remark shown after the value.
     #[serde(default)]
     pub note: String,
+}
+
+/// A design target: an expression that must stay at most, or at least, a limit.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Target {
+    /// What is measured, e.g. `envelope at 3 s`.
+    pub label: String,
+    /// The measured value, over the lesson's names and the step's formulas.
+    pub expr: Spanned<String>,
+    /// The largest value that meets the target (exactly one of `at_most`, `at_least`).
+    pub at_most: Option<Spanned<Value>>,
+    /// The smallest value that meets the target.
+    pub at_least: Option<Spanned<Value>>,
+    /// The unit of the value and the limit.
+    #[serde(default)]
+    pub unit: String,
+}
+
+/// What the time plots (x(t) and the others over t) of a step add; each a
+/// number or an expression over the lesson's names and the step's formulas.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlotOptions {
+    /// ± horizontal guide lines at this value (> 0).
+    pub band: Option<Spanned<Value>>,
+    /// A vertical marker at this time, s (≥ 0).
+    pub at: Option<Spanned<Value>>,
+    /// The time span shown, s (> 0), instead of the natural span.
+    pub span: Option<Spanned<Value>>,
 }
 
 /// The numeric checks a step can carry.
@@ -204,10 +337,16 @@ pub enum PlotKind {
     Roots,
     /// Kinetic, potential, total and dissipated energy.
     Energy,
+    /// The model's nonlinear simulation against the linear equivalent
+    /// system (needs `model.kind`).
+    Simulation,
+    /// The model's mechanism moving (needs `model.kind`).
+    Animation,
 }
 
 impl PlotKind {
-    /// Every plot, in the order the student cycles through them.
+    /// The theory plots, which every lesson offers, in the order the
+    /// student cycles through them.
     pub const ALL: [PlotKind; 5] = [
         PlotKind::Response,
         PlotKind::Overlay,
@@ -215,26 +354,73 @@ impl PlotKind {
         PlotKind::Roots,
         PlotKind::Energy,
     ];
+
+    /// The plots of a mechanism, offered after [`PlotKind::ALL`] by a lesson
+    /// whose model names a kind.
+    pub const MODEL: [PlotKind; 2] = [PlotKind::Simulation, PlotKind::Animation];
+
+    /// Whether the plot shows a mechanism, so that it needs `model.kind`.
+    pub fn needs_model_kind(self) -> bool {
+        PlotKind::MODEL.contains(&self)
+    }
+
+    /// As written in a lesson file: `response`, `simulation`, …
+    pub fn name(self) -> &'static str {
+        match self {
+            PlotKind::Response => "response",
+            PlotKind::Overlay => "overlay",
+            PlotKind::Phase => "phase",
+            PlotKind::Roots => "roots",
+            PlotKind::Energy => "energy",
+            PlotKind::Simulation => "simulation",
+            PlotKind::Animation => "animation",
+        }
+    }
 }
 
-/// A named parameter set, e.g. the three damping coefficients of the tutorial.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// A named parameter set, e.g. the three damping coefficients of the
+/// tutorial: `{ name = "critical", c = "2*sqrt(k*m)" }`. Every field but
+/// `name` sets the parameter it names (checked against the lesson's
+/// parameters when the lesson is validated).
+#[derive(Debug, Clone, PartialEq)]
 pub struct Preset {
     pub name: Spanned<String>,
-    /// The values it sets; the others keep their current values. An
-    /// expression may use all five names (`c = "2*sqrt(k*m)"`).
-    pub m: Option<Spanned<Value>>,
-    pub c: Option<Spanned<Value>>,
-    pub k: Option<Spanned<Value>>,
-    pub x0: Option<Spanned<Value>>,
-    pub v0: Option<Spanned<Value>>,
+    /// The values it sets, in the order written; the others keep their
+    /// current values. An expression may use all the lesson's parameters.
+    pub values: Vec<(Spanned<String>, Spanned<Value>)>,
 }
 
-impl Preset {
-    /// The values given, with their parameter names, in the order m, c, k, x0, v0.
-    pub fn given(&self) -> Vec<(&'static str, &Spanned<Value>)> {
-        given([&self.m, &self.c, &self.k, &self.x0, &self.v0])
+/// A table with a `name` and any other keys, each a [`Value`]. (Written by
+/// hand rather than with `#[serde(flatten)]`, which loses the spans.)
+impl<'de> Deserialize<'de> for Preset {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Preset, D::Error> {
+        struct PresetVisitor;
+
+        impl<'de> Visitor<'de> for PresetVisitor {
+            type Value = Preset;
+
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(
+                    "a preset: a name and the values it sets, e.g. { name = \"critical\", c = 4 }",
+                )
+            }
+
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Preset, A::Error> {
+                let mut name = None;
+                let mut values = Vec::new();
+                while let Some(key) = map.next_key::<Spanned<String>>()? {
+                    if key.get_ref() == "name" {
+                        name = Some(map.next_value()?);
+                    } else {
+                        values.push((key, map.next_value()?));
+                    }
+                }
+                let name = name.ok_or_else(|| de::Error::missing_field("name"))?;
+                Ok(Preset { name, values })
+            }
+        }
+
+        deserializer.deserialize_map(PresetVisitor)
     }
 }
 

@@ -4,8 +4,10 @@
 //! A name can be known but undefined at the current parameters (ωd when the
 //! motion does not oscillate); using it gives an error that says why, e.g.
 //! "ωd is undefined: the motion does not oscillate (ζ ≥ 1)". The tables
-//! [`VARIABLES`] and [`FUNCTIONS`] list every name; `docs/lesson-format.md`
-//! shows the same tables (a test keeps them equal).
+//! [`VARIABLES`], [`FUNCTIONS`] and (for example lessons) [`EQUIVALENT`]
+//! list every name; `docs/lesson-format.md` shows the same tables (a test
+//! keeps them equal). A [`Setting`] adds a model's parameters and its
+//! goals in front of and behind the physics names.
 
 use std::fmt;
 
@@ -18,6 +20,7 @@ use crate::physics::response::{Kernel, discriminant};
 use crate::physics::{Analysis, Derived, Figures, ParamError, Params, Regime, Response};
 
 use super::names::display_name;
+use super::setting::Setting;
 
 /// One name of the lesson scope, as the documentation lists it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -156,6 +159,45 @@ pub const FUNCTIONS: &[NameInfo] = &[
     name("a(t)", "acceleration", "m/s²", ALWAYS),
     name("env(t)", "envelope A·e^(−σt)", "m", OSCILLATES),
     name("E(t)", "total energy ½·m·v² + ½·k·x²", "J", ALWAYS),
+];
+
+const EXAMPLE: &str = "an example lesson";
+
+/// The equivalent system of an example lesson, m_eq·ẍ + c_eq·ẋ + k_eq·x = 0
+/// with x(0) = x0_eq and ẋ(0) = v0_eq: the model's mapping evaluated. (In
+/// an example lesson the physics names `m`, `c`, `k`, `x0`, `v0`, when no
+/// model parameter takes them, are these too.)
+pub const EQUIVALENT: &[NameInfo] = &[
+    name(
+        "m_eq",
+        "mass (or inertia) of the equivalent system",
+        "kg or kg·m²",
+        EXAMPLE,
+    ),
+    name(
+        "c_eq",
+        "damping coefficient of the equivalent system",
+        "N·s/m or N·m·s/rad",
+        EXAMPLE,
+    ),
+    name(
+        "k_eq",
+        "stiffness of the equivalent system",
+        "N/m or N·m/rad",
+        EXAMPLE,
+    ),
+    name(
+        "x0_eq",
+        "initial displacement of the equivalent system",
+        "m or rad",
+        EXAMPLE,
+    ),
+    name(
+        "v0_eq",
+        "initial velocity of the equivalent system",
+        "m/s or rad/s",
+        EXAMPLE,
+    ),
 ];
 
 /// What a name stands for at the current parameters.
@@ -469,26 +511,26 @@ impl Scope for PhysicsScope {
     }
 }
 
-/// The names of one step: the physics scope, and in front of it the names
-/// defined by the step's formulas so far (a later definition shadows an
-/// earlier one and a physics name).
+/// The names of one step: those of a [`Setting`], and in front of them the
+/// names defined by the step's formulas so far (a later definition shadows
+/// an earlier one and every name of the setting).
 #[derive(Debug, Clone)]
 pub struct StepScope<'a> {
-    physics: &'a PhysicsScope,
+    setting: &'a Setting,
     locals: Vec<(String, Binding)>,
 }
 
 impl<'a> StepScope<'a> {
-    /// The physics names only.
-    pub fn new(physics: &'a PhysicsScope) -> StepScope<'a> {
+    /// The names of `setting` only.
+    pub fn new(setting: &'a Setting) -> StepScope<'a> {
         StepScope {
-            physics,
+            setting,
             locals: Vec::new(),
         }
     }
 
-    pub fn physics(&self) -> &'a PhysicsScope {
-        self.physics
+    pub fn setting(&self) -> &'a Setting {
+        self.setting
     }
 
     /// Defines `name` as the result of its formula.
@@ -500,11 +542,11 @@ impl<'a> StepScope<'a> {
         self.locals.push((name.to_string(), binding));
     }
 
-    /// What `name` stands for: the latest local definition, else the physics name.
+    /// What `name` stands for: the latest local definition, else the setting's name.
     pub fn binding(&self, name: &str) -> Option<Binding> {
         match self.locals.iter().rev().find(|(n, _)| n == name) {
             Some((_, binding)) => Some(binding.clone()),
-            None => self.physics.binding(name),
+            None => self.setting.binding(name),
         }
     }
 
@@ -522,7 +564,8 @@ impl<'a> StepScope<'a> {
                     _ => None,
                 },
                 Token::Func(name, _) if !is_builtin_function(name) => self
-                    .physics
+                    .setting
+                    .physics()
                     .function_undefined(name)
                     .map(|message| (message, Cause::UndefinedHere)),
                 _ => None,
@@ -554,7 +597,7 @@ impl Scope for StepScope<'_> {
     }
 
     fn call(&self, name: &str, args: &[f64]) -> Option<Result<f64, CallError>> {
-        self.physics.function(name, args)
+        self.setting.physics().function(name, args)
     }
 }
 
@@ -562,15 +605,15 @@ impl Scope for StepScope<'_> {
 mod tests {
     use super::*;
 
-    fn scope_with_c(c: f64) -> PhysicsScope {
-        PhysicsScope::new(&Params {
+    fn scope_with_c(c: f64) -> Setting {
+        Setting::theory(&Params {
             c,
             ..Params::REFERENCE
         })
         .unwrap()
     }
 
-    fn eval(scope: &PhysicsScope, text: &str) -> Result<f64, EvalError> {
+    fn eval(scope: &Setting, text: &str) -> Result<f64, EvalError> {
         StepScope::new(scope).evaluate_str(text)
     }
 

@@ -101,14 +101,14 @@ impl<'a> LessonText<'a> {
 pub fn lines(model: &Model, theme: &Theme, columns: usize) -> Vec<Line<'static>> {
     let mut text = LessonText::new(theme, columns);
     let step = model.step();
-    let physics = model.physics();
+    let setting = model.setting();
     text.wrapped(&step.title, "", Role::Title);
     text.prose(&step.text);
-    for formula in step.render(physics) {
+    for formula in step.render(setting) {
         text.formula(&formula);
     }
     text.prose(&step.after);
-    let checks = step.run_checks(physics);
+    let checks = step.run_checks(setting);
     if !checks.is_empty() {
         text.blank();
         for check in checks {
@@ -132,7 +132,7 @@ fn exercise(model: &Model, text: &mut LessonText<'_>) {
         return;
     };
     let attempt = model.attempt();
-    let scope = model.step().scope(model.physics());
+    let scope = model.step().scope(model.setting());
     text.blank();
     let title = if model.is_solved() {
         "Exercise ✓ "

@@ -8,9 +8,14 @@
 //! - `format_version` = [`FORMAT_VERSION`], an `id` of lowercase letters,
 //!   digits and `-` (unique across files: [`duplicate_ids`]), a title, at
 //!   least one step and at least one exercise;
-//! - starting parameters and presets that give a valid system (m > 0, k > 0);
-//! - formulas of the form `name = expression` or `expression`, an exercise
-//!   with a positive tolerance and at most [`MAX_HINTS`] hints;
+//! - either `[params]` or `[model]`, not both; a model as [`model`] checks it;
+//! - starting parameters and presets that give a valid system (m > 0, k > 0,
+//!   for the equivalent system of a model too), presets that set only the
+//!   lesson's parameters, and goals that are solved at the starting values;
+//! - formulas of the form `name = expression` or `expression`, targets with
+//!   exactly one of `at_most` and `at_least`, an exercise with a positive
+//!   tolerance and at most [`MAX_HINTS`] hints, the `simulation` and
+//!   `animation` plots only with a `model.kind`;
 //! - every expression evaluating at the lesson's starting parameters, and
 //!   every check passing there. Authors pick starting parameters where their
 //!   formulas are defined;
@@ -19,20 +24,30 @@
 //!   regime, such as ωd when the motion does not oscillate: the student is
 //!   shown why). Any other error at a preset is a problem.
 
+mod model;
+
 use std::ops::Range;
 
 use toml::Spanned;
 
 use crate::expr::{DefinitionErrorKind, Expr};
-use crate::inputs::InputError;
+use crate::inputs::{NAMES, number_text};
 use crate::physics::Params;
 
 use super::exercise::Exercise;
 use super::formula::{self, Formula, Part};
-use super::preset::{ParamValues, Preset};
-use super::schema::{self, DEFAULT_TOLERANCE, FORMAT_VERSION, LessonFile, MAX_HINTS, Value};
-use super::scope::{Cause, EvalError, PhysicsScope};
+use super::goal::GoalError;
+use super::parameters::{Inputs, SettingError};
+use super::preset::Preset;
+use super::schema::{
+    self, DEFAULT_TOLERANCE, FORMAT_VERSION, LessonFile, MAX_HINTS, ModelKind, ParamValues,
+    PlotKind, Value,
+};
+use super::scope::{Cause, EvalError};
+use super::setting::Setting;
 use super::source::{Location, Problem, Source};
+use super::target::{Bound, Target};
+use super::time_plot::{PlotOption, PlotOptions};
 use super::{Lesson, Step, checks};
 
 /// One file checked: the lesson if it has no problems, and its id.
@@ -85,7 +100,7 @@ pub fn compile(source: &Source, file: &LessonFile) -> Compiled {
     let lesson = checker.lesson(file);
     let problems = checker.problems;
     Compiled {
-        lesson: problems.is_empty().then_some(lesson),
+        lesson: lesson.filter(|_| problems.is_empty()),
         file: source.name.clone(),
         id: file.id.get_ref().clone(),
         id_location: source.location(file.id.span().start),
@@ -93,19 +108,51 @@ pub fn compile(source: &Source, file: &LessonFile) -> Compiled {
     }
 }
 
-/// Where the expressions of one step were written.
+/// Where the values of a lesson's parameters (or a preset's) were written,
+/// by the name a [`SettingError`] gives, and where to report the rest.
+struct ValueSpans {
+    named: Vec<(String, Range<usize>)>,
+    /// Where problems that belong to no value are reported.
+    fallback: usize,
+}
+
+impl ValueSpans {
+    fn of(&self, name: &str) -> Option<&Range<usize>> {
+        self.named
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, span)| span)
+    }
+}
+
+/// Where a goal's equation and bracket were written.
+struct GoalSpans {
+    equation: Range<usize>,
+    bracket: Range<usize>,
+}
+
+/// A lesson's parameters, checked, and where they were written.
+struct CheckedInputs {
+    inputs: Inputs,
+    values: ValueSpans,
+    goals: Vec<GoalSpans>,
+}
+
+/// Where the expressions of one step were written, in the order
+/// [`Checker::evaluate`] evaluates them.
 struct StepSpans {
     /// Of `expr` and `plus_minus`, for each formula.
     formulas: Vec<(Range<usize>, Option<Range<usize>>)>,
     answer: Option<Range<usize>>,
+    targets: Vec<TargetSpans>,
+    options: Vec<Range<usize>>,
     checks: Vec<Range<usize>>,
 }
 
-/// What failed when a step was evaluated at the starting parameters.
-#[derive(Default)]
-struct Failures {
-    formulas: Vec<bool>,
-    answer: bool,
+/// Where a target's expression and limit were written.
+struct TargetSpans {
+    expr: Range<usize>,
+    limit: Range<usize>,
 }
 
 /// The parameters a step is evaluated at.
@@ -113,7 +160,8 @@ enum At<'a> {
     Start,
     Preset {
         name: &'a str,
-        failed_at_start: &'a Failures,
+        /// Which of the step's expressions failed at the start.
+        failed_at_start: &'a [bool],
     },
 }
 
@@ -139,67 +187,115 @@ impl Checker<'_> {
             .push(self.source.problem(Some(location), message));
     }
 
-    fn lesson(&mut self, file: &LessonFile) -> Lesson {
+    fn lesson(&mut self, file: &LessonFile) -> Option<Lesson> {
         if let Some(problem) = check_version(self.source, &file.format_version) {
             self.problems.push(problem);
         }
         let id = file.id.get_ref();
+        let id_at = file.id.span().start;
         if !is_valid_id(id) {
             self.at(
-                file.id.span().start,
+                id_at,
                 format!("id '{id}' must be lowercase letters, digits and '-'"),
             );
         }
         if file.title.trim().is_empty() {
-            self.at(file.id.span().start, "the lesson has no title");
+            self.at(id_at, "the lesson has no title");
         }
-        let given = file.params.given();
-        let values = self.param_values(&given);
-        let params = self
-            .apply(
-                &values,
-                &given,
-                &Params::REFERENCE,
-                file.id.span().start,
-                "",
-            )
-            .unwrap_or(Params::REFERENCE);
-        let steps_span = file.steps.span();
+        let checked = match (&file.params, &file.model) {
+            (Some(_), Some(model)) => {
+                self.at(
+                    model.span().start,
+                    "a lesson has either [params] (a theory lesson) or [model] (an example lesson), not both",
+                );
+                None
+            }
+            (_, Some(model)) => self.model(model),
+            (params, None) => Some(self.theory(params.as_ref(), id_at)),
+        };
+        let start = checked.as_ref().and_then(|c| self.start(c));
+        // A theory lesson's steps are still checked at the reference system
+        // when its own parameters are wrong; a broken model stops there.
+        let evaluated_at = match (&start, &checked) {
+            (Some(start), _) => Some(start.clone()),
+            (None, Some(c)) if !c.inputs.is_model() => Setting::theory(&Params::REFERENCE).ok(),
+            _ => None,
+        };
         if file.steps.get_ref().is_empty() {
-            self.at(steps_span.start, "a lesson needs at least one step");
+            self.at(file.steps.span().start, "a lesson needs at least one step");
         }
+        let inputs = checked.as_ref().map(|c| &c.inputs);
         let steps: Vec<Step> = file
             .steps
             .get_ref()
             .iter()
-            .map(|step| self.step(step, &params))
+            .map(|step| self.step(step, inputs, evaluated_at.as_ref()))
             .collect();
         if !steps.is_empty() && steps.iter().all(|s| s.exercise.is_none()) {
             self.at(
-                file.id.span().start,
+                id_at,
                 format!("lesson '{id}' has no exercise: give at least one step a [steps.exercise]"),
             );
         }
-        Lesson {
+        Some(Lesson {
             id: id.clone(),
             title: file.title.clone(),
             order: file.order,
             summary: file.summary.clone(),
-            params,
+            inputs: checked?.inputs,
+            start: start?,
             steps,
             file: self.source.name.clone(),
+        })
+    }
+
+    /// A theory lesson's parameters: those given in `[params]`, the
+    /// reference values for the rest.
+    fn theory(&mut self, params: Option<&Spanned<ParamValues>>, fallback: usize) -> CheckedInputs {
+        let given = params.map(|p| p.get_ref().given()).unwrap_or_default();
+        let starts = NAMES.map(|name| match given.iter().find(|(n, _)| *n == name) {
+            Some((_, value)) => self.value_text(value, name),
+            None => Params::REFERENCE
+                .named()
+                .iter()
+                .find(|(n, _)| *n == name)
+                .map_or_else(String::new, |&(_, v)| number_text(v)),
+        });
+        let named = given
+            .iter()
+            .map(|(name, value)| (name.to_string(), value.span()))
+            .collect();
+        CheckedInputs {
+            inputs: Inputs::theory(starts),
+            values: ValueSpans { named, fallback },
+            goals: Vec::new(),
         }
     }
 
-    /// The texts of `given`; a number that is not finite is a problem.
-    fn param_values(&mut self, given: &[(&'static str, &Spanned<Value>)]) -> ParamValues {
-        let values = given
-            .iter()
-            .map(|&(name, value)| (name, self.value_text(value, name)))
-            .collect();
-        ParamValues::new(values)
+    /// The setting of the starting texts, or the problems it has; a goal
+    /// without a solution there is a problem too.
+    fn start(&mut self, checked: &CheckedInputs) -> Option<Setting> {
+        let setting = match checked.inputs.resolve(&checked.inputs.start_texts()) {
+            Ok(setting) => setting,
+            Err(error) => {
+                self.setting_error(&error, &checked.values, "");
+                return None;
+            }
+        };
+        for (solved, spans) in setting.goals().iter().zip(&checked.goals) {
+            let message = |error: &GoalError| format!("at the starting parameters: {error}");
+            match &solved.value {
+                Ok(_) => {}
+                Err(error @ GoalError::NoSignChange(_)) => {
+                    self.at(spans.bracket.start, message(error))
+                }
+                Err(error @ GoalError::Failed(_)) => self.at(spans.equation.start, message(error)),
+            }
+        }
+        Some(setting)
     }
 
+    /// The text of `value`; a number that is not finite is a problem.
     fn value_text(&mut self, value: &Spanned<Value>, what: &str) -> String {
         if let Value::Number(x) = value.get_ref()
             && !x.is_finite()
@@ -212,79 +308,90 @@ impl Checker<'_> {
         value.get_ref().text()
     }
 
-    /// `values` applied to `base`, or a problem at the value at fault
-    /// (prefixed by `context`).
-    fn apply(
-        &mut self,
-        values: &ParamValues,
-        given: &[(&'static str, &Spanned<Value>)],
-        base: &Params,
-        fallback: usize,
-        context: &str,
-    ) -> Option<Params> {
-        let error = match values.apply(base) {
-            Ok(params) => return Some(params),
-            Err(error) => error,
-        };
-        let (message, column) = match &error {
-            InputError::Expression(e) => match e.kind() {
+    /// Reports `error` at the value it names (prefixed by `context`).
+    fn setting_error(&mut self, error: &SettingError, spans: &ValueSpans, context: &str) {
+        let (message, column) = match error {
+            SettingError::Expression(e) => match e.kind() {
                 DefinitionErrorKind::Invalid(expr) => {
                     (format!("{}: {}", e.name(), expr.kind()), e.position())
                 }
                 _ => (e.to_string(), e.position()),
             },
-            InputError::Physics(e) => (e.to_string(), None),
+            SettingError::Equivalent {
+                message, position, ..
+            } => (message.clone(), *position),
+            SettingError::Physics(_)
+            | SettingError::Undefined { .. }
+            | SettingError::Count { .. } => (error.to_string(), None),
         };
         let message = format!("{context}{message}");
-        match given.iter().find(|(name, _)| *name == error.name()) {
-            Some((_, value)) => self.in_string(&value.span(), column, message),
-            None => self.at(fallback, message),
+        match spans.of(error.name()) {
+            Some(span) => self.in_string(span, column, message),
+            None => self.at(spans.fallback, message),
         }
-        None
     }
 
-    fn step(&mut self, spanned: &Spanned<schema::Step>, start: &Params) -> Step {
+    fn step(
+        &mut self,
+        spanned: &Spanned<schema::Step>,
+        inputs: Option<&Inputs>,
+        start: Option<&Setting>,
+    ) -> Step {
         let step = spanned.get_ref();
         let header = spanned.span().start;
         if step.title.trim().is_empty() {
             self.at(header, "the step has no title");
         }
         let mut complete = true;
-        let mut formulas = Vec::new();
         let mut spans = StepSpans {
             formulas: Vec::new(),
             answer: None,
+            targets: Vec::new(),
+            options: Vec::new(),
             checks: step.checks.iter().map(Spanned::span).collect(),
         };
+        let mut formulas = Vec::new();
         for f in &step.formulas {
-            let plus_minus = f.plus_minus.as_ref().map(|t| t.get_ref().as_str());
-            match Formula::parse(f.expr.get_ref(), plus_minus) {
-                Ok(mut formula) => {
-                    formula.imaginary = f.imaginary;
-                    formula.unit = f.unit.clone();
-                    formula.note = f.note.clone();
+            match self.formula(f) {
+                Some(formula) => {
                     formulas.push(formula);
                     spans
                         .formulas
                         .push((f.expr.span(), f.plus_minus.as_ref().map(Spanned::span)));
                 }
-                Err(e) => {
-                    complete = false;
-                    let span = match (e.part, &f.plus_minus) {
-                        (Part::PlusMinus, Some(term)) => term.span(),
-                        _ => f.expr.span(),
-                    };
-                    self.in_string(&span, e.error.position(), e.error.message());
-                }
-            }
-            if f.imaginary && f.plus_minus.is_none() {
-                self.at(
-                    f.expr.span().start,
-                    "imaginary = true needs a plus_minus term",
-                );
+                None => complete = false,
             }
         }
-        let presets = self.presets(step, start);
+        // A broken target or plot option is left out; the rest still
+        // evaluate (unlike formulas, nothing depends on them).
+        let mut targets = Vec::new();
+        for t in &step.targets {
+            if let Some((target, target_spans)) = self.target(t) {
+                targets.push(target);
+                spans.targets.push(target_spans);
+            }
+        }
+        let mut options = Vec::new();
+        if let Some(given) = &step.plot_options {
+            let all = [
+                (PlotOption::Band, &given.band),
+                (PlotOption::At, &given.at),
+                (PlotOption::Span, &given.span),
+            ];
+            for (option, value) in all {
+                let Some(value) = value else { continue };
+                let text = self.value_text(value, option.name());
+                match Expr::parse(&text) {
+                    Ok(expr) => {
+                        options.push((option, expr));
+                        spans.options.push(value.span());
+                    }
+                    Err(e) => self.in_string(&value.span(), e.position(), e.kind().to_string()),
+                }
+            }
+        }
+        let plot = self.plot(step.plot.as_ref(), inputs);
+        let presets = self.presets(step, inputs, start);
         let exercise = step.exercise.as_ref().and_then(|e| {
             spans.answer = Some(e.get_ref().answer.span());
             let exercise = self.exercise(e);
@@ -297,17 +404,126 @@ impl Checker<'_> {
             formulas,
             after: step.after.clone(),
             checks: step.checks.iter().map(|c| *c.get_ref()).collect(),
-            plot: step.plot,
+            targets,
+            plot,
+            plot_options: PlotOptions::new(options),
             presets,
             exercise,
         };
-        if complete {
-            self.evaluate_everywhere(&compiled, &spans, start);
+        if complete && let (Some(inputs), Some(start)) = (inputs, start) {
+            self.evaluate_everywhere(&compiled, &spans, inputs, start);
         }
         compiled
     }
 
-    fn presets(&mut self, step: &schema::Step, start: &Params) -> Vec<Preset> {
+    fn formula(&mut self, f: &schema::Formula) -> Option<Formula> {
+        if f.imaginary && f.plus_minus.is_none() {
+            self.at(
+                f.expr.span().start,
+                "imaginary = true needs a plus_minus term",
+            );
+        }
+        let plus_minus = f.plus_minus.as_ref().map(|t| t.get_ref().as_str());
+        match Formula::parse(f.expr.get_ref(), plus_minus) {
+            Ok(mut formula) => {
+                formula.imaginary = f.imaginary;
+                formula.unit = f.unit.clone();
+                formula.note = f.note.clone();
+                Some(formula)
+            }
+            Err(e) => {
+                let span = match (e.part, &f.plus_minus) {
+                    (Part::PlusMinus, Some(term)) => term.span(),
+                    _ => f.expr.span(),
+                };
+                self.in_string(&span, e.error.position(), e.error.message());
+                None
+            }
+        }
+    }
+
+    /// A target, and where its expressions were written.
+    fn target(&mut self, spanned: &Spanned<schema::Target>) -> Option<(Target, TargetSpans)> {
+        let target = spanned.get_ref();
+        let header = spanned.span().start;
+        if target.label.trim().is_empty() {
+            self.at(header, "the target has no label");
+        }
+        let (bound, limit) = match (&target.at_most, &target.at_least) {
+            (Some(limit), None) => (Bound::AtMost, limit),
+            (None, Some(limit)) => (Bound::AtLeast, limit),
+            (both, _) => {
+                let found = if both.is_some() { "both" } else { "neither" };
+                self.at(
+                    header,
+                    format!("a target needs exactly one of at_most and at_least, found {found}"),
+                );
+                return None;
+            }
+        };
+        let expr = self.parse(&target.expr);
+        let limit_text = self.value_text(limit, "the limit");
+        let limit_expr = match Expr::parse(&limit_text) {
+            Ok(expr) => Some(expr),
+            Err(e) => {
+                self.in_string(&limit.span(), e.position(), e.kind().to_string());
+                None
+            }
+        };
+        let compiled = Target {
+            label: target.label.clone(),
+            expr: expr?,
+            bound,
+            limit: limit_expr?,
+            unit: target.unit.clone(),
+        };
+        let spans = TargetSpans {
+            expr: target.expr.span(),
+            limit: limit.span(),
+        };
+        Some((compiled, spans))
+    }
+
+    /// The expression of the string `text`, or a problem at its column.
+    fn parse(&mut self, text: &Spanned<String>) -> Option<Expr> {
+        match Expr::parse(text.get_ref()) {
+            Ok(expr) => Some(expr),
+            Err(e) => {
+                self.in_string(&text.span(), e.position(), e.kind().to_string());
+                None
+            }
+        }
+    }
+
+    /// The step's plot; a mechanism's plot needs a model with a kind.
+    fn plot(&mut self, plot: Option<&Spanned<PlotKind>>, inputs: Option<&Inputs>) -> PlotKind {
+        let Some(plot) = plot else {
+            return PlotKind::default();
+        };
+        let kind = *plot.get_ref();
+        if kind.needs_model_kind() && inputs.is_some_and(|i| i.kind().is_none()) {
+            let kinds: Vec<String> = ModelKind::ALL
+                .iter()
+                .map(|kind| format!("\"{}\"", kind.name()))
+                .collect();
+            self.at(
+                plot.span().start,
+                format!(
+                    "plot '{}' shows a mechanism: it needs a [model] with kind = {}",
+                    kind.name(),
+                    kinds.join(" or ")
+                ),
+            );
+        }
+        kind
+    }
+
+    fn presets(
+        &mut self,
+        step: &schema::Step,
+        inputs: Option<&Inputs>,
+        start: Option<&Setting>,
+    ) -> Vec<Preset> {
         let mut presets: Vec<Preset> = Vec::new();
         for preset in &step.presets {
             let name = preset.name.get_ref();
@@ -317,17 +533,44 @@ impl Checker<'_> {
             } else if presets.iter().any(|p| &p.name == name) {
                 self.at(at, format!("preset '{name}' appears twice in this step"));
             }
-            let given = preset.given();
-            if given.is_empty() {
+            if preset.values.is_empty() {
                 self.at(at, format!("preset '{name}' sets no parameter"));
             }
-            let values = self.param_values(&given);
-            let context = format!("preset '{name}': ");
-            self.apply(&values, &given, start, at, &context);
-            presets.push(Preset {
-                name: name.clone(),
-                values,
-            });
+            let mut values = Vec::new();
+            let mut named = Vec::new();
+            for (key, value) in &preset.values {
+                let parameter = key.get_ref();
+                if let Some(inputs) = inputs
+                    && inputs.parameter(parameter).is_none()
+                {
+                    let known: Vec<&str> = inputs
+                        .parameters()
+                        .iter()
+                        .map(|p| p.name.as_str())
+                        .collect();
+                    self.at(
+                        key.span().start,
+                        format!(
+                            "preset '{name}': '{parameter}' is not a parameter of this lesson ({})",
+                            known.join(", ")
+                        ),
+                    );
+                    continue;
+                }
+                values.push((parameter.clone(), self.value_text(value, parameter)));
+                named.push((parameter.clone(), value.span()));
+            }
+            let compiled = Preset::new(name.clone(), values);
+            if let (Some(inputs), Some(start)) = (inputs, start)
+                && let Err(error) = compiled.apply(inputs, start)
+            {
+                let spans = ValueSpans {
+                    named,
+                    fallback: at,
+                };
+                self.setting_error(&error, &spans, &format!("preset '{name}': "));
+            }
+            presets.push(compiled);
         }
         presets
     }
@@ -379,13 +622,16 @@ impl Checker<'_> {
     }
 
     /// Evaluates the step at the starting parameters and at each preset.
-    fn evaluate_everywhere(&mut self, step: &Step, spans: &StepSpans, start: &Params) {
-        let Ok(physics) = PhysicsScope::new(start) else {
-            return; // the starting parameters are already a problem
-        };
-        let failed_at_start = self.evaluate(step, spans, &physics, At::Start);
+    fn evaluate_everywhere(
+        &mut self,
+        step: &Step,
+        spans: &StepSpans,
+        inputs: &Inputs,
+        start: &Setting,
+    ) {
+        let failed_at_start = self.evaluate(step, spans, start, At::Start);
         for (kind, span) in step.checks.iter().zip(&spans.checks) {
-            let result = checks::run(*kind, &physics);
+            let result = checks::run(*kind, start.physics());
             if !result.passed {
                 self.at(
                     span.start,
@@ -399,67 +645,58 @@ impl Checker<'_> {
             }
         }
         for preset in &step.presets {
-            if let Some(physics) = preset
-                .apply(start)
-                .ok()
-                .and_then(|p| PhysicsScope::new(&p).ok())
-            {
+            if let Ok(setting) = preset.apply(inputs, start) {
                 let at = At::Preset {
                     name: &preset.name,
                     failed_at_start: &failed_at_start,
                 };
-                self.evaluate(step, spans, &physics, at);
+                self.evaluate(step, spans, &setting, at);
             }
         }
     }
 
-    /// Evaluates the step's formulas and exercise answer at `physics`,
-    /// reporting what `at` does not allow; returns what failed.
-    fn evaluate(
-        &mut self,
-        step: &Step,
-        spans: &StepSpans,
-        physics: &PhysicsScope,
-        at: At,
-    ) -> Failures {
-        let mut failures = Failures::default();
-        let mut errors = Vec::new();
-        let scope = formula::run(&step.formulas, physics, |_, _, value| {
-            failures.formulas.push(value.is_err());
-            errors.push(value.as_ref().err().cloned());
+    /// Evaluates the step's expressions (formulas, exercise answer,
+    /// targets, plot options) in `setting`, reporting what `at` does not
+    /// allow; returns which of them failed.
+    fn evaluate(&mut self, step: &Step, spans: &StepSpans, setting: &Setting, at: At) -> Vec<bool> {
+        let mut results: Vec<(Range<usize>, Option<EvalError>)> = Vec::new();
+        let mut formula_errors = Vec::new();
+        let scope = formula::run(&step.formulas, setting, |_, _, value| {
+            formula_errors.push(value.as_ref().err().cloned());
         });
-        for (index, error) in errors.into_iter().enumerate() {
-            let Some(error) = error else { continue };
-            let (expr_span, term_span) = &spans.formulas[index];
-            let span = match (error.part, term_span) {
-                (Part::PlusMinus, Some(term)) => term,
+        for (error, (expr_span, term_span)) in formula_errors.into_iter().zip(&spans.formulas) {
+            let span = match (&error, term_span) {
+                (Some(e), Some(term)) if e.part == Part::PlusMinus => term,
                 _ => expr_span,
             };
+            results.push((span.clone(), error.map(|e| e.error)));
+        }
+        if let (Some(exercise), Some(span)) = (&step.exercise, &spans.answer) {
+            results.push((span.clone(), exercise.expected(&scope).err()));
+        }
+        for (target, at) in step.targets.iter().zip(&spans.targets) {
+            results.push((at.expr.clone(), scope.evaluate(&target.expr).err()));
+            results.push((at.limit.clone(), scope.evaluate(&target.limit).err()));
+        }
+        for ((option, expr), span) in step.plot_options.options().iter().zip(&spans.options) {
+            results.push((span.clone(), option.evaluate(expr, &scope).err()));
+        }
+        drop(scope);
+        let mut failed = Vec::with_capacity(results.len());
+        for (index, (span, error)) in results.into_iter().enumerate() {
+            failed.push(error.is_some());
+            let Some(error) = error else { continue };
             let failed_before = match &at {
                 At::Start => false,
                 At::Preset {
                     failed_at_start, ..
-                } => failed_at_start.formulas.get(index) == Some(&true),
+                } => failed_at_start.get(index) == Some(&true),
             };
             if !failed_before {
-                self.report(span, &error.error, &at);
+                self.report(&span, &error, &at);
             }
         }
-        if let (Some(exercise), Some(span)) = (&step.exercise, &spans.answer)
-            && let Err(error) = exercise.expected(&scope)
-        {
-            failures.answer = true;
-            let failed_before = match &at {
-                At::Start => false,
-                At::Preset {
-                    failed_at_start, ..
-                } => failed_at_start.answer,
-            };
-            if !failed_before {
-                self.report(span, &error, &at);
-            }
-        }
-        failures
+        failed
     }
 
     /// Reports `error` unless `at` allows it: at the starting parameters
@@ -485,5 +722,5 @@ fn is_valid_id(id: &str) -> bool {
     !id.is_empty()
         && id
             .chars()
-            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
+            .all(|c| c.is_ascii_lowercase() || c == '-' || c.is_ascii_digit())
 }

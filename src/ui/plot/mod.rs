@@ -34,6 +34,8 @@ pub fn title(kind: PlotKind) -> &'static str {
         PlotKind::Phase => "phase (x, v)",
         PlotKind::Roots => "roots",
         PlotKind::Energy => "energy",
+        PlotKind::Simulation => "simulation",
+        PlotKind::Animation => "animation",
     }
 }
 

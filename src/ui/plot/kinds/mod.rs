@@ -10,7 +10,7 @@ mod roots;
 use crate::lesson::schema::PlotKind;
 use crate::physics::Params;
 
-use super::figure::Figure;
+use super::figure::{Axis, Figure, Range};
 
 /// The most samples one curve takes, whatever the width asked for.
 pub const MAX_SAMPLES: usize = 1 << 14;
@@ -26,6 +26,20 @@ pub fn figure(kind: PlotKind, params: &Params, samples: usize) -> Figure {
         PlotKind::Phase => phase::figure(params, samples),
         PlotKind::Roots => roots::figure(params, samples),
         PlotKind::Energy => energy::figure(params, samples),
+        PlotKind::Simulation | PlotKind::Animation => not_yet_drawn(),
+    }
+}
+
+/// Empty axes for the mechanism plots, which are not drawn yet.
+fn not_yet_drawn() -> Figure {
+    let range = Range::new(0.0, 1.0);
+    Figure {
+        x_axis: Axis::new("not yet drawn", "—", range),
+        y_axis: Axis::new("", "—", range),
+        curves: Vec::new(),
+        guides: Vec::new(),
+        markers: Vec::new(),
+        equal_aspect: false,
     }
 }
 

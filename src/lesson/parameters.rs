@@ -1,0 +1,454 @@
+//! The parameters a lesson's student edits and what they resolve to.
+//!
+//! A theory lesson's parameters are m, c, k, x0, v0 themselves. An example
+//! lesson's are its model's (for the pendulum m, l, k, g, c, θ0, θ̇0), mapped
+//! to the equivalent single-degree-of-freedom system by expressions
+//! (m_eq = m·l², …), with design goals solved at every setting.
+//!
+//! ```
+//! use zeta::lesson::Inputs;
+//!
+//! let inputs = Inputs::theory(["0.1", "2*sqrt(k*m)", "40", "0.1", "10"].map(String::from));
+//! let setting = inputs.resolve(&inputs.start_texts()).unwrap();
+//! assert_eq!(setting.params().c, 4.0);
+//! let error = inputs.resolve(&["0.1", "0.5", "0", "0.1", "10"].map(String::from)).unwrap_err();
+//! assert_eq!(error.name(), "k");
+//! ```
+
+use std::fmt;
+
+use crate::expr::{self, DefinitionError, Expr, ExprError};
+use crate::inputs::NAMES;
+use crate::physics::{ParamError, Params};
+
+use super::goal::{Goal, Solved};
+use super::pretty;
+use super::schema::{ModelKind, PlotKind};
+use super::scope::{EQUIVALENT, VARIABLES};
+use super::setting::Setting;
+
+/// One parameter as the panel shows it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ParameterSpec {
+    /// As written in expressions, e.g. `theta0`.
+    pub name: String,
+    /// E.g. `kg`; empty for a pure number.
+    pub unit: String,
+    /// What it is, e.g. `mass of the bob`.
+    pub meaning: String,
+    /// The starting text: a number or an expression over the other parameters.
+    pub start: String,
+}
+
+/// The equivalent system's m, c, k, x0, v0 as expressions over a model's
+/// parameters (m_eq = m·l², …).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Equivalent {
+    exprs: [Expr; 5],
+}
+
+impl Equivalent {
+    /// The expressions for m_eq, c_eq, k_eq, x0_eq, v0_eq, in that order.
+    pub fn new(exprs: [Expr; 5]) -> Equivalent {
+        Equivalent { exprs }
+    }
+
+    /// The expressions with the names they define (`m_eq`, …).
+    pub fn exprs(&self) -> impl Iterator<Item = (&'static str, &Expr)> {
+        EQUIVALENT.iter().map(|info| info.name).zip(&self.exprs)
+    }
+
+    /// The equivalent system at the model's `values`, validated.
+    pub fn params(&self, values: &[(String, f64)]) -> Result<Params, SettingError> {
+        let mut numbers = [0.0; 5];
+        for ((quantity, expr), number) in self.exprs().zip(&mut numbers) {
+            *number = expr
+                .eval(&values)
+                .map_err(|error| SettingError::expression(quantity, &error))?;
+        }
+        let [m, c, k, x0, v0] = numbers;
+        let params = Params { m, c, k, x0, v0 };
+        params
+            .validate()
+            .map_err(|error| self.system_error(&error))?;
+        Ok(params)
+    }
+
+    /// The error of an equivalent system that is none, in `_eq` names.
+    fn system_error(&self, error: &ParamError) -> SettingError {
+        let index = NAMES.iter().position(|&n| n == error.name()).unwrap_or(0);
+        let quantity = EQUIVALENT[index].name;
+        let source = self.exprs[index].source().trim();
+        let message = match error {
+            ParamError::NotPositive { value, .. } => format!(
+                "{quantity} = {source} must be greater than 0, got {}",
+                pretty::compact(*value)
+            ),
+            ParamError::NotFinite { value, .. } | ParamError::OutOfRange { value, .. } => format!(
+                "{quantity} = {source} is {value:e}, outside the range zeta computes with (|value| ≤ 1e50; m and k ≥ 1e-50)"
+            ),
+        };
+        SettingError::Equivalent {
+            quantity,
+            message,
+            position: None,
+        }
+    }
+}
+
+/// An example lesson's model: the mapping, its kind and its goals.
+#[derive(Debug, Clone, PartialEq)]
+struct Model {
+    kind: Option<ModelKind>,
+    equivalent: Equivalent,
+    goals: Vec<Goal>,
+}
+
+/// The parameters of a lesson and how they become the equivalent system.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Inputs {
+    parameters: Vec<ParameterSpec>,
+    model: Option<Model>,
+}
+
+impl Inputs {
+    /// A theory lesson's parameters m, c, k, x0, v0 with the starting texts
+    /// `starts`, in that order.
+    pub fn theory(starts: [String; 5]) -> Inputs {
+        let parameters = NAMES
+            .iter()
+            .zip(starts)
+            .map(|(&name, start)| {
+                let info = VARIABLES.iter().find(|info| info.name == name);
+                ParameterSpec {
+                    name: name.to_string(),
+                    unit: info.map_or("", |info| info.unit).to_string(),
+                    meaning: info.map_or("", |info| info.meaning).to_string(),
+                    start,
+                }
+            })
+            .collect();
+        Inputs {
+            parameters,
+            model: None,
+        }
+    }
+
+    /// An example lesson's model parameters, mapping, kind and goals.
+    pub fn model(
+        parameters: Vec<ParameterSpec>,
+        equivalent: Equivalent,
+        kind: Option<ModelKind>,
+        goals: Vec<Goal>,
+    ) -> Inputs {
+        Inputs {
+            parameters,
+            model: Some(Model {
+                kind,
+                equivalent,
+                goals,
+            }),
+        }
+    }
+
+    /// The parameters, in the panel's order.
+    pub fn parameters(&self) -> &[ParameterSpec] {
+        &self.parameters
+    }
+
+    /// The parameter `name`.
+    pub fn parameter(&self, name: &str) -> Option<&ParameterSpec> {
+        self.parameters.iter().find(|p| p.name == name)
+    }
+
+    /// The starting texts, in the panel's order.
+    pub fn start_texts(&self) -> Vec<String> {
+        self.parameters.iter().map(|p| p.start.clone()).collect()
+    }
+
+    /// Whether these are a model's parameters (an example lesson).
+    pub fn is_model(&self) -> bool {
+        self.model.is_some()
+    }
+
+    /// The mechanism the model simulates and animates, if it names one.
+    pub fn kind(&self) -> Option<ModelKind> {
+        self.model.as_ref()?.kind
+    }
+
+    /// The mapping to the equivalent system (none in a theory lesson: the
+    /// parameters are the system).
+    pub fn equivalent(&self) -> Option<&Equivalent> {
+        Some(&self.model.as_ref()?.equivalent)
+    }
+
+    /// The design goals, in the lesson's order.
+    pub fn goals(&self) -> &[Goal] {
+        self.model.as_ref().map_or(&[], |model| &model.goals)
+    }
+
+    /// The plots the student can cycle through: the theory plots
+    /// ([`PlotKind::ALL`]), then [`PlotKind::MODEL`] when the model names a kind.
+    pub fn plots(&self) -> Vec<PlotKind> {
+        let mut plots = PlotKind::ALL.to_vec();
+        if self.kind().is_some() {
+            plots.extend(PlotKind::MODEL);
+        }
+        plots
+    }
+
+    /// The setting of `texts` (one per parameter, in the panel's order):
+    /// the texts evaluated in dependency order, mapped to the equivalent
+    /// system, validated, and the goals solved there. The error names the
+    /// parameter at fault (or the `_eq` quantity).
+    pub fn resolve(&self, texts: &[String]) -> Result<Setting, SettingError> {
+        if texts.len() != self.parameters.len() {
+            return Err(SettingError::Count {
+                expected: self.parameters.len(),
+                found: texts.len(),
+            });
+        }
+        let definitions: Vec<(&str, &str)> = self
+            .parameters
+            .iter()
+            .zip(texts)
+            .map(|(p, text)| (p.name.as_str(), text.as_str()))
+            .collect();
+        let values = expr::resolve(&definitions, &()).map_err(SettingError::Expression)?;
+        let setting = self.setting(values)?;
+        let goals = self
+            .goals()
+            .iter()
+            .map(|goal| {
+                let unit = self
+                    .parameter(&goal.unknown)
+                    .map_or("", |p| p.unit.as_str());
+                let at = |u| self.setting_at(&definitions, &goal.unknown, u);
+                Solved {
+                    name: goal.name.clone(),
+                    unit: goal.unit.clone(),
+                    description: goal.description.clone(),
+                    value: goal.solve(at, unit),
+                }
+            })
+            .collect();
+        Ok(setting.with_goals(goals))
+    }
+
+    /// The setting of `values` (in the panel's order), without goals.
+    fn setting(&self, values: Vec<(String, f64)>) -> Result<Setting, SettingError> {
+        match &self.model {
+            None => {
+                let value = |i: usize| values.get(i).map_or(f64::NAN, |&(_, v)| v);
+                let params = Params {
+                    m: value(0),
+                    c: value(1),
+                    k: value(2),
+                    x0: value(3),
+                    v0: value(4),
+                };
+                Setting::theory(&params).map_err(SettingError::Physics)
+            }
+            Some(model) => {
+                let params = model.equivalent.params(&values)?;
+                Setting::model(values, &params).map_err(|e| model.equivalent.system_error(&e))
+            }
+        }
+    }
+
+    /// The setting of `definitions` with parameter `unknown` set to `u`
+    /// and the others recomputed from their texts, without goals.
+    fn setting_at(
+        &self,
+        definitions: &[(&str, &str)],
+        unknown: &str,
+        u: f64,
+    ) -> Result<Setting, SettingError> {
+        let others: Vec<(&str, &str)> = definitions
+            .iter()
+            .filter(|(name, _)| *name != unknown)
+            .copied()
+            .collect();
+        let resolved = expr::resolve(&others, &[(unknown, u)]).map_err(SettingError::Expression)?;
+        let values = definitions
+            .iter()
+            .map(|&(name, _)| {
+                let value = resolved
+                    .iter()
+                    .find(|(n, _)| n == name)
+                    .map_or(u, |&(_, v)| v);
+                (name.to_string(), value)
+            })
+            .collect();
+        self.setting(values)
+    }
+}
+
+/// Why a lesson's parameter texts give no setting; [`SettingError::name`]
+/// names the parameter (or equivalent quantity) at fault.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SettingError {
+    /// A text does not parse or evaluate, or the texts refer to each other in a circle.
+    Expression(DefinitionError),
+    /// A theory lesson's values describe no system (m ≤ 0, k ≤ 0, …).
+    Physics(ParamError),
+    /// An example lesson's equivalent quantity (`m_eq`, …) has no value,
+    /// or none that makes a system (m_eq ≤ 0, k_eq ≤ 0, …).
+    Equivalent {
+        quantity: &'static str,
+        /// One line, e.g. `k_eq: unknown name 'gg'`.
+        message: String,
+        /// The 0-based column in the quantity's expression, when known.
+        position: Option<usize>,
+    },
+    /// A preset's value for parameter `name` uses a name that has no value
+    /// at the current parameters; `message` says why.
+    Undefined { name: String, message: String },
+    /// There is not one text per parameter.
+    Count { expected: usize, found: usize },
+}
+
+impl SettingError {
+    fn expression(quantity: &'static str, error: &ExprError) -> SettingError {
+        SettingError::Equivalent {
+            quantity,
+            message: format!("{quantity}: {}", error.kind()),
+            position: error.position(),
+        }
+    }
+
+    /// The parameter at fault (`m_eq` … for the equivalent system; empty
+    /// for a wrong count).
+    pub fn name(&self) -> &str {
+        match self {
+            SettingError::Expression(error) => error.name(),
+            SettingError::Physics(error) => error.name(),
+            SettingError::Equivalent { quantity, .. } => quantity,
+            SettingError::Undefined { name, .. } => name,
+            SettingError::Count { .. } => "",
+        }
+    }
+}
+
+impl fmt::Display for SettingError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SettingError::Expression(error) => write!(f, "{error}"),
+            SettingError::Physics(error) => write!(f, "{error}"),
+            SettingError::Equivalent {
+                message, position, ..
+            } => {
+                f.write_str(message)?;
+                match position {
+                    Some(column) => write!(f, " at column {column}"),
+                    None => Ok(()),
+                }
+            }
+            SettingError::Undefined { name, message } => write!(f, "{name}: {message}"),
+            SettingError::Count { expected, found } => {
+                write!(f, "expected {expected} parameter texts, got {found}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for SettingError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lesson::GoalError;
+
+    fn spec(name: &str, start: &str) -> ParameterSpec {
+        ParameterSpec {
+            name: name.to_string(),
+            unit: String::new(),
+            meaning: String::new(),
+            start: start.to_string(),
+        }
+    }
+
+    fn exprs(texts: [&str; 5]) -> Equivalent {
+        Equivalent::new(texts.map(|text| Expr::parse(text).unwrap_or_else(|e| panic!("{e}"))))
+    }
+
+    /// A system whose damping follows its stiffness (c = 0.1·k), with the
+    /// goal "k such that σ = c/(2m) = 1".
+    fn proportional_damping() -> Inputs {
+        let parameters = vec![
+            spec("m", "1"),
+            spec("k", "4"),
+            spec("c", "0.1*k"),
+            spec("x0", "1"),
+            spec("v0", "0"),
+        ];
+        let goal = Goal::new("k_goal", "k", "sigma = 1", [1.0, 100.0], "N/m", "").unwrap();
+        Inputs::model(
+            parameters,
+            exprs(["m", "c", "k", "x0", "v0"]),
+            None,
+            vec![goal],
+        )
+    }
+
+    #[test]
+    fn a_goal_recomputes_the_parameters_that_depend_on_its_unknown() {
+        let inputs = proportional_damping();
+        let setting = inputs.resolve(&inputs.start_texts()).unwrap();
+        assert_eq!(setting.value("c"), Some(0.4));
+        // σ = 0.1·k/2 = 1 at k = 20: c follows k while k is varied.
+        let k = setting.goals()[0].value.clone().unwrap();
+        assert!((k - 20.0).abs() <= 20.0 * 1e-12, "{k}");
+        assert_eq!(inputs.plots(), PlotKind::ALL);
+    }
+
+    #[test]
+    fn a_goal_whose_equation_has_no_value_in_the_bracket_says_where() {
+        let parameters = vec![
+            spec("m", "1"),
+            spec("c", "0.5"),
+            spec("k", "1"),
+            spec("x0", "1"),
+            spec("v0", "0"),
+        ];
+        let goal = Goal::new("c_slow", "c", "omega_d = 0.5", [0.1, 3.0], "N·s/m", "").unwrap();
+        let inputs = Inputs::model(
+            parameters,
+            exprs(["m", "c", "k", "x0", "v0"]),
+            None,
+            vec![goal],
+        );
+        let setting = inputs.resolve(&inputs.start_texts()).unwrap();
+        assert_eq!(
+            setting.goals()[0].value,
+            Err(GoalError::Failed(
+                "cannot solve omega_d = 0.5 for c between 0.1 and 3: at c = 3, ωd is undefined: the motion does not oscillate (ζ ≥ 1)"
+                    .to_string()
+            ))
+        );
+    }
+
+    #[test]
+    fn equivalent_errors_name_the_quantity() {
+        let inputs = Inputs::model(
+            vec![spec("a", "1")],
+            exprs(["a", "0", "a - 2", "0", "0"]),
+            None,
+            Vec::new(),
+        );
+        let error = inputs.resolve(&["1".to_string()]).unwrap_err();
+        assert_eq!(error.name(), "k_eq");
+        assert_eq!(
+            error.to_string(),
+            "k_eq = a - 2 must be greater than 0, got −1"
+        );
+        let unknown = Inputs::model(
+            vec![spec("a", "1")],
+            exprs(["a", "0", "b", "0", "0"]),
+            None,
+            Vec::new(),
+        );
+        let error = unknown.resolve(&["1".to_string()]).unwrap_err();
+        assert_eq!(error.to_string(), "k_eq: unknown name 'b' at column 0");
+    }
+}

@@ -1,0 +1,140 @@
+//! One setting of a lesson's parameters, resolved: their values, the
+//! equivalent system they give with everything the physics layer says about
+//! it, and the lesson's design goals solved there. Every expression of a
+//! lesson is evaluated in a setting.
+//!
+//! The names a setting binds, first match wins:
+//!
+//! 1. in an example lesson, the model's parameters (`m`, `l`, `c`, …);
+//! 2. in an example lesson, the equivalent system's `m_eq`, `c_eq`, `k_eq`,
+//!    `x0_eq`, `v0_eq` ([`EQUIVALENT`](super::scope::EQUIVALENT));
+//! 3. the physics names of the equivalent system
+//!    ([`VARIABLES`](super::scope::VARIABLES): `m`, `c`, `k`, `x0`, `v0`,
+//!    `omega_n`, `zeta`, `c_cr`, …, and the functions `x(t)`, `env(t)`, …);
+//! 4. the goals' names, each the goal solved at these values.
+//!
+//! In a theory lesson the parameters are the system's own m, c, k, x0, v0,
+//! so only 3 applies (a theory lesson has no goals).
+
+use crate::inputs::number_text;
+use crate::physics::{ParamError, Params};
+
+use super::goal::{GoalError, Solved};
+use super::names::display_name;
+use super::scope::{Binding, EQUIVALENT, PhysicsScope};
+
+/// A lesson's parameters at one set of values, resolved.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Setting {
+    values: Vec<(String, f64)>,
+    physics: PhysicsScope,
+    goals: Vec<Solved>,
+    /// Whether `values` are a model's, which makes the `_eq` names known.
+    model: bool,
+}
+
+impl Setting {
+    /// A theory lesson's setting: the parameters are the system m, c, k,
+    /// x0, v0 itself, and there are no goals.
+    pub fn theory(params: &Params) -> Result<Setting, ParamError> {
+        Ok(Setting {
+            values: params
+                .named()
+                .iter()
+                .map(|&(name, value)| (name.to_string(), value))
+                .collect(),
+            physics: PhysicsScope::new(params)?,
+            goals: Vec::new(),
+            model: false,
+        })
+    }
+
+    /// An example lesson's setting before its goals are solved: the model's
+    /// `values` and their equivalent system `params`.
+    pub(super) fn model(
+        values: Vec<(String, f64)>,
+        params: &Params,
+    ) -> Result<Setting, ParamError> {
+        Ok(Setting {
+            values,
+            physics: PhysicsScope::new(params)?,
+            goals: Vec::new(),
+            model: true,
+        })
+    }
+
+    /// The same setting with its goals solved.
+    pub(super) fn with_goals(self, goals: Vec<Solved>) -> Setting {
+        Setting { goals, ..self }
+    }
+
+    /// The lesson's parameters with their values, in the panel's order
+    /// (m, c, k, x0, v0 in a theory lesson; the model's in an example).
+    pub fn values(&self) -> &[(String, f64)] {
+        &self.values
+    }
+
+    /// The value of parameter `name`.
+    pub fn value(&self, name: &str) -> Option<f64> {
+        self.values
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|&(_, value)| value)
+    }
+
+    /// The values as texts that read back exactly (`40`, `0.1`, `1e-7`),
+    /// in the order of [`Setting::values`].
+    pub fn texts(&self) -> Vec<String> {
+        self.values.iter().map(|&(_, v)| number_text(v)).collect()
+    }
+
+    /// The equivalent system (the parameters themselves in a theory lesson):
+    /// what the readouts and theory plots show.
+    pub fn params(&self) -> &Params {
+        self.physics.params()
+    }
+
+    /// Everything the physics layer says about the equivalent system.
+    pub fn physics(&self) -> &PhysicsScope {
+        &self.physics
+    }
+
+    /// The goals solved at these values, in the lesson's order.
+    pub fn goals(&self) -> &[Solved] {
+        &self.goals
+    }
+
+    /// Whether this is an example lesson's setting (a model's parameters).
+    pub fn is_model(&self) -> bool {
+        self.model
+    }
+
+    /// What `name` stands for here (see the [module documentation](self)
+    /// for the order); `None` for a name the lesson does not know.
+    pub fn binding(&self, name: &str) -> Option<Binding> {
+        if self.model {
+            if let Some(value) = self.value(name) {
+                return Some(Binding::Value(value));
+            }
+            if let Some(index) = EQUIVALENT.iter().position(|info| info.name == name) {
+                return Some(Binding::Value(self.params().named()[index].1));
+            }
+        }
+        self.physics
+            .binding(name)
+            .or_else(|| self.goal_binding(name))
+    }
+
+    fn goal_binding(&self, name: &str) -> Option<Binding> {
+        let goal = self.goals.iter().find(|goal| goal.name == name)?;
+        Some(match &goal.value {
+            Ok(value) => Binding::Value(*value),
+            Err(error) => Binding::Undefined(undefined(name, error)),
+        })
+    }
+}
+
+/// "c_design is undefined: no c between 1 and 70 N·s/m makes …".
+fn undefined(name: &str, error: &GoalError) -> String {
+    format!("{} is undefined: {error}", display_name(name))
+}
