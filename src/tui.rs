@@ -246,7 +246,7 @@ impl Drop for Session {
 /// Leaves the workbook's modes, if the terminal is in them: paste and
 /// mouse off, back to the main screen, cursor shown, raw mode off. Errors
 /// are ignored: the terminal may be gone.
-pub fn restore() {
+fn restore() {
     if ACTIVE.swap(false, Ordering::SeqCst) {
         let _ = execute!(
             io::stdout(),

@@ -179,6 +179,20 @@ impl Pty {
         self.master = None;
     }
 
+    /// The modes the workbook runs in: alternate screen, mouse reports,
+    /// bracketed paste.
+    fn assert_in_workbook_modes(&self) {
+        let parser = self.screen.lock().expect("screen");
+        let screen = parser.screen();
+        assert!(screen.alternate_screen(), "not on the alternate screen");
+        assert!(screen.bracketed_paste(), "bracketed paste is off");
+        assert_ne!(
+            screen.mouse_protocol_mode(),
+            vt100::MouseProtocolMode::None,
+            "the mouse is not captured"
+        );
+    }
+
     fn assert_restored(&self) {
         let parser = self.screen.lock().expect("screen");
         let screen = parser.screen();
@@ -246,6 +260,7 @@ fn a_student_makes_c_critical_quits_and_resumes_at_the_same_step() {
     let state = tempfile::tempdir().expect("a temporary directory");
     let mut zeta = Pty::zeta(&[], state.path());
     zeta.wait_for("step 1 of");
+    zeta.assert_in_workbook_modes();
     zeta.send("n");
     zeta.wait_for("step 2 of");
     zeta.send(TAB);
@@ -310,6 +325,21 @@ fn a_lesson_asked_for_opens_at_its_first_step_and_takes_a_paste() {
     assert_eq!(zeta.exit_code(), 0);
     zeta.drain();
     zeta.assert_restored();
+}
+
+#[test]
+fn the_mouse_wheel_scrolls_the_lesson() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = Pty::zeta(&[], state.path());
+    zeta.wait_for("step 1 of");
+    zeta.wait_for("↓ more");
+    // Wheel down over the lesson pane, in the SGR encoding zeta asked for.
+    zeta.send(&"\x1b[<65;10;10M".repeat(20));
+    zeta.wait_until("the end of the lesson step", |pty| {
+        !pty.contents().contains("↓ more")
+    });
+    zeta.send("q");
+    assert_eq!(zeta.exit_code(), 0);
 }
 
 #[test]
