@@ -141,28 +141,9 @@ pub struct Model {
     pub goals: Vec<Spanned<Goal>>,
 }
 
-/// The mechanisms zeta can simulate and animate.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum ModelKind {
-    /// The damped spring-pendulum of the tutorial's Example 1.
-    SpringPendulum,
-    /// The bicycle wheel on two parallel spring-dampers of Example 2.
-    BicycleSuspension,
-}
-
-impl ModelKind {
-    /// Every kind, in the order of the tutorial.
-    pub const ALL: [ModelKind; 2] = [ModelKind::SpringPendulum, ModelKind::BicycleSuspension];
-
-    /// As written in a lesson file: `spring-pendulum`, `bicycle-suspension`.
-    pub fn name(self) -> &'static str {
-        match self {
-            ModelKind::SpringPendulum => "spring-pendulum",
-            ModelKind::BicycleSuspension => "bicycle-suspension",
-        }
-    }
-}
+/// The mechanisms zeta can simulate and animate: the physics layer's worked
+/// examples, named in a lesson file as `spring-pendulum` or `bicycle-suspension`.
+pub use crate::physics::examples::Example as ModelKind;
 
 /// One parameter of a model, e.g. the length `l` of a pendulum.
 #[derive(Debug, Clone, PartialEq, Deserialize)]

@@ -31,8 +31,9 @@ pub use simulation::{DEFAULT_TOLERANCES, Model, Sample, Simulation, SimulationSa
 pub use spring_pendulum::{PendulumGeometry, SpringPendulum};
 pub use validation::ModelError;
 
-/// One of the worked examples.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+/// One of the worked examples; a lesson's `model.kind` names one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum Example {
     /// Example 1: the damped spring-pendulum ([`SpringPendulum`]).
     SpringPendulum,
