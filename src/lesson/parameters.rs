@@ -41,21 +41,37 @@ pub struct ParameterSpec {
 }
 
 /// The equivalent system's m, c, k, x0, v0 as expressions over a model's
-/// parameters (m_eq = m·l², …).
+/// parameters (m_eq = m·l², …), with their units where the lesson gives them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Equivalent {
     exprs: [Expr; 5],
+    units: [Option<String>; 5],
 }
 
 impl Equivalent {
-    /// The expressions for m_eq, c_eq, k_eq, x0_eq, v0_eq, in that order.
+    /// The expressions for m_eq, c_eq, k_eq, x0_eq, v0_eq, in that order
+    /// (their units unknown).
     pub fn new(exprs: [Expr; 5]) -> Equivalent {
-        Equivalent { exprs }
+        Equivalent {
+            exprs,
+            units: Default::default(),
+        }
+    }
+
+    /// The same mapping with the units of m_eq … v0_eq, in that order.
+    pub fn with_units(self, units: [Option<String>; 5]) -> Equivalent {
+        Equivalent { units, ..self }
     }
 
     /// The expressions with the names they define (`m_eq`, …).
     pub fn exprs(&self) -> impl Iterator<Item = (&'static str, &Expr)> {
         EQUIVALENT.iter().map(|info| info.name).zip(&self.exprs)
+    }
+
+    /// The units of m_eq … v0_eq, in that order; `None` where the lesson
+    /// gives none.
+    pub fn units(&self) -> [Option<&str>; 5] {
+        self.units.each_ref().map(Option::as_deref)
     }
 
     /// The equivalent system at the model's `values`, validated.

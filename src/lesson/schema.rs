@@ -172,12 +172,35 @@ pub struct Equivalent {
     pub k: Spanned<Value>,
     pub x0: Spanned<Value>,
     pub v0: Spanned<Value>,
+    /// The units of m_eq … v0_eq (e.g. `kg·m²` for a pendulum's inertia),
+    /// for reports such as `zeta example`; each optional.
+    #[serde(default)]
+    pub units: EquivalentUnits,
 }
 
 impl Equivalent {
     /// The expressions in the order m, c, k, x0, v0 (m_eq … v0_eq).
     pub fn quantities(&self) -> [&Spanned<Value>; 5] {
         [&self.m, &self.c, &self.k, &self.x0, &self.v0]
+    }
+}
+
+/// `units = { m = "kg·m²", c = "N·m·s", … }`: the units of the equivalent
+/// system's quantities, those left out unknown.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EquivalentUnits {
+    pub m: Option<Spanned<String>>,
+    pub c: Option<Spanned<String>>,
+    pub k: Option<Spanned<String>>,
+    pub x0: Option<Spanned<String>>,
+    pub v0: Option<Spanned<String>>,
+}
+
+impl EquivalentUnits {
+    /// The units given, in the order m, c, k, x0, v0 (m_eq … v0_eq).
+    pub fn quantities(&self) -> [Option<&Spanned<String>>; 5] {
+        [&self.m, &self.c, &self.k, &self.x0, &self.v0].map(Option::as_ref)
     }
 }
 

@@ -1,5 +1,6 @@
 //! An example lesson's `[model]` checked: its parameters have names of
-//! their own, the mapping to the equivalent system uses only them, and
+//! their own, the mapping to the equivalent system uses only them (and
+//! its optional units are one line each), and
 //! each goal names a parameter, has an equation `lhs = rhs` over the
 //! lesson's names and a finite bracket `[low, high]`. Whether the values
 //! make a system and the goals have solutions is checked at the starting
@@ -202,8 +203,30 @@ impl Checker<'_> {
             }
             exprs.push(expr);
         }
+        let units = self.equivalent_units(&equivalent.units);
         let exprs: [Expr; 5] = exprs.try_into().ok()?;
-        Some(Equivalent::new(exprs))
+        Some(Equivalent::new(exprs).with_units(units))
+    }
+
+    /// The units of m_eq … v0_eq given; each must be one line, not blank.
+    fn equivalent_units(&mut self, units: &schema::EquivalentUnits) -> [Option<String>; 5] {
+        let mut checked: [Option<String>; 5] = Default::default();
+        for ((info, unit), slot) in EQUIVALENT.iter().zip(units.quantities()).zip(&mut checked) {
+            let Some(unit) = unit else { continue };
+            let text = unit.get_ref();
+            if text.trim().is_empty() || text.chars().any(char::is_control) {
+                self.at(
+                    unit.span().start,
+                    format!(
+                        "the unit of {} must be one line of text, e.g. \"kg·m²\" (leave it out if it is not known)",
+                        info.name
+                    ),
+                );
+                continue;
+            }
+            *slot = Some(text.trim().to_string());
+        }
+        checked
     }
 
     /// One goal; `earlier` are the goals before it.
