@@ -271,6 +271,46 @@ pub static BINDINGS: &[Binding] = &[
         action: Action::Back,
     },
     Binding {
+        context: Context::Browse,
+        keys: &[ch(' ')],
+        label: "Space",
+        help: "play or pause the animation",
+        footer: "play/pause",
+        action: Action::TogglePlay,
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('.')],
+        label: ". ,",
+        help: "one frame forward or back (pauses)",
+        footer: "frame",
+        action: Action::StepFrame(1),
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch(',')],
+        label: ",",
+        help: "",
+        footer: "",
+        action: Action::StepFrame(-1),
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('f')],
+        label: "f/s",
+        help: "the animation faster or slower",
+        footer: "speed",
+        action: Action::Speed(2.0),
+    },
+    Binding {
+        context: Context::Browse,
+        keys: &[ch('s')],
+        label: "s",
+        help: "",
+        footer: "",
+        action: Action::Speed(0.5),
+    },
+    Binding {
         context: Context::Focused(Focus::Lesson),
         keys: &[key(KeyCode::Right), ch('l')],
         label: "←→/hl",
@@ -546,7 +586,7 @@ pub fn action_for_key(model: &Model, event: &KeyEvent) -> Option<Action> {
     }
     let binding = BINDINGS
         .iter()
-        .filter(|b| b.context.applies(model))
+        .filter(|b| b.context.applies(model) && offered(model, &b.action))
         .find(|b| b.keys.iter().any(|k| k.matches(event)));
     if let Some(binding) = binding {
         return Some(specialise(&binding.action, event));
@@ -602,6 +642,7 @@ const FOOTER_PRIORITY: &[&str] = &[
     "close",
     "open",
     "help",
+    "play/pause",
     "step",
     "edit",
     "choose",
@@ -617,6 +658,8 @@ const FOOTER_PRIORITY: &[&str] = &[
     "reset",
     "scroll",
     "lessons",
+    "frame",
+    "speed",
 ];
 
 /// One hint of the footer.
@@ -657,7 +700,8 @@ fn offered(model: &Model, action: &Action) -> bool {
     let step = model.step();
     match action {
         Action::Preset(_) => !step.presets.is_empty(),
-        Action::StartAnswer | Action::Hint => step.exercise.is_some(),
+        Action::StartAnswer | Action::Hint | Action::Reveal => step.exercise.is_some(),
+        Action::TogglePlay | Action::StepFrame(_) | Action::Speed(_) => model.is_animating(),
         _ => true,
     }
 }

@@ -18,7 +18,7 @@ use std::sync::Once;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
 use std::thread;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use ratatui::Terminal;
 use ratatui::backend::CrosstermBackend;
@@ -38,6 +38,9 @@ use crate::ui::{self, theme::Theme};
 /// How often the loop wakes without input to check that the terminal is
 /// still there.
 pub const TICK: Duration = Duration::from_millis(250);
+
+/// How often a playing animation is redrawn (25 frames a second).
+pub const FRAME: Duration = Duration::from_millis(40);
 
 /// Why the loop ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -141,21 +144,39 @@ fn event_loop(
     if draw(terminal, model, theme).is_err() {
         return Exit::HungUp;
     }
+    let mut last_frame = Instant::now();
     while !model.quit {
-        let event = match inputs.recv_timeout(TICK) {
-            Ok(Input::Event(event)) => event,
+        let playing = model.animation.playing && model.is_animating();
+        let wait = if playing { FRAME } else { TICK };
+        let event = match inputs.recv_timeout(wait) {
+            Ok(Input::Event(event)) => Some(event),
             Ok(Input::Signal(number)) => return Exit::Signal(number),
             Ok(Input::ReadFailed) | Err(RecvTimeoutError::Disconnected) => return Exit::HungUp,
             Err(RecvTimeoutError::Timeout) if stdin_hung_up() => return Exit::HungUp,
-            Err(RecvTimeoutError::Timeout) => continue,
+            Err(RecvTimeoutError::Timeout) => None,
         };
-        let action = keymap::action_for_event(model, &event);
-        let changed = action.is_some();
-        if let Some(action) = action {
+        let mut redraw = matches!(event, Some(Event::Resize(..)));
+        if let Some(action) = event
+            .as_ref()
+            .and_then(|e| keymap::action_for_event(model, e))
+        {
             update(model, action);
             after_update(model);
+            redraw = true;
         }
-        let redraw = changed || matches!(event, Event::Resize(..));
+        // The animation advances by the real time since its last frame; a
+        // paused one gets no ticks, so the loop sleeps and the CPU idles.
+        let now = Instant::now();
+        if playing && now.duration_since(last_frame) >= FRAME {
+            update(
+                model,
+                Action::Tick(now.duration_since(last_frame).as_secs_f64()),
+            );
+            redraw = true;
+        }
+        if !playing || now.duration_since(last_frame) >= FRAME {
+            last_frame = now;
+        }
         if redraw && draw(terminal, model, theme).is_err() {
             return Exit::HungUp;
         }

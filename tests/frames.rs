@@ -68,8 +68,8 @@ fn no_colour_means_no_colour() {
 #[test]
 fn critical_damping_typed_as_an_expression_turns_every_readout() {
     let mut model = model_at("underdamped", 1);
-    let mut texts = model.texts().clone();
-    texts.set("c", "2*sqrt(k*m)");
+    let mut texts = model.texts().to_vec();
+    texts[1] = "2*sqrt(k*m)".to_string();
     model.set_texts(texts).expect("a valid expression");
     assert_eq!(model.params().c, 4.0);
     let text = render::text(&render::frame(&model, &colour(), 120, 40).0);

@@ -22,7 +22,8 @@ fn typing_critical_damping_as_an_expression() {
     let mut m = model_at("damping-ratio", 1);
     let text = play(&mut m, "<tab><enter><c-u>2*sqrt(k*m)<enter>", W, H);
     assert_eq!(m.params().c, 4.0);
-    assert_eq!(m.texts().get("c"), Some("2*sqrt(k*m)"));
+    assert_eq!(m.selected_name(), "c");
+    assert_eq!(m.texts()[m.selected], "2*sqrt(k*m)");
     assert!(text.contains("ζ = 1.000  critically damped"), "{text}");
     assert!(!text.contains("ζ = 0.125"), "{text}");
     insta::assert_snapshot!("critical-by-expression", frame(&m));

@@ -50,4 +50,12 @@ pub enum Action {
     Commit,
     /// The view's limit of lesson scrolling, after a redraw.
     ScrollLimit(usize),
+    /// Play or pause the animation.
+    TogglePlay,
+    /// Pause and move the animation by this many frames.
+    StepFrame(isize),
+    /// Multiply the animation's speed by this factor.
+    Speed(f64),
+    /// Real seconds have passed while the animation plays.
+    Tick(f64),
 }

@@ -4,9 +4,10 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use crate::inputs::{InputError, NAMES, ParamTexts};
-use crate::lesson::{Attempt, Grade, Lesson, PhysicsScope, PlotKind, Setting, Step};
-use crate::physics::{ParamError, Params};
+use crate::lesson::{
+    Attempt, Grade, Lesson, ParameterSpec, PhysicsScope, PlotKind, Setting, SettingError, Step,
+};
+use crate::physics::Params;
 
 use super::editor::LineEditor;
 
@@ -35,10 +36,20 @@ pub fn wrap(index: usize, by: isize, len: usize) -> usize {
     ((index as isize + by) % len + len) as usize % len as usize
 }
 
+/// The parameter selected when a lesson opens: the damping (`c` or `c1`),
+/// which most lessons are about, else the first.
+fn default_selection(lesson: &Lesson) -> usize {
+    let parameters = lesson.inputs.parameters();
+    ["c", "c1"]
+        .iter()
+        .find_map(|name| parameters.iter().position(|p| p.name == *name))
+        .unwrap_or(0)
+}
+
 /// What is being typed into.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum EditTarget {
-    /// Parameter N of [`NAMES`].
+    /// Parameter N of the lesson.
     Param(usize),
     /// The answer to the step's exercise.
     Answer,
@@ -78,11 +89,12 @@ pub struct Model {
     lessons: Vec<Lesson>,
     lesson: usize,
     step: usize,
-    texts: ParamTexts,
+    /// One text per parameter of the lesson (a number or an expression).
+    texts: Vec<String>,
     /// The committed texts' values and what the physics says of them;
     /// replaced only together with the texts, so never stale.
     setting: Setting,
-    /// The selected parameter (index into [`NAMES`]).
+    /// The selected parameter (index into the lesson's parameters).
     pub selected: usize,
     pub focus: Focus,
     /// What the plot pane shows.
@@ -103,7 +115,32 @@ pub struct Model {
     feedback: Option<AnswerFeedback>,
     /// A one-line message for the student (a preset applied, a refused nudge…).
     pub notice: Option<String>,
+    /// The clock of the animation plot.
+    pub animation: Animation,
     pub quit: bool,
+}
+
+/// The animation plot's clock: simulated time, whether it runs, how fast.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Animation {
+    /// Simulated time shown, s.
+    pub time: f64,
+    pub playing: bool,
+    /// Simulated seconds per real second.
+    pub speed: f64,
+}
+
+impl Animation {
+    /// Paused at t = 0, at real time.
+    pub const START: Animation = Animation {
+        time: 0.0,
+        playing: false,
+        speed: 1.0,
+    };
+    /// The slowest and fastest speeds offered.
+    pub const SPEEDS: (f64, f64) = (1.0 / 16.0, 16.0);
+    /// Simulated time one frame step moves, at speed 1, s.
+    pub const FRAME: f64 = 1.0 / 25.0;
 }
 
 impl Model {
@@ -113,12 +150,12 @@ impl Model {
         let setting = first.start.clone();
         let plot = first.steps.first()?.plot;
         Some(Model {
-            texts: ParamTexts::from_params(setting.params()),
+            texts: first.inputs.start_texts(),
+            selected: default_selection(first),
             setting,
             lessons,
             lesson: 0,
             step: 0,
-            selected: 1,
             focus: Focus::Lesson,
             plot,
             scroll: 0,
@@ -131,6 +168,7 @@ impl Model {
             solved: BTreeSet::new(),
             feedback: None,
             notice: None,
+            animation: Animation::START,
             quit: false,
         })
     }
@@ -155,12 +193,17 @@ impl Model {
         &self.lesson().steps[self.step]
     }
 
-    /// The committed parameter texts (numbers or expressions).
-    pub fn texts(&self) -> &ParamTexts {
+    /// The lesson's parameters (name, unit, meaning) in panel order.
+    pub fn parameters(&self) -> &[ParameterSpec] {
+        self.lesson().inputs.parameters()
+    }
+
+    /// The committed parameter texts (numbers or expressions), one per parameter.
+    pub fn texts(&self) -> &[String] {
         &self.texts
     }
 
-    /// The values of the committed texts: always a valid system.
+    /// The equivalent system of the committed texts: always a valid system.
     pub fn params(&self) -> &Params {
         self.setting.params()
     }
@@ -177,21 +220,23 @@ impl Model {
 
     /// Replaces the parameter texts if they resolve to a valid system;
     /// otherwise nothing changes and the error names the parameter.
-    pub fn set_texts(&mut self, texts: ParamTexts) -> Result<(), InputError> {
-        let params = texts.resolve()?;
-        self.set_params(texts, &params).map_err(InputError::Physics)
-    }
-
-    /// Replaces the parameters and their texts, if the values are a valid
-    /// system; otherwise nothing changes and the error says why.
-    pub(super) fn set_params(
-        &mut self,
-        texts: ParamTexts,
-        params: &Params,
-    ) -> Result<(), ParamError> {
-        self.setting = Setting::theory(params)?;
+    pub fn set_texts(&mut self, texts: Vec<String>) -> Result<(), SettingError> {
+        self.setting = self.lesson().inputs.resolve(&texts)?;
         self.texts = texts;
         Ok(())
+    }
+
+    /// Replaces the setting (already resolved) and the texts it came from.
+    pub(super) fn set_setting(&mut self, setting: Setting, texts: Vec<String>) {
+        self.setting = setting;
+        self.texts = texts;
+    }
+
+    /// Back to the lesson's own starting parameters.
+    pub fn reset_params(&mut self) {
+        let lesson = self.lesson();
+        let (setting, texts) = (lesson.start.clone(), lesson.inputs.start_texts());
+        self.set_setting(setting, texts);
     }
 
     /// Goes to step `step` of lesson `lesson` (both clamped); a new lesson
@@ -200,15 +245,20 @@ impl Model {
         let lesson = lesson.min(self.lessons.len() - 1);
         if lesson != self.lesson {
             self.lesson = lesson;
-            // Lesson parameters passed validation when the lesson was loaded.
-            let params = *self.lessons[lesson].start.params();
-            let _ = self.set_params(ParamTexts::from_params(&params), &params);
+            self.reset_params();
+            self.selected = default_selection(self.lesson());
         }
         self.step = step.min(self.lesson().steps.len() - 1);
         self.plot = self.step().plot;
         self.scroll = 0;
         self.follow_end = false;
         self.feedback = None;
+        self.animation = Animation::START;
+    }
+
+    /// The animation's simulated time, s.
+    pub fn animation_time(&self) -> f64 {
+        self.animation.time
     }
 
     /// The key progress keeps an exercise by: lesson id and step title, so
@@ -259,18 +309,23 @@ impl Model {
     }
 
     /// The name of the selected parameter.
-    pub fn selected_name(&self) -> &'static str {
-        NAMES[self.selected]
+    pub fn selected_name(&self) -> &str {
+        &self.parameters()[self.selected].name
     }
 
-    /// The plots the student can cycle through here: all of them, and the
+    /// The plots the student can cycle through here: the lesson's, and the
     /// step's own if it is not among them.
     pub fn plots(&self) -> Vec<PlotKind> {
-        let mut plots = PlotKind::ALL.to_vec();
+        let mut plots = self.lesson().plots();
         if !plots.contains(&self.step().plot) {
             plots.push(self.step().plot);
         }
         plots
+    }
+
+    /// Whether the plot pane shows the animation (its keys work then).
+    pub fn is_animating(&self) -> bool {
+        self.plot == PlotKind::Animation
     }
 
     /// Whether a text field has focus (then `q` types a q).

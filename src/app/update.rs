@@ -1,12 +1,12 @@
 //! `update(&mut Model, Action)`: the only place the workbook's state changes.
 
-use crate::inputs::{NAMES, ParamTexts, number_text};
+use crate::inputs::number_text;
 use crate::lesson::Grade;
 use crate::physics::Params;
 
 use super::action::Action;
 use super::editor::LineEditor;
-use super::model::{AnswerFeedback, EditTarget, Editing, Focus, Mode, Model, wrap};
+use super::model::{Animation, AnswerFeedback, EditTarget, Editing, Focus, Mode, Model, wrap};
 
 /// Significant digits kept when a nudge rewrites a value, so that 0.5
 /// nudged by 1 % reads 0.505, not 0.50500000000000001.
@@ -15,7 +15,7 @@ const NUDGE_DIGITS: usize = 12;
 /// Applies one action. A student's action clears the last notice; the
 /// view's report of its scroll limit is not one, so the notice stays.
 pub fn update(model: &mut Model, action: Action) {
-    if !matches!(action, Action::ScrollLimit(_)) {
+    if !matches!(action, Action::ScrollLimit(_) | Action::Tick(_)) {
         model.notice = None;
     }
     match action {
@@ -62,7 +62,9 @@ pub fn update(model: &mut Model, action: Action) {
             _ => model.mode = Mode::Browse,
         },
         Action::Quit | Action::ForceQuit => model.quit = true,
-        Action::SelectParam(by) => model.selected = wrap(model.selected, by, NAMES.len()),
+        Action::SelectParam(by) => {
+            model.selected = wrap(model.selected, by, model.parameters().len());
+        }
         Action::Scroll(by) if model.mode == Mode::Help => {
             model.help_scroll = scrolled(model.help_scroll, by, model.help_scroll_limit);
         }
@@ -83,18 +85,13 @@ pub fn update(model: &mut Model, action: Action) {
             };
         }
         Action::EditParam => {
-            let text = model.texts().texts[model.selected].clone();
+            let text = model.texts()[model.selected].clone();
             model.mode = editing(EditTarget::Param(model.selected), &text);
         }
         Action::Nudge(fraction) => nudge(model, fraction),
         Action::ResetParams => {
-            let params = *model.lesson().start.params();
-            if model
-                .set_params(ParamTexts::from_params(&params), &params)
-                .is_ok()
-            {
-                model.notice = Some("parameters reset to the lesson's values".to_string());
-            }
+            model.reset_params();
+            model.notice = Some("parameters reset to the lesson's values".to_string());
         }
         Action::Preset(index) => apply_preset(model, index),
         Action::StartAnswer => {
@@ -121,6 +118,27 @@ pub fn update(model: &mut Model, action: Action) {
             }
         }
         Action::Commit => commit(model),
+        Action::TogglePlay => model.animation.playing = !model.animation.playing,
+        Action::StepFrame(frames) => {
+            let animation = &mut model.animation;
+            animation.playing = false;
+            let step = frames as f64 * Animation::FRAME * animation.speed;
+            animation.time = (animation.time + step).max(0.0);
+        }
+        Action::Speed(factor) => {
+            let (slowest, fastest) = Animation::SPEEDS;
+            let speed = (model.animation.speed * factor).clamp(slowest, fastest);
+            model.animation.speed = speed;
+            model.notice = Some(format!(
+                "animation at {}× real time",
+                crate::format::compact(speed)
+            ));
+        }
+        Action::Tick(seconds) => {
+            if model.animation.playing && model.is_animating() {
+                model.animation.time += seconds * model.animation.speed;
+            }
+        }
     }
 }
 
@@ -188,8 +206,8 @@ fn commit(model: &mut Model) {
 /// Sets parameter `index` to `text` if every parameter still resolves to a
 /// valid system; otherwise the message names what is wrong.
 fn commit_param(model: &mut Model, index: usize, text: &str) -> Result<(), String> {
-    let mut texts = model.texts().clone();
-    texts.texts[index] = text.trim().to_string();
+    let mut texts = model.texts().to_vec();
+    texts[index] = text.trim().to_string();
     model.set_texts(texts).map_err(|e| e.to_string())
 }
 
@@ -216,29 +234,34 @@ fn commit_answer(model: &mut Model, text: &str) -> Result<(), String> {
 }
 
 /// Changes the selected value by `fraction` of its size; a zero value moves
-/// by that fraction of a scale natural to it (c_cr for c, the amplitude
-/// scale for x0 and v0).
+/// by that fraction of a scale natural to it: its value at the lesson's
+/// start, or for the system's own c, x0 and v0, c_cr and the amplitude scale.
 fn nudge(model: &mut Model, fraction: f64) {
     let index = model.selected;
-    let params = *model.params();
-    let value = params.named()[index].1;
+    let name = model.selected_name().to_string();
+    let Some(value) = model.setting().value(&name) else {
+        return;
+    };
     let size = if value != 0.0 {
         value.abs()
     } else {
-        natural_scale(model, index)
+        natural_scale(model, &name)
     };
     let nudged = round_to_digits(value + fraction * size, NUDGE_DIGITS);
     let result = commit_param(model, index, &number_text(nudged));
     if let Err(message) = result {
-        model.notice = Some(format!("cannot nudge {}: {message}", NAMES[index]));
+        model.notice = Some(format!("cannot nudge {name}: {message}"));
     }
 }
 
-/// The size a nudge of a zero value is measured against.
-fn natural_scale(model: &Model, index: usize) -> f64 {
+/// The size a nudge of the zero value of parameter `name` is measured against.
+fn natural_scale(model: &Model, name: &str) -> f64 {
+    let start = model.lesson().start.value(name).unwrap_or(0.0).abs();
     let d = model.physics().derived();
     let Params { x0, v0, .. } = *model.params();
-    let scale = match NAMES[index] {
+    let scale = match name {
+        _ if start > 0.0 => start,
+        _ if model.setting().is_model() => 1.0,
         "c" => d.c_cr,
         "x0" => v0.abs() / d.omega_n,
         "v0" => x0.abs() * d.omega_n,
@@ -257,10 +280,9 @@ fn apply_preset(model: &mut Model, index: usize) {
     };
     match preset.apply(&model.lesson().inputs, model.setting()) {
         Ok(setting) => {
-            match model.set_params(ParamTexts::from_params(setting.params()), setting.params()) {
-                Ok(()) => model.notice = Some(format!("preset: {}", preset.name)),
-                Err(error) => model.notice = Some(format!("preset {}: {error}", preset.name)),
-            }
+            let texts = setting.texts();
+            model.set_setting(setting, texts);
+            model.notice = Some(format!("preset: {}", preset.name));
         }
         Err(error) => model.notice = Some(format!("preset {}: {error}", preset.name)),
     }

@@ -37,19 +37,44 @@ impl ParamArgs {
     /// `base` with the texts given replacing its own.
     pub fn over(&self, base: &ParamTexts) -> ParamTexts {
         let mut texts = base.clone();
-        let given = [
+        for (name, text) in self.given() {
+            texts.set(name, text);
+        }
+        texts
+    }
+
+    /// `texts` of a lesson's parameters `names` with the options given
+    /// replacing theirs; an option for a parameter the lesson does not have
+    /// is an error naming it.
+    pub fn given_over(&self, names: &[&str], texts: &[String]) -> Result<Vec<String>, CliError> {
+        let mut texts = texts.to_vec();
+        for (name, text) in self.given() {
+            let Some(index) = names.iter().position(|&n| n == name) else {
+                return Err(CliError::option(
+                    name,
+                    format!(
+                        "this lesson has no parameter {name}; its parameters are {} (use --set NAME=EXPR)",
+                        names.join(", ")
+                    ),
+                ));
+            };
+            texts[index] = text.to_string();
+        }
+        Ok(texts)
+    }
+
+    /// The options given, by name.
+    fn given(&self) -> Vec<(&'static str, &str)> {
+        [
             ("m", &self.m),
             ("c", &self.c),
             ("k", &self.k),
             ("x0", &self.x0),
             ("v0", &self.v0),
-        ];
-        for (name, text) in given {
-            if let Some(text) = text {
-                texts.set(name, text.as_str());
-            }
-        }
-        texts
+        ]
+        .into_iter()
+        .filter_map(|(name, text)| text.as_deref().map(|t| (name, t)))
+        .collect()
     }
 
     /// The validated parameters, or an error naming the option at fault.
@@ -75,5 +100,42 @@ pub fn positive_time(option: &str, text: &str, params: &Params) -> Result<f64, C
             option,
             format!("must be a time greater than 0 s, got {value}"),
         ))
+    }
+}
+
+/// `--set NAME=EXPR`, repeatable: values for any parameter of a lesson,
+/// including a model's own (`--set l=0.6`, `--set c=c_design` is not
+/// possible: only the lesson's parameters are in scope).
+#[derive(Debug, Clone, Default, Args)]
+pub struct SetArgs {
+    /// Set a parameter of the lesson: NAME=EXPR (repeatable), e.g. --set l=0.6
+    #[arg(long = "set", value_name = "NAME=EXPR", allow_hyphen_values = true)]
+    pub set: Vec<String>,
+}
+
+impl SetArgs {
+    /// `texts` (one per name of `names`) with the `--set` values replacing theirs.
+    pub fn over(&self, names: &[&str], texts: &[String]) -> Result<Vec<String>, CliError> {
+        let mut texts = texts.to_vec();
+        for assignment in &self.set {
+            let Some((name, text)) = assignment.split_once('=') else {
+                return Err(CliError::option(
+                    "set",
+                    format!("expected NAME=EXPR, got '{assignment}'"),
+                ));
+            };
+            let name = name.trim();
+            let Some(index) = names.iter().position(|&n| n == name) else {
+                return Err(CliError::option(
+                    "set",
+                    format!(
+                        "no parameter '{name}' here; the parameters are {}",
+                        names.join(", ")
+                    ),
+                ));
+            };
+            texts[index] = text.trim().to_string();
+        }
+        Ok(texts)
     }
 }

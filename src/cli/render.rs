@@ -7,17 +7,16 @@ use std::path::Path;
 use clap::Args;
 
 use super::CliError;
-use super::params::ParamArgs;
+use super::params::{ParamArgs, SetArgs};
 use super::workbook;
 use crate::app::Model;
-use crate::inputs::ParamTexts;
 use crate::ui::render;
 use crate::ui::theme::Theme;
 
 /// One frame of a lesson step as plain text.
 #[derive(Debug, Clone, Args)]
 #[command(
-    after_help = "Examples:\n  zeta render --lesson underdamped --step 1\n  zeta render --lesson explorer --step 2 --c \"2*sqrt(k*m)\" --width 80 --height 24 --ascii"
+    after_help = "Examples:\n  zeta render --lesson underdamped --step 1\n  zeta render --lesson explorer --step 2 --c \"2*sqrt(k*m)\" --width 80 --height 24 --ascii\n  zeta render --lesson spring-pendulum --step 3 --set c=21.08"
 )]
 pub struct RenderArgs {
     /// The lesson's id (see `zeta lessons`)
@@ -45,6 +44,8 @@ pub struct RenderArgs {
     /// Parameters replacing the lesson's own (the lesson's values for the rest)
     #[command(flatten)]
     pub params: ParamArgs,
+    #[command(flatten)]
+    pub set: SetArgs,
     /// Draw with ASCII only: no Braille, no box drawing
     #[arg(long)]
     pub ascii: bool,
@@ -73,7 +74,13 @@ pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, Cli
     }
     let mut model = Model::new(lessons).ok_or_else(|| CliError::input("there are no lessons"))?;
     model.open(index, args.step as usize - 1);
-    let texts = args.params.over(&ParamTexts::from_params(model.params()));
-    model.set_texts(texts)?;
+    let names: Vec<String> = model.parameters().iter().map(|p| p.name.clone()).collect();
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let texts = args
+        .set
+        .over(&names, &args.params.given_over(&names, model.texts())?)?;
+    model
+        .set_texts(texts)
+        .map_err(|error| CliError::option(&error.name().to_string(), error))?;
     Ok(model)
 }

@@ -41,8 +41,11 @@ use theme::{Role, Theme};
 pub const MIN_WIDTH: u16 = 60;
 pub const MIN_HEIGHT: u16 = 18;
 
-/// Rows of the parameter and readout panels, borders included.
-const BOTTOM_ROWS: u16 = 7;
+/// Rows of the parameter and readout panels, borders included: one per
+/// parameter (five for the theory lessons), at least 7 and at most 9.
+fn bottom_rows(model: &Model) -> u16 {
+    (model.parameters().len() as u16 + 2).clamp(7, 9)
+}
 
 /// What the view measured while drawing, for the next update.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -82,9 +85,9 @@ pub fn draw(
     let [left, right] =
         Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(body);
     let [lesson, params] =
-        Layout::vertical([Constraint::Min(0), Constraint::Length(BOTTOM_ROWS)]).areas(left);
+        Layout::vertical([Constraint::Min(0), Constraint::Length(bottom_rows(model))]).areas(left);
     let [plot, readouts] =
-        Layout::vertical([Constraint::Min(0), Constraint::Length(BOTTOM_ROWS)]).areas(right);
+        Layout::vertical([Constraint::Min(0), Constraint::Length(bottom_rows(model))]).areas(right);
 
     chrome::header(model, theme, header, buf);
     let mut info = lesson_pane(model, theme, lesson, buf);

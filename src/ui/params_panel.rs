@@ -9,7 +9,7 @@ use ratatui::widgets::{Paragraph, Widget};
 use crate::app::model::{EditTarget, Mode};
 use crate::app::{Focus, Model};
 use crate::format::compact;
-use crate::inputs::{NAMES, UNITS};
+use crate::lesson::display_name;
 
 use super::panel;
 use super::theme::{Role, Theme};
@@ -29,25 +29,35 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opt
     let inner = block.inner(area);
     block.render(area, buf);
     let columns = inner.width as usize;
-    let values = model.params().named();
+    let parameters = model.parameters();
+    let symbols: Vec<String> = parameters
+        .iter()
+        .map(|p| theme.text(&display_name(&p.name)).into_owned())
+        .collect();
+    let name_width = symbols.iter().map(|s| width(s)).max().unwrap_or(0).max(3);
+    // Keep the selected row in view when there are more rows than room.
+    let rows = inner.height as usize;
+    let first = model.selected.saturating_sub(rows.saturating_sub(1));
     let mut lines = Vec::new();
     let mut cursor = None;
-    for (i, name) in NAMES.iter().enumerate() {
+    for (i, (parameter, symbol)) in parameters.iter().zip(&symbols).enumerate().skip(first) {
         let selected = i == model.selected;
         let pointer = if selected { theme.pointer() } else { " " };
-        let unit = theme.text(UNITS[i]).into_owned();
-        let head = format!("{pointer} {name:<3}");
+        let unit = theme.text(&parameter.unit).into_owned();
+        let pad = " ".repeat(name_width - width(symbol));
+        let head = format!("{pointer} {symbol}{pad}");
         let room = columns.saturating_sub(width(&head) + width(&unit) + 2);
         let body = match editing_row(model) {
             Some((row, text, at)) if row == i => {
                 let shown = truncate(&text, room, theme.ascii);
                 let column = width(&head) + 1 + at.min(width(&shown));
-                cursor = Some(Position::new(inner.x + column as u16, inner.y + i as u16));
+                let line = (i - first) as u16;
+                cursor = Some(Position::new(inner.x + column as u16, inner.y + line));
                 shown
             }
             _ => {
-                let text = &model.texts().texts[i];
-                let value = values[i].1;
+                let text = &model.texts()[i];
+                let value = model.setting().value(&parameter.name).unwrap_or(f64::NAN);
                 let shown = if crate::expr::eval_str(text, &()).ok() == Some(value) {
                     text.clone()
                 } else {
