@@ -81,6 +81,9 @@ pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, Cli
         .over(&names, &args.params.given_over(&names, model.texts())?)?;
     model
         .set_texts(texts)
-        .map_err(|error| CliError::option(&error.name().to_string(), error))?;
+        .map_err(|error| {
+            let name = error.name().to_owned();
+            CliError::option(&name, error)
+        })?;
     Ok(model)
 }
