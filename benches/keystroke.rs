@@ -79,13 +79,13 @@ fn frame(criterion: &mut Criterion) {
     for (width, height) in [(120, 40), (240, 70)] {
         let mut model = model();
         let mut terminal = Terminal::new(TestBackend::new(width, height)).expect("a test terminal");
-        let mut texts = model.texts().clone();
+        let mut texts = model.texts().to_vec();
         let mut values = ["0.5", "0.6"].iter().cycle();
         group.bench_function(
             BenchmarkId::from_parameter(format!("{width}x{height}")),
             |bencher| {
                 bencher.iter(|| {
-                    texts.texts[1] = values.next().copied().unwrap_or("0.5").to_string();
+                    texts[1] = values.next().copied().unwrap_or("0.5").to_string();
                     model.set_texts(texts.clone()).expect("c is valid");
                     draw(&mut terminal, &mut model, &theme);
                     black_box(terminal.backend().buffer().area)
@@ -98,8 +98,8 @@ fn frame(criterion: &mut Criterion) {
 
 /// `model` with c set to `text`.
 fn with_c(mut model: Model, text: &str) -> Model {
-    let mut texts = model.texts().clone();
-    texts.texts[1] = text.to_string();
+    let mut texts = model.texts().to_vec();
+    texts[1] = text.to_string();
     model.set_texts(texts).expect("c is valid");
     model
 }
