@@ -6,6 +6,7 @@
 //! for anything else); nothing is written on stdout then.
 
 mod error;
+pub mod example;
 pub mod lessons;
 pub mod params;
 pub mod plot;
@@ -62,6 +63,8 @@ pub enum Command {
     Plot(plot::PlotArgs),
     /// A worked example simulated (spring-pendulum, bicycle-suspension), as CSV or JSON
     Simulate(simulate::SimulateArgs),
+    /// The worked examples (list), or one: its model, equivalent system and goals solved
+    Example(example::ExampleArgs),
     /// One frame of the workbook as plain text
     Render(render::RenderArgs),
     /// The lessons: id, number of steps, title
@@ -98,6 +101,7 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::Response(args) => response::run(args, &mut stdout.lock()),
         Command::Plot(args) => plot::run(args).and_then(print),
         Command::Simulate(args) => simulate::run(args, &mut stdout.lock()),
+        Command::Example(args) => example::run(args, cli.lessons.as_deref()).and_then(print),
         Command::Render(args) => render::run(args, cli.lessons.as_deref()).and_then(print),
         Command::Lessons(args) => lessons::list(args, cli.lessons.as_deref()).and_then(print),
         Command::CheckLessons(args) => lessons::check(args, cli.lessons.as_deref()).and_then(print),
