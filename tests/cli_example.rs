@@ -20,11 +20,9 @@ fn text(bytes: &[u8]) -> String {
     String::from_utf8(bytes.to_vec()).expect("UTF-8 output")
 }
 
-/// `zeta --lessons <fixtures> example ARGS`, which must succeed: its stdout.
-fn example(args: &[&str]) -> String {
-    let mut all = vec!["--lessons", EXAMPLES, "example"];
-    all.extend_from_slice(args);
-    let output = zeta(&all);
+/// `zeta ARGS`, which must succeed: its stdout.
+fn success(args: &[&str]) -> String {
+    let output = zeta(args);
     assert_eq!(
         output.status.code(),
         Some(0),
@@ -35,10 +33,13 @@ fn example(args: &[&str]) -> String {
     text(&output.stdout)
 }
 
+/// `zeta --lessons <fixtures> example ARGS`: its stdout.
+fn example(args: &[&str]) -> String {
+    success(&[&["--lessons", EXAMPLES, "example"], args].concat())
+}
+
 fn example_json(args: &[&str]) -> Value {
-    let mut all = args.to_vec();
-    all.push("--json");
-    serde_json::from_str(&example(&all)).expect("valid JSON")
+    serde_json::from_str(&example(&[args, &["--json"]].concat())).expect("valid JSON")
 }
 
 /// The report with every run of spaces made one, so that the assertions do
@@ -274,7 +275,7 @@ fn the_report_shows_each_quantity_with_symbol_value_and_unit() {
         "λ1,2 = -0.625 ± 4.661j 1/s roots of m_eq·λ² + c_eq·λ + k_eq = 0",
         "regime: underdamped",
         "goals (solved at these parameters)",
-        "c_critical = 75.251 N·s/m the damper's c for critical damping (zeta = 1, solved for c)",
+        "c_critical = 75.251 N·s/m the damper's c for critical damping (ζ = 1, solved for c)",
         "c_design = 21.082 N·s/m c for an envelope of 0.0035 rad at t = 3 s (env(3) = 0.0035, solved for c)",
     ];
     for line in expected {

@@ -17,6 +17,7 @@ use super::params::SetArgs;
 use super::solve::regime_meaning;
 use super::workbook;
 use crate::format::{damping_ratio, number, quantity};
+use crate::lesson::goal::split_equation;
 use crate::lesson::pretty::{self, Style};
 use crate::lesson::scope::EQUIVALENT;
 use crate::lesson::{Lesson, Setting, display_name};
@@ -427,8 +428,8 @@ impl Report<'_> {
                         format!(
                             "{} ({}, solved for {})",
                             solved.description,
-                            goal.equation.trim(),
-                            goal.unknown
+                            symbolic_equation(&goal.equation),
+                            display_name(&goal.unknown)
                         ),
                     ),
                     Err(error) => ("has no value:".to_string(), error.to_string()),
@@ -518,6 +519,16 @@ impl Report<'_> {
             "goals": goals,
         })
     }
+}
+
+/// `lhs = rhs` as shown to the student (`zeta = 1` → `ζ = 1`); as written
+/// if a side cannot be shown.
+fn symbolic_equation(equation: &str) -> String {
+    let shown = split_equation(equation).ok().and_then(|(lhs, rhs, _)| {
+        let side = |expr| pretty::write(expr, Style::Symbolic);
+        Some(format!("{} = {}", side(&lhs)?, side(&rhs)?))
+    });
+    shown.unwrap_or_else(|| equation.trim().to_string())
 }
 
 /// `-0.625 ± 4.661j` for a complex pair, `-1.000, -4.000` for real roots.
