@@ -51,26 +51,35 @@ pub struct ExampleArgs {
 }
 
 pub fn run(args: &ExampleArgs, lessons_dir: Option<&Path>) -> Result<String, CliError> {
-    let Some(name) = args.name.as_deref() else {
-        return Err(CliError::input(format!(
+    match args.name.as_deref() {
+        None => Err(CliError::input(format!(
             "example: give {LIST} or an example's name ({})",
             example_names()
-        )));
-    };
-    if name == LIST {
-        if !args.set.set.is_empty() {
-            return Err(CliError::option(
-                "set",
-                "sets a parameter of one example's model: zeta example NAME --set NAME=EXPR",
-            ));
-        }
-        let lessons = workbook::load_lessons(lessons_dir)?;
-        return if args.json {
-            json_text(&list_json(&lessons))
-        } else {
-            Ok(list_text(&lessons, lessons_dir))
-        };
+        ))),
+        Some(LIST) => list(args, lessons_dir),
+        Some(name) => show(name, args, lessons_dir),
     }
+}
+
+/// `zeta example list`: each example with its lesson.
+fn list(args: &ExampleArgs, lessons_dir: Option<&Path>) -> Result<String, CliError> {
+    if !args.set.set.is_empty() {
+        return Err(CliError::option(
+            "set",
+            "sets a parameter of one example's model: zeta example NAME --set NAME=EXPR",
+        ));
+    }
+    let lessons = workbook::load_lessons(lessons_dir)?;
+    if args.json {
+        json_text(&list_json(&lessons))
+    } else {
+        Ok(list_text(&lessons, lessons_dir))
+    }
+}
+
+/// `zeta example NAME`: the example's lesson at its starting setting, or
+/// the one `--set` makes.
+fn show(name: &str, args: &ExampleArgs, lessons_dir: Option<&Path>) -> Result<String, CliError> {
     let example = Example::from_name(name).ok_or_else(|| {
         CliError::input(format!(
             "no example '{name}'; the examples are: {} (or {LIST})",
