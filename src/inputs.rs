@@ -65,11 +65,14 @@ impl ParamTexts {
     }
 }
 
-/// `value` as short as possible while reading back exactly: `40`, `0.1`, `1e-7`.
+/// `value` as it reads back exactly: plainly (`40`, `50000`, `0.1`), or in
+/// exponent form when the plain form would be long and that is shorter
+/// (`1e-12`, `5e-324`).
 pub fn number_text(value: f64) -> String {
+    const LONG: usize = 10;
     let plain = value.to_string();
     let exponent = format!("{value:e}");
-    if exponent.len() < plain.len() {
+    if plain.len() > LONG && exponent.len() < plain.len() {
         exponent
     } else {
         plain
@@ -125,7 +128,8 @@ mod tests {
     fn number_texts_are_short_and_exact() {
         assert_eq!(number_text(40.0), "40");
         assert_eq!(number_text(0.1), "0.1");
-        assert_eq!(number_text(1e-7), "1e-7");
+        assert_eq!(number_text(1e-12), "1e-12");
+        assert_eq!(number_text(50000.0), "50000");
         assert_eq!(number_text(5e-324), "5e-324");
         assert_eq!(number_text(-2.5e20), "-2.5e20");
         for value in [5e-324, 1e-50, 0.1, 1e50, -3.0e-9] {

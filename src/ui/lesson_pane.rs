@@ -108,6 +108,14 @@ pub fn lines(model: &Model, theme: &Theme, columns: usize) -> Vec<Line<'static>>
         text.formula(&formula);
     }
     text.prose(&step.after);
+    let targets = step.targets(setting);
+    if !targets.is_empty() {
+        text.blank();
+        for target in targets {
+            let role = if target.met() { Role::Good } else { Role::Bad };
+            text.wrapped(&target.summary(), "  ", role);
+        }
+    }
     let checks = step.run_checks(setting);
     if !checks.is_empty() {
         text.blank();

@@ -42,9 +42,11 @@ pub const MIN_WIDTH: u16 = 60;
 pub const MIN_HEIGHT: u16 = 18;
 
 /// Rows of the parameter and readout panels, borders included: one per
-/// parameter (five for the theory lessons), at least 7 and at most 9.
+/// parameter, or per readout (five, and one per design goal), whichever is
+/// more; at least 7 and at most 9.
 fn bottom_rows(model: &Model) -> u16 {
-    (model.parameters().len() as u16 + 2).clamp(7, 9)
+    let readouts = 5 + model.setting().goals().len();
+    (model.parameters().len().max(readouts) as u16 + 2).clamp(7, 9)
 }
 
 /// What the view measured while drawing, for the next update.

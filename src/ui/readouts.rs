@@ -8,11 +8,31 @@ use ratatui::widgets::{Paragraph, Widget};
 
 use crate::app::Model;
 use crate::format::{damping_ratio, number, quantity};
+use crate::lesson::display_name;
 use crate::physics::Regime;
 
 use super::panel;
 use super::theme::{Role, Theme};
 use super::wrap::truncate;
+
+/// c_cr, in a model lesson the equivalent system's, with the unit the
+/// lesson gives its equivalent damping (N·m·s for a pendulum).
+fn critical_damping(
+    model: &Model,
+    c_cr: f64,
+    row: &dyn Fn(&str, String) -> Line<'static>,
+) -> Line<'static> {
+    match model.lesson().inputs.equivalent() {
+        None => row("c_cr", quantity(c_cr, "N·s/m")),
+        Some(equivalent) => {
+            let unit = equivalent.units()[1].unwrap_or("");
+            row(
+                "c_cr",
+                format!("{} (equivalent system)", quantity(c_cr, unit)),
+            )
+        }
+    }
+}
 
 pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let block = panel::block(theme, "Readouts", false);
@@ -56,8 +76,15 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
                 |w| quantity(w, "rad/s"),
             ),
         ),
-        row("c_cr", quantity(d.c_cr, "N·s/m")),
+        critical_damping(model, d.c_cr, &row),
         row("λ1,2", root_text),
     ];
-    Paragraph::new(lines).render(inner, buf);
+    let goals = model.setting().goals().iter().map(|goal| {
+        let value = match &goal.value {
+            Ok(value) => quantity(*value, &goal.unit),
+            Err(_) => "no solution here".to_string(),
+        };
+        row(&display_name(&goal.name), format!(" {value}"))
+    });
+    Paragraph::new(lines.into_iter().chain(goals).collect::<Vec<_>>()).render(inner, buf);
 }
