@@ -97,12 +97,18 @@ fn the_help_overlay_lists_the_keys() {
     let mut m = model();
     let text = play(&mut m, "?", W, H);
     assert_eq!(m.mode, Mode::Help);
-    assert!(text.contains("n/p") && text.contains("next or previous step"), "{text}");
+    assert!(
+        text.contains("n/p") && text.contains("next or previous step"),
+        "{text}"
+    );
     insta::assert_snapshot!("help", frame(&m));
     // The help scrolls to show the rest.
     let text = play(&mut m, &"j".repeat(60), W, H);
     assert!(m.help_scroll > 0 && m.help_scroll == m.help_scroll_limit);
-    assert!(text.contains("Ctrl-C") && text.contains("quit at once"), "{text}");
+    assert!(
+        text.contains("Ctrl-C") && text.contains("quit at once"),
+        "{text}"
+    );
     play(&mut m, "?", W, H);
     assert_eq!(m.mode, Mode::Browse);
 }
@@ -240,4 +246,39 @@ fn the_footer_shows_the_keys_that_work_now() {
         "{footer}"
     );
     assert!(!footer.contains("quit"), "{footer}");
+}
+
+#[test]
+fn the_animation_plays_pauses_steps_and_changes_speed() {
+    use zeta::app::{Action, update};
+    let mut m = model_at("bicycle-suspension", 6);
+    assert!(m.is_animating(), "the step shows the animation");
+    let text = play(&mut m, "", W, H);
+    assert!(
+        text.contains("play/pause"),
+        "the footer offers the animation keys:\n{text}"
+    );
+    // Paused at first: time does not move.
+    update(&mut m, Action::Tick(0.5));
+    assert_eq!(m.animation_time(), 0.0);
+    play(&mut m, "<space>", W, H);
+    assert!(m.animation.playing);
+    update(&mut m, Action::Tick(0.5));
+    assert_eq!(m.animation_time(), 0.5);
+    // f doubles the speed; a frame step pauses and moves one frame.
+    play(&mut m, "f", W, H);
+    update(&mut m, Action::Tick(0.25));
+    assert_eq!(m.animation_time(), 1.0);
+    play(&mut m, ".", W, H);
+    assert!(!m.animation.playing);
+    assert!((m.animation_time() - (1.0 + 2.0 / 25.0)).abs() < 1e-12);
+    play(&mut m, ",s", W, H);
+    assert!((m.animation_time() - 1.0).abs() < 1e-12);
+    assert_eq!(m.animation.speed, 1.0);
+    // Another plot: the keys are not offered and Space scrolls the lesson again.
+    play(&mut m, "g", W, H);
+    assert!(!m.is_animating());
+    let before = m.animation;
+    play(&mut m, "<space>.f", W, H);
+    assert_eq!(m.animation, before);
 }
