@@ -42,6 +42,15 @@ fn example_json(args: &[&str]) -> Value {
     serde_json::from_str(&example(&[args, &["--json"]].concat())).expect("valid JSON")
 }
 
+/// `zeta example ARGS` with the built-in lessons: its stdout.
+fn built_in(args: &[&str]) -> String {
+    success(&[&["example"], args].concat())
+}
+
+fn built_in_json(args: &[&str]) -> Value {
+    serde_json::from_str(&built_in(&[args, &["--json"]].concat())).expect("valid JSON")
+}
+
 /// The report with every run of spaces made one, so that the assertions do
 /// not depend on column widths.
 fn squeezed(report: &str) -> String {
@@ -522,5 +531,63 @@ fn equivalent_units_are_checked_like_the_rest_of_a_lesson() {
          blank-unit.toml:58:15: the unit of m_eq must be one line of text, e.g. \"kg·m²\" (leave it out if it is not known)\n\
          blank-unit.toml:58:24: the unit of c_eq must be one line of text, e.g. \"kg·m²\" (leave it out if it is not known)\n\
          zeta: 3 problems in the lesson files\n"
+    );
+}
+
+#[test]
+fn the_built_in_lessons_have_both_examples() {
+    let listed = built_in_json(&["list"]);
+    let names: Vec<&str> = listed
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["spring-pendulum", "bicycle-suspension"]);
+    for example in listed.as_array().unwrap() {
+        assert!(example["lesson"].is_string(), "{example}");
+        assert!(example["title"].is_string(), "{example}");
+    }
+}
+
+#[test]
+fn the_built_in_pendulum_gives_the_tutorials_numbers() {
+    let report = built_in_json(&["spring-pendulum"]);
+    let derived = &report["derived"];
+    assert!(close(number(&derived["omega_n"]), 4.703190407, 1e-9));
+    let design = goal(&report, "c_design");
+    assert!(
+        close(number(&design["value"]), 21.0820942, 1e-9),
+        "{design}"
+    );
+    assert_eq!(design["unit"], "N·s/m");
+    // The tutorial's c_cr is the damper's: the equivalent c_cr over (l/2)².
+    let l = report["parameters"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["name"] == "l")
+        .map(|p| number(&p["value"]))
+        .expect("the pendulum has a length l");
+    let damper = number(&derived["c_cr"]) / (l / 2.0).powi(2);
+    assert!(close(damper, 75.25104651, 1e-9), "{damper}");
+    assert_eq!(report["equivalent"]["m"]["unit"], "kg·m²");
+    assert_eq!(report["equivalent"]["m"]["symbolic"], "m·l²");
+    assert_eq!(derived["units"]["c_cr"], report["equivalent"]["c"]["unit"]);
+    assert_eq!(derived["regime"], "underdamped");
+}
+
+#[test]
+fn the_built_in_bicycle_needs_c1_of_100_sqrt_30() {
+    let report = built_in_json(&["bicycle-suspension"]);
+    let c1_min = number(&goal(&report, "c1_min")["value"]);
+    assert!(close(c1_min, 547.7225575, 1e-9), "{c1_min}");
+    assert!(close(c1_min, 100.0 * 30f64.sqrt(), 1e-9), "{c1_min}");
+    assert_eq!(report["equivalent"]["c"]["unit"], "N·s/m");
+    let shown = squeezed(&built_in(&["bicycle-suspension"]));
+    assert!(shown.contains("c1_min = 547.723 N·s/m"), "{shown}");
+    assert!(
+        !shown.contains("units of the model's coordinate"),
+        "{shown}"
     );
 }
