@@ -47,6 +47,21 @@ impl Bicycle {
         rest_length: 0.1,
     };
 
+    /// The wheel of the parameters a student sets ([`Self::NAMES`]), each
+    /// looked up by name; `None` when one is missing. The rest length, which
+    /// only the drawing uses, is [`Self::TUTORIAL`]'s. Not validated: see
+    /// [`Self::validate`].
+    pub fn from_values(value: impl Fn(&str) -> Option<f64>) -> Option<Bicycle> {
+        Some(Bicycle {
+            m: value("m")?,
+            k1: value("k1")?,
+            c1: value("c1")?,
+            y0: value("y0")?,
+            v0: value("v0")?,
+            ..Bicycle::TUTORIAL
+        })
+    }
+
     /// The names of the parameters a student sets, in the order of [`Self::named`].
     pub const NAMES: [&'static str; 5] = ["m", "k1", "c1", "y0", "v0"];
 
@@ -209,6 +224,21 @@ mod tests {
         let g = B.geometry(-0.004);
         assert!(g.wheel_centre_height < g.rest_length);
         assert_eq!(B.geometry(0.0).wheel_centre_height, B.rest_length);
+    }
+
+    #[test]
+    fn from_values_reads_every_name() {
+        let light = Bicycle { c1: 100.0, ..B };
+        let lookup = |name: &str| {
+            light
+                .named()
+                .iter()
+                .find(|(n, _)| *n == name)
+                .map(|&(_, v)| v)
+        };
+        assert_eq!(Bicycle::from_values(lookup), Some(light));
+        let without_k1 = |name: &str| if name == "k1" { None } else { lookup(name) };
+        assert_eq!(Bicycle::from_values(without_k1), None);
     }
 
     #[test]

@@ -51,6 +51,15 @@ impl<M: Model> Simulation<M> {
         }
     }
 
+    /// The same simulation, giving up after `max_steps` step attempts per
+    /// run ([`OdeError::MaxSteps`]): a bound on the work, for callers that
+    /// must stay fast whatever the parameters (a stiff model needs tiny steps).
+    pub fn with_max_steps(self, max_steps: usize) -> Self {
+        Simulation {
+            integrator: self.integrator.with_max_steps(max_steps),
+        }
+    }
+
     /// The model simulated.
     pub fn model(&self) -> &M {
         self.integrator.system()
@@ -135,6 +144,17 @@ mod tests {
             .unwrap()
             .unwrap();
         assert_eq!((t, state), (2.5, simulation.state_at(2.5).unwrap()));
+    }
+
+    #[test]
+    fn a_step_budget_ends_the_run_early() {
+        let simulation = Simulation::new(SpringPendulum::TUTORIAL).with_max_steps(5);
+        assert!(matches!(
+            simulation.state_at(4.0),
+            Err(OdeError::MaxSteps { max_steps: 5, .. })
+        ));
+        let last = simulation.samples(4.0, 401).unwrap().last().unwrap();
+        assert!(matches!(last, Err(OdeError::MaxSteps { .. })));
     }
 
     #[test]

@@ -67,6 +67,24 @@ impl SpringPendulum {
         natural_length: 0.25,
     };
 
+    /// The pendulum of the parameters a student sets ([`Self::NAMES`]), each
+    /// looked up by name; `None` when one is missing. The anchor and the
+    /// natural length are [`Self::TUTORIAL`]'s, as in `zeta simulate`: they
+    /// do not move with l, so only at l = 0.5 m is the spring horizontal and
+    /// unstretched at θ = 0. Not validated: see [`Self::validate`].
+    pub fn from_values(value: impl Fn(&str) -> Option<f64>) -> Option<SpringPendulum> {
+        Some(SpringPendulum {
+            m: value("m")?,
+            l: value("l")?,
+            k: value("k")?,
+            g: value("g")?,
+            c: value("c")?,
+            theta0: value("theta0")?,
+            theta_dot0: value("theta_dot0")?,
+            ..SpringPendulum::TUTORIAL
+        })
+    }
+
     /// The names of the parameters a student sets, in the order of [`Self::named`].
     pub const NAMES: [&'static str; 7] = ["m", "l", "k", "g", "c", "theta0", "theta_dot0"];
 
@@ -407,6 +425,28 @@ mod tests {
         assert_eq!(g.anchor, P.anchor);
         assert_eq!(g.spring_length, P.spring_length(0.175));
         assert_eq!(g.pivot, [0.0, 0.0]);
+    }
+
+    #[test]
+    fn from_values_reads_every_name_and_keeps_the_tutorial_anchor() {
+        let lookup = |pendulum: SpringPendulum| {
+            move |name: &str| {
+                pendulum
+                    .named()
+                    .iter()
+                    .find(|(n, _)| *n == name)
+                    .map(|&(_, v)| v)
+            }
+        };
+        assert_eq!(SpringPendulum::from_values(lookup(P)), Some(P));
+        let long = SpringPendulum {
+            l: 1.0,
+            c: 5.0,
+            ..P
+        };
+        assert_eq!(SpringPendulum::from_values(lookup(long)), Some(long));
+        let without_c = |name: &str| if name == "c" { None } else { lookup(P)(name) };
+        assert_eq!(SpringPendulum::from_values(without_c), None);
     }
 
     #[test]
