@@ -1,13 +1,16 @@
 //! The plot pane drawn into plain buffers: labels, units and legends appear,
 //! ASCII mode is pure ASCII, any size renders and nothing is drawn outside
-//! the area given.
+//! the area given — for the theory plots and for the worked examples'
+//! simulation and animation.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::widgets::Widget;
 use zeta::lesson::schema::PlotKind;
+use zeta::lesson::{Lesson, ModelKind, Setting, Source, TimePlot, loader};
 use zeta::physics::Params;
-use zeta::ui::plot::{KINDS, PlotView, title};
+use zeta::physics::examples::{Bicycle, SpringPendulum};
+use zeta::ui::plot::{KINDS, PlotInput, PlotView, kinds, render as draw, title};
 use zeta::ui::theme::Theme;
 
 const UNICODE: Theme = Theme {
@@ -23,17 +26,168 @@ const ASCII: Theme = Theme {
     ascii: true,
 };
 
-fn render(kind: PlotKind, params: &Params, theme: &Theme, width: u16, height: u16) -> Buffer {
+/// The tutorial's step options: the band ±0.0035 rad, the instant 3 s.
+const TUTORIAL_OPTIONS: TimePlot = TimePlot {
+    band: Some(0.0035),
+    at: Some(3.0),
+    span: Some(4.0),
+};
+
+/// Draws the figure of `input` as [`PlotView`] does, so that inputs no
+/// setting would accept can be tried too.
+fn render_input(
+    kind: PlotKind,
+    input: &PlotInput,
+    theme: &Theme,
+    width: u16,
+    height: u16,
+) -> Buffer {
     let mut buf = Buffer::empty(Rect::new(0, 0, width, height));
-    let view = PlotView {
+    draw_input(kind, input, theme, true, buf.area, &mut buf);
+    buf
+}
+
+fn draw_input(
+    kind: PlotKind,
+    input: &PlotInput,
+    theme: &Theme,
+    focused: bool,
+    area: Rect,
+    buf: &mut Buffer,
+) {
+    let samples = 4 * draw::dots_per_cell(theme).0 * usize::from(area.width);
+    let figure = kinds::figure(kind, input, samples);
+    draw::draw(&figure, theme, focused, area, buf);
+}
+
+fn render(kind: PlotKind, params: &Params, theme: &Theme, width: u16, height: u16) -> Buffer {
+    render_input(kind, &PlotInput::theory(params), theme, width, height)
+}
+
+/// A lesson of the worked example `kind` with `parameters` (name, value,
+/// unit) and the equivalent system m, c, k, x0, v0 given by expressions.
+fn example_lesson(kind: &str, parameters: &[(&str, f64, &str)], equivalent: [&str; 5]) -> Lesson {
+    let mut text = format!(
+        "format_version = 1\nid = \"{kind}\"\ntitle = \"t\"\norder = 1\n\n[model]\nkind = \"{kind}\"\n"
+    );
+    for (name, value, unit) in parameters {
+        text.push_str(&format!(
+            "\n[[model.params]]\nname = \"{name}\"\nvalue = {value}\nunit = \"{unit}\"\nmeaning = \"{name}\"\n"
+        ));
+    }
+    let [m, c, k, x0, v0] = equivalent;
+    text.push_str(&format!(
+        "\n[model.equivalent]\nm = \"{m}\"\nc = \"{c}\"\nk = \"{k}\"\nx0 = \"{x0}\"\nv0 = \"{v0}\"\n\n[[steps]]\ntitle = \"s\"\ntext = \"t\"\nplot = \"simulation\"\n\n[steps.exercise]\nquestion = \"q\"\nanswer = \"m_eq\"\n"
+    ));
+    let source = Source {
+        name: format!("{kind}.toml"),
+        text,
+    };
+    let mut lessons = loader::load(&[source]).unwrap();
+    lessons.remove(0)
+}
+
+/// The tutorial's pendulum lesson, as a teacher writes it.
+fn pendulum_lesson() -> Lesson {
+    let p = SpringPendulum::TUTORIAL;
+    example_lesson(
+        "spring-pendulum",
+        &[
+            ("m", p.m, "kg"),
+            ("l", p.l, "m"),
+            ("k", p.k, "N/m"),
+            ("g", p.g, "m/s²"),
+            ("c", p.c, "N·s/m"),
+            ("theta0", p.theta0, "rad"),
+            ("theta_dot0", p.theta_dot0, "rad/s"),
+        ],
+        [
+            "m*l^2",
+            "c*(l/2)^2",
+            "k*(l/2)^2 + m*g*l",
+            "theta0",
+            "theta_dot0",
+        ],
+    )
+}
+
+/// The tutorial's wheel lesson with c1 = 100 N·s/m (it oscillates).
+fn bicycle_lesson() -> Lesson {
+    let b = Bicycle::TUTORIAL;
+    example_lesson(
+        "bicycle-suspension",
+        &[
+            ("m", b.m, "kg"),
+            ("k1", b.k1, "N/m"),
+            ("c1", 100.0, "N·s/m"),
+            ("y0", b.y0, "m"),
+            ("v0", b.v0, "m/s"),
+        ],
+        ["m", "2*c1", "2*k1", "y0", "v0"],
+    )
+}
+
+/// The lesson's setting with `name` set to `value`.
+fn setting_with(lesson: &Lesson, name: &str, value: f64) -> Setting {
+    let texts: Vec<String> = lesson
+        .start
+        .values()
+        .iter()
+        .map(|(n, v)| if n == name { value } else { *v }.to_string())
+        .collect();
+    lesson.inputs.resolve(&texts).unwrap()
+}
+
+struct Example {
+    model: ModelKind,
+    setting: Setting,
+    options: TimePlot,
+}
+
+fn examples() -> [Example; 2] {
+    [
+        Example {
+            model: ModelKind::SpringPendulum,
+            setting: pendulum_lesson().start,
+            options: TUTORIAL_OPTIONS,
+        },
+        Example {
+            model: ModelKind::BicycleSuspension,
+            setting: bicycle_lesson().start,
+            options: TimePlot::default(),
+        },
+    ]
+}
+
+/// The view a worked example's step builds.
+fn view<'a>(kind: PlotKind, example: &'a Example, time: f64, theme: &'a Theme) -> PlotView<'a> {
+    PlotView {
         kind,
-        params,
+        setting: &example.setting,
+        options: example.options,
+        model: Some(example.model),
+        time,
         theme,
         focused: false,
-    };
+    }
+}
+
+fn render_view(view: &PlotView, width: u16, height: u16) -> Buffer {
+    let mut buf = Buffer::empty(Rect::new(0, 0, width, height));
     view.render(buf.area, &mut buf);
     buf
 }
+
+/// Every kind a worked example offers.
+const EXAMPLE_KINDS: [PlotKind; 7] = [
+    PlotKind::Response,
+    PlotKind::Overlay,
+    PlotKind::Phase,
+    PlotKind::Roots,
+    PlotKind::Energy,
+    PlotKind::Simulation,
+    PlotKind::Animation,
+];
 
 fn lines(buf: &Buffer) -> Vec<String> {
     (0..buf.area.height)
@@ -326,13 +480,8 @@ fn nothing_is_written_outside_the_area() {
             for kind in KINDS {
                 for area in areas {
                     let mut buf = Buffer::filled(outer, ratatui::buffer::Cell::new("@"));
-                    let view = PlotView {
-                        kind,
-                        params: &params,
-                        theme: &theme,
-                        focused: true,
-                    };
-                    view.render(area, &mut buf);
+                    let input = PlotInput::theory(&params);
+                    draw_input(kind, &input, &theme, true, area, &mut buf);
                     for y in 0..outer.height {
                         for x in 0..outer.width {
                             let inside = area.contains(ratatui::layout::Position { x, y });
@@ -391,9 +540,13 @@ fn focus_makes_the_axis_bold() {
     let theme = NO_COLOR;
     for focused in [false, true] {
         let mut buf = Buffer::empty(Rect::new(0, 0, 40, 12));
+        let setting = Setting::theory(&Params::REFERENCE).unwrap();
         let view = PlotView {
             kind: PlotKind::Response,
-            params: &Params::REFERENCE,
+            setting: &setting,
+            options: TimePlot::default(),
+            model: None,
+            time: 0.0,
             theme: &theme,
             focused,
         };
@@ -402,4 +555,316 @@ fn focus_makes_the_axis_bold() {
         let bold = axis.modifier.contains(ratatui::style::Modifier::BOLD);
         assert_eq!(bold, focused);
     }
+}
+
+// ------------------------------------------------------- worked examples
+
+/// Screens where `label` (or its ASCII spelling) must appear.
+fn assert_shows(buf: &Buffer, label: &str, ascii: bool, what: &str) {
+    let screen = text(buf);
+    let spelled = if ascii {
+        zeta::ui::ascii::transliterate(label)
+    } else {
+        label.into()
+    };
+    assert!(
+        screen.contains(spelled.as_ref()),
+        "{what}: no {spelled:?} in\n{screen}"
+    );
+}
+
+#[test]
+fn example_plots_show_their_coordinate_readouts_and_captions() {
+    let [pendulum, bicycle] = examples();
+    let expected: [(&Example, PlotKind, &[&str]); 6] = [
+        (
+            &pendulum,
+            PlotKind::Response,
+            &["θ [rad]", "t [s]", "θ(t)", "±0.0035 rad", "t = 3 s"],
+        ),
+        (
+            &pendulum,
+            PlotKind::Simulation,
+            &[
+                "θ [rad]",
+                "t [s]",
+                "nonlinear",
+                "linear",
+                "max |Δθ| = ",
+                "±0.0035 rad",
+                "t = 3 s",
+            ],
+        ),
+        (
+            &pendulum,
+            PlotKind::Animation,
+            &[
+                "y [m]",
+                "x [m]",
+                "t = 1.25 s  θ = ",
+                " rad",
+                "rod and bob",
+                "spring-damper",
+            ],
+        ),
+        (&bicycle, PlotKind::Response, &["y [m]", "y(t)"]),
+        (
+            &bicycle,
+            PlotKind::Simulation,
+            &["y [m]", "Runge–Kutta", "exact", "max |Δy| = "],
+        ),
+        (
+            &bicycle,
+            PlotKind::Animation,
+            &[
+                "height [m]",
+                "t = 0.050 s  y = ",
+                " mm",
+                "wheel",
+                "springs k1",
+                "dampers c1",
+            ],
+        ),
+    ];
+    for (example, kind, labels) in expected {
+        // The clock loops: 5.25 s is 1.25 s into the pendulum's 4 s,
+        // 0.25 s is 0.05 s into the wheel's 0.2 s.
+        let time = if example.model == ModelKind::SpringPendulum {
+            5.25
+        } else {
+            0.25
+        };
+        for (theme, ascii) in [(UNICODE, false), (ASCII, true)] {
+            let buf = render_view(&view(kind, example, time, &theme), 100, 24);
+            for label in labels {
+                assert_shows(&buf, label, ascii, title(kind));
+            }
+        }
+    }
+}
+
+#[test]
+fn the_readout_of_the_simulation_is_tiny_for_the_wheel() {
+    let [_, bicycle] = examples();
+    let screen = text(&render_view(
+        &view(PlotKind::Simulation, &bicycle, 0.0, &UNICODE),
+        100,
+        20,
+    ));
+    let readout = screen
+        .split("max |Δy| = ")
+        .nth(1)
+        .and_then(|rest| rest.split(" m").next())
+        .unwrap();
+    let difference: f64 = readout.parse().unwrap();
+    assert!(difference < 1e-8, "{readout}");
+}
+
+#[test]
+fn the_animation_moves_and_stops_with_its_clock() {
+    let [pendulum, bicycle] = examples();
+    for example in [&pendulum, &bicycle] {
+        let at = |time| {
+            text(&render_view(
+                &view(PlotKind::Animation, example, time, &UNICODE),
+                80,
+                24,
+            ))
+        };
+        let span = example.model.default_t_end();
+        assert_eq!(
+            at(0.3 * span),
+            at(0.3 * span),
+            "the same instant, the same frame"
+        );
+        assert_ne!(at(0.0), at(0.05 * span), "{:?} moves", example.model);
+        assert_eq!(at(0.0), at(span), "the clock loops");
+    }
+}
+
+#[test]
+fn the_pendulum_setting_builds_the_tutorial_model() {
+    let lesson = pendulum_lesson();
+    let c = setting_with(&lesson, "c", 21.08);
+    assert_eq!(c.value("c"), Some(21.08));
+    let lookup = |name: &str| c.value(name);
+    assert_eq!(
+        SpringPendulum::from_values(lookup),
+        Some(SpringPendulum::TUTORIAL)
+    );
+}
+
+#[test]
+fn example_plots_in_ascii_write_only_ascii_and_without_colour_no_colour() {
+    for example in examples() {
+        for kind in EXAMPLE_KINDS {
+            for (width, height) in [(80, 24), (33, 9), (12, 5), (11, 4), (120, 40)] {
+                let screen = text(&render_view(
+                    &view(kind, &example, 0.7, &ASCII),
+                    width,
+                    height,
+                ));
+                assert!(
+                    screen.is_ascii(),
+                    "{} {width}x{height}:\n{screen}",
+                    title(kind)
+                );
+            }
+            let buf = render_view(&view(kind, &example, 0.7, &NO_COLOR), 80, 20);
+            for cell in buf.content() {
+                assert!(
+                    matches!(cell.fg, ratatui::style::Color::Reset),
+                    "{}: {cell:?}",
+                    title(kind)
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn every_size_up_to_40_by_20_renders_the_example_plots() {
+    for example in examples() {
+        for theme in [UNICODE, ASCII] {
+            for kind in [
+                PlotKind::Response,
+                PlotKind::Simulation,
+                PlotKind::Animation,
+            ] {
+                for width in 0..=40 {
+                    for height in 0..=20 {
+                        render_view(&view(kind, &example, 1.0, &theme), width, height);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// A lesson's parameter values by name.
+type Values = Vec<(String, f64)>;
+
+/// Model values a lesson would refuse, and clocks no lesson sets: the
+/// mechanism plots must survive them.
+fn awkward_examples() -> Vec<(ModelKind, Values, f64)> {
+    let named = |pairs: &[(&str, f64)]| -> Values {
+        pairs.iter().map(|&(n, v)| (n.to_string(), v)).collect()
+    };
+    let pendulum = SpringPendulum::TUTORIAL.named();
+    let bicycle = Bicycle::TUTORIAL.named();
+    let with = |base: &[(&'static str, f64)], name: &str, value: f64| {
+        let mut changed = base.to_vec();
+        for pair in &mut changed {
+            if pair.0 == name {
+                pair.1 = value;
+            }
+        }
+        named(&changed)
+    };
+    vec![
+        (ModelKind::SpringPendulum, named(&pendulum), f64::NAN),
+        (ModelKind::SpringPendulum, named(&pendulum), -3.0),
+        (ModelKind::SpringPendulum, named(&pendulum), 1e300),
+        (
+            ModelKind::SpringPendulum,
+            with(&pendulum, "c", f64::NAN),
+            1.0,
+        ),
+        (ModelKind::SpringPendulum, with(&pendulum, "m", -2.0), 1.0),
+        (
+            ModelKind::SpringPendulum,
+            with(&pendulum, "theta0", 3.0),
+            1.0,
+        ),
+        (
+            ModelKind::SpringPendulum,
+            with(&pendulum, "theta_dot0", 1e6),
+            1.0,
+        ),
+        (ModelKind::SpringPendulum, with(&pendulum, "k", 1e40), 1.0),
+        (ModelKind::SpringPendulum, with(&pendulum, "l", 1e-40), 1.0),
+        (ModelKind::SpringPendulum, named(&bicycle), 1.0),
+        (
+            ModelKind::BicycleSuspension,
+            with(&bicycle, "k1", 1e40),
+            0.1,
+        ),
+        (ModelKind::BicycleSuspension, with(&bicycle, "c1", 0.0), 0.1),
+        (
+            ModelKind::BicycleSuspension,
+            with(&bicycle, "v0", -1e30),
+            0.1,
+        ),
+        (
+            ModelKind::BicycleSuspension,
+            with(&bicycle, "m", f64::INFINITY),
+            0.1,
+        ),
+        (ModelKind::BicycleSuspension, Vec::new(), 0.1),
+    ]
+}
+
+#[test]
+fn awkward_model_values_never_panic_nor_write_outside_the_area() {
+    let outer = Rect::new(0, 0, 60, 30);
+    let area = Rect::new(5, 4, 40, 15);
+    for (model, values, time) in awkward_examples() {
+        for params in [
+            Params::REFERENCE,
+            Params {
+                m: f64::NAN,
+                ..Params::REFERENCE
+            },
+        ] {
+            let input = PlotInput {
+                params: &params,
+                values: &values,
+                options: TUTORIAL_OPTIONS,
+                model: Some(model),
+                time,
+            };
+            for theme in [UNICODE, ASCII] {
+                for kind in [PlotKind::Simulation, PlotKind::Animation] {
+                    let mut buf = Buffer::filled(outer, ratatui::buffer::Cell::new("@"));
+                    draw_input(kind, &input, &theme, false, area, &mut buf);
+                    for y in 0..outer.height {
+                        for x in 0..outer.width {
+                            if !area.contains(ratatui::layout::Position { x, y }) {
+                                assert_eq!(buf[(x, y)].symbol(), "@", "{} {values:?}", title(kind));
+                            }
+                        }
+                    }
+                    if theme.ascii {
+                        let screen: String = buf.content().iter().map(|c| c.symbol()).collect();
+                        assert!(screen.is_ascii(), "{} {values:?}", title(kind));
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_model_that_cannot_be_simulated_says_why() {
+    let values: Vec<(String, f64)> = SpringPendulum::TUTORIAL
+        .named()
+        .iter()
+        .map(|&(n, v)| (n.to_string(), if n == "m" { -2.0 } else { v }))
+        .collect();
+    let input = PlotInput {
+        values: &values,
+        model: Some(ModelKind::SpringPendulum),
+        ..PlotInput::theory(&Params::REFERENCE)
+    };
+    let screen = text(&render_input(
+        PlotKind::Animation,
+        &input,
+        &UNICODE,
+        120,
+        20,
+    ));
+    assert!(
+        screen.contains("cannot animate: m must be greater than 0 kg"),
+        "{screen}"
+    );
 }

@@ -21,7 +21,10 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     block.render(area, buf);
     let view = PlotView {
         kind: model.plot,
-        params: model.params(),
+        setting: model.setting(),
+        options: model.step().time_plot(model.setting()),
+        model: model.lesson().inputs.kind(),
+        time: model.animation_time(),
         theme,
         focused,
     };

@@ -19,6 +19,9 @@ pub struct Figure {
     pub markers: Vec<Marker>,
     /// One unit on x is drawn as long as one unit on y (the complex plane).
     pub equal_aspect: bool,
+    /// A line of text in the header, before the legend (a readout, the
+    /// animation's clock); empty for none.
+    pub caption: String,
 }
 
 /// An axis: what it measures, in which unit, over which range.

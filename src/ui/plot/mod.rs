@@ -1,10 +1,13 @@
 //! The plot pane: x(t) with its envelope, the three regimes overlaid, the
-//! phase portrait, the roots and their locus, the energies.
+//! phase portrait, the roots and their locus, the energies, and for a
+//! worked example its simulation against the equivalent system and its
+//! mechanism in motion.
 //!
 //! Each plot kind is one function in [`kinds`] that builds a plain
-//! [`Figure`] (axes with units, curves, guides, markers); [`render::draw`]
-//! draws any figure, in Braille or (in ASCII mode) with one ASCII glyph per
-//! curve. A new plot is a new kind function; the renderer stays as it is.
+//! [`Figure`] (axes with units, curves, guides, markers, a caption) from a
+//! [`PlotInput`]; [`render::draw`] draws any figure, in Braille or (in
+//! ASCII mode) with one ASCII glyph per curve. A new plot is a new kind
+//! function; the renderer stays as it is.
 
 pub mod figure;
 pub mod kinds;
@@ -15,9 +18,9 @@ use ratatui::layout::Rect;
 use ratatui::widgets::Widget;
 
 pub use figure::Figure;
+pub use kinds::PlotInput;
 
-use crate::lesson::schema::PlotKind;
-use crate::physics::Params;
+use crate::lesson::{ModelKind, PlotKind, Setting, TimePlot};
 use crate::ui::theme::Theme;
 
 /// The order in which `g` cycles through the plots.
@@ -39,21 +42,48 @@ pub fn title(kind: PlotKind) -> &'static str {
     }
 }
 
-/// One plot of the current parameters. Draws inside the area it is given,
+/// One plot of the current setting. Draws inside the area it is given,
 /// with no border of its own (the panel around it has the border and title).
 pub struct PlotView<'a> {
     pub kind: PlotKind,
-    pub params: &'a Params,
+    /// The model's values and the equivalent system (`setting.params()`).
+    pub setting: &'a Setting,
+    /// The step's band (± guides), instant (a vertical guide) and span, s.
+    pub options: TimePlot,
+    /// Which mechanism, for the simulation and the animation; it also names
+    /// the coordinate of the theory plots (θ [rad], y [m]).
+    pub model: Option<ModelKind>,
+    /// The animation's clock, s (0 when not animating); it loops over the span.
+    pub time: f64,
     pub theme: &'a Theme,
     /// The pane has focus: its axis lines take the focused border's style.
     pub focused: bool,
 }
 
+impl PlotView<'_> {
+    /// What the figure is built from.
+    pub fn input(&self) -> PlotInput<'_> {
+        PlotInput {
+            params: self.setting.params(),
+            values: self.setting.values(),
+            options: self.options,
+            model: self.model,
+            time: self.time,
+        }
+    }
+}
+
 impl Widget for &PlotView<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
+        let area = area.intersection(buf.area);
+        if !render::fits(area) {
+            // No figure to build (nor a simulation to run) for a message.
+            render::too_small(area, self.theme, buf);
+            return;
+        }
         let (dots_across, _) = render::dots_per_cell(self.theme);
         let samples = SAMPLES_PER_DOT * dots_across * usize::from(area.width);
-        let figure = kinds::figure(self.kind, self.params, samples);
+        let figure = kinds::figure(self.kind, &self.input(), samples);
         render::draw(&figure, self.theme, self.focused, area, buf);
     }
 }

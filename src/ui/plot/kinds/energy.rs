@@ -1,11 +1,13 @@
 //! Where the energy goes: kinetic ½mv², potential ½kx², their total, and
-//! the energy dissipated by the damper, E0 − total = ∫ c·v² dt.
+//! the energy dissipated by the damper, E0 − total = ∫ c·v² dt, over the
+//! natural span (or the step's), with the step's instant.
 
 use crate::physics::{Figures, Params, Response};
 use crate::ui::plot::figure::{Axis, Bounds, Curve, Figure, Guide, Stroke};
 use crate::ui::theme::Series;
 
-use super::times;
+use super::over_time;
+use super::{PlotInput, times};
 
 /// The energies at one instant, in J.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -31,9 +33,10 @@ impl Energies {
     }
 }
 
-pub fn figure(params: &Params, samples: usize) -> Figure {
+pub fn figure(input: &PlotInput, samples: usize) -> Figure {
+    let params = input.params;
     let response = Response::new(params);
-    let span = Figures::new(&response).natural_span;
+    let span = over_time::span(&input.options, Figures::new(&response).natural_span);
     let initial = Energies::at(params, params.x0, params.v0, 0.0).total;
     let energies: Vec<(f64, Energies)> = times(span, samples)
         .map(|t| {
@@ -56,6 +59,8 @@ pub fn figure(params: &Params, samples: usize) -> Figure {
         }),
     ];
     let values = curves.iter().flat_map(|c| c.points.iter().map(|p| p.1));
+    let mut guides = vec![Guide::horizontal(0.0)];
+    guides.extend(over_time::step_guides(&input.options, "J", false));
     Figure {
         x_axis: Axis::new("t", "s", Bounds::default().with(0.0).with(span).range()),
         y_axis: Axis::new(
@@ -64,15 +69,20 @@ pub fn figure(params: &Params, samples: usize) -> Figure {
             Bounds::default().with(0.0).with_all(values).range(),
         ),
         curves,
-        guides: vec![Guide::horizontal(0.0)],
+        guides,
         markers: Vec::new(),
         equal_aspect: false,
+        caption: String::new(),
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn figure(params: &Params, samples: usize) -> Figure {
+        super::figure(&PlotInput::theory(params), samples)
+    }
 
     fn curve<'a>(figure: &'a Figure, label: &str) -> &'a [(f64, f64)] {
         &figure

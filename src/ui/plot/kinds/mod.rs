@@ -1,13 +1,19 @@
-//! One function per plot kind, each turning the parameters into a
+//! One function per plot kind, each turning a [`PlotInput`] into a
 //! [`Figure`]. A new plot is one more file here and one more arm below.
 
+mod animation;
 mod energy;
+mod mechanism;
+mod over_time;
 mod overlay;
 mod phase;
 mod response;
 mod roots;
+mod simulation;
 
-use crate::lesson::schema::PlotKind;
+pub use over_time::Coordinate;
+
+use crate::lesson::{ModelKind, PlotKind, TimePlot};
 use crate::physics::Params;
 
 use super::figure::{Axis, Figure, Range};
@@ -15,31 +21,73 @@ use super::figure::{Axis, Figure, Range};
 /// The most samples one curve takes, whatever the width asked for.
 pub const MAX_SAMPLES: usize = 1 << 14;
 
-/// The figure of `kind` for `params` (which should satisfy
-/// [`Params::validate`]; other values give empty or partial curves, never a
-/// panic), with about `samples` points along each curve.
-pub fn figure(kind: PlotKind, params: &Params, samples: usize) -> Figure {
-    let samples = samples.clamp(2, MAX_SAMPLES);
-    match kind {
-        PlotKind::Response => response::figure(params, samples),
-        PlotKind::Overlay => overlay::figure(params, samples),
-        PlotKind::Phase => phase::figure(params, samples),
-        PlotKind::Roots => roots::figure(params, samples),
-        PlotKind::Energy => energy::figure(params, samples),
-        PlotKind::Simulation | PlotKind::Animation => not_yet_drawn(),
+/// What a figure is drawn from: plain values, so that any of them (even
+/// ones no lesson would accept) can be tried.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlotInput<'a> {
+    /// The equivalent system (the parameters themselves in a theory lesson):
+    /// what the theory plots show.
+    pub params: &'a Params,
+    /// The lesson's parameters by name (a model's m, l, c, …): what the
+    /// simulation and the animation build their mechanism from.
+    pub values: &'a [(String, f64)],
+    /// The step's band, instant and span for the plots over t.
+    pub options: TimePlot,
+    /// The mechanism, for the simulation and the animation (and the name of
+    /// the coordinate the theory plots show).
+    pub model: Option<ModelKind>,
+    /// The animation's clock, s.
+    pub time: f64,
+}
+
+impl<'a> PlotInput<'a> {
+    /// A theory lesson's input: `params` alone, no step options, no model, t = 0.
+    pub fn theory(params: &'a Params) -> PlotInput<'a> {
+        PlotInput {
+            params,
+            values: &[],
+            options: TimePlot::default(),
+            model: None,
+            time: 0.0,
+        }
+    }
+
+    /// The value of the lesson's parameter `name`.
+    pub fn value(&self, name: &str) -> Option<f64> {
+        self.values
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|&(_, value)| value)
     }
 }
 
-/// Empty axes for the mechanism plots, which are not drawn yet.
-fn not_yet_drawn() -> Figure {
+/// The figure of `kind` for `input` (whose parameters should be valid;
+/// other values give empty or partial curves, never a panic), with about
+/// `samples` points along each curve.
+pub fn figure(kind: PlotKind, input: &PlotInput, samples: usize) -> Figure {
+    let samples = samples.clamp(2, MAX_SAMPLES);
+    match kind {
+        PlotKind::Response => response::figure(input, samples),
+        PlotKind::Overlay => overlay::figure(input, samples),
+        PlotKind::Phase => phase::figure(input, samples),
+        PlotKind::Roots => roots::figure(input.params, samples),
+        PlotKind::Energy => energy::figure(input, samples),
+        PlotKind::Simulation => simulation::figure(input, samples),
+        PlotKind::Animation => animation::figure(input),
+    }
+}
+
+/// Empty axes with `caption` saying why there is nothing to draw.
+fn nothing(caption: String) -> Figure {
     let range = Range::new(0.0, 1.0);
     Figure {
-        x_axis: Axis::new("not yet drawn", "—", range),
+        x_axis: Axis::new("t", "s", range),
         y_axis: Axis::new("", "—", range),
         curves: Vec::new(),
         guides: Vec::new(),
         markers: Vec::new(),
         equal_aspect: false,
+        caption,
     }
 }
 
@@ -67,5 +115,16 @@ mod tests {
         assert_eq!((t[0], t[3]), (0.0, 0.3));
         assert_eq!(t[1], 0.3 / 3.0);
         assert_eq!(times(1.0, 0).count(), 2);
+    }
+
+    #[test]
+    fn values_are_found_by_name() {
+        let values = vec![("c".to_string(), 21.08), ("l".to_string(), 0.5)];
+        let input = PlotInput {
+            values: &values,
+            ..PlotInput::theory(&Params::REFERENCE)
+        };
+        assert_eq!(input.value("l"), Some(0.5));
+        assert_eq!(input.value("m"), None);
     }
 }

@@ -1,25 +1,29 @@
 //! The three regimes overlaid for the current m, k, x0 and v0: an
 //! underdamped, a critically damped and an overdamped curve, one of which is
-//! always the student's own (the other two take ζ = 0.125, 1 or 2).
+//! always the student's own (the other two take ζ = 0.125, 1 or 2), over
+//! the span the slowest needs (or the step's), with the step's guides.
 
 use crate::format;
 use crate::physics::{Derived, Figures, Params, Regime, Response};
 use crate::ui::plot::figure::{Axis, Bounds, Curve, Figure, Guide, Stroke};
 use crate::ui::theme::Series;
 
-use super::times;
+use super::over_time::{self, Coordinate};
+use super::{PlotInput, times};
 
 /// The damping ratios shown when the student's own curve is another regime.
 pub const UNDERDAMPED_ZETA: f64 = 0.125;
 pub const CRITICAL_ZETA: f64 = 1.0;
 pub const OVERDAMPED_ZETA: f64 = 2.0;
 
-pub fn figure(params: &Params, samples: usize) -> Figure {
-    let regimes = regimes(params);
-    let span = regimes
+pub fn figure(input: &PlotInput, samples: usize) -> Figure {
+    let coordinate = Coordinate::of(input.model);
+    let regimes = regimes(input.params);
+    let natural = regimes
         .iter()
         .map(|p| Figures::new(&Response::new(p)).natural_span)
         .fold(f64::NAN, f64::max);
+    let span = over_time::span(&input.options, natural);
     let slots = [
         (Series::Underdamped, Stroke::Solid),
         (Series::Critical, Stroke::Dashed),
@@ -35,17 +39,24 @@ pub fn figure(params: &Params, samples: usize) -> Figure {
         })
         .collect();
     let values = curves.iter().flat_map(|c| c.points.iter().map(|p| p.1));
+    let y = Bounds::default()
+        .with(0.0)
+        .with_all(values)
+        .with_all(over_time::band_values(&input.options));
+    let mut guides = vec![Guide::horizontal(0.0)];
+    guides.extend(over_time::step_guides(
+        &input.options,
+        coordinate.unit,
+        true,
+    ));
     Figure {
         x_axis: Axis::new("t", "s", Bounds::default().with(0.0).with(span).range()),
-        y_axis: Axis::new(
-            "x",
-            "m",
-            Bounds::default().with(0.0).with_all(values).range(),
-        ),
+        y_axis: Axis::new(coordinate.name, coordinate.unit, y.range()),
         curves,
-        guides: vec![Guide::horizontal(0.0)],
+        guides,
         markers: Vec::new(),
         equal_aspect: false,
+        caption: String::new(),
     }
 }
 
@@ -99,6 +110,10 @@ fn label(params: &Params) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn figure(params: &Params, samples: usize) -> Figure {
+        super::figure(&PlotInput::theory(params), samples)
+    }
 
     fn labels(figure: &Figure) -> Vec<&str> {
         figure.curves.iter().map(|c| c.label.as_str()).collect()

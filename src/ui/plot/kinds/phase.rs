@@ -2,16 +2,19 @@
 //! span the regime needs, spiralling into the origin when the motion decays.
 
 use crate::format;
-use crate::physics::{Figures, Params, Response};
+use crate::physics::{Figures, Response};
 use crate::ui::plot::figure::{Axis, Bounds, Curve, Figure, Guide, Marker, Stroke};
 use crate::ui::theme::Series;
 
-use super::times;
+use super::over_time::Coordinate;
+use super::{PlotInput, times};
 
 /// The label of the marker at (x0, v0).
 pub const START_LABEL: &str = "start";
 
-pub fn figure(params: &Params, samples: usize) -> Figure {
+pub fn figure(input: &PlotInput, samples: usize) -> Figure {
+    let params = input.params;
+    let coordinate = Coordinate::of(input.model);
     let response = Response::new(params);
     let span = Figures::new(&response).natural_span;
     let points: Vec<(f64, f64)> = times(span, samples)
@@ -28,18 +31,24 @@ pub fn figure(params: &Params, samples: usize) -> Figure {
         .with_all(points.iter().map(|p| p.1));
     let label = format!("t: 0 → {} s", format::compact(span));
     Figure {
-        x_axis: Axis::new("x", "m", x.range()),
-        y_axis: Axis::new("v", "m/s", v.range()),
+        x_axis: Axis::new(coordinate.name, coordinate.unit, x.range()),
+        y_axis: Axis::new(coordinate.rate, coordinate.rate_unit, v.range()),
         curves: vec![Curve::new(&label, Series::Primary, Stroke::Solid, points)],
         guides: vec![Guide::horizontal(0.0), Guide::vertical(0.0)],
         markers: vec![Marker::new(params.x0, params.v0, START_LABEL)],
         equal_aspect: false,
+        caption: String::new(),
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::Params;
+
+    fn figure(params: &Params, samples: usize) -> Figure {
+        super::figure(&PlotInput::theory(params), samples)
+    }
 
     #[test]
     fn reference_trajectory_starts_at_the_initial_state_and_spirals_in() {

@@ -1,11 +1,13 @@
-//! x(t) over the span the regime needs, with the ±A·e^(−ζωn·t) envelope when
-//! the motion is a decaying oscillation and a guide at the 2 % settling time.
+//! x(t) over the span the regime needs (or the step's), with the
+//! ±A·e^(−ζωn·t) envelope when the motion is a decaying oscillation, a guide
+//! at the 2 % settling time and the step's band and instant.
 
 use crate::physics::{ClosedForm, Figures, Params, Response};
 use crate::ui::plot::figure::{Axis, Bounds, Curve, Figure, Guide, Stroke};
 use crate::ui::theme::Series;
 
-use super::times;
+use super::over_time::{self, Coordinate};
+use super::{PlotInput, times};
 
 /// The legend's name of the envelope.
 pub const ENVELOPE_LABEL: &str = "±A·e^(−ζ·ωn·t)";
@@ -13,12 +15,19 @@ pub const ENVELOPE_LABEL: &str = "±A·e^(−ζ·ωn·t)";
 /// The label of the guide at the 2 % settling time.
 pub const SETTLED_LABEL: &str = "ts 2%";
 
-pub fn figure(params: &Params, samples: usize) -> Figure {
+pub fn figure(input: &PlotInput, samples: usize) -> Figure {
+    let params = input.params;
+    let coordinate = Coordinate::of(input.model);
     let response = Response::new(params);
     let figures = Figures::new(&response);
-    let span = figures.natural_span;
+    let span = over_time::span(&input.options, figures.natural_span);
     let position = times(span, samples).map(|t| (t, response.x(t))).collect();
-    let mut curves = vec![Curve::new("x(t)", Series::Primary, Stroke::Solid, position)];
+    let mut curves = vec![Curve::new(
+        &coordinate.of_time(),
+        Series::Primary,
+        Stroke::Solid,
+        position,
+    )];
     if let Some(envelope) = envelope(params, span, samples) {
         curves.push(envelope);
     }
@@ -26,18 +35,24 @@ pub fn figure(params: &Params, samples: usize) -> Figure {
     if let Some(settled) = figures.settling_time.filter(|&t| t > 0.0 && t <= span) {
         guides.push(Guide::vertical(settled).labelled(SETTLED_LABEL));
     }
+    guides.extend(over_time::step_guides(
+        &input.options,
+        coordinate.unit,
+        true,
+    ));
     let values = curves.iter().flat_map(|c| c.points.iter().map(|p| p.1));
+    let y = Bounds::default()
+        .with(0.0)
+        .with_all(values)
+        .with_all(over_time::band_values(&input.options));
     Figure {
         x_axis: Axis::new("t", "s", Bounds::default().with(0.0).with(span).range()),
-        y_axis: Axis::new(
-            "x",
-            "m",
-            Bounds::default().with(0.0).with_all(values).range(),
-        ),
+        y_axis: Axis::new(coordinate.name, coordinate.unit, y.range()),
         curves,
         guides,
         markers: Vec::new(),
         equal_aspect: false,
+        caption: String::new(),
     }
 }
 
@@ -75,7 +90,12 @@ fn envelope(params: &Params, span: f64, samples: usize) -> Option<Curve> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::lesson::{ModelKind, TimePlot};
     use crate::ui::plot::figure::GuideLine;
+
+    fn figure(params: &Params, samples: usize) -> Figure {
+        super::figure(&PlotInput::theory(params), samples)
+    }
 
     #[test]
     fn reference_response_has_its_envelope_and_units() {
@@ -138,5 +158,50 @@ mod tests {
         assert_eq!(figure.curves.len(), 1, "no envelope of amplitude 0");
         assert_eq!(figure.y_axis.range.low, -figure.y_axis.range.high);
         assert!(figure.y_axis.range.high > 0.0);
+    }
+
+    #[test]
+    fn the_steps_band_instant_and_span_are_drawn() {
+        let params = Params {
+            m: 0.5,
+            c: 21.08 / 4.0,
+            k: 20.0 / 4.0 + 2.0 * 9.81 * 0.5,
+            x0: 0.175,
+            v0: 0.0,
+        };
+        let input = PlotInput {
+            options: TimePlot {
+                band: Some(0.0035),
+                at: Some(3.0),
+                span: Some(4.0),
+            },
+            model: Some(ModelKind::SpringPendulum),
+            ..PlotInput::theory(&params)
+        };
+        let figure = super::figure(&input, 200);
+        assert_eq!(figure.y_axis.title(), "θ [rad]");
+        assert_eq!(figure.curves[0].label, "θ(t)");
+        assert_eq!(figure.x_axis.range.high, 4.0);
+        assert_eq!(figure.curves[0].points.last().unwrap().0, 4.0);
+        assert!(
+            figure
+                .guides
+                .contains(&Guide::horizontal(0.0035).labelled("±0.0035 rad"))
+        );
+        assert!(figure.guides.contains(&Guide::horizontal(-0.0035)));
+        assert!(
+            figure
+                .guides
+                .contains(&Guide::vertical(3.0).labelled("t = 3 s"))
+        );
+    }
+
+    #[test]
+    fn the_wheel_is_plotted_as_y_in_metres() {
+        let input = PlotInput {
+            model: Some(ModelKind::BicycleSuspension),
+            ..PlotInput::theory(&Params::REFERENCE)
+        };
+        assert_eq!(super::figure(&input, 20).y_axis.title(), "y [m]");
     }
 }

@@ -44,6 +44,7 @@ pub fn figure(params: &Params, samples: usize) -> Figure {
         guides: vec![Guide::horizontal(0.0), Guide::vertical(0.0)],
         markers,
         equal_aspect: true,
+        caption: String::new(),
     }
 }
 

@@ -1,12 +1,12 @@
-//! The legend: one entry per curve, a sample of its line and its name,
-//! packed into as few lines as the width allows.
+//! The legend: the figure's caption, then one entry per curve, a sample of
+//! its line and its name, packed into as few lines as the width allows.
 
 use ratatui::style::Style;
 use ratatui::text::Span;
 
 use super::glyphs;
 use crate::ui::plot::figure::Figure;
-use crate::ui::theme::Theme;
+use crate::ui::theme::{Role, Theme};
 
 /// Columns between two entries.
 const GAP: usize = 2;
@@ -14,15 +14,26 @@ const GAP: usize = 2;
 /// One legend entry, as drawn.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Entry {
+    /// Empty for the caption.
     pub sample: String,
     pub sample_style: Style,
     pub label: String,
+    pub label_style: Style,
 }
 
 impl Entry {
-    /// `sample label`.
+    /// `sample label`, or the label alone without a sample.
     pub fn width(&self) -> usize {
-        width(&self.sample) + 1 + width(&self.label)
+        self.label_offset() + width(&self.label)
+    }
+
+    /// Where the label starts, counted from the entry's first column.
+    pub fn label_offset(&self) -> usize {
+        if self.sample.is_empty() {
+            0
+        } else {
+            width(&self.sample) + 1
+        }
     }
 }
 
@@ -31,9 +42,16 @@ pub fn width(text: &str) -> usize {
     Span::raw(text).width()
 }
 
-/// The entries of the curves that have a name, in the figure's order.
+/// The caption (if any), then the entries of the curves that have a name,
+/// in the figure's order.
 pub fn entries(figure: &Figure, theme: &Theme) -> Vec<Entry> {
-    figure
+    let caption = (!figure.caption.is_empty()).then(|| Entry {
+        sample: String::new(),
+        sample_style: Style::default(),
+        label: theme.text(&figure.caption).into_owned(),
+        label_style: theme.style(Role::Value),
+    });
+    let curves = figure
         .curves
         .iter()
         .filter(|curve| !curve.label.is_empty())
@@ -41,8 +59,9 @@ pub fn entries(figure: &Figure, theme: &Theme) -> Vec<Entry> {
             sample: glyphs::sample(curve.series, curve.stroke, theme.ascii),
             sample_style: theme.series(curve.series),
             label: theme.text(&curve.label).into_owned(),
-        })
-        .collect()
+            label_style: theme.style(Role::Text),
+        });
+    caption.into_iter().chain(curves).collect()
 }
 
 /// The entries placed on at most `max_lines` lines of `width` columns, the
@@ -83,6 +102,7 @@ mod tests {
             sample: "**".to_string(),
             sample_style: Style::default(),
             label: label.to_string(),
+            label_style: Style::default(),
         }
     }
 
@@ -101,5 +121,32 @@ mod tests {
         assert_eq!(columns(&layout(&entries, 5, 20, 3)), [vec![7], vec![0, 9]]);
         // Out of lines: the rest go on the last line, to be clipped.
         assert_eq!(columns(&layout(&entries, 5, 20, 1)), [vec![7, 16, 25]]);
+    }
+
+    #[test]
+    fn the_caption_comes_first_without_a_sample() {
+        use crate::ui::plot::figure::{Axis, Curve, Figure, Range, Stroke};
+        use crate::ui::theme::Series;
+        let range = Range::new(0.0, 1.0);
+        let figure = Figure {
+            x_axis: Axis::new("t", "s", range),
+            y_axis: Axis::new("θ", "rad", range),
+            curves: vec![Curve::new(
+                "nonlinear",
+                Series::Primary,
+                Stroke::Solid,
+                vec![],
+            )],
+            guides: vec![],
+            markers: vec![],
+            equal_aspect: false,
+            caption: "max |Δθ| = 1.8e-4 rad".to_string(),
+        };
+        let theme = Theme::new(false, true);
+        let entries = entries(&figure, &theme);
+        assert_eq!(entries.len(), 2);
+        assert_eq!(entries[0].label, "max |Deltatheta| = 1.8e-4 rad");
+        assert_eq!((entries[0].label_offset(), entries[0].width()), (0, 29));
+        assert_eq!(entries[1].label_offset(), 3);
     }
 }

@@ -51,7 +51,7 @@ const CELL_ASPECT: f64 = 2.0;
 /// the panel border's style, so they are bold when the panel has focus.
 pub fn draw(figure: &Figure, theme: &Theme, focused: bool, area: Rect, buf: &mut Buffer) {
     let area = area.intersection(buf.area);
-    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+    if !fits(area) {
         too_small(area, theme, buf);
         return;
     }
@@ -104,6 +104,11 @@ pub fn draw(figure: &Figure, theme: &Theme, focused: bool, area: Rect, buf: &mut
     draw_markers(figure, &grid, theme, buf);
     draw_x_axis(figure, &grid, area, theme, buf);
     draw_header(&y_title, &legend, area, theme, buf);
+}
+
+/// Whether a plot is drawn in `area` (else [`too_small`] says so).
+pub fn fits(area: Rect) -> bool {
+    area.width >= MIN_WIDTH && area.height >= MIN_HEIGHT
 }
 
 /// The plot rectangle and its dots.
@@ -245,14 +250,8 @@ fn draw_header(
     for (line, row) in legend.iter().zip(area.y..area.bottom()) {
         for &(column, entry) in line {
             put(buf, column, row, &entry.sample, entry.sample_style);
-            let label_column = column + width(&entry.sample) + 1;
-            put(
-                buf,
-                label_column,
-                row,
-                &entry.label,
-                theme.style(Role::Text),
-            );
+            let label_column = column + entry.label_offset();
+            put(buf, label_column, row, &entry.label, entry.label_style);
         }
     }
 }
@@ -314,7 +313,7 @@ fn left_of(plot: Rect, cell: (u16, u16), width: usize) -> Option<u16> {
 
 /// The longest message of [`TOO_SMALL`] that fits, centred; nothing at all
 /// in an area too narrow even for the shortest.
-fn too_small(area: Rect, theme: &Theme, buf: &mut Buffer) {
+pub fn too_small(area: Rect, theme: &Theme, buf: &mut Buffer) {
     let Some(message) = TOO_SMALL
         .iter()
         .find(|m| width(m) <= usize::from(area.width))
