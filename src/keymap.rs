@@ -18,6 +18,8 @@ pub enum Context {
     Browse,
     /// Browsing with this panel focused.
     Focused(Focus),
+    /// Browsing while the plot pane shows the animation.
+    Animation,
     /// Typing into a text field.
     Editing,
     Help,
@@ -31,6 +33,7 @@ impl Context {
             (Context::Always, _) => true,
             (Context::Browse, Mode::Browse) => true,
             (Context::Focused(focus), Mode::Browse) => model.focus == focus,
+            (Context::Animation, Mode::Browse) => model.is_animating(),
             (Context::Editing, Mode::Editing(_)) => true,
             (Context::Help, Mode::Help) => true,
             (Context::LessonList, Mode::LessonList { .. }) => true,
@@ -46,6 +49,7 @@ impl Context {
             Context::Focused(Focus::Lesson) => "lesson pane",
             Context::Focused(Focus::Params) => "parameter panel",
             Context::Focused(Focus::Plot) => "plot pane",
+            Context::Animation => "animation",
             Context::Editing => "typing a value or an answer",
             Context::Help => "help",
             Context::LessonList => "lesson list",
@@ -271,7 +275,7 @@ pub static BINDINGS: &[Binding] = &[
         action: Action::Back,
     },
     Binding {
-        context: Context::Browse,
+        context: Context::Animation,
         keys: &[ch(' ')],
         label: "Space",
         help: "play or pause the animation",
@@ -279,7 +283,7 @@ pub static BINDINGS: &[Binding] = &[
         action: Action::TogglePlay,
     },
     Binding {
-        context: Context::Browse,
+        context: Context::Animation,
         keys: &[ch('.')],
         label: ". ,",
         help: "one frame forward or back (pauses)",
@@ -287,7 +291,7 @@ pub static BINDINGS: &[Binding] = &[
         action: Action::StepFrame(1),
     },
     Binding {
-        context: Context::Browse,
+        context: Context::Animation,
         keys: &[ch(',')],
         label: ",",
         help: "",
@@ -295,7 +299,7 @@ pub static BINDINGS: &[Binding] = &[
         action: Action::StepFrame(-1),
     },
     Binding {
-        context: Context::Browse,
+        context: Context::Animation,
         keys: &[ch('f')],
         label: "f/s",
         help: "the animation faster or slower",
@@ -303,7 +307,7 @@ pub static BINDINGS: &[Binding] = &[
         action: Action::Speed(2.0),
     },
     Binding {
-        context: Context::Browse,
+        context: Context::Animation,
         keys: &[ch('s')],
         label: "s",
         help: "",
@@ -701,17 +705,17 @@ fn offered(model: &Model, action: &Action) -> bool {
     match action {
         Action::Preset(_) => !step.presets.is_empty(),
         Action::StartAnswer | Action::Hint | Action::Reveal => step.exercise.is_some(),
-        Action::TogglePlay | Action::StepFrame(_) | Action::Speed(_) => model.is_animating(),
         _ => true,
     }
 }
 
 /// The order of the help's sections: what a reader needs first.
-const HELP_ORDER: [Context; 8] = [
+const HELP_ORDER: [Context; 9] = [
     Context::Browse,
     Context::Focused(Focus::Lesson),
     Context::Focused(Focus::Params),
     Context::Focused(Focus::Plot),
+    Context::Animation,
     Context::Editing,
     Context::LessonList,
     Context::Help,

@@ -234,8 +234,9 @@ fn commit_answer(model: &mut Model, text: &str) -> Result<(), String> {
 }
 
 /// Changes the selected value by `fraction` of its size; a zero value moves
-/// by that fraction of a scale natural to it: its value at the lesson's
-/// start, or for the system's own c, x0 and v0, c_cr and the amplitude scale.
+/// by that fraction of a scale natural to it: for a theory lesson's c, x0
+/// and v0, c_cr and the amplitude scale; otherwise its value at the lesson's
+/// start (or 1).
 fn nudge(model: &mut Model, fraction: f64) {
     let index = model.selected;
     let name = model.selected_name().to_string();
@@ -259,12 +260,12 @@ fn natural_scale(model: &Model, name: &str) -> f64 {
     let start = model.lesson().start.value(name).unwrap_or(0.0).abs();
     let d = model.physics().derived();
     let Params { x0, v0, .. } = *model.params();
+    let theory = !model.setting().is_model();
     let scale = match name {
+        "c" if theory => d.c_cr,
+        "x0" if theory => v0.abs() / d.omega_n,
+        "v0" if theory => x0.abs() * d.omega_n,
         _ if start > 0.0 => start,
-        _ if model.setting().is_model() => 1.0,
-        "c" => d.c_cr,
-        "x0" => v0.abs() / d.omega_n,
-        "v0" => x0.abs() * d.omega_n,
         _ => 1.0,
     };
     if scale > 0.0 { scale } else { 1.0 }
