@@ -17,7 +17,7 @@ const SPELLINGS: &[(char, &str)] = &[
     ('δ', "delta"),
     ('μ', "mu"),
     ('π', "pi"),
-    ('Δ', "Delta"),
+    ('Δ', "d"),
     ('√', "sqrt"),
     ('·', "*"),
     ('×', "x"),
@@ -60,6 +60,9 @@ const SPELLINGS: &[(char, &str)] = &[
     ('’', "'"),
 ];
 
+/// Pairs spelled together, as key labels write them: `←→` is `<>`, not `<-->`.
+const PAIRS: [(&str, &str); 2] = [("←→", "<>"), ("↑↓", "^v")];
+
 /// `text` spelled in ASCII: `ωn·√(1 − ζ²)` becomes `wn*sqrt(1 - zeta^2)`.
 /// Characters without a spelling become `?`.
 pub fn transliterate(text: &str) -> Cow<'_, str> {
@@ -67,6 +70,12 @@ pub fn transliterate(text: &str) -> Cow<'_, str> {
         return Cow::Borrowed(text);
     }
     let mut out = String::with_capacity(text.len());
+    let mut text = Cow::Borrowed(text);
+    for (pair, spelling) in PAIRS {
+        if text.contains(pair) {
+            text = Cow::Owned(text.replace(pair, spelling));
+        }
+    }
     for c in text.chars() {
         if c.is_ascii() {
             out.push(c);
@@ -156,6 +165,10 @@ mod tests {
             "lambda1,2 = -2.500 +/- j19.843"
         );
         assert_eq!(transliterate("plain"), "plain");
+        assert_eq!(
+            transliterate("←→/hl step · ↑↓ select"),
+            "<>/hl step * ^v select"
+        );
     }
 
     #[test]
