@@ -6,8 +6,9 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use zeta::cli::output::Format;
 use zeta::cli::params::ParamArgs;
-use zeta::cli::response::{self, Format, MethodArg, ResponseArgs};
+use zeta::cli::response::{self, EndTimeArg, MethodArg, ResponseArgs};
 use zeta::physics::{Figures, Method, Params, Response, Sampler};
 
 /// Samples per sampling run.
@@ -62,7 +63,9 @@ fn sampling(criterion: &mut Criterion) {
 fn csv_output(criterion: &mut Criterion) {
     let args = ResponseArgs {
         params: ParamArgs::default(),
-        t_end: Some("10".to_string()),
+        end: EndTimeArg {
+            t_end: Some("10".to_string()),
+        },
         samples: CSV_ROWS,
         method: MethodArg::Exact,
         format: Format::Csv,

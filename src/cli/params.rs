@@ -89,10 +89,9 @@ pub fn scope(params: &Params) -> impl Scope {
 }
 
 /// A positive, finite time given as a number or an expression over the
-/// parameters (e.g. --t-end "20*pi*sqrt(m/k)").
-pub fn positive_time(option: &str, text: &str, params: &Params) -> Result<f64, CliError> {
-    let value =
-        expr::eval_str(text, &scope(params)).map_err(|error| CliError::option(option, error))?;
+/// names of `scope` (e.g. --t-end "20*pi*sqrt(m/k)").
+pub fn positive_time(option: &str, text: &str, scope: &dyn Scope) -> Result<f64, CliError> {
+    let value = expr::eval_str(text, scope).map_err(|error| CliError::option(option, error))?;
     if value > 0.0 {
         Ok(value)
     } else {

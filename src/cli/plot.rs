@@ -6,7 +6,7 @@ use textplots::{Chart, LabelBuilder, LabelFormat, Plot, Shape};
 
 use super::CliError;
 use super::params::ParamArgs;
-use super::response::{check_representable, end_time};
+use super::response::EndTimeArg;
 use crate::format::{compact, damping_ratio};
 use crate::physics::{ClosedForm, Derived, Params, Response};
 
@@ -30,10 +30,8 @@ const SAMPLES_PER_DOT: u32 = 4;
 pub struct PlotArgs {
     #[command(flatten)]
     pub params: ParamArgs,
-    /// End time T in s, a number or an expression over m, c, k, x0, v0
-    /// [default: a span that shows the motion settle]
-    #[arg(long, value_name = "T", allow_hyphen_values = true)]
-    pub t_end: Option<String>,
+    #[command(flatten)]
+    pub end: EndTimeArg,
     /// Width of the plot area in columns (17 to 1000)
     #[arg(
         long,
@@ -54,8 +52,7 @@ pub struct PlotArgs {
 
 pub fn run(args: &PlotArgs) -> Result<String, CliError> {
     let params = args.params.resolve()?;
-    let t_end = end_time(args.t_end.as_deref(), &params)?;
-    check_representable(&params, t_end)?;
+    let t_end = args.end.resolve(&params)?;
     let columns = args.width.clamp(MIN_COLUMNS, MAX_COLUMNS);
     let rows = args.height.clamp(MIN_ROWS, MAX_ROWS);
     Ok(format!(

@@ -6,8 +6,9 @@ use std::io::{self, Write};
 use clap::{Args, ValueEnum};
 
 use super::CliError;
-use super::params::{ParamArgs, positive_time};
-use crate::physics::sampling::{SampleError, Samples};
+use super::output::{Format, Row, stream, write_csv, write_json};
+use super::params::{ParamArgs, positive_time, scope};
+use crate::physics::sampling::SampleError;
 use crate::physics::{Figures, Method, Params, Response, Sampler, State};
 
 /// The sampled response x(t), v(t), a(t).
@@ -18,10 +19,8 @@ use crate::physics::{Figures, Method, Params, Response, Sampler, State};
 pub struct ResponseArgs {
     #[command(flatten)]
     pub params: ParamArgs,
-    /// End time T in s, a number or an expression over m, c, k, x0, v0
-    /// [default: a span that shows the motion settle]
-    #[arg(long, value_name = "T", allow_hyphen_values = true)]
-    pub t_end: Option<String>,
+    #[command(flatten)]
+    pub end: EndTimeArg,
     /// Number of samples N ≥ 2, at t_i = i·T/(N−1)
     #[arg(
         long,
@@ -56,23 +55,30 @@ impl From<MethodArg> for Method {
     }
 }
 
-/// `--format` values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Format {
-    Csv,
-    Json,
+/// `--t-end` of the commands over the system's response (response, plot).
+#[derive(Debug, Clone, Args)]
+pub struct EndTimeArg {
+    /// End time T in s, a number or an expression over m, c, k, x0, v0
+    /// [default: a span that shows the motion settle]
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    pub t_end: Option<String>,
 }
 
-/// The end time given, or the natural span of the motion.
-pub fn end_time(text: Option<&str>, params: &Params) -> Result<f64, CliError> {
-    match text {
-        Some(text) => positive_time("t-end", text, params),
-        None => Ok(Figures::new(&Response::new(params)).natural_span),
+impl EndTimeArg {
+    /// T for `params`: the time given, else the natural span of the motion;
+    /// refused when the motion grows out of the range of an f64 before T.
+    pub fn resolve(&self, params: &Params) -> Result<f64, CliError> {
+        let t_end = match &self.t_end {
+            Some(text) => positive_time("t-end", text, &scope(params))?,
+            None => Figures::new(&Response::new(params)).natural_span,
+        };
+        check_representable(params, t_end)?;
+        Ok(t_end)
     }
 }
 
 /// Growing motion can leave the range of an f64: refuse such a horizon up front.
-pub fn check_representable(params: &Params, t_end: f64) -> Result<(), CliError> {
+fn check_representable(params: &Params, t_end: f64) -> Result<(), CliError> {
     let State { x, v, a } = Response::new(params).state(t_end);
     if x.is_finite() && v.is_finite() && a.is_finite() {
         Ok(())
@@ -86,10 +92,12 @@ pub fn check_representable(params: &Params, t_end: f64) -> Result<(), CliError> 
     }
 }
 
+/// The columns after t.
+const COLUMNS: [&str; 3] = ["x", "v", "a"];
+
 pub fn run(args: &ResponseArgs, out: &mut dyn Write) -> Result<(), CliError> {
     let params = args.params.resolve()?;
-    let t_end = end_time(args.t_end.as_deref(), &params)?;
-    check_representable(&params, t_end)?;
+    let t_end = args.end.resolve(&params)?;
     let method = Method::from(args.method);
     let sampler = Sampler::new(&params);
     let samples = sampler
@@ -99,72 +107,17 @@ pub fn run(args: &ResponseArgs, out: &mut dyn Write) -> Result<(), CliError> {
             SampleError::InvalidEndTime { .. } => CliError::option("t-end", error),
             SampleError::Integrator(_) => CliError::failure(error.to_string()),
         })?;
-    let mut out = io::BufWriter::with_capacity(1 << 16, out);
-    let written = match args.format {
-        Format::Csv => write_csv(&mut out, samples),
-        Format::Json => write_json(&mut out, &params, method, samples),
-    };
-    finish(written.and_then(|()| out.flush().map_err(Failure::Io)))
-}
-
-/// What can go wrong once output has started.
-enum Failure {
-    Io(io::Error),
-    Sampling(SampleError),
-}
-
-impl From<io::Error> for Failure {
-    fn from(error: io::Error) -> Failure {
-        Failure::Io(error)
-    }
-}
-
-/// A closed pipe (`zeta response | head`) is the reader's choice, not an error.
-fn finish(result: Result<(), Failure>) -> Result<(), CliError> {
-    match result {
-        Ok(()) => Ok(()),
-        Err(Failure::Io(error)) if error.kind() == io::ErrorKind::BrokenPipe => Ok(()),
-        Err(Failure::Io(error)) => Err(CliError::failure(format!(
-            "cannot write the output: {error}"
-        ))),
-        Err(Failure::Sampling(error)) => Err(CliError::failure(error.to_string())),
-    }
-}
-
-/// `t,x,v,a`, then one row a sample, in Rust's shortest round-trip form.
-fn write_csv(out: &mut impl Write, samples: Samples<'_>) -> Result<(), Failure> {
-    out.write_all(b"t,x,v,a\n")?;
-    for sample in samples {
-        let (t, s) = sample.map_err(Failure::Sampling)?;
-        writeln!(out, "{t},{},{},{}", s.x, s.v, s.a)?;
-    }
-    Ok(())
-}
-
-/// `{"method": …, "params": {…}, "samples": [{"t": …, "x": …, "v": …, "a": …}, …]}`.
-fn write_json(
-    out: &mut impl Write,
-    params: &Params,
-    method: Method,
-    samples: Samples<'_>,
-) -> Result<(), Failure> {
-    let params = serde_json::to_string(params).map_err(io::Error::other)?;
-    write!(
-        out,
-        "{{\"method\":\"{}\",\"params\":{params},\"samples\":[",
-        method.name()
-    )?;
-    for (i, sample) in samples.enumerate() {
-        let (t, s) = sample.map_err(Failure::Sampling)?;
-        let separator = if i == 0 { "" } else { "," };
-        // Rust's `Display` is the shortest round-trip form and never uses
-        // exponents, so every finite value is a valid JSON number.
-        write!(
-            out,
-            "{separator}\n{{\"t\":{t},\"x\":{},\"v\":{},\"a\":{}}}",
-            s.x, s.v, s.a
-        )?;
-    }
-    out.write_all(b"\n]}\n")?;
-    Ok(())
+    let rows = samples.map(|sample| -> Result<Row, CliError> {
+        let (t, s) = sample.map_err(|error| CliError::failure(error.to_string()))?;
+        Ok((t, [s.x, s.v, s.a]))
+    });
+    stream(out, |out| match args.format {
+        Format::Csv => write_csv(out, COLUMNS, rows),
+        Format::Json => {
+            // `{"method": …, "params": {…}, "samples": […]}`.
+            let params = serde_json::to_string(&params).map_err(io::Error::other)?;
+            let head = format!("\"method\":\"{}\",\"params\":{params}", method.name());
+            write_json(out, &head, COLUMNS, rows)
+        }
+    })
 }

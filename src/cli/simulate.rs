@@ -2,17 +2,16 @@
 //! pendulum, the wheel's linear equation) sampled at t_i = i·T/(N−1),
 //! streamed as CSV or JSON (memory does not grow with N).
 
-use std::io::{self, Write};
+use std::io::Write;
 
 use clap::Args;
 
 use super::CliError;
-use super::response::Format;
+use super::output::{Format, Row, stream, write_csv, write_json};
+use super::params::positive_time;
 use crate::expr::{self, DefinitionError, DefinitionErrorKind};
 use crate::inputs::number_text;
-use crate::physics::examples::{
-    Bicycle, Example, Model, ModelError, Simulation, SimulationSamples, SpringPendulum,
-};
+use crate::physics::examples::{Bicycle, Example, Model, ModelError, Simulation, SpringPendulum};
 use crate::physics::ode::OdeError;
 
 /// A worked example simulated over time.
@@ -299,7 +298,10 @@ fn simulate<M: Model>(
     args: &SimulateArgs,
     out: &mut dyn Write,
 ) -> Result<(), CliError> {
-    let t_end = end_time(args.t_end.as_deref(), output)?;
+    let t_end = match &args.t_end {
+        Some(text) => positive_time("t-end", text, &output.params)?,
+        None => output.example.default_t_end(),
+    };
     let simulation = Simulation::new(model);
     let samples = simulation
         .samples(t_end, args.samples)
@@ -315,101 +317,29 @@ fn simulate<M: Model>(
             format!("the simulation cannot reach {t_end} s: {error}"),
         )
     })?;
-    let mut out = io::BufWriter::with_capacity(1 << 16, out);
-    let written = match args.format {
-        Format::Csv => write_csv(&mut out, output, samples),
-        Format::Json => write_json(&mut out, output, samples),
-    };
-    finish(written.and_then(|()| out.flush().map_err(Failure::Io)))
+    let rows = samples.map(|sample| -> Result<Row, CliError> {
+        let (t, [position, velocity], acceleration) =
+            sample.map_err(|error| CliError::failure(format!("the simulation failed: {error}")))?;
+        Ok((t, [position, velocity, acceleration]))
+    });
+    stream(out, |out| match args.format {
+        Format::Csv => write_csv(out, output.columns, rows),
+        Format::Json => write_json(out, &json_head(output), output.columns, rows),
+    })
 }
 
-/// The end time given (an expression over the example's names), or the example's own.
-fn end_time(text: Option<&str>, output: &Output<'_>) -> Result<f64, CliError> {
-    let Some(text) = text else {
-        return Ok(output.example.default_t_end());
-    };
-    let value = expr::eval_str(text, &output.params).map_err(|e| CliError::option("t-end", e))?;
-    if value > 0.0 {
-        Ok(value)
-    } else {
-        Err(CliError::option(
-            "t-end",
-            format!("must be a time greater than 0 s, got {value}"),
-        ))
-    }
-}
-
-/// What can go wrong once output has started.
-enum Failure {
-    Io(io::Error),
-    Simulation(OdeError),
-}
-
-impl From<io::Error> for Failure {
-    fn from(error: io::Error) -> Failure {
-        Failure::Io(error)
-    }
-}
-
-/// A closed pipe (`zeta simulate … | head`) is the reader's choice, not an error.
-fn finish(result: Result<(), Failure>) -> Result<(), CliError> {
-    match result {
-        Ok(()) => Ok(()),
-        Err(Failure::Io(error)) if error.kind() == io::ErrorKind::BrokenPipe => Ok(()),
-        Err(Failure::Io(error)) => Err(CliError::failure(format!(
-            "cannot write the output: {error}"
-        ))),
-        Err(Failure::Simulation(error)) => {
-            Err(CliError::failure(format!("the simulation failed: {error}")))
-        }
-    }
-}
-
-/// `t,q,q̇,q̈` under the example's names, then one row a sample, in Rust's
-/// shortest round-trip form.
-fn write_csv<M: Model>(
-    out: &mut impl Write,
-    output: &Output<'_>,
-    samples: SimulationSamples<'_, M>,
-) -> Result<(), Failure> {
-    let [q, rate, acceleration] = output.columns;
-    writeln!(out, "t,{q},{rate},{acceleration}")?;
-    for sample in samples {
-        let (t, [position, velocity], a) = sample.map_err(Failure::Simulation)?;
-        writeln!(out, "{t},{position},{velocity},{a}")?;
-    }
-    Ok(())
-}
-
-/// `{"example": …, "params": {…}, "samples": [{"t": …, "theta": …, …}, …]}`.
-fn write_json<M: Model>(
-    out: &mut impl Write,
-    output: &Output<'_>,
-    samples: SimulationSamples<'_, M>,
-) -> Result<(), Failure> {
-    // In the example's own order; `Display` numbers are valid JSON (see below).
+/// `"example": …, "params": {…}`: the JSON object's fields before the
+/// samples, the parameters in the example's own order (`Display` numbers
+/// are valid JSON, see [`write_json`]).
+fn json_head(output: &Output<'_>) -> String {
     let params: Vec<String> = output
         .params
         .iter()
         .map(|(name, value)| format!("\"{name}\":{value}"))
         .collect();
-    let params = params.join(",");
-    write!(
-        out,
-        "{{\"example\":\"{}\",\"params\":{{{params}}},\"samples\":[",
-        output.example.name()
-    )?;
-    let [q, rate, acceleration] = output.columns;
-    for (i, sample) in samples.enumerate() {
-        let (t, [position, velocity], a) = sample.map_err(Failure::Simulation)?;
-        let separator = if i == 0 { "" } else { "," };
-        // Rust's `Display` is the shortest round-trip form and never uses
-        // exponents, so every finite value is a valid JSON number.
-        write!(
-            out,
-            "{separator}\n{{\"t\":{t},\"{q}\":{position},\"{rate}\":{velocity},\"{acceleration}\":{a}}}"
-        )?;
-    }
-    out.write_all(b"\n]}\n")?;
-    Ok(())
+    format!(
+        "\"example\":\"{}\",\"params\":{{{}}}",
+        output.example.name(),
+        params.join(",")
+    )
 }
