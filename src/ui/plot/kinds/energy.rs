@@ -3,11 +3,18 @@
 //! natural span (or the step's), with the step's instant.
 
 use crate::physics::{Figures, Params, Response};
-use crate::ui::plot::figure::{Axis, Bounds, Curve, Figure, Guide, Stroke};
+use crate::ui::plot::figure::{Curve, Figure, Stroke};
 use crate::ui::theme::Series;
 
-use super::over_time;
+use super::over_time::{self, Quantity};
 use super::{PlotInput, times};
+
+/// Energy in J; the step's band, in the coordinate's unit, is not drawn here.
+const ENERGY: Quantity = Quantity {
+    name: "E",
+    unit: "J",
+    band: false,
+};
 
 /// The energies at one instant, in J.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,39 +65,16 @@ pub fn figure(input: &PlotInput, samples: usize) -> Figure {
             e.dissipated
         }),
     ];
-    let values = curves.iter().flat_map(|c| c.points.iter().map(|p| p.1));
-    let mut guides = vec![Guide::horizontal(0.0)];
-    guides.extend(over_time::step_guides(&input.options, "J", false));
-    Figure {
-        x_axis: Axis::new("t", "s", Bounds::default().with(0.0).with(span).range()),
-        y_axis: Axis::new(
-            "E",
-            "J",
-            Bounds::default().with(0.0).with_all(values).range(),
-        ),
-        curves,
-        guides,
-        markers: Vec::new(),
-        equal_aspect: false,
-        caption: String::new(),
-    }
+    over_time::figure(&input.options, span, ENERGY, curves, [], String::new())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ui::plot::kinds::curve;
 
     fn figure(params: &Params, samples: usize) -> Figure {
         super::figure(&PlotInput::theory(params), samples)
-    }
-
-    fn curve<'a>(figure: &'a Figure, label: &str) -> &'a [(f64, f64)] {
-        &figure
-            .curves
-            .iter()
-            .find(|c| c.label == label)
-            .unwrap()
-            .points
     }
 
     #[test]

@@ -116,10 +116,7 @@ fn trajectory<M: Model>(model: M, span: f64, samples: usize) -> Trajectory {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn values(named: &[(&str, f64)]) -> Vec<(String, f64)> {
-        named.iter().map(|&(n, v)| (n.to_string(), v)).collect()
-    }
+    use crate::ui::plot::kinds::lesson_values;
 
     fn input<'a>(values: &'a [(String, f64)]) -> PlotInput<'a> {
         PlotInput {
@@ -130,12 +127,12 @@ mod tests {
 
     #[test]
     fn the_tutorial_models_are_built_from_their_values() {
-        let pendulum = values(&SpringPendulum::TUTORIAL.named());
+        let pendulum = lesson_values(&SpringPendulum::TUTORIAL.named());
         assert_eq!(
             Mechanism::new(ModelKind::SpringPendulum, &input(&pendulum)),
             Ok(Mechanism::Pendulum(SpringPendulum::TUTORIAL))
         );
-        let bicycle = values(&Bicycle::TUTORIAL.named());
+        let bicycle = lesson_values(&Bicycle::TUTORIAL.named());
         assert_eq!(
             Mechanism::new(ModelKind::BicycleSuspension, &input(&bicycle)),
             Ok(Mechanism::Wheel(Bicycle::TUTORIAL))
@@ -144,12 +141,13 @@ mod tests {
 
     #[test]
     fn missing_or_invalid_values_are_named() {
-        let theory = values(&Params::REFERENCE.named());
+        let theory = lesson_values(&Params::REFERENCE.named());
         let error = Mechanism::new(ModelKind::SpringPendulum, &input(&theory)).unwrap_err();
         assert_eq!(error, "no value for l");
         let mut bad = SpringPendulum::TUTORIAL.named();
         bad[0].1 = -2.0;
-        let error = Mechanism::new(ModelKind::SpringPendulum, &input(&values(&bad))).unwrap_err();
+        let error =
+            Mechanism::new(ModelKind::SpringPendulum, &input(&lesson_values(&bad))).unwrap_err();
         assert!(error.starts_with("m must be greater than 0 kg"), "{error}");
     }
 

@@ -104,6 +104,28 @@ fn times(span: f64, samples: usize) -> impl Iterator<Item = f64> {
     })
 }
 
+/// The points (t, f(t)) at the [`times`] over `span`.
+fn graph(span: f64, samples: usize, f: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
+    times(span, samples).map(|t| (t, f(t))).collect()
+}
+
+/// The points of `figure`'s curve labelled `label` (a test without it fails).
+#[cfg(test)]
+fn curve<'a>(figure: &'a Figure, label: &str) -> &'a [(f64, f64)] {
+    figure
+        .curves
+        .iter()
+        .find(|c| c.label == label)
+        .map(|c| c.points.as_slice())
+        .unwrap_or_else(|| panic!("no curve {label:?}"))
+}
+
+/// A lesson's parameters by name, as [`PlotInput::values`] holds them (tests).
+#[cfg(test)]
+fn lesson_values(named: &[(&str, f64)]) -> Vec<(String, f64)> {
+    named.iter().map(|&(n, v)| (n.to_string(), v)).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

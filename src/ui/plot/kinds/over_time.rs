@@ -1,9 +1,9 @@
 //! What the plots over t share: the name of the coordinate they show, the
-//! span, and the step's guides (± a band, an instant).
+//! span, the step's guides (± a band, an instant), and the figure itself.
 
 use crate::inputs::number_text;
 use crate::lesson::{ModelKind, TimePlot};
-use crate::ui::plot::figure::Guide;
+use crate::ui::plot::figure::{Axis, Bounds, Curve, Figure, Guide};
 
 /// The coordinate of the equivalent system and its rate, as the plots name
 /// them: x and v of the spring-mass system, the pendulum's θ and ω, the
@@ -46,6 +46,56 @@ impl Coordinate {
     pub fn of_time(self) -> String {
         format!("{}(t)", self.name)
     }
+
+    /// The coordinate as the quantity of a plot over t, with the step's band.
+    pub fn quantity(self) -> Quantity {
+        Quantity {
+            name: self.name,
+            unit: self.unit,
+            band: true,
+        }
+    }
+}
+
+/// What a plot over t shows on its y axis: the quantity's name and unit,
+/// and whether the step's ±band (in the coordinate's unit) is drawn there.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Quantity {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub band: bool,
+}
+
+/// `curves` of `quantity` over t ∈ [0, span], with a zero line, then
+/// `guides`, then the step's guides; the y axis holds 0, every curve and
+/// (when the band is drawn) ±band.
+pub fn figure(
+    options: &TimePlot,
+    span: f64,
+    quantity: Quantity,
+    curves: Vec<Curve>,
+    guides: impl IntoIterator<Item = Guide>,
+    caption: String,
+) -> Figure {
+    let values = curves.iter().flat_map(|c| c.points.iter().map(|p| p.1));
+    let band = if quantity.band {
+        band_values(options)
+    } else {
+        Vec::new()
+    };
+    let y = Bounds::default().with(0.0).with_all(values).with_all(band);
+    let mut all_guides = vec![Guide::horizontal(0.0)];
+    all_guides.extend(guides);
+    all_guides.extend(step_guides(options, quantity.unit, quantity.band));
+    Figure {
+        x_axis: Axis::new("t", "s", Bounds::default().with(0.0).with(span).range()),
+        y_axis: Axis::new(quantity.name, quantity.unit, y.range()),
+        curves,
+        guides: all_guides,
+        markers: Vec::new(),
+        equal_aspect: false,
+        caption,
+    }
 }
 
 /// The span shown, s: the step's own, else `natural` — widened to 1.25 × the
@@ -77,7 +127,7 @@ pub fn step_guides(options: &TimePlot, unit: &str, band: bool) -> Vec<Guide> {
 }
 
 /// The values the y axis must hold for the step's band: ±band.
-pub fn band_values(options: &TimePlot) -> Vec<f64> {
+fn band_values(options: &TimePlot) -> Vec<f64> {
     options.band.map_or(Vec::new(), |b| vec![b, -b])
 }
 

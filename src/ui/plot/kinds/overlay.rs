@@ -5,11 +5,11 @@
 
 use crate::format;
 use crate::physics::{Derived, Figures, Params, Regime, Response};
-use crate::ui::plot::figure::{Axis, Bounds, Curve, Figure, Guide, Stroke};
+use crate::ui::plot::figure::{Curve, Figure, Stroke};
 use crate::ui::theme::Series;
 
 use super::over_time::{self, Coordinate};
-use super::{PlotInput, times};
+use super::{PlotInput, graph};
 
 /// The damping ratios shown when the student's own curve is another regime.
 pub const UNDERDAMPED_ZETA: f64 = 0.125;
@@ -34,30 +34,18 @@ pub fn figure(input: &PlotInput, samples: usize) -> Figure {
         .zip(slots)
         .map(|(p, (series, stroke))| {
             let response = Response::new(p);
-            let points = times(span, samples).map(|t| (t, response.x(t))).collect();
+            let points = graph(span, samples, |t| response.x(t));
             Curve::new(&label(p), series, stroke, points)
         })
         .collect();
-    let values = curves.iter().flat_map(|c| c.points.iter().map(|p| p.1));
-    let y = Bounds::default()
-        .with(0.0)
-        .with_all(values)
-        .with_all(over_time::band_values(&input.options));
-    let mut guides = vec![Guide::horizontal(0.0)];
-    guides.extend(over_time::step_guides(
+    over_time::figure(
         &input.options,
-        coordinate.unit,
-        true,
-    ));
-    Figure {
-        x_axis: Axis::new("t", "s", Bounds::default().with(0.0).with(span).range()),
-        y_axis: Axis::new(coordinate.name, coordinate.unit, y.range()),
+        span,
+        coordinate.quantity(),
         curves,
-        guides,
-        markers: Vec::new(),
-        equal_aspect: false,
-        caption: String::new(),
-    }
+        [],
+        String::new(),
+    )
 }
 
 /// The parameters of the three curves, in the order under-, critically and
@@ -110,6 +98,7 @@ fn label(params: &Params) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ui::plot::kinds::curve;
 
     fn figure(params: &Params, samples: usize) -> Figure {
         super::figure(&PlotInput::theory(params), samples)
@@ -159,8 +148,7 @@ mod tests {
                 labels(&figure)
             );
             let own = Response::new(&params);
-            let curve = figure.curves.iter().find(|c| c.label == expected).unwrap();
-            for &(t, x) in &curve.points {
+            for &(t, x) in curve(&figure, expected) {
                 assert_eq!(x, own.x(t), "c = {c}, t = {t}");
             }
         }

@@ -3,11 +3,11 @@
 //! at the 2 % settling time and the step's band and instant.
 
 use crate::physics::{ClosedForm, Figures, Params, Response};
-use crate::ui::plot::figure::{Axis, Bounds, Curve, Figure, Guide, Stroke};
+use crate::ui::plot::figure::{Curve, Figure, Guide, Stroke};
 use crate::ui::theme::Series;
 
 use super::over_time::{self, Coordinate};
-use super::{PlotInput, times};
+use super::{PlotInput, graph};
 
 /// The legend's name of the envelope.
 pub const ENVELOPE_LABEL: &str = "±A·e^(−ζ·ωn·t)";
@@ -21,7 +21,7 @@ pub fn figure(input: &PlotInput, samples: usize) -> Figure {
     let response = Response::new(params);
     let figures = Figures::new(&response);
     let span = over_time::span(&input.options, figures.natural_span);
-    let position = times(span, samples).map(|t| (t, response.x(t))).collect();
+    let position = graph(span, samples, |t| response.x(t));
     let mut curves = vec![Curve::new(
         &coordinate.of_time(),
         Series::Primary,
@@ -31,29 +31,18 @@ pub fn figure(input: &PlotInput, samples: usize) -> Figure {
     if let Some(envelope) = envelope(params, span, samples) {
         curves.push(envelope);
     }
-    let mut guides = vec![Guide::horizontal(0.0)];
-    if let Some(settled) = figures.settling_time.filter(|&t| t > 0.0 && t <= span) {
-        guides.push(Guide::vertical(settled).labelled(SETTLED_LABEL));
-    }
-    guides.extend(over_time::step_guides(
+    let settled = figures
+        .settling_time
+        .filter(|&t| t > 0.0 && t <= span)
+        .map(|t| Guide::vertical(t).labelled(SETTLED_LABEL));
+    over_time::figure(
         &input.options,
-        coordinate.unit,
-        true,
-    ));
-    let values = curves.iter().flat_map(|c| c.points.iter().map(|p| p.1));
-    let y = Bounds::default()
-        .with(0.0)
-        .with_all(values)
-        .with_all(over_time::band_values(&input.options));
-    Figure {
-        x_axis: Axis::new("t", "s", Bounds::default().with(0.0).with(span).range()),
-        y_axis: Axis::new(coordinate.name, coordinate.unit, y.range()),
+        span,
+        coordinate.quantity(),
         curves,
-        guides,
-        markers: Vec::new(),
-        equal_aspect: false,
-        caption: String::new(),
-    }
+        settled,
+        String::new(),
+    )
 }
 
 /// ±A·e^(−σt) as one curve of two pieces, when the roots are complex, c > 0
@@ -70,9 +59,8 @@ fn envelope(params: &Params, span: f64, samples: usize) -> Option<Curve> {
     if params.c <= 0.0 || amplitude == 0.0 {
         return None;
     }
-    let upper = |t: f64| (t, amplitude * (-decay_rate * t).exp());
+    let half = graph(span, samples, |t| amplitude * (-decay_rate * t).exp());
     let lower = |(t, a): (f64, f64)| (t, -a);
-    let half: Vec<(f64, f64)> = times(span, samples).map(upper).collect();
     let points = half
         .iter()
         .copied()

@@ -7,12 +7,12 @@
 
 use crate::lesson::ModelKind;
 use crate::physics::Response;
-use crate::ui::plot::figure::{Axis, Bounds, Curve, Figure, Guide, Stroke};
+use crate::ui::plot::figure::{Curve, Figure, Stroke};
 use crate::ui::theme::Series;
 
 use super::mechanism::Mechanism;
 use super::over_time::{self, Coordinate};
-use super::{PlotInput, nothing, times};
+use super::{PlotInput, graph, nothing};
 
 /// What the caption says without a model to simulate.
 pub const NO_MODEL: &str = "no model to simulate";
@@ -29,7 +29,7 @@ pub fn figure(input: &PlotInput, samples: usize) -> Figure {
         .as_ref()
         .map_or(*input.params, Mechanism::equivalent);
     let response = Response::new(&equivalent);
-    let reference: Vec<(f64, f64)> = times(span, samples).map(|t| (t, response.x(t))).collect();
+    let reference = graph(span, samples, |t| response.x(t));
     let (simulated_label, reference_label) = labels(model);
     let mut curves = Vec::new();
     let caption = match mechanism {
@@ -55,26 +55,14 @@ pub fn figure(input: &PlotInput, samples: usize) -> Figure {
         Stroke::Dashed,
         reference,
     ));
-    let values = curves.iter().flat_map(|c| c.points.iter().map(|p| p.1));
-    let y = Bounds::default()
-        .with(0.0)
-        .with_all(values)
-        .with_all(over_time::band_values(&input.options));
-    let mut guides = vec![Guide::horizontal(0.0)];
-    guides.extend(over_time::step_guides(
+    over_time::figure(
         &input.options,
-        coordinate.unit,
-        true,
-    ));
-    Figure {
-        x_axis: Axis::new("t", "s", Bounds::default().with(0.0).with(span).range()),
-        y_axis: Axis::new(coordinate.name, coordinate.unit, y.range()),
+        span,
+        coordinate.quantity(),
         curves,
-        guides,
-        markers: Vec::new(),
-        equal_aspect: false,
+        [],
         caption,
-    }
+    )
 }
 
 /// The legend's names of the simulated and of the reference curve.
@@ -112,15 +100,13 @@ mod tests {
     use crate::lesson::TimePlot;
     use crate::physics::Params;
     use crate::physics::examples::{Bicycle, SpringPendulum};
-
-    fn values(named: &[(&str, f64)]) -> Vec<(String, f64)> {
-        named.iter().map(|&(n, v)| (n.to_string(), v)).collect()
-    }
+    use crate::ui::plot::figure::Guide;
+    use crate::ui::plot::kinds::{curve, lesson_values};
 
     /// The figure of `pendulum` in a lesson whose equivalent system is the
     /// tutorial's m·l², c·(l/2)², k·(l/2)² + m·g·l.
     fn pendulum_figure(pendulum: SpringPendulum, options: TimePlot) -> Figure {
-        let values = values(&pendulum.named());
+        let values = lesson_values(&pendulum.named());
         let SpringPendulum { m, l, k, g, c, .. } = pendulum;
         let params = Params {
             m: m * l * l,
@@ -137,15 +123,6 @@ mod tests {
             time: 0.0,
         };
         figure(&input, 800)
-    }
-
-    fn curve<'a>(figure: &'a Figure, label: &str) -> &'a [(f64, f64)] {
-        &figure
-            .curves
-            .iter()
-            .find(|c| c.label == label)
-            .unwrap()
-            .points
     }
 
     fn difference(figure: &Figure) -> f64 {
@@ -240,7 +217,7 @@ mod tests {
             c1: 100.0,
             ..Bicycle::TUTORIAL
         };
-        let values = values(&bicycle.named());
+        let values = lesson_values(&bicycle.named());
         let params = bicycle.equivalent();
         let input = PlotInput {
             params: &params,

@@ -99,6 +99,7 @@ mod tests {
     use super::*;
     use crate::lesson::ModelKind;
     use crate::physics::Params;
+    use crate::ui::plot::kinds::lesson_values;
 
     #[test]
     fn the_clock_loops_over_the_span() {
@@ -117,11 +118,7 @@ mod tests {
             k1: 1e9,
             ..Bicycle::TUTORIAL
         };
-        let values: Vec<(String, f64)> = stiff
-            .named()
-            .iter()
-            .map(|&(n, v)| (n.to_string(), v))
-            .collect();
+        let values = lesson_values(&stiff.named());
         let input = PlotInput {
             values: &values,
             model: Some(ModelKind::BicycleSuspension),

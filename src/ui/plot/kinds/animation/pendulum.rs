@@ -122,6 +122,7 @@ fn wall(pendulum: &SpringPendulum, anchor: Point) -> Vec<Point> {
 mod tests {
     use super::*;
     use crate::physics::examples::Simulation;
+    use crate::ui::plot::kinds::curve;
     use crate::ui::plot::kinds::mechanism::Mechanism;
 
     const P: SpringPendulum = SpringPendulum::TUTORIAL;
@@ -137,15 +138,6 @@ mod tests {
             decimals: 2,
         };
         figure(pendulum, &frame)
-    }
-
-    fn curve<'a>(figure: &'a Figure, label: &str) -> &'a [Point] {
-        &figure
-            .curves
-            .iter()
-            .find(|c| c.label == label)
-            .unwrap()
-            .points
     }
 
     #[test]
