@@ -6,10 +6,15 @@ use std::path::Path;
 
 use zeta::expr::Expr;
 use zeta::format;
+use zeta::lesson::Setting;
 use zeta::lesson::pretty::{self, Style};
-use zeta::lesson::scope::{Binding, EQUIVALENT, FUNCTIONS, NameInfo, VARIABLES};
+use zeta::lesson::scope::{
+    BICYCLE_SIMULATION, Binding, EQUIVALENT, FUNCTIONS, NameInfo, PENDULUM_SIMULATION, VARIABLES,
+};
 use zeta::lesson::{GoalError, Lesson, ModelKind, PhysicsScope, PlotKind, Problem, Source, loader};
 use zeta::physics::Params;
+use zeta::physics::examples::design::{self, EnvelopeGoal};
+use zeta::physics::examples::{Bicycle, DEFAULT_TOLERANCES, Model, Simulation, SpringPendulum};
 
 const DOC: &str = include_str!("../docs/lesson-format.md");
 const FIXTURES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/lessons");
@@ -285,6 +290,127 @@ fn the_bicycle_suspension_needs_c1_of_100_sqrt_30_not_to_oscillate() {
     assert_eq!(just_enough.physics().regime().name(), "critically damped");
 }
 
+/// The built-in lesson `id`.
+fn built_in(id: &str) -> Lesson {
+    let lessons =
+        loader::load_embedded().unwrap_or_else(|problems| panic!("{}", listed(&problems)));
+    lessons
+        .into_iter()
+        .find(|lesson| lesson.id == id)
+        .unwrap_or_else(|| panic!("no lesson {id}"))
+}
+
+/// The step of `lesson` titled `title`.
+fn step<'a>(lesson: &'a Lesson, title: &str) -> &'a zeta::lesson::Step {
+    lesson
+        .steps
+        .iter()
+        .find(|step| step.title == title)
+        .unwrap_or_else(|| panic!("no step '{title}'"))
+}
+
+/// The pendulum of a setting's values, as the physics core builds it.
+fn pendulum_of(setting: &Setting) -> SpringPendulum {
+    SpringPendulum::from_values(|name| setting.value(name)).expect("every parameter")
+}
+
+#[test]
+fn the_pendulum_lessons_probes_are_the_simulation_and_the_models_acceleration() {
+    let lesson = built_in("spring-pendulum");
+    let probes = step(&lesson, "Probes: angle, speed, acceleration");
+    let settings = [lesson.start.clone()]
+        .into_iter()
+        .chain(probes.presets.iter().map(|preset| {
+            preset
+                .apply(&lesson.inputs, &lesson.start)
+                .unwrap_or_else(|e| panic!("{}: {e}", preset.name))
+        }))
+        .collect::<Vec<_>>();
+    assert_eq!(settings.len(), 4);
+    for setting in &settings {
+        let pendulum = pendulum_of(setting);
+        let simulation = Simulation::new(pendulum);
+        let scope = probes.scope(setting);
+        for t in [0.5, 1.0, 2.0, 4.0] {
+            let [theta, omega] = simulation.state_at(t).unwrap();
+            let value = |f: &str| scope.evaluate_str(&format!("{f}({t})")).unwrap();
+            assert_eq!(value("theta_nl"), theta, "θ at {t} s, c = {}", pendulum.c);
+            assert_eq!(value("omega_nl"), omega, "θ̇ at {t} s");
+            assert_eq!(value("alpha_nl"), pendulum.acceleration(&[theta, omega]));
+            let envelope = design::nonlinear_envelope(&pendulum, t, DEFAULT_TOLERANCES).unwrap();
+            assert_eq!(value("env_nl"), envelope, "envelope at {t} s");
+        }
+        // Every formula of the step has a value, and the differences are
+        // the probes minus the linear x(t), v(t), a(t).
+        assert!(probes.render(setting).iter().all(|f| f.value.is_ok()));
+        let difference = scope.evaluate_str("theta_nl(1) - x(1)").unwrap();
+        let linear = setting.physics().response().state(1.0).x;
+        assert_eq!(difference, simulation.state_at(1.0).unwrap()[0] - linear);
+    }
+}
+
+#[test]
+fn the_nonlinear_goal_is_the_physics_cores_nonlinear_design() {
+    let lesson = built_in("spring-pendulum");
+    let goal = |name: &str| {
+        let solved = lesson.start.goals().iter().find(|g| g.name == name);
+        solved
+            .unwrap_or_else(|| panic!("no goal {name}"))
+            .value
+            .clone()
+            .unwrap()
+    };
+    let c_nonlinear = goal("c_nonlinear");
+    let core =
+        design::nonlinear_envelope_damping(&pendulum_of(&lesson.start), EnvelopeGoal::TUTORIAL)
+            .unwrap();
+    assert!(close(c_nonlinear, core, 1e-8), "{c_nonlinear} vs {core}");
+    assert!(close(core, 21.0994822, 1e-8), "{core}");
+
+    let search = step(&lesson, "The same search on the nonlinear model");
+    let scope = search.scope(&lesson.start);
+    let difference = scope.evaluate_str("c_nonlinear - c_design").unwrap();
+    assert_eq!(difference, c_nonlinear - goal("c_design"));
+    assert!(difference > 0.0, "the nonlinear model needs more damping");
+    // The target on env_nl(3) is missed at the linear design and met at the nonlinear one.
+    let [linear, nonlinear] = [0, 1].map(|i| {
+        search.presets[i]
+            .apply(&lesson.inputs, &lesson.start)
+            .unwrap()
+    });
+    assert_eq!(linear.value("c"), Some(goal("c_design")));
+    assert!(!search.targets(&linear)[0].met());
+    assert_eq!(nonlinear.value("c"), Some(c_nonlinear));
+    let met = &search.targets(&nonlinear)[0];
+    assert!(met.met(), "{}", met.summary());
+}
+
+#[test]
+fn the_bicycle_lessons_simulation_functions_are_the_wheels_runge_kutta() {
+    let lesson = built_in("bicycle-suspension");
+    let setting = &lesson.start;
+    let bicycle = Bicycle::from_values(|name| setting.value(name)).unwrap();
+    let simulation = Simulation::new(bicycle);
+    let scope = lesson.steps[0].scope(setting);
+    for t in [0.005, 0.02, 0.2] {
+        let [y, v] = simulation.state_at(t).unwrap();
+        let value = |f: &str| scope.evaluate_str(&format!("{f}({t})")).unwrap();
+        assert_eq!((value("y_sim"), value("v_sim")), (y, v), "t = {t}");
+        assert_eq!(value("a_sim"), bicycle.acceleration_at(y, v));
+        // The wheel is linear: the simulation is the exact response.
+        let exact = setting.physics().response().state(t);
+        assert!(
+            (y - exact.x).abs() <= 1e-9 * exact.x.abs().max(1e-3),
+            "t = {t}"
+        );
+    }
+    let error = scope.evaluate_str("theta_nl(1)").unwrap_err();
+    assert_eq!(
+        error.message(),
+        "theta_nl(t) exists only in a spring-pendulum lesson (model.kind = \"spring-pendulum\")"
+    );
+}
+
 /// The markdown table the documentation must show for `names`.
 fn table(names: &[NameInfo]) -> String {
     let mut text =
@@ -300,7 +426,13 @@ fn table(names: &[NameInfo]) -> String {
 
 #[test]
 fn documented_names_are_the_names_of_the_scope() {
-    for names in [VARIABLES, FUNCTIONS, EQUIVALENT] {
+    for names in [
+        VARIABLES,
+        FUNCTIONS,
+        EQUIVALENT,
+        PENDULUM_SIMULATION,
+        BICYCLE_SIMULATION,
+    ] {
         let expected = table(names);
         assert!(
             DOC.contains(&expected),
@@ -418,6 +550,10 @@ fn every_broken_fixture_is_reported_at_its_place() {
         "preset-division.toml:14:10: with preset 'c = 8': division by zero",
         "preset-not-a-parameter.toml:63:1: preset 'swing less': 'theta' is not a parameter of this lesson (m, l, k, g, c, theta0, theta_dot0)",
         "preset-theory-name.toml:11:1: preset 'longer': 'l' is not a parameter of this lesson (m, c, k, x0, v0)",
+        "simulation-goal-other-kind.toml:48:26: env_nl(t) exists only in a spring-pendulum lesson (model.kind = \"spring-pendulum\")",
+        "simulation-in-theory.toml:10:14: theta_nl(t) exists only in a spring-pendulum lesson (model.kind = \"spring-pendulum\")",
+        "simulation-other-kind.toml:50:23: theta_nl(t) exists only in a spring-pendulum lesson (model.kind = \"spring-pendulum\")",
+        "simulation-other-kind.toml:55:9: alpha_nl(t) exists only in a spring-pendulum lesson (model.kind = \"spring-pendulum\")",
         "target-bounds.toml:61:1: a target needs exactly one of at_most and at_least, found both",
         "target-bounds.toml:67:1: a target needs exactly one of at_most and at_least, found neither",
         "target-bounds.toml:73:9: unknown function 'envv'",

@@ -11,6 +11,8 @@
 //! - [`setting`]: one resolved setting and the names it binds (the model's,
 //!   the equivalent system's, the physics names, the goals').
 //! - [`goal`]: design goals solved by Brent's method.
+//! - [`simulation`]: the worked examples' simulations as lesson functions
+//!   (`theta_nl(t)`, `y_sim(t)`, …), known only in a lesson of their kind.
 //! - [`scope`]: the names an expression can use ([`scope::VARIABLES`],
 //!   [`scope::FUNCTIONS`], [`scope::EQUIVALENT`]), computed by the physics layer.
 //! - [`formula`]: one formula shown three ways (symbolic, substituted, value).
@@ -46,6 +48,7 @@ pub mod pretty;
 pub mod schema;
 pub mod scope;
 pub mod setting;
+pub mod simulation;
 pub mod source;
 pub mod target;
 pub mod time_plot;

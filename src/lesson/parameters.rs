@@ -267,7 +267,8 @@ impl Inputs {
             }
             Some(model) => {
                 let params = model.equivalent.params(&values)?;
-                Setting::model(values, &params).map_err(|e| model.equivalent.system_error(&e))
+                Setting::model(values, &params, model.kind)
+                    .map_err(|e| model.equivalent.system_error(&e))
             }
         }
     }

@@ -20,6 +20,7 @@ use crate::physics::response::{Kernel, discriminant};
 use crate::physics::{Analysis, Derived, Figures, ParamError, Params, Regime, Response};
 
 use super::names::display_name;
+use super::schema::ModelKind;
 use super::setting::Setting;
 
 /// One name of the lesson scope, as the documentation lists it.
@@ -199,6 +200,67 @@ pub const EQUIVALENT: &[NameInfo] = &[
         EXAMPLE,
     ),
 ];
+
+const PENDULUM: &str = "a spring-pendulum lesson, t ≥ 0";
+const BICYCLE: &str = "a bicycle-suspension lesson, t ≥ 0";
+
+/// The functions of a spring-pendulum lesson: its nonlinear planar model at
+/// the model's values, integrated from t = 0 by Dormand–Prince at the
+/// examples' default tolerances (rtol 1e-10, atol 1e-12). In the order
+/// coordinate, rate, acceleration, envelope.
+pub const PENDULUM_SIMULATION: &[NameInfo] = &[
+    name(
+        "theta_nl(t)",
+        "angle θ of the nonlinear model, simulated",
+        "rad",
+        PENDULUM,
+    ),
+    name(
+        "omega_nl(t)",
+        "angular speed θ̇ of the nonlinear model",
+        "rad/s",
+        PENDULUM,
+    ),
+    name(
+        "alpha_nl(t)",
+        "angular acceleration θ̈ of the nonlinear model",
+        "rad/s²",
+        PENDULUM,
+    ),
+    name(
+        "env_nl(t)",
+        "envelope of the nonlinear swing √(θ² + ((θ̇ + σθ)/ωd)²), σ and ωd of the model's linearisation",
+        "rad",
+        "a spring-pendulum lesson whose linearisation oscillates, t ≥ 0",
+    ),
+];
+
+/// The functions of a bicycle-suspension lesson: the wheel at the model's
+/// values, integrated by Runge–Kutta (Dormand–Prince) as for the pendulum.
+/// In the order coordinate, rate, acceleration.
+pub const BICYCLE_SIMULATION: &[NameInfo] = &[
+    name(
+        "y_sim(t)",
+        "displacement y of the wheel, simulated",
+        "m",
+        BICYCLE,
+    ),
+    name("v_sim(t)", "velocity ẏ of the simulation", "m/s", BICYCLE),
+    name(
+        "a_sim(t)",
+        "acceleration ÿ of the simulation",
+        "m/s²",
+        BICYCLE,
+    ),
+];
+
+/// The simulation functions of a lesson whose model is of `kind`.
+pub fn simulation_functions(kind: ModelKind) -> &'static [NameInfo] {
+    match kind {
+        ModelKind::SpringPendulum => PENDULUM_SIMULATION,
+        ModelKind::BicycleSuspension => BICYCLE_SIMULATION,
+    }
+}
 
 /// What a name stands for at the current parameters.
 #[derive(Debug, Clone, PartialEq)]
@@ -398,7 +460,7 @@ impl PhysicsScope {
     }
 
     /// The value of function `name` (one of [`FUNCTIONS`]) at `args`.
-    fn function(&self, name: &str, args: &[f64]) -> Option<Result<f64, CallError>> {
+    pub(super) fn function(&self, name: &str, args: &[f64]) -> Option<Result<f64, CallError>> {
         if !matches!(name, "x" | "v" | "a" | "env" | "E") {
             return None;
         }
@@ -419,7 +481,7 @@ impl PhysicsScope {
     }
 
     /// Why function `name` has no value here, if it is one of ours and has none.
-    fn function_undefined(&self, name: &str) -> Option<String> {
+    pub(super) fn function_undefined(&self, name: &str) -> Option<String> {
         match name {
             "env" => self
                 .complex_pair()
@@ -563,11 +625,9 @@ impl<'a> StepScope<'a> {
                     Some(Binding::Failed(message)) => Some((message, Cause::EarlierFormula)),
                     _ => None,
                 },
-                Token::Func(name, _) if !is_builtin_function(name) => self
-                    .setting
-                    .physics()
-                    .function_undefined(name)
-                    .map(|message| (message, Cause::UndefinedHere)),
+                Token::Func(name, _) if !is_builtin_function(name) => {
+                    self.setting.function_problem(name)
+                }
                 _ => None,
             };
             if let Some((message, cause)) = problem
@@ -597,7 +657,7 @@ impl Scope for StepScope<'_> {
     }
 
     fn call(&self, name: &str, args: &[f64]) -> Option<Result<f64, CallError>> {
-        self.setting.physics().function(name, args)
+        self.setting.call(name, args)
     }
 }
 

@@ -13,15 +13,21 @@
 //!    `omega_n`, `zeta`, `c_cr`, …, and the functions `x(t)`, `env(t)`, …);
 //! 4. the goals' names, each the goal solved at these values.
 //!
+//! A lesson whose model names a kind also has the functions of that kind's
+//! simulation (`theta_nl(t)`, … or `y_sim(t)`, …: [`super::simulation`]).
+//!
 //! In a theory lesson the parameters are the system's own m, c, k, x0, v0,
 //! so only 3 applies (a theory lesson has no goals).
 
+use crate::expr::CallError;
 use crate::inputs::number_text;
 use crate::physics::{ParamError, Params};
 
 use super::goal::{GoalError, Solved};
 use super::names::display_name;
-use super::scope::{Binding, EQUIVALENT, PhysicsScope};
+use super::schema::ModelKind;
+use super::scope::{Binding, Cause, EQUIVALENT, PhysicsScope};
+use super::simulation::{self, Simulated};
 
 /// A lesson's parameters at one set of values, resolved.
 #[derive(Debug, Clone, PartialEq)]
@@ -31,6 +37,8 @@ pub struct Setting {
     goals: Vec<Solved>,
     /// Whether `values` are a model's, which makes the `_eq` names known.
     model: bool,
+    /// The model's simulation when the lesson names its kind.
+    simulated: Option<Simulated>,
 }
 
 impl Setting {
@@ -46,20 +54,29 @@ impl Setting {
             physics: PhysicsScope::new(params)?,
             goals: Vec::new(),
             model: false,
+            simulated: None,
         })
     }
 
     /// An example lesson's setting before its goals are solved: the model's
-    /// `values` and their equivalent system `params`.
+    /// `values`, their equivalent system `params` and the model's `kind`.
     pub(super) fn model(
         values: Vec<(String, f64)>,
         params: &Params,
+        kind: Option<ModelKind>,
     ) -> Result<Setting, ParamError> {
+        let physics = PhysicsScope::new(params)?;
+        let simulated = kind.map(|kind| {
+            Simulated::new(kind, |name| {
+                values.iter().find(|(n, _)| n == name).map(|&(_, v)| v)
+            })
+        });
         Ok(Setting {
             values,
-            physics: PhysicsScope::new(params)?,
+            physics,
             goals: Vec::new(),
             model: true,
+            simulated,
         })
     }
 
@@ -107,6 +124,38 @@ impl Setting {
     /// Whether this is an example lesson's setting (a model's parameters).
     pub fn is_model(&self) -> bool {
         self.model
+    }
+
+    /// The mechanism the lesson's model names, if any: its simulation
+    /// functions are known here.
+    pub fn kind(&self) -> Option<ModelKind> {
+        self.simulated.as_ref().map(Simulated::kind)
+    }
+
+    /// The value of lesson function `name` at `args`: a physics function
+    /// (`x`, `env`, …) or one of the model's simulation (`theta_nl`, …);
+    /// `None` for a function the lesson does not know.
+    pub fn call(&self, name: &str, args: &[f64]) -> Option<Result<f64, CallError>> {
+        self.physics
+            .function(name, args)
+            .or_else(|| self.simulated.as_ref()?.call(name, args))
+    }
+
+    /// Why lesson function `name` cannot be used here, if it cannot: it
+    /// has no value at these parameters (`env(t)` when the motion does not
+    /// oscillate, `theta_nl(t)` when the values make no model:
+    /// [`Cause::UndefinedHere`]), or it belongs to another kind of model
+    /// ("theta_nl(t) exists only in a spring-pendulum lesson …":
+    /// [`Cause::Expression`]).
+    pub(super) fn function_problem(&self, name: &str) -> Option<(String, Cause)> {
+        let undefined = self
+            .physics
+            .function_undefined(name)
+            .or_else(|| self.simulated.as_ref()?.undefined(name));
+        match undefined {
+            Some(message) => Some((message, Cause::UndefinedHere)),
+            None => simulation::elsewhere(name, self.kind()).map(|m| (m, Cause::Expression)),
+        }
     }
 
     /// What `name` stands for here (see the [module documentation](self)

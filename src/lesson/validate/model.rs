@@ -16,6 +16,7 @@ use super::super::goal::{Goal, split_equation};
 use super::super::parameters::{Equivalent, Inputs, ParameterSpec};
 use super::super::schema;
 use super::super::scope::{EQUIVALENT, FUNCTIONS, VARIABLES};
+use super::super::simulation;
 use super::{CheckedInputs, Checker, GoalSpans, ValueSpans};
 
 /// The names every lesson gets from the physics layer for the equivalent
@@ -38,7 +39,7 @@ fn is_valid_name(name: &str) -> bool {
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
-/// Whether `name(t)` is one of the lesson functions (`x`, `env`, …).
+/// Whether `name(t)` is one of the lesson functions every lesson has (`x`, `env`, …).
 fn is_lesson_function(name: &str) -> bool {
     FUNCTIONS
         .iter()
@@ -316,15 +317,23 @@ impl Checker<'_> {
                     .chain(VARIABLES)
                     .any(|info| info.name == n)
         };
+        let kind = model.kind.as_ref().map(|kind| *kind.get_ref());
+        let known_function = |n: &str| {
+            is_lesson_function(n) || simulation::kind_of(n).is_some_and(|owner| Some(owner) == kind)
+        };
         for (side, offset) in [(&lhs, 0), (&rhs, rhs_offset)] {
-            if let Some(unknown) = first_unknown(side, known, is_lesson_function) {
+            if let Some(unknown) = first_unknown(side, known, known_function) {
+                let elsewhere = unknown
+                    .function
+                    .then(|| simulation::elsewhere(&unknown.name, kind))
+                    .flatten();
                 let message = if !unknown.function && is_goal(&unknown.name) {
                     format!(
                         "'{}' is a goal: an equation cannot use the goals",
                         unknown.name
                     )
                 } else {
-                    unknown.message()
+                    elsewhere.unwrap_or_else(|| unknown.message())
                 };
                 self.in_string(&equation.span(), Some(offset + unknown.column), message);
                 valid = false;

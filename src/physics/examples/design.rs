@@ -137,12 +137,33 @@ pub fn nonlinear_envelope(
     t: f64,
     tolerances: Tolerances,
 ) -> Result<f64, DesignError> {
-    let d = Derived::new(&pendulum.linearized());
-    let omega_d = d.omega_d.ok_or(DesignError::NoEnvelope { zeta: d.zeta })?;
-    let [theta, theta_dot] = Simulation::with_tolerances(*pendulum, tolerances)
+    require_envelope(pendulum)?;
+    let state = Simulation::with_tolerances(*pendulum, tolerances)
         .state_at(t)
         .map_err(DesignError::Simulation)?;
+    envelope_through(pendulum, state)
+}
+
+/// The envelope through one state (θ, θ̇) of the pendulum, rad:
+/// √(θ² + ((θ̇ + σ·θ)/ωd)²) with σ and ωd of the linearised system, as in
+/// [`nonlinear_envelope`] (which simulates the state first).
+pub fn envelope_through(
+    pendulum: &SpringPendulum,
+    [theta, theta_dot]: [f64; 2],
+) -> Result<f64, DesignError> {
+    let d = Derived::new(&pendulum.linearized());
+    let omega_d = d.omega_d.ok_or(DesignError::NoEnvelope { zeta: d.zeta })?;
     Ok(theta.hypot((theta_dot + d.decay_rate * theta) / omega_d))
+}
+
+/// [`DesignError::NoEnvelope`] when the linearised pendulum does not
+/// oscillate: then no envelope exists, whatever the state.
+pub fn require_envelope(pendulum: &SpringPendulum) -> Result<(), DesignError> {
+    let d = Derived::new(&pendulum.linearized());
+    match d.omega_d {
+        Some(_) => Ok(()),
+        None => Err(DesignError::NoEnvelope { zeta: d.zeta }),
+    }
 }
 
 /// The damper coefficient c at which the linearised pendulum's envelope
