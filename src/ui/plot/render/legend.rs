@@ -145,8 +145,8 @@ mod tests {
         let theme = Theme::new(false, true);
         let entries = entries(&figure, &theme);
         assert_eq!(entries.len(), 2);
-        assert_eq!(entries[0].label, "max |Deltatheta| = 1.8e-4 rad");
-        assert_eq!((entries[0].label_offset(), entries[0].width()), (0, 29));
+        assert_eq!(entries[0].label, "max |dtheta| = 1.8e-4 rad");
+        assert_eq!((entries[0].label_offset(), entries[0].width()), (0, 25));
         assert_eq!(entries[1].label_offset(), 3);
     }
 }
