@@ -1,32 +1,16 @@
 //! The headless command line as scripts see it: the `zeta` binary's output,
 //! exit status and error lines (DESIGN.md, "Interfaces others rely on").
 
-use std::process::{Command, Output};
+mod common;
 
 use serde_json::Value;
 use zeta::physics::{Params, Response};
 
-fn zeta(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_zeta"))
-        .args(args)
-        .output()
-        .expect("the zeta binary runs")
-}
-
-fn stdout(output: &Output) -> String {
-    String::from_utf8(output.stdout.clone()).expect("UTF-8 output")
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8(output.stderr.clone()).expect("UTF-8 errors")
-}
+use common::cli::{assert_bad_input_names, stderr, stdout, success, zeta};
 
 fn solve_json(args: &[&str]) -> Value {
-    let mut all = vec!["solve", "--json"];
-    all.extend_from_slice(args);
-    let output = zeta(&all);
-    assert!(output.status.success(), "{}", stderr(&output));
-    serde_json::from_str(&stdout(&output)).expect("one JSON object")
+    let text = success(&[&["solve", "--json"], args].concat());
+    serde_json::from_str(&text).expect("one JSON object")
 }
 
 #[test]
@@ -208,18 +192,7 @@ fn bad_input_is_one_line_naming_the_parameter_and_exit_status_2() {
         (&["solve", "--mass", "1"], "--mass"),
         (&["transmogrify"], "transmogrify"),
     ];
-    for (args, parameter) in cases {
-        let output = zeta(args);
-        let err = stderr(&output);
-        assert_eq!(output.status.code(), Some(2), "{args:?}: {err}");
-        assert!(output.stdout.is_empty(), "{args:?} wrote to stdout");
-        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
-        assert!(
-            err.contains(parameter),
-            "{args:?}: {err:?} does not name {parameter}"
-        );
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
-    }
+    assert_bad_input_names(cases);
 }
 
 #[test]

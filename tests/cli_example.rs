@@ -2,36 +2,14 @@
 //! lessons, the tutorial's numbers through the command, `--set`, the list,
 //! and every kind of bad input.
 
-use std::process::{Command, Output};
+mod common;
 
 use serde_json::Value;
 
+use common::cli::{bad, stderr, stdout, success, zeta};
+
 const EXAMPLES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/examples");
 const GOOD: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/lessons/good");
-
-fn zeta(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_zeta"))
-        .args(args)
-        .output()
-        .expect("the zeta binary runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8(bytes.to_vec()).expect("UTF-8 output")
-}
-
-/// `zeta ARGS`, which must succeed: its stdout.
-fn success(args: &[&str]) -> String {
-    let output = zeta(args);
-    assert_eq!(
-        output.status.code(),
-        Some(0),
-        "{args:?}: {}",
-        text(&output.stderr)
-    );
-    assert_eq!(text(&output.stderr), "");
-    text(&output.stdout)
-}
 
 /// `zeta --lessons <fixtures> example ARGS`: its stdout.
 fn example(args: &[&str]) -> String {
@@ -395,8 +373,8 @@ fn list_names_each_example_with_its_lesson() {
 fn list_says_which_examples_have_no_lesson() {
     // The good fixtures have a bicycle but no pendulum.
     let output = zeta(&["--lessons", GOOD, "example", "list"]);
-    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
-    let shown = squeezed(&text(&output.stdout));
+    assert_eq!(output.status.code(), Some(0), "{}", stderr(&output));
+    let shown = squeezed(&stdout(&output));
     let lines: Vec<&str> = shown.lines().collect();
     assert_eq!(lines.len(), 2, "{shown}");
     assert!(
@@ -414,18 +392,6 @@ fn list_says_which_examples_have_no_lesson() {
     assert_eq!(listed[0]["lesson"], Value::Null);
     assert_eq!(listed[0]["title"], Value::Null);
     assert_eq!(listed[1]["lesson"], "bicycle");
-}
-
-/// Runs `args`, which must fail as bad input: exit status 2, nothing on
-/// stdout, one line on stderr; returns that line.
-fn bad(args: &[&str]) -> String {
-    let output = zeta(args);
-    let stderr = text(&output.stderr);
-    assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
-    assert_eq!(text(&output.stdout), "", "{args:?}");
-    assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
-    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
-    stderr.trim_end().to_string()
 }
 
 #[test]
@@ -508,7 +474,7 @@ fn bad_settings_name_the_parameter() {
 fn help_shows_the_usage_and_examples() {
     let output = zeta(&["example", "--help"]);
     assert_eq!(output.status.code(), Some(0));
-    let help = text(&output.stdout);
+    let help = stdout(&output);
     assert!(help.contains("zeta example list [--json]"), "{help}");
     assert!(
         help.contains("zeta example spring-pendulum --set c=21.08 --json"),
@@ -520,11 +486,11 @@ fn help_shows_the_usage_and_examples() {
 #[test]
 fn equivalent_units_are_checked_like_the_rest_of_a_lesson() {
     let good = zeta(&["check-lessons", EXAMPLES]);
-    assert_eq!(good.status.code(), Some(0), "{}", text(&good.stderr));
+    assert_eq!(good.status.code(), Some(0), "{}", stderr(&good));
     let broken = format!("{EXAMPLES}/broken");
     let output = zeta(&["check-lessons", &broken]);
     assert_eq!(output.status.code(), Some(2));
-    let shown = text(&output.stderr).replace(&format!("{broken}/"), "");
+    let shown = stderr(&output).replace(&format!("{broken}/"), "");
     assert_eq!(
         shown,
         "bad-units.toml:58:42: unknown field `kk`, expected one of `m`, `c`, `k`, `x0`, `v0`\n\

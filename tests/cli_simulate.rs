@@ -1,33 +1,16 @@
 //! `zeta simulate NAME` as scripts see it: the time series of the worked
 //! examples, their parameters as options, and bad input.
 
-use std::process::{Command, Output};
+mod common;
 
 use serde_json::Value;
 use zeta::physics::examples::{Bicycle, Model, Simulation, SpringPendulum};
 
-fn zeta(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_zeta"))
-        .args(args)
-        .output()
-        .expect("the zeta binary runs")
-}
+use common::cli::{assert_bad_input_names, stderr, stdout, success, zeta};
 
-fn stdout(output: &Output) -> String {
-    String::from_utf8(output.stdout.clone()).expect("UTF-8 output")
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8(output.stderr.clone()).expect("UTF-8 errors")
-}
-
-/// The CSV of a successful run.
+/// The CSV of a successful `zeta simulate ARGS`.
 fn csv(args: &[&str]) -> String {
-    let mut all = vec!["simulate"];
-    all.extend_from_slice(args);
-    let output = zeta(&all);
-    assert!(output.status.success(), "{args:?}: {}", stderr(&output));
-    stdout(&output)
+    success(&[&["simulate"], args].concat())
 }
 
 /// The rows the library gives for `model`, in the CLI's number format.
@@ -260,18 +243,7 @@ fn bad_input_is_one_line_naming_the_option_and_exit_status_2() {
             "--format",
         ),
     ];
-    for (args, option) in cases {
-        let output = zeta(args);
-        let err = stderr(&output);
-        assert_eq!(output.status.code(), Some(2), "{args:?}: {err}");
-        assert!(output.stdout.is_empty(), "{args:?} wrote to stdout");
-        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
-        assert!(
-            err.contains(option),
-            "{args:?}: {err:?} does not name {option}"
-        );
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
-    }
+    assert_bad_input_names(cases);
 }
 
 #[test]

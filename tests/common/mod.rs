@@ -1,8 +1,11 @@
-//! What the frame and journey tests share: the shipped lessons in a Model,
-//! key scripts played through the real keymap, frames as text with their
-//! styles summarised.
+//! What the tests share. Here, for the frame and journey tests: the
+//! shipped lessons in a Model, key scripts played through the real keymap,
+//! frames as text with their styles summarised. In [`cli`], for the command
+//! line's tests: the `zeta` binary run as scripts run it.
 
 #![allow(dead_code)]
+
+pub mod cli;
 
 use zeta::app::{Action, Model, update};
 use zeta::keymap;
