@@ -7,8 +7,7 @@ use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use zeta::cli::output::Format;
-use zeta::cli::params::ParamArgs;
-use zeta::cli::response::{self, EndTimeArg, MethodArg, ResponseArgs};
+use zeta::cli::response::{self, MethodArg, MotionArgs, ResponseArgs};
 use zeta::physics::{Figures, Method, Params, Response, Sampler};
 
 /// Samples per sampling run.
@@ -62,9 +61,9 @@ fn sampling(criterion: &mut Criterion) {
 /// a sink: sampling (exact) plus formatting, without the pipe.
 fn csv_output(criterion: &mut Criterion) {
     let args = ResponseArgs {
-        params: ParamArgs::default(),
-        end: EndTimeArg {
+        motion: MotionArgs {
             t_end: Some("10".to_string()),
+            ..MotionArgs::default()
         },
         samples: CSV_ROWS,
         method: MethodArg::Exact,

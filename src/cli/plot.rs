@@ -5,8 +5,7 @@ use clap::Args;
 use textplots::{Chart, LabelBuilder, LabelFormat, Plot, Shape};
 
 use super::CliError;
-use super::params::ParamArgs;
-use super::response::EndTimeArg;
+use super::response::MotionArgs;
 use crate::format::{compact, damping_ratio};
 use crate::physics::{ClosedForm, Derived, Params, Response};
 
@@ -29,9 +28,7 @@ const SAMPLES_PER_DOT: u32 = 4;
 )]
 pub struct PlotArgs {
     #[command(flatten)]
-    pub params: ParamArgs,
-    #[command(flatten)]
-    pub end: EndTimeArg,
+    pub motion: MotionArgs,
     /// Width of the plot area in columns (17 to 1000)
     #[arg(
         long,
@@ -51,8 +48,7 @@ pub struct PlotArgs {
 }
 
 pub fn run(args: &PlotArgs) -> Result<String, CliError> {
-    let params = args.params.resolve()?;
-    let t_end = args.end.resolve(&params)?;
+    let (params, t_end) = args.motion.resolve()?;
     let columns = args.width.clamp(MIN_COLUMNS, MAX_COLUMNS);
     let rows = args.height.clamp(MIN_ROWS, MAX_ROWS);
     Ok(format!(

@@ -18,9 +18,7 @@ use crate::physics::{Figures, Method, Params, Response, Sampler, State};
 )]
 pub struct ResponseArgs {
     #[command(flatten)]
-    pub params: ParamArgs,
-    #[command(flatten)]
-    pub end: EndTimeArg,
+    pub motion: MotionArgs,
     /// Number of samples N ≥ 2, at t_i = i·T/(N−1)
     #[arg(
         long,
@@ -55,25 +53,30 @@ impl From<MethodArg> for Method {
     }
 }
 
-/// `--t-end` of the commands over the system's response (response, plot).
-#[derive(Debug, Clone, Args)]
-pub struct EndTimeArg {
+/// PARAMS and `--t-end`: the system and how long its motion is followed
+/// (response, plot).
+#[derive(Debug, Clone, Default, Args)]
+pub struct MotionArgs {
+    #[command(flatten)]
+    pub params: ParamArgs,
     /// End time T in s, a number or an expression over m, c, k, x0, v0
     /// [default: a span that shows the motion settle]
     #[arg(long, value_name = "T", allow_hyphen_values = true)]
     pub t_end: Option<String>,
 }
 
-impl EndTimeArg {
-    /// T for `params`: the time given, else the natural span of the motion;
-    /// refused when the motion grows out of the range of an f64 before T.
-    pub fn resolve(&self, params: &Params) -> Result<f64, CliError> {
+impl MotionArgs {
+    /// The validated parameters and T: the time given, else the natural
+    /// span of the motion; refused when the motion grows out of the range
+    /// of an f64 before T.
+    pub fn resolve(&self) -> Result<(Params, f64), CliError> {
+        let params = self.params.resolve()?;
         let t_end = match &self.t_end {
-            Some(text) => positive_time("t-end", text, &scope(params))?,
-            None => Figures::new(&Response::new(params)).natural_span,
+            Some(text) => positive_time("t-end", text, &scope(&params))?,
+            None => Figures::new(&Response::new(&params)).natural_span,
         };
-        check_representable(params, t_end)?;
-        Ok(t_end)
+        check_representable(&params, t_end)?;
+        Ok((params, t_end))
     }
 }
 
@@ -96,8 +99,7 @@ fn check_representable(params: &Params, t_end: f64) -> Result<(), CliError> {
 const COLUMNS: [&str; 3] = ["x", "v", "a"];
 
 pub fn run(args: &ResponseArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let params = args.params.resolve()?;
-    let t_end = args.end.resolve(&params)?;
+    let (params, t_end) = args.motion.resolve()?;
     let method = Method::from(args.method);
     let sampler = Sampler::new(&params);
     let samples = sampler
