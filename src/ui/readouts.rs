@@ -28,7 +28,7 @@ fn critical_damping(
             let unit = equivalent.units()[1].unwrap_or("");
             row(
                 "c_cr",
-                format!("{} (equivalent system)", quantity(c_cr, unit)),
+                format!("{} (equivalent)", quantity(c_cr, unit)),
             )
         }
     }

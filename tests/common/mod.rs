@@ -7,16 +7,26 @@
 
 pub mod cli;
 
+use std::sync::OnceLock;
 use zeta::app::{Action, Model, update};
 use zeta::keymap;
-use zeta::lesson::loader;
+
+use zeta::lesson::{Lesson, loader};
 use zeta::ui::render;
 use zeta::ui::theme::Theme;
 
+/// The shipped lessons, loaded once per test binary (solving the worked
+/// examples' design goals makes loading the slow part of a frame test).
+fn lessons() -> Vec<Lesson> {
+    static LESSONS: OnceLock<Vec<Lesson>> = OnceLock::new();
+    LESSONS
+        .get_or_init(|| loader::load_embedded().expect("the shipped lessons load"))
+        .clone()
+}
+
 /// The workbook with the shipped lessons, at the first step.
 pub fn model() -> Model {
-    let lessons = loader::load_embedded().expect("the shipped lessons load");
-    Model::new(lessons).expect("there are lessons")
+    Model::new(lessons()).expect("there are lessons")
 }
 
 /// The workbook at step `step` (from 1) of lesson `id`.
