@@ -79,11 +79,9 @@ pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, Cli
     let texts = args
         .set
         .over(&names, &args.params.given_over(&names, model.texts())?)?;
-    model
-        .set_texts(texts)
-        .map_err(|error| {
-            let name = error.name().to_owned();
-            CliError::option(&name, error)
-        })?;
+    model.set_texts(texts).map_err(|error| {
+        let name = error.name().to_owned();
+        CliError::option(&name, error)
+    })?;
     Ok(model)
 }

@@ -26,10 +26,7 @@ fn critical_damping(
         None => row("c_cr", quantity(c_cr, "N·s/m")),
         Some(equivalent) => {
             let unit = equivalent.units()[1].unwrap_or("");
-            row(
-                "c_cr",
-                format!("{} (equivalent)", quantity(c_cr, unit)),
-            )
+            row("c_cr", format!("{} (equivalent)", quantity(c_cr, unit)))
         }
     }
 }
