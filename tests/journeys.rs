@@ -75,9 +75,14 @@ fn an_exercise_answered_wrong_then_right() {
     let text = play(&mut m, "", W, H);
     assert!(text.contains("✓ right: 0.5/4"), "{text}");
     insta::assert_snapshot!("exercise-right", frame(&m));
-    // Solved is remembered after moving away and back.
+    // Solved is remembered after moving away and back, and counted in the list.
     play(&mut m, "np", W, H);
     assert!(m.is_solved());
+    let list = play(&mut m, "L", W, H);
+    assert!(
+        list.contains("Underdamped motion (0 < ζ < 1) (7 steps, 1/3 solved)"),
+        "{list}"
+    );
 }
 
 #[test]

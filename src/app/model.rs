@@ -46,6 +46,11 @@ fn default_selection(lesson: &Lesson) -> usize {
         .unwrap_or(0)
 }
 
+/// `lesson-id/step title`: the key of a step's exercise in the progress.
+fn exercise_key(lesson: &Lesson, step: &Step) -> String {
+    format!("{}/{}", lesson.id, step.title)
+}
+
 /// What is being typed into.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum EditTarget {
@@ -264,7 +269,7 @@ impl Model {
     /// The key progress keeps an exercise by: lesson id and step title, so
     /// reordering steps or lessons never mixes them up.
     pub fn exercise_key(&self) -> String {
-        format!("{}/{}", self.lesson().id, self.step().title)
+        exercise_key(self.lesson(), self.step())
     }
 
     /// The student's attempt at the current step's exercise.
@@ -293,6 +298,16 @@ impl Model {
     pub(super) fn mark_solved(&mut self) {
         let key = self.exercise_key();
         self.solved.insert(key);
+    }
+
+    /// How many of `lesson`'s exercises were answered right.
+    pub fn solved_in(&self, lesson: &Lesson) -> usize {
+        lesson
+            .steps
+            .iter()
+            .filter(|step| step.exercise.is_some())
+            .filter(|step| self.solved.contains(&exercise_key(lesson, step)))
+            .count()
     }
 
     /// Exercises solved before this session (restored from progress).

@@ -87,8 +87,10 @@ pub fn lesson_list(model: &Model, selected: usize, theme: &Theme, area: Rect, bu
         .map(|(i, lesson)| {
             let pointer = if i == selected { theme.pointer() } else { " " };
             let current = if i == model.lesson_index() { "*" } else { " " };
+            let exercises = lesson.steps.iter().filter(|s| s.exercise.is_some()).count();
+            let solved = model.solved_in(lesson);
             let text = format!(
-                "{pointer}{current}{:>2} {} ({} steps)",
+                "{pointer}{current}{:>2} {} ({} steps, {solved}/{exercises} solved)",
                 i + 1,
                 theme.text(&lesson.title),
                 lesson.steps.len()
