@@ -12,8 +12,14 @@ fn main() -> io::Result<()> {
     let lessons = manifest.join("lessons");
     println!("cargo:rerun-if-changed=lessons");
     let mut entries = String::new();
-    for (name, path) in lesson_files(&lessons)? {
-        entries.push_str(&format!("    ({name:?}, include_str!({path:?})),\n"));
+    // Paths relative to the manifest, so that the generated code does not
+    // depend on where this checkout lies (a target directory shared by two
+    // checkouts must not embed the other one's lessons).
+    for name in lesson_files(&lessons)? {
+        let relative = format!("/lessons/{name}");
+        entries.push_str(&format!(
+            "    ({name:?}, include_str!(concat!(env!(\"CARGO_MANIFEST_DIR\"), {relative:?}))),\n"
+        ));
     }
     let code = format!(
         "/// `(file name, contents)` of every `lessons/*.toml`, by file name.\n\
@@ -23,26 +29,23 @@ fn main() -> io::Result<()> {
     fs::write(out.join("embedded_lessons.rs"), code)
 }
 
-/// The `*.toml` files of `dir` (none if it does not exist), sorted by name.
-fn lesson_files(dir: &Path) -> io::Result<Vec<(String, String)>> {
+/// The names of the `*.toml` files of `dir` (none if it does not exist), sorted.
+fn lesson_files(dir: &Path) -> io::Result<Vec<String>> {
     let entries = match fs::read_dir(dir) {
         Ok(entries) => entries,
         Err(error) if error.kind() == io::ErrorKind::NotFound => return Ok(Vec::new()),
         Err(error) => return Err(error),
     };
-    let mut files = Vec::new();
+    let mut names = Vec::new();
     for entry in entries {
         let path = entry?.path();
         if path.is_file() && path.extension().is_some_and(|ext| ext == "toml") {
-            let full = path.to_str().ok_or_else(|| {
-                io::Error::other(format!("lesson path is not UTF-8: {}", path.display()))
+            let name = path.file_name().and_then(|n| n.to_str()).ok_or_else(|| {
+                io::Error::other(format!("lesson file name is not UTF-8: {}", path.display()))
             })?;
-            let name = path
-                .file_name()
-                .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-            files.push((name, full.to_string()));
+            names.push(name.to_string());
         }
     }
-    files.sort();
-    Ok(files)
+    names.sort();
+    Ok(names)
 }

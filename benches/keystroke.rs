@@ -14,20 +14,30 @@ use zeta::keymap::action_for_event;
 use zeta::lesson::loader;
 use zeta::ui::{self, theme::Theme};
 
-/// The workbook at the underdamped lesson, step 3, the parameter panel
-/// focused and c selected, as a student nudging c would have it.
-fn model() -> Model {
+/// The workbook at step `step` (from 1) of lesson `id`, the parameter panel
+/// focused and the damping (c or c1) selected, as a student nudging it
+/// would have it.
+fn model_at(id: &str, step: usize) -> Model {
     let lessons = loader::load_embedded().expect("the built-in lessons load");
     let index = lessons
         .iter()
-        .position(|l| l.id == "underdamped")
-        .expect("the underdamped lesson exists");
+        .position(|l| l.id == id)
+        .expect("the lesson exists");
     let mut model = Model::new(lessons).expect("there are lessons");
-    model.open(index, 2);
+    model.open(index, step - 1);
     model.focus = Focus::Params;
-    model.selected = 1;
     model
 }
+
+/// The lessons and steps timed: a theory step, the pendulum's graphical
+/// solution (its setting solves a linear and a nonlinear design goal), its
+/// animation, and the wheel's trial and error.
+const CASES: [(&str, usize, [&str; 2]); 4] = [
+    ("underdamped", 3, ["0.5", "0.6"]),
+    ("spring-pendulum", 8, ["10", "12"]),
+    ("spring-pendulum", 14, ["10", "12"]),
+    ("bicycle-suspension", 5, ["100", "120"]),
+];
 
 /// One frame of `model`, as the event loop draws it.
 fn draw(terminal: &mut Terminal<TestBackend>, model: &mut Model, theme: &Theme) {
@@ -42,32 +52,40 @@ fn key(code: KeyCode) -> Event {
     Event::Key(KeyEvent::new(code, KeyModifiers::NONE))
 }
 
-/// One keystroke, `+` (c up 1 %), mapped by the keymap, applied by update
-/// and drawn at 120×40. The model before the key is a fresh copy of one of
-/// two (c = 0.5 and c = 0.6, taken in turn, copied outside the timing), so
-/// every frame differs from the one before, as after a real keystroke.
+/// One keystroke, `+` (the damping up 1 %), mapped by the keymap, applied
+/// by update and drawn at 120×40. The model before the key is a fresh copy
+/// of one of two (two damping values, taken in turn, copied outside the
+/// timing), so every frame differs from the one before, as after a real
+/// keystroke.
 fn keystroke(criterion: &mut Criterion) {
     let theme = Theme::new(true, false);
-    let starts = [with_c(model(), "0.5"), with_c(model(), "0.6")];
-    let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("a test terminal");
-    let nudge = key(KeyCode::Char('+'));
-    let mut turn = 0;
-    criterion.bench_function("keystroke/nudge c and draw 120x40", |bencher| {
-        bencher.iter_batched_ref(
-            || {
-                turn += 1;
-                starts[turn % 2].clone()
+    let mut group = criterion.benchmark_group("keystroke: nudge the damping and draw 120x40");
+    for (id, step, values) in CASES {
+        let starts = values.map(|value| with_damping(model_at(id, step), value));
+        let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("a test terminal");
+        let nudge = key(KeyCode::Char('+'));
+        let mut turn = 0;
+        group.bench_function(
+            BenchmarkId::from_parameter(format!("{id}-{step}")),
+            |bencher| {
+                bencher.iter_batched_ref(
+                    || {
+                        turn += 1;
+                        starts[turn % 2].clone()
+                    },
+                    |model| {
+                        if let Some(action) = action_for_event(model, &nudge) {
+                            update(model, action);
+                        }
+                        draw(&mut terminal, model, &theme);
+                        black_box(terminal.backend().buffer().area)
+                    },
+                    BatchSize::SmallInput,
+                )
             },
-            |model| {
-                if let Some(action) = action_for_event(model, &nudge) {
-                    update(model, action);
-                }
-                draw(&mut terminal, model, &theme);
-                black_box(terminal.backend().buffer().area)
-            },
-            BatchSize::SmallInput,
-        )
-    });
+        );
+    }
+    group.finish();
 }
 
 /// A full frame after a model change: c alternates between two values so
@@ -77,7 +95,7 @@ fn frame(criterion: &mut Criterion) {
     let theme = Theme::new(true, false);
     let mut group = criterion.benchmark_group("frame after a change of c");
     for (width, height) in [(120, 40), (240, 70)] {
-        let mut model = model();
+        let mut model = model_at("underdamped", 3);
         let mut terminal = Terminal::new(TestBackend::new(width, height)).expect("a test terminal");
         let mut texts = model.texts().to_vec();
         let mut values = ["0.5", "0.6"].iter().cycle();
@@ -96,11 +114,11 @@ fn frame(criterion: &mut Criterion) {
     group.finish();
 }
 
-/// `model` with c set to `text`.
-fn with_c(mut model: Model, text: &str) -> Model {
+/// `model` with its selected parameter (the damping) set to `text`.
+fn with_damping(mut model: Model, text: &str) -> Model {
     let mut texts = model.texts().to_vec();
-    texts[1] = text.to_string();
-    model.set_texts(texts).expect("c is valid");
+    texts[model.selected] = text.to_string();
+    model.set_texts(texts).expect("the damping is valid");
     model
 }
 

@@ -664,3 +664,56 @@ fn lessons_from_a_broken_folder_exit_2_with_the_problems() {
     assert_eq!(text(&output.stdout), "");
     assert!(text(&output.stderr).contains("unknown-name.toml:10:36: unknown name 'zetaa'"));
 }
+
+#[test]
+fn reusing_goals_after_a_change_gives_the_same_setting_as_solving_afresh() {
+    let lessons = zeta::lesson::loader::load_embedded().expect("the shipped lessons load");
+    let pendulum = lessons
+        .iter()
+        .find(|l| l.id == "spring-pendulum")
+        .expect("the pendulum lesson");
+    let inputs = &pendulum.inputs;
+    let start = inputs.start_texts();
+    let before = inputs.resolve(&start).expect("the start resolves");
+    let names: Vec<&str> = inputs
+        .parameters()
+        .iter()
+        .map(|p| p.name.as_str())
+        .collect();
+    for (name, text) in [("c", "12"), ("m", "2.2"), ("theta0", "0.3")] {
+        let mut texts = start.clone();
+        texts[names.iter().position(|&n| n == name).unwrap()] = text.to_string();
+        let reused = inputs.resolve_after(&texts, Some(&before)).unwrap();
+        assert_eq!(
+            reused,
+            inputs.resolve(&texts).unwrap(),
+            "after changing {name}"
+        );
+    }
+    // Changing the unknown keeps the design goals; changing m moves them.
+    let mut texts = start.clone();
+    texts[names.iter().position(|&n| n == "m").unwrap()] = "2.2".to_string();
+    let moved = inputs.resolve(&texts).unwrap();
+    assert_ne!(moved.goals()[0].value, before.goals()[0].value);
+}
+
+#[test]
+fn opening_checks_the_start_and_check_lessons_checks_every_preset() {
+    use zeta::lesson::source::Source;
+    use zeta::lesson::validate::Depth;
+    // The quick check opens the same lessons as the full one.
+    assert_eq!(loader::open_from(None), loader::load_embedded());
+    // A preset that divides by zero: only the full check evaluates it.
+    let path = Path::new(FIXTURES).join("broken/preset-division.toml");
+    let source = Source {
+        name: "preset-division.toml".to_string(),
+        text: std::fs::read_to_string(path).unwrap(),
+    };
+    let full = loader::load_checked(std::slice::from_ref(&source), Depth::Full).unwrap_err();
+    assert!(
+        full.iter().any(|p| p.message.contains("preset")),
+        "{}",
+        listed(&full)
+    );
+    assert!(loader::load_checked(&[source], Depth::AtStart).is_ok());
+}

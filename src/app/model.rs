@@ -94,10 +94,8 @@ pub struct Model {
     lessons: Vec<Lesson>,
     lesson: usize,
     step: usize,
-    /// One text per parameter of the lesson (a number or an expression).
-    texts: Vec<String>,
-    /// The committed texts' values and what the physics says of them;
-    /// replaced only together with the texts, so never stale.
+    /// The committed parameter texts, resolved: their values and what the
+    /// physics says of them, replaced as a whole, so never stale.
     setting: Setting,
     /// The selected parameter (index into the lesson's parameters).
     pub selected: usize,
@@ -155,7 +153,6 @@ impl Model {
         let setting = first.start.clone();
         let plot = first.steps.first()?.plot;
         Some(Model {
-            texts: first.inputs.start_texts(),
             selected: default_selection(first),
             setting,
             lessons,
@@ -205,7 +202,7 @@ impl Model {
 
     /// The committed parameter texts (numbers or expressions), one per parameter.
     pub fn texts(&self) -> &[String] {
-        &self.texts
+        self.setting.source_texts()
     }
 
     /// The equivalent system of the committed texts: always a valid system.
@@ -226,22 +223,21 @@ impl Model {
     /// Replaces the parameter texts if they resolve to a valid system;
     /// otherwise nothing changes and the error names the parameter.
     pub fn set_texts(&mut self, texts: Vec<String>) -> Result<(), SettingError> {
-        self.setting = self.lesson().inputs.resolve(&texts)?;
-        self.texts = texts;
+        self.setting = self
+            .lesson()
+            .inputs
+            .resolve_after(&texts, Some(&self.setting))?;
         Ok(())
     }
 
-    /// Replaces the setting (already resolved) and the texts it came from.
-    pub(super) fn set_setting(&mut self, setting: Setting, texts: Vec<String>) {
+    /// Replaces the setting (already resolved).
+    pub(super) fn set_setting(&mut self, setting: Setting) {
         self.setting = setting;
-        self.texts = texts;
     }
 
     /// Back to the lesson's own starting parameters.
     pub fn reset_params(&mut self) {
-        let lesson = self.lesson();
-        let (setting, texts) = (lesson.start.clone(), lesson.inputs.start_texts());
-        self.set_setting(setting, texts);
+        self.set_setting(self.lesson().start.clone());
     }
 
     /// Goes to step `step` of lesson `lesson` (both clamped); a new lesson

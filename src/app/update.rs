@@ -281,8 +281,7 @@ fn apply_preset(model: &mut Model, index: usize) {
     };
     match preset.apply(&model.lesson().inputs, model.setting()) {
         Ok(setting) => {
-            let texts = setting.texts();
-            model.set_setting(setting, texts);
+            model.set_setting(setting);
             model.notice = Some(format!("preset: {}", preset.name));
         }
         Err(error) => model.notice = Some(format!("preset {}: {error}", preset.name)),

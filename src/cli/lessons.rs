@@ -33,7 +33,7 @@ pub struct CheckLessonsArgs {
 
 /// `zeta lessons`: the lessons of `dir` (`--lessons`), or the built-in ones.
 pub fn list(args: &LessonsArgs, dir: Option<&Path>) -> Result<String, CliError> {
-    let lessons = loader::load_from(dir).map_err(|problems| problems_error(&problems))?;
+    let lessons = loader::open_from(dir).map_err(|problems| problems_error(&problems))?;
     if args.json {
         let array: Vec<_> = lessons
             .iter()

@@ -56,9 +56,11 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
     }
 }
 
-/// The lessons of `dir`, or the built-in ones; problems are bad input.
+/// The lessons of `dir`, or the built-in ones, checked at their starting
+/// parameters (`zeta check-lessons` checks every preset too); problems are
+/// bad input.
 pub fn load_lessons(dir: Option<&Path>) -> Result<Vec<Lesson>, CliError> {
-    loader::load_from(dir).map_err(|problems| {
+    loader::open_from(dir).map_err(|problems| {
         let first = problems.first().map_or_else(String::new, ToString::to_string);
         CliError::input(format!(
             "the lessons have {} problem(s), the first: {first} (zeta check-lessons lists them all)",

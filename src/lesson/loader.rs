@@ -13,7 +13,7 @@ use toml::Spanned;
 use super::Lesson;
 use super::schema::LessonFile;
 use super::source::{Problem, Source};
-use super::validate::{self, Compiled};
+use super::validate::{self, Compiled, Depth};
 
 include!(concat!(env!("OUT_DIR"), "/embedded_lessons.rs"));
 
@@ -95,13 +95,19 @@ fn version_mismatch(source: &Source) -> Option<Problem> {
     validate::check_version(source, &version)
 }
 
-/// Every lesson of `sources`, sorted by (order, id), or every problem.
+/// Every lesson of `sources`, sorted by (order, id), or every problem, fully
+/// checked (every preset evaluated, as `zeta check-lessons` does).
 pub fn load(sources: &[Source]) -> Result<Vec<Lesson>, Vec<Problem>> {
+    load_checked(sources, Depth::Full)
+}
+
+/// Every lesson of `sources`, checked as deeply as `depth` says.
+pub fn load_checked(sources: &[Source], depth: Depth) -> Result<Vec<Lesson>, Vec<Problem>> {
     let mut compiled = Vec::with_capacity(sources.len());
     let mut problems = Vec::new();
     for source in sources {
         match parse(source) {
-            Ok(file) => compiled.push(validate::compile(source, &file)),
+            Ok(file) => compiled.push(validate::compile(source, &file, depth)),
             Err(problem) => problems.push(problem),
         }
     }
@@ -138,12 +144,22 @@ pub fn load_dir(dir: &Path) -> Result<Vec<Lesson>, Vec<Problem>> {
 }
 
 /// The lessons of `dir`, or the embedded ones when there is none (what
-/// `--lessons DIR` selects).
+/// `--lessons DIR` selects), fully checked.
 pub fn load_from(dir: Option<&Path>) -> Result<Vec<Lesson>, Vec<Problem>> {
     match dir {
         Some(dir) => load_dir(dir),
         None => load_embedded(),
     }
+}
+
+/// The lessons of `dir` or the embedded ones, checked at their starting
+/// parameters only ([`Depth::AtStart`]): for opening the workbook quickly.
+pub fn open_from(dir: Option<&Path>) -> Result<Vec<Lesson>, Vec<Problem>> {
+    let sources = match dir {
+        Some(dir) => read_dir(dir)?,
+        None => embedded_sources(),
+    };
+    load_checked(&sources, Depth::AtStart)
 }
 
 #[cfg(test)]

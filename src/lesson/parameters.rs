@@ -218,6 +218,18 @@ impl Inputs {
     /// system, validated, and the goals solved there. The error names the
     /// parameter at fault (or the `_eq` quantity).
     pub fn resolve(&self, texts: &[String]) -> Result<Setting, SettingError> {
+        self.resolve_after(texts, None)
+    }
+
+    /// Like [`Inputs::resolve`], reusing the goals of `previous` whose
+    /// solution cannot have changed: a goal's value depends only on the
+    /// texts of the parameters other than its unknown, so nudging c does not
+    /// solve "c such that …" again.
+    pub fn resolve_after(
+        &self,
+        texts: &[String],
+        previous: Option<&Setting>,
+    ) -> Result<Setting, SettingError> {
         if texts.len() != self.parameters.len() {
             return Err(SettingError::Count {
                 expected: self.parameters.len(),
@@ -236,6 +248,9 @@ impl Inputs {
             .goals()
             .iter()
             .map(|goal| {
+                if let Some(solved) = previous.and_then(|p| self.unchanged(goal, texts, p)) {
+                    return solved;
+                }
                 let unit = self
                     .parameter(&goal.unknown)
                     .map_or("", |p| p.unit.as_str());
@@ -248,7 +263,27 @@ impl Inputs {
                 }
             })
             .collect();
-        Ok(setting.with_goals(goals))
+        Ok(setting.with_goals(goals, texts.to_vec()))
+    }
+
+    /// `goal` as `previous` solved it, if every parameter but its unknown
+    /// has the same text in `texts` as there.
+    fn unchanged(&self, goal: &Goal, texts: &[String], previous: &Setting) -> Option<Solved> {
+        let previous_texts = previous.source_texts();
+        let same = previous_texts.len() == texts.len()
+            && self
+                .parameters
+                .iter()
+                .zip(texts.iter().zip(previous_texts))
+                .all(|(p, (now, before))| p.name == goal.unknown || now == before);
+        if !same {
+            return None;
+        }
+        previous
+            .goals()
+            .iter()
+            .find(|s| s.name == goal.name)
+            .cloned()
     }
 
     /// The setting of `values` (in the panel's order), without goals.

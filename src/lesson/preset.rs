@@ -47,7 +47,7 @@ impl Preset {
                 number_text(new.unwrap_or(*value))
             })
             .collect();
-        inputs.resolve(&texts)
+        inputs.resolve_after(&texts, Some(current))
     }
 
     /// An error for the first value that uses a name of `current` that has

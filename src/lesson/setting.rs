@@ -39,6 +39,8 @@ pub struct Setting {
     model: bool,
     /// The model's simulation when the lesson names its kind.
     simulated: Option<Simulated>,
+    /// The texts (numbers or expressions) these values were resolved from.
+    source: Vec<String>,
 }
 
 impl Setting {
@@ -55,6 +57,11 @@ impl Setting {
             goals: Vec::new(),
             model: false,
             simulated: None,
+            source: params
+                .named()
+                .iter()
+                .map(|&(_, v)| number_text(v))
+                .collect(),
         })
     }
 
@@ -77,12 +84,23 @@ impl Setting {
             goals: Vec::new(),
             model: true,
             simulated,
+            source: Vec::new(),
         })
     }
 
-    /// The same setting with its goals solved.
-    pub(super) fn with_goals(self, goals: Vec<Solved>) -> Setting {
-        Setting { goals, ..self }
+    /// The same setting with its goals solved, resolved from `source`.
+    pub(super) fn with_goals(self, goals: Vec<Solved>, source: Vec<String>) -> Setting {
+        Setting {
+            goals,
+            source,
+            ..self
+        }
+    }
+
+    /// The texts (numbers or expressions) the values were resolved from,
+    /// in the order of [`Setting::values`].
+    pub fn source_texts(&self) -> &[String] {
+        &self.source
     }
 
     /// The lesson's parameters with their values, in the panel's order

@@ -92,10 +92,11 @@ pub fn duplicate_ids(compiled: &[Compiled]) -> Vec<Problem> {
 }
 
 /// Checks `file`, read from `source`, and builds its lesson.
-pub fn compile(source: &Source, file: &LessonFile) -> Compiled {
+pub fn compile(source: &Source, file: &LessonFile, depth: Depth) -> Compiled {
     let mut checker = Checker {
         source,
         problems: Vec::new(),
+        depth,
     };
     let lesson = checker.lesson(file);
     let problems = checker.problems;
@@ -168,6 +169,20 @@ enum At<'a> {
 struct Checker<'a> {
     source: &'a Source,
     problems: Vec<Problem>,
+    depth: Depth,
+}
+
+/// How much of a lesson is evaluated while it is checked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Depth {
+    /// Everything, at the starting parameters and with every preset
+    /// applied: what `zeta check-lessons` and the tests do.
+    Full,
+    /// Everything at the starting parameters only: what opening the
+    /// workbook needs (a preset that fails says why when it is applied).
+    /// Evaluating every preset of the worked examples re-solves their
+    /// design goals, which would slow every start-up.
+    AtStart,
 }
 
 impl Checker<'_> {
@@ -561,7 +576,8 @@ impl Checker<'_> {
                 named.push((parameter.clone(), value.span()));
             }
             let compiled = Preset::new(name.clone(), values);
-            if let (Some(inputs), Some(start)) = (inputs, start)
+            if self.depth == Depth::Full
+                && let (Some(inputs), Some(start)) = (inputs, start)
                 && let Err(error) = compiled.apply(inputs, start)
             {
                 let spans = ValueSpans {
@@ -644,7 +660,11 @@ impl Checker<'_> {
                 );
             }
         }
-        for preset in &step.presets {
+        let presets = match self.depth {
+            Depth::Full => step.presets.as_slice(),
+            Depth::AtStart => &[],
+        };
+        for preset in presets {
             if let Ok(setting) = preset.apply(inputs, start) {
                 let at = At::Preset {
                     name: &preset.name,
