@@ -73,7 +73,7 @@ use std::ops::Range;
 use std::str::FromStr;
 
 pub use builtins::{builtin_constant, is_builtin_function};
-pub use definitions::{DefinitionError, DefinitionErrorKind, resolve};
+pub use definitions::{DefinitionError, DefinitionErrorKind, is_valid_name, resolve};
 pub use error::{Arity, ErrorKind, ExprError};
 pub use normalize::symbol_for;
 pub use scope::{CallError, Scope};

@@ -52,14 +52,7 @@ impl ParamTexts {
             .map(|(&name, text)| (name, text.as_str()))
             .collect();
         let values = expr::resolve(&definitions, &()).map_err(InputError::Expression)?;
-        let value = |i: usize| values[i].1;
-        let params = Params {
-            m: value(0),
-            c: value(1),
-            k: value(2),
-            x0: value(3),
-            v0: value(4),
-        };
+        let params = Params::from_array(std::array::from_fn(|i| values[i].1));
         params.validate().map_err(InputError::Physics)?;
         Ok(params)
     }

@@ -125,12 +125,7 @@ fn a_theory_lesson_edits_m_c_k_x0_v0_with_their_units() {
 fn the_pendulum_maps_to_its_equivalent_system_and_solves_its_goal() {
     let lesson = documented_lesson(1);
     let start = &lesson.start;
-    let names: Vec<&str> = lesson
-        .inputs
-        .parameters()
-        .iter()
-        .map(|p| p.name.as_str())
-        .collect();
+    let names = lesson.inputs.names();
     assert_eq!(names, ["m", "l", "k", "g", "c", "theta0", "theta_dot0"]);
     assert_eq!(lesson.inputs.kind(), Some(ModelKind::SpringPendulum));
     let equivalent = start.params();
@@ -675,11 +670,7 @@ fn reusing_goals_after_a_change_gives_the_same_setting_as_solving_afresh() {
     let inputs = &pendulum.inputs;
     let start = inputs.start_texts();
     let before = inputs.resolve(&start).expect("the start resolves");
-    let names: Vec<&str> = inputs
-        .parameters()
-        .iter()
-        .map(|p| p.name.as_str())
-        .collect();
+    let names = inputs.names();
     for (name, text) in [("c", "12"), ("m", "2.2"), ("theta0", "0.3")] {
         let mut texts = start.clone();
         texts[names.iter().position(|&n| n == name).unwrap()] = text.to_string();

@@ -88,13 +88,9 @@ fn show(name: &str, args: &ExampleArgs, lessons_dir: Option<&Path>) -> Result<St
     })?;
     let lessons = workbook::load_lessons(lessons_dir)?;
     let lesson = lesson_of(&lessons, example).ok_or_else(|| no_lesson(example, lessons_dir))?;
-    let names: Vec<&str> = lesson
-        .inputs
-        .parameters()
-        .iter()
-        .map(|p| p.name.as_str())
-        .collect();
-    let texts = args.set.over(&names, &lesson.inputs.start_texts())?;
+    let texts = args
+        .set
+        .over(&lesson.inputs.names(), &lesson.inputs.start_texts())?;
     let setting = lesson
         .inputs
         .resolve(&texts)

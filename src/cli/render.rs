@@ -74,8 +74,8 @@ pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, Cli
     }
     let mut model = Model::new(lessons).ok_or_else(|| CliError::input("there are no lessons"))?;
     model.open(index, args.step as usize - 1);
-    let names: Vec<String> = model.parameters().iter().map(|p| p.name.clone()).collect();
-    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let inputs = model.lesson().inputs.clone();
+    let names = inputs.names();
     let texts = args
         .set
         .over(&names, &args.params.given_over(&names, model.texts())?)?;

@@ -88,7 +88,9 @@ impl fmt::Display for DefinitionError {
 
 impl std::error::Error for DefinitionError {}
 
-fn is_valid_name(name: &str) -> bool {
+/// Whether `name` can name a variable: letters, digits and `_`, not
+/// starting with a digit.
+pub fn is_valid_name(name: &str) -> bool {
     let mut chars = name.chars();
     chars
         .next()

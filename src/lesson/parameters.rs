@@ -172,6 +172,11 @@ impl Inputs {
         &self.parameters
     }
 
+    /// The parameters' names, in the panel's order.
+    pub fn names(&self) -> Vec<&str> {
+        self.parameters.iter().map(|p| p.name.as_str()).collect()
+    }
+
     /// The parameter `name`.
     pub fn parameter(&self, name: &str) -> Option<&ParameterSpec> {
         self.parameters.iter().find(|p| p.name == name)
@@ -291,13 +296,7 @@ impl Inputs {
         match &self.model {
             None => {
                 let value = |i: usize| values.get(i).map_or(f64::NAN, |&(_, v)| v);
-                let params = Params {
-                    m: value(0),
-                    c: value(1),
-                    k: value(2),
-                    x0: value(3),
-                    v0: value(4),
-                };
+                let params = Params::from_array(std::array::from_fn(value));
                 Setting::theory(&params).map_err(SettingError::Physics)
             }
             Some(model) => {

@@ -31,6 +31,12 @@ impl Params {
     /// as ωn²·v0·σ, inside the range of an f64.
     pub const LIMIT: f64 = 1e50;
 
+    /// The parameters in the order m, c, k, x0, v0 (that of [`Params::named`]),
+    /// unchecked.
+    pub fn from_array([m, c, k, x0, v0]: [f64; 5]) -> Params {
+        Params { m, c, k, x0, v0 }
+    }
+
     /// The parameters checked: every value finite, `m > 0`, `k > 0`.
     pub fn new(m: f64, c: f64, k: f64, x0: f64, v0: f64) -> Result<Params, ParamError> {
         let params = Params { m, c, k, x0, v0 };

@@ -558,11 +558,7 @@ impl Checker<'_> {
                 if let Some(inputs) = inputs
                     && inputs.parameter(parameter).is_none()
                 {
-                    let known: Vec<&str> = inputs
-                        .parameters()
-                        .iter()
-                        .map(|p| p.name.as_str())
-                        .collect();
+                    let known = inputs.names();
                     self.at(
                         key.span().start,
                         format!(

@@ -10,7 +10,7 @@ use std::ops::Range;
 
 use toml::Spanned;
 
-use crate::expr::{Expr, Token, builtin_constant, is_builtin_function};
+use crate::expr::{Expr, Token, builtin_constant, is_builtin_function, is_valid_name};
 
 use super::super::goal::{Goal, split_equation};
 use super::super::parameters::{Equivalent, Inputs, ParameterSpec};
@@ -27,16 +27,6 @@ fn is_computed(name: &str) -> bool {
         || VARIABLES
             .iter()
             .any(|info| info.name == name && !base.contains(&name))
-}
-
-/// A name of an expression's variables: letters, digits and `_`, not
-/// starting with a digit.
-fn is_valid_name(name: &str) -> bool {
-    let mut chars = name.chars();
-    chars
-        .next()
-        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
 /// Whether `name(t)` is one of the lesson functions every lesson has (`x`, `env`, …).
