@@ -22,9 +22,14 @@ pub fn display_name(name: &str) -> String {
         return name.to_string();
     };
     let (base, rest) = name.split_at(split);
-    match symbol_for(base) {
-        Some(symbol) => symbol + &subscript(rest.strip_prefix('_').unwrap_or(rest)),
-        None => name.to_string(),
+    let Some(symbol) = symbol_for(base) else {
+        return name.to_string();
+    };
+    let rest = rest.strip_prefix('_').unwrap_or(rest);
+    // `theta_dot0` is θ̇0: a combining dot above for a time derivative.
+    match rest.strip_prefix("dot") {
+        Some(index) => symbol + "\u{307}" + &subscript(index),
+        None => symbol + &subscript(rest),
     }
 }
 
@@ -54,6 +59,7 @@ mod tests {
         assert_eq!(display_name("pi"), "π");
         assert_eq!(display_name("tau2"), "τ2");
         assert_eq!(display_name("lambda_im"), "λim");
+        assert_eq!(display_name("theta_dot0"), "θ\u{307}0");
         assert_eq!(display_name("lambda_1_2"), "λ1,2");
         assert_eq!(display_name("x0"), "x0");
         assert_eq!(display_name("T_d"), "T_d");

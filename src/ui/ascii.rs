@@ -29,6 +29,7 @@ const SPELLINGS: &[(char, &str)] = &[
     ('³', "^3"),
     ('⁻', "^-"),
     ('¹', "^1"),
+    ('\u{307}', "_dot"),
     ('ẋ', "x'"),
     ('ẍ', "x''"),
     ('≈', "~"),
@@ -165,6 +166,7 @@ mod tests {
             "lambda1,2 = -2.500 +/- j19.843"
         );
         assert_eq!(transliterate("plain"), "plain");
+        assert_eq!(transliterate("θ\u{307}0"), "theta_dot0");
         assert_eq!(
             transliterate("←→/hl step · ↑↓ select"),
             "<>/hl step * ^v select"
