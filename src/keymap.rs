@@ -558,6 +558,14 @@ pub static BINDINGS: &[Binding] = &[
     },
     Binding {
         context: Context::Browse,
+        keys: &[ch('z')],
+        label: "z",
+        help: "zoom: the focused panel gets the whole screen, and back",
+        footer: "zoom",
+        action: Action::ToggleZoom,
+    },
+    Binding {
+        context: Context::Browse,
         keys: &[key(KeyCode::Esc)],
         label: "Esc",
         help: "back to the lesson pane",

@@ -122,3 +122,40 @@ fn tiny_sizes_render() {
         "{text}"
     );
 }
+
+/// The rows of lesson text in a frame where the lesson pane has focus (`┃ … ┃`).
+fn lesson_lines(text: &str) -> usize {
+    text.lines().filter(|l| l.starts_with('┃')).count()
+}
+
+#[test]
+fn at_80x24_the_lesson_gets_16_lines_and_zeta_stays_in_view() {
+    let mut model = model();
+    for lesson in 0..model.lessons().len() {
+        for step in 0..model.lessons()[lesson].steps.len() {
+            model.open(lesson, step);
+            let regime = model.physics().derived().regime.to_string();
+            for (width, height, lines) in [(80, 24, 16), (60, 18, 10), (100, 30, 17)] {
+                let text = render::text(&render::frame(&model, &colour(), width, height).0);
+                assert!(
+                    lesson_lines(&text) >= lines,
+                    "lesson {lesson} step {step} at {width}×{height}:\n{text}"
+                );
+                assert!(
+                    text.contains("ζ = ") && text.contains(&regime),
+                    "lesson {lesson} step {step} at {width}×{height}:\n{text}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_tall_terminal_shows_every_parameter_and_readout() {
+    let model = model_at("underdamped", 2);
+    let text = render::text(&render::frame(&model, &colour(), 120, 40).0);
+    for row in ["▸ c", "  x0", "  v0", "ωd", "c_cr", "λ1,2"] {
+        assert!(text.contains(row), "{row}:\n{text}");
+    }
+    assert!(lesson_lines(&text) >= 16, "{text}");
+}

@@ -287,3 +287,47 @@ fn the_animation_plays_pauses_steps_and_changes_speed() {
     play(&mut m, "<space>.f", W, H);
     assert_eq!(m.animation, before);
 }
+
+/// The rows of `frame` that are inside the lesson pane (focused: `┃ … ┃`).
+fn lesson_rows(frame: &str) -> usize {
+    frame.lines().filter(|l| l.starts_with('┃')).count()
+}
+
+#[test]
+fn zoom_gives_the_focused_panel_the_whole_body_and_back() {
+    let mut m = model_at("underdamped", 2);
+    let shared = play(&mut m, "", W, H);
+    let zoomed = play(&mut m, "z", W, H);
+    assert!(m.zoomed);
+    // The lesson pane spans the width and the body: 22 rows, 20 of text.
+    assert_eq!(lesson_rows(&zoomed), 20, "{zoomed}");
+    assert!(zoomed.lines().nth(1).unwrap().ends_with('┓'), "{zoomed}");
+    assert!(lesson_rows(&zoomed) > lesson_rows(&shared));
+    assert!(!zoomed.contains("Parameters") && !zoomed.contains("Readouts"));
+    insta::assert_snapshot!("zoom-lesson-80x24", frame(&m));
+    // Tab moves the zoom with the focus: the parameters, with the readouts.
+    let params = play(&mut m, "<tab>", W, H);
+    assert!(params.contains("▸ Parameters") && params.contains("ζ = 0.125  underdamped"));
+    assert!(params.contains("v0") && !params.contains("Lesson"), "{params}");
+    let plot = play(&mut m, "<tab>", W, H);
+    assert!(plot.contains("▸ x(t)") && !plot.contains("Parameters"), "{plot}");
+    insta::assert_snapshot!("zoom-plot-60x18", snapshot(&m, &common::colour(), 60, 18));
+    // An answer is typed in the lesson pane, so that is what the zoom shows.
+    let answering = play(&mut m, "a", W, H);
+    assert!(answering.contains("▸ Lesson") || answering.contains("▏"), "{answering}");
+    assert!(!answering.contains("x(t) ──"), "{answering}");
+    play(&mut m, "<esc>", W, H);
+    // z again: the panels share the body as before. Zooming the plot
+    // keeps the place in the hidden lesson.
+    play(&mut m, "<esc>z", W, H);
+    assert!(!m.zoomed && m.focus == Focus::Lesson);
+    let place = m.scroll;
+    assert!(place > 0, "answering scrolled to the exercise");
+    play(&mut m, "<tab><tab>z", W, H);
+    assert!(m.zoomed && m.focus == Focus::Plot);
+    assert_eq!(m.scroll, place, "the hidden lesson keeps its place");
+    let back = play(&mut m, "z", W, H);
+    assert!(!m.zoomed);
+    assert_eq!(m.scroll, place);
+    assert!(back.contains("Parameters") && back.contains("Readouts"));
+}

@@ -19,6 +19,18 @@ pub enum Action {
     FocusPrev,
     /// Show the next (or previous) plot.
     CyclePlot(isize),
+    /// Show this plot (a click on its tab).
+    ShowPlot(crate::lesson::PlotKind),
+    /// Go to step N (0-based) of the lesson (a click on its marker).
+    GoToStep(usize),
+    /// Focus this panel (a click in it).
+    FocusOn(super::Focus),
+    /// Focus the parameters and select parameter N (a click on its row).
+    PickParam(usize),
+    /// Open lesson N of the list (a click on its row).
+    OpenLesson(usize),
+    /// Give the focused panel the whole body, or share it again.
+    ToggleZoom,
     ToggleHelp,
     /// Close what is open (help, list, editor); at the top, focus the lesson.
     Back,

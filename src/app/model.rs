@@ -100,6 +100,8 @@ pub struct Model {
     /// The selected parameter (index into the lesson's parameters).
     pub selected: usize,
     pub focus: Focus,
+    /// Whether one panel has the whole body (see [`Model::zoomed_pane`]).
+    pub zoomed: bool,
     /// What the plot pane shows.
     pub plot: PlotKind,
     /// Lines scrolled off the top of the lesson pane.
@@ -159,6 +161,7 @@ impl Model {
             lesson: 0,
             step: 0,
             focus: Focus::Lesson,
+            zoomed: false,
             plot,
             scroll: 0,
             scroll_limit: 0,
@@ -337,6 +340,19 @@ impl Model {
     /// Whether the plot pane shows the animation (its keys work then).
     pub fn is_animating(&self) -> bool {
         self.plot == PlotKind::Animation
+    }
+
+    /// The panel that has the whole body when zoomed: the one being typed
+    /// into (an answer is typed in the lesson pane), else the focused one.
+    pub fn zoomed_pane(&self) -> Option<Focus> {
+        let pane = match &self.mode {
+            Mode::Editing(editing) => match editing.target {
+                EditTarget::Param(_) => Focus::Params,
+                EditTarget::Answer => Focus::Lesson,
+            },
+            _ => self.focus,
+        };
+        self.zoomed.then_some(pane)
     }
 
     /// Whether a text field has focus (then `q` types a q).

@@ -43,6 +43,24 @@ pub fn update(model: &mut Model, action: Action) {
                 model.open(selected, 0);
             }
         }
+        Action::OpenLesson(index) => {
+            if matches!(model.mode, Mode::LessonList { .. }) {
+                model.mode = Mode::Browse;
+                model.open(index, 0);
+            }
+        }
+        Action::GoToStep(step) => model.open(model.lesson_index(), step),
+        Action::FocusOn(focus) => model.focus = focus,
+        Action::PickParam(index) => {
+            model.focus = Focus::Params;
+            model.selected = index.min(model.parameters().len() - 1);
+        }
+        Action::ShowPlot(kind) => {
+            if model.plots().contains(&kind) {
+                model.plot = kind;
+            }
+        }
+        Action::ToggleZoom => model.zoomed = !model.zoomed,
         Action::FocusNext => model.focus = model.focus.cycle(1),
         Action::FocusPrev => model.focus = model.focus.cycle(-1),
         Action::CyclePlot(by) => {

@@ -15,6 +15,7 @@
 
 pub mod ascii;
 mod chrome;
+pub mod layout;
 mod lesson_pane;
 mod overlay;
 mod panel;
@@ -28,7 +29,7 @@ pub mod wrap;
 
 use ratatui::Frame;
 use ratatui::buffer::Buffer;
-use ratatui::layout::{Constraint, Layout, Position, Rect};
+use ratatui::layout::{Position, Rect};
 use ratatui::text::Line;
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
@@ -40,14 +41,6 @@ use theme::{Role, Theme};
 /// The smallest frame the workbook draws; below it, a message says so.
 pub const MIN_WIDTH: u16 = 60;
 pub const MIN_HEIGHT: u16 = 18;
-
-/// Rows of the parameter and readout panels, borders included: one per
-/// parameter, or per readout (five, and one per design goal), whichever is
-/// more; at least 7 and at most 9.
-fn bottom_rows(model: &Model) -> u16 {
-    let readouts = 5 + model.setting().goals().len();
-    (model.parameters().len().max(readouts) as u16 + 2).clamp(7, 9)
-}
 
 /// What the view measured while drawing, for the next update.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -78,25 +71,26 @@ pub fn draw(
         too_small(theme, area, buf);
         return (ViewInfo::default(), None);
     }
-    let [header, body, footer] = Layout::vertical([
-        Constraint::Length(1),
-        Constraint::Min(0),
-        Constraint::Length(1),
-    ])
-    .areas(area);
-    let [left, right] =
-        Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(body);
-    let [lesson, params] =
-        Layout::vertical([Constraint::Min(0), Constraint::Length(bottom_rows(model))]).areas(left);
-    let [plot, readouts] =
-        Layout::vertical([Constraint::Min(0), Constraint::Length(bottom_rows(model))]).areas(right);
-
-    chrome::header(model, theme, header, buf);
-    let mut info = lesson_pane(model, theme, lesson, buf);
-    let cursor = params_panel::render(model, theme, params, buf);
-    plot_pane::render(model, theme, plot, buf);
-    readouts::render(model, theme, readouts, buf);
-    chrome::footer(model, theme, footer, buf);
+    let panes = layout::panes(model, area);
+    chrome::header(model, theme, panes.header, buf);
+    // A hidden lesson pane keeps its last measure, so zooming keeps the place.
+    let mut info = panes.lesson.map_or(
+        ViewInfo {
+            scroll_limit: model.scroll_limit,
+        },
+        |lesson| lesson_pane(model, theme, lesson, buf),
+    );
+    let cursor = panes
+        .params
+        .and_then(|params| params_panel::render(model, theme, params, buf));
+    if let Some(plot) = panes.plot {
+        plot_pane::render(model, theme, plot, buf);
+    }
+    if let Some(readouts) = panes.readouts {
+        readouts::render(model, theme, readouts, buf);
+    }
+    chrome::footer(model, theme, panes.footer, buf);
+    let body = panes.body;
     match model.mode {
         Mode::Help => info.scroll_limit = overlay::help(model.help_scroll, theme, body, buf),
         Mode::LessonList { selected } => overlay::lesson_list(model, selected, theme, body, buf),
