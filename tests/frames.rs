@@ -159,3 +159,70 @@ fn a_tall_terminal_shows_every_parameter_and_readout() {
     }
     assert!(lesson_lines(&text) >= 16, "{text}");
 }
+
+/// The plot pane's tab strip: its bottom border from ` g:` on.
+fn tab_strip(text: &str) -> String {
+    let line = text
+        .lines()
+        .find(|l| l.contains(" g:"))
+        .unwrap_or_else(|| panic!("no tab strip:\n{text}"));
+    line[line.find(" g:").unwrap_or(0)..].to_string()
+}
+
+#[test]
+fn the_plot_tab_strip_never_cuts_a_name() {
+    // The spring-pendulum has seven plots: at 100 columns they do not fit.
+    let mut model = model_at("spring-pendulum", 3);
+    let plots = model.plots();
+    assert_eq!(plots.len(), 7);
+    for (place, &kind) in plots.iter().enumerate() {
+        model.plot = kind;
+        let name = zeta::ui::plot::title(kind);
+        let wanted = format!(" g: ‹ {name} › {}/7 ", place + 1);
+        for width in [100, 80, 60] {
+            let strip = tab_strip(&render::text(&render::frame(&model, &colour(), width, 24).0));
+            assert!(strip.starts_with(&wanted), "{width}: {strip:?}");
+        }
+        let ascii = render::frame(&model, &Theme::new(false, true), 100, 24).0;
+        let strip = tab_strip(&render::text(&ascii));
+        let wanted = format!(" g: < {name} > {}/7 ", place + 1);
+        assert!(strip.starts_with(&wanted), "{strip:?}");
+    }
+    // Zoomed, the plot pane is wide enough for every name.
+    model.focus = zeta::app::Focus::Plot;
+    model.zoomed = true;
+    let strip = tab_strip(&render::text(&render::frame(&model, &colour(), 120, 24).0));
+    for &kind in &plots {
+        assert!(strip.contains(zeta::ui::plot::title(kind)), "{strip:?}");
+    }
+    assert!(!strip.contains('‹'), "{strip:?}");
+}
+
+#[test]
+fn every_plot_name_in_the_strip_is_whole_at_every_width() {
+    let mut model = model();
+    for lesson in 0..model.lessons().len() {
+        model.open(lesson, 0);
+        let plots = model.plots();
+        for width in (60..=200).step_by(7) {
+            let strip = tab_strip(&render::text(&render::frame(&model, &colour(), width, 24).0));
+            let current = zeta::ui::plot::title(model.plot);
+            let all = plots
+                .iter()
+                .all(|&k| strip.contains(zeta::ui::plot::title(k)));
+            let one = strip.contains(&format!("‹ {current} ›"));
+            assert!(all || one, "lesson {lesson} at {width}: {strip:?}");
+            // The full list marks the current plot; the short form says
+            // where it is among them.
+            let mark = if one {
+                format!("/{} ", plots.len())
+            } else {
+                format!("[{current}]")
+            };
+            assert!(strip.contains(&mark), "lesson {lesson} at {width}: {strip:?}");
+        }
+    }
+    // At 120 columns a theory lesson's five plots all show.
+    let strip = tab_strip(&render::text(&render::frame(&model_at("underdamped", 2), &colour(), 120, 40).0));
+    assert!(strip.starts_with(" g: [x(t)] overlay phase (x, v) roots energy "), "{strip:?}");
+}
