@@ -644,8 +644,10 @@ pub fn action_for_event(model: &Model, event: &Event) -> Option<Action> {
     }
 }
 
-/// Footer words, most important first: when the footer is too narrow, the
-/// hints at the end of this list are left out first.
+/// Footer words, most important first. The first [`ESSENTIALS`] always
+/// come first; then the keys of the focused panel or of the open mode,
+/// then the rest, each group in this order: when the footer is too narrow,
+/// the hints that rank last are left out.
 const FOOTER_PRIORITY: &[&str] = &[
     "quit",
     "commit",
@@ -654,25 +656,30 @@ const FOOTER_PRIORITY: &[&str] = &[
     "close",
     "open",
     "help",
-    "play/pause",
     "step",
-    "edit",
-    "choose",
-    "focus",
-    "plot",
-    "nudge",
-    "clear",
-    "answer",
-    "select",
-    "preset",
-    "move",
-    "hint",
-    "reset",
     "scroll",
+    "select",
+    "edit",
+    "nudge",
+    "play/pause",
+    "choose",
+    "hint",
+    "answer",
+    "focus",
+    "zoom",
+    // The plot's tab strip shows `g:` too.
+    "plot",
+    "preset",
+    "clear",
+    "move",
+    "reset",
     "lessons",
     "frame",
     "speed",
 ];
+
+/// How many words at the head of [`FOOTER_PRIORITY`] outrank the focused panel's keys.
+const ESSENTIALS: usize = 7;
 
 /// One hint of the footer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -685,6 +692,31 @@ pub struct Hint {
     pub priority: usize,
 }
 
+/// The keys of a label as the footer writes them: without the vi letters
+/// the help lists too (`←→/hl` → `←→`), for room.
+fn footer_keys(label: &'static str) -> &'static str {
+    match label.rsplit_once('/') {
+        Some((keys, vi)) if !vi.is_empty() && vi.chars().all(|c| "hjkl".contains(c)) => keys,
+        _ => label,
+    }
+}
+
+/// A footer word's rank: the essentials, then the keys of the focused
+/// panel or of the open mode (editing, help, the list), then the rest.
+fn footer_rank(binding: &Binding) -> usize {
+    let count = FOOTER_PRIORITY.len();
+    let word = FOOTER_PRIORITY
+        .iter()
+        .position(|&w| w == binding.footer)
+        .unwrap_or(count);
+    let group = match binding.context {
+        _ if word < ESSENTIALS => 0,
+        Context::Browse | Context::Always | Context::Animation => 2,
+        _ => 1,
+    };
+    group * (count + 1) + word
+}
+
 /// The footer: the keys that work now, in table order, each word once.
 pub fn footer(model: &Model) -> Vec<Hint> {
     let mut hints: Vec<Hint> = Vec::new();
@@ -695,12 +727,9 @@ pub fn footer(model: &Model) -> Vec<Hint> {
             && !hints.iter().any(|h| h.what == binding.footer);
         if shown {
             hints.push(Hint {
-                keys: binding.label,
+                keys: footer_keys(binding.label),
                 what: binding.footer,
-                priority: FOOTER_PRIORITY
-                    .iter()
-                    .position(|&w| w == binding.footer)
-                    .unwrap_or(FOOTER_PRIORITY.len()),
+                priority: footer_rank(binding),
             });
         }
     }

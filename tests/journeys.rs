@@ -304,6 +304,7 @@ fn zoom_gives_the_focused_panel_the_whole_body_and_back() {
     assert!(zoomed.lines().nth(1).unwrap().ends_with('┓'), "{zoomed}");
     assert!(lesson_rows(&zoomed) > lesson_rows(&shared));
     assert!(!zoomed.contains("Parameters") && !zoomed.contains("Readouts"));
+    assert!(zoomed.lines().last().unwrap().contains("z zoom"), "{zoomed}");
     insta::assert_snapshot!("zoom-lesson-80x24", frame(&m));
     // Tab moves the zoom with the focus: the parameters, with the readouts.
     let params = play(&mut m, "<tab>", W, H);
@@ -330,4 +331,58 @@ fn zoom_gives_the_focused_panel_the_whole_body_and_back() {
     assert!(!m.zoomed);
     assert_eq!(m.scroll, place);
     assert!(back.contains("Parameters") && back.contains("Readouts"));
+}
+
+/// The footer of a frame, split into its hints.
+fn footer_hints(frame: &str, sep: &str) -> Vec<String> {
+    let footer = frame.lines().last().unwrap_or_default();
+    footer.split(sep).map(str::to_string).collect()
+}
+
+#[test]
+fn at_80_columns_the_footer_keeps_the_focused_panels_keys() {
+    let mut m = model_at("underdamped", 2);
+    let lesson = footer_hints(&play(&mut m, "", W, H), " · ");
+    for hint in ["←→ step", "↑↓ scroll", "t hint", "a answer", "Tab focus", "? help", "q quit"] {
+        assert!(lesson.contains(&hint.to_string()), "{hint}: {lesson:?}");
+    }
+    let params = footer_hints(&play(&mut m, "<tab>", W, H), " · ");
+    for hint in ["↑↓ select", "Enter edit", "←→/+− nudge", "n/p step", "q quit"] {
+        assert!(params.contains(&hint.to_string()), "{hint}: {params:?}");
+    }
+    let plot = footer_hints(&play(&mut m, "<tab>", W, H), " · ");
+    assert!(plot.contains(&"←→ plot".to_string()), "{plot:?}");
+}
+
+#[test]
+fn the_footer_never_cuts_a_key_in_half() {
+    use zeta::ui::theme::Theme;
+    for (theme, sep) in [(common::colour(), " · "), (Theme::new(false, true), " | ")] {
+        for (id, step, script) in [
+            ("underdamped", 2, ""),
+            ("underdamped", 2, "<tab>"),
+            ("underdamped", 2, "<tab><tab>"),
+            ("underdamped", 2, "<tab><enter>"),
+            ("bicycle-suspension", 6, ""),
+            ("explorer", 1, "?"),
+            ("explorer", 1, "L"),
+        ] {
+            let mut m = model_at(id, step);
+            play(&mut m, script, W, H);
+            let hints = zeta::keymap::footer(&m);
+            let written = |h: &zeta::keymap::Hint| format!("{} {}", theme.text(h.keys), h.what);
+            let offered: Vec<String> = hints.iter().map(written).collect();
+            let first = hints.iter().min_by_key(|h| h.priority).map(written);
+            for width in (60..=80).rev() {
+                let frame = snapshot(&m, &theme, width, H);
+                let text = frame.split("--- styles ---").next().unwrap_or_default();
+                let hints = footer_hints(text, sep);
+                for hint in &hints {
+                    assert!(offered.contains(hint), "{id} {script:?} at {width}: {hint:?} in {hints:?}");
+                }
+                // The most important one (quit, or commit while typing) always shows.
+                assert!(first.as_ref().is_some_and(|f| hints.contains(f)), "{hints:?}");
+            }
+        }
+    }
 }

@@ -53,8 +53,8 @@ pub fn header(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     Paragraph::new(line).render(area, buf);
 }
 
-/// The notice, if any, then `n/p step · Tab focus · … · q quit`: the hints
-/// that fit, the least important left out first.
+/// The notice, if any, then `n/p step · Tab focus · … · q quit`: the most
+/// important hints that fit, whole, in the keymap's order.
 pub fn footer(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let columns = area.width as usize;
     let sep = theme.separator();
@@ -70,36 +70,26 @@ pub fn footer(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
         .iter()
         .map(|h| (theme.text(h.keys).into_owned(), h.what, h.priority))
         .collect();
-    let cost = |(keys, what, _): &(String, &str, usize)| width(keys) + 1 + width(what);
-    let mut kept: Vec<bool> = vec![true; hints.len()];
-    let total = |kept: &[bool]| -> usize {
-        let shown: Vec<usize> = hints
-            .iter()
-            .zip(kept)
-            .filter(|(_, k)| **k)
-            .map(|(h, _)| cost(h))
-            .collect();
-        shown.iter().sum::<usize>() + width(sep) * shown.len().saturating_sub(1)
-    };
+    // Most important first, each taken if it still fits with its separator.
     let mut by_priority: Vec<usize> = (0..hints.len()).collect();
-    by_priority.sort_by_key(|&i| std::cmp::Reverse(hints[i].2));
+    by_priority.sort_by_key(|&i| hints[i].2);
+    let mut kept = vec![false; hints.len()];
+    let mut used = 0;
     for i in by_priority {
-        if total(&kept) <= room {
-            break;
+        let (keys, what, _) = &hints[i];
+        let cost = width(keys) + 1 + width(what) + if used > 0 { width(sep) } else { 0 };
+        if used + cost <= room {
+            used += cost;
+            kept[i] = true;
         }
-        kept[i] = false;
     }
-    let mut first = true;
-    for (hint, _) in hints.iter().zip(&kept).filter(|(_, k)| **k) {
-        if !first {
+    let shown = hints.iter().zip(&kept).filter(|(_, k)| **k);
+    for (n, ((keys, what, _), _)) in shown.enumerate() {
+        if n > 0 {
             spans.push(Span::styled(sep, theme.style(Role::Muted)));
         }
-        first = false;
-        spans.push(Span::styled(hint.0.clone(), theme.style(Role::Key)));
-        spans.push(Span::styled(
-            format!(" {}", hint.1),
-            theme.style(Role::Muted),
-        ));
+        spans.push(Span::styled(keys.clone(), theme.style(Role::Key)));
+        spans.push(Span::styled(format!(" {what}"), theme.style(Role::Muted)));
     }
     Paragraph::new(Line::from(spans)).render(area, buf);
 }
