@@ -2,12 +2,13 @@
 //! contexts where it works, to an [`Action`]. The footer and the help
 //! overlay are generated from the same table, so they cannot drift.
 
-use ratatui::crossterm::event::{
-    Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseEvent, MouseEventKind,
-};
+use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 use crate::app::action::EditorAction;
 use crate::app::{Action, Focus, Mode, Model};
+
+mod mouse;
+pub use mouse::{DOUBLE_CLICK, Pointer};
 
 /// Where a binding works.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -625,21 +626,13 @@ fn specialise(action: &Action, event: &KeyEvent) -> Action {
     }
 }
 
-/// Lines the mouse wheel scrolls the lesson pane by.
-const WHEEL_LINES: isize = 3;
-
-/// The action for any terminal event: keys, pasted text, the mouse wheel.
+/// The action for a key press or pasted text; the mouse needs a [`Pointer`].
 pub fn action_for_event(model: &Model, event: &Event) -> Option<Action> {
     match event {
         Event::Key(key) => action_for_key(model, key),
         Event::Paste(text) if model.is_editing() => {
             Some(Action::Editor(EditorAction::Paste(text.clone())))
         }
-        Event::Mouse(MouseEvent { kind, .. }) if model.mode == Mode::Browse => match kind {
-            MouseEventKind::ScrollUp => Some(Action::Scroll(-WHEEL_LINES)),
-            MouseEventKind::ScrollDown => Some(Action::Scroll(WHEEL_LINES)),
-            _ => None,
-        },
         _ => None,
     }
 }

@@ -2,8 +2,8 @@
 //! [`Action`] with the keymap, [`update`], draw again.
 //!
 //! The terminal is put in raw mode on the alternate screen, with mouse
-//! capture (the wheel scrolls the lesson) and bracketed paste (a paste goes
-//! into the editor whole). It is restored on every way out: quit, error,
+//! capture (clicks and the wheel, see [`keymap::Pointer`]) and bracketed
+//! paste (a paste goes into the editor whole). It is restored on every way out: quit, error,
 //! SIGTERM, SIGHUP, SIGINT, SIGQUIT and panic. When the terminal goes away
 //! (hang-up, end of input, a failed write) the loop ends at once.
 //!
@@ -30,6 +30,7 @@ use ratatui::crossterm::terminal::{
     EnterAlternateScreen, LeaveAlternateScreen, disable_raw_mode, enable_raw_mode,
 };
 use ratatui::crossterm::{cursor, execute};
+use ratatui::layout::Rect;
 
 use crate::app::{Action, Model, update};
 use crate::keymap;
@@ -141,8 +142,10 @@ fn event_loop(
     inputs: &Receiver<Input>,
     after_update: &mut impl FnMut(&mut Model),
 ) -> Exit {
-    if draw(terminal, model, theme).is_err() {
-        return Exit::HungUp;
+    let mut pointer = keymap::Pointer::new(*theme);
+    match draw(terminal, model, theme) {
+        Ok(frame) => pointer.frame = frame,
+        Err(_) => return Exit::HungUp,
     }
     let mut last_frame = Instant::now();
     while !model.quit {
@@ -158,7 +161,7 @@ fn event_loop(
         let mut redraw = matches!(event, Some(Event::Resize(..)));
         if let Some(action) = event
             .as_ref()
-            .and_then(|e| keymap::action_for_event(model, e))
+            .and_then(|e| pointer.action(model, e, Instant::now()))
         {
             update(model, action);
             after_update(model);
@@ -177,19 +180,25 @@ fn event_loop(
         if !playing || now.duration_since(last_frame) >= FRAME {
             last_frame = now;
         }
-        if redraw && draw(terminal, model, theme).is_err() {
-            return Exit::HungUp;
+        if redraw {
+            match draw(terminal, model, theme) {
+                Ok(frame) => pointer.frame = frame,
+                Err(_) => return Exit::HungUp,
+            }
         }
     }
     Exit::Quit
 }
 
-/// Draws a frame, then tells the model how far the lesson can scroll.
-fn draw(terminal: &mut Screen, model: &mut Model, theme: &Theme) -> io::Result<()> {
+/// Draws a frame, then tells the model how far the lesson can scroll;
+/// returns the frame's area, for the mouse.
+fn draw(terminal: &mut Screen, model: &mut Model, theme: &Theme) -> io::Result<Rect> {
     let mut info = ui::ViewInfo::default();
-    terminal.draw(|frame| info = ui::view(model, theme, frame))?;
+    let area = terminal
+        .draw(|frame| info = ui::view(model, theme, frame))?
+        .area;
     update(model, Action::ScrollLimit(info.scroll_limit));
-    Ok(())
+    Ok(area)
 }
 
 /// What the loop wakes for.

@@ -180,7 +180,9 @@ fn the_plot_tab_strip_never_cuts_a_name() {
         let name = zeta::ui::plot::title(kind);
         let wanted = format!(" g: ‹ {name} › {}/7 ", place + 1);
         for width in [100, 80, 60] {
-            let strip = tab_strip(&render::text(&render::frame(&model, &colour(), width, 24).0));
+            let strip = tab_strip(&render::text(
+                &render::frame(&model, &colour(), width, 24).0,
+            ));
             assert!(strip.starts_with(&wanted), "{width}: {strip:?}");
         }
         let ascii = render::frame(&model, &Theme::new(false, true), 100, 24).0;
@@ -205,7 +207,9 @@ fn every_plot_name_in_the_strip_is_whole_at_every_width() {
         model.open(lesson, 0);
         let plots = model.plots();
         for width in (60..=200).step_by(7) {
-            let strip = tab_strip(&render::text(&render::frame(&model, &colour(), width, 24).0));
+            let strip = tab_strip(&render::text(
+                &render::frame(&model, &colour(), width, 24).0,
+            ));
             let current = zeta::ui::plot::title(model.plot);
             let all = plots
                 .iter()
@@ -219,10 +223,18 @@ fn every_plot_name_in_the_strip_is_whole_at_every_width() {
             } else {
                 format!("[{current}]")
             };
-            assert!(strip.contains(&mark), "lesson {lesson} at {width}: {strip:?}");
+            assert!(
+                strip.contains(&mark),
+                "lesson {lesson} at {width}: {strip:?}"
+            );
         }
     }
     // At 120 columns a theory lesson's five plots all show.
-    let strip = tab_strip(&render::text(&render::frame(&model_at("underdamped", 2), &colour(), 120, 40).0));
-    assert!(strip.starts_with(" g: [x(t)] overlay phase (x, v) roots energy "), "{strip:?}");
+    let strip = tab_strip(&render::text(
+        &render::frame(&model_at("underdamped", 2), &colour(), 120, 40).0,
+    ));
+    assert!(
+        strip.starts_with(" g: [x(t)] overlay phase (x, v) roots energy "),
+        "{strip:?}"
+    );
 }

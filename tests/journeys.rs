@@ -304,18 +304,30 @@ fn zoom_gives_the_focused_panel_the_whole_body_and_back() {
     assert!(zoomed.lines().nth(1).unwrap().ends_with('┓'), "{zoomed}");
     assert!(lesson_rows(&zoomed) > lesson_rows(&shared));
     assert!(!zoomed.contains("Parameters") && !zoomed.contains("Readouts"));
-    assert!(zoomed.lines().last().unwrap().contains("z zoom"), "{zoomed}");
+    assert!(
+        zoomed.lines().last().unwrap().contains("z zoom"),
+        "{zoomed}"
+    );
     insta::assert_snapshot!("zoom-lesson-80x24", frame(&m));
     // Tab moves the zoom with the focus: the parameters, with the readouts.
     let params = play(&mut m, "<tab>", W, H);
     assert!(params.contains("▸ Parameters") && params.contains("ζ = 0.125  underdamped"));
-    assert!(params.contains("v0") && !params.contains("Lesson"), "{params}");
+    assert!(
+        params.contains("v0") && !params.contains("Lesson"),
+        "{params}"
+    );
     let plot = play(&mut m, "<tab>", W, H);
-    assert!(plot.contains("▸ x(t)") && !plot.contains("Parameters"), "{plot}");
+    assert!(
+        plot.contains("▸ x(t)") && !plot.contains("Parameters"),
+        "{plot}"
+    );
     insta::assert_snapshot!("zoom-plot-60x18", snapshot(&m, &common::colour(), 60, 18));
     // An answer is typed in the lesson pane, so that is what the zoom shows.
     let answering = play(&mut m, "a", W, H);
-    assert!(answering.contains("▸ Lesson") || answering.contains("▏"), "{answering}");
+    assert!(
+        answering.contains("▸ Lesson") || answering.contains("▏"),
+        "{answering}"
+    );
     assert!(!answering.contains("x(t) ──"), "{answering}");
     play(&mut m, "<esc>", W, H);
     // z again: the panels share the body as before. Zooming the plot
@@ -343,11 +355,25 @@ fn footer_hints(frame: &str, sep: &str) -> Vec<String> {
 fn at_80_columns_the_footer_keeps_the_focused_panels_keys() {
     let mut m = model_at("underdamped", 2);
     let lesson = footer_hints(&play(&mut m, "", W, H), " · ");
-    for hint in ["←→ step", "↑↓ scroll", "t hint", "a answer", "Tab focus", "? help", "q quit"] {
+    for hint in [
+        "←→ step",
+        "↑↓ scroll",
+        "t hint",
+        "a answer",
+        "Tab focus",
+        "? help",
+        "q quit",
+    ] {
         assert!(lesson.contains(&hint.to_string()), "{hint}: {lesson:?}");
     }
     let params = footer_hints(&play(&mut m, "<tab>", W, H), " · ");
-    for hint in ["↑↓ select", "Enter edit", "←→/+− nudge", "n/p step", "q quit"] {
+    for hint in [
+        "↑↓ select",
+        "Enter edit",
+        "←→/+− nudge",
+        "n/p step",
+        "q quit",
+    ] {
         assert!(params.contains(&hint.to_string()), "{hint}: {params:?}");
     }
     let plot = footer_hints(&play(&mut m, "<tab>", W, H), " · ");
@@ -378,11 +404,230 @@ fn the_footer_never_cuts_a_key_in_half() {
                 let text = frame.split("--- styles ---").next().unwrap_or_default();
                 let hints = footer_hints(text, sep);
                 for hint in &hints {
-                    assert!(offered.contains(hint), "{id} {script:?} at {width}: {hint:?} in {hints:?}");
+                    assert!(
+                        offered.contains(hint),
+                        "{id} {script:?} at {width}: {hint:?} in {hints:?}"
+                    );
                 }
                 // The most important one (quit, or commit while typing) always shows.
-                assert!(first.as_ref().is_some_and(|f| hints.contains(f)), "{hints:?}");
+                assert!(
+                    first.as_ref().is_some_and(|f| hints.contains(f)),
+                    "{hints:?}"
+                );
             }
         }
+    }
+}
+
+mod mouse {
+    //! The mouse, through the real pointer, hit-testing and update, at
+    //! the positions where the frame shows what is clicked.
+
+    use std::time::{Duration, Instant};
+
+    use ratatui::crossterm::event::{Event, KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
+    use zeta::app::model::Mode;
+    use zeta::app::{Focus, Model, update};
+    use zeta::keymap::{DOUBLE_CLICK, Pointer};
+    use zeta::lesson::PlotKind;
+
+    use super::common::{colour, model, model_at, redraw};
+
+    const LEFT: MouseEventKind = MouseEventKind::Down(MouseButton::Left);
+
+    /// A student with a mouse on a `width`×`height` terminal.
+    struct Hand {
+        pointer: Pointer,
+        now: Instant,
+        width: u16,
+        height: u16,
+    }
+
+    impl Hand {
+        fn new(width: u16, height: u16) -> Hand {
+            let mut pointer = Pointer::new(colour());
+            pointer.frame = ratatui::layout::Rect::new(0, 0, width, height);
+            Hand {
+                pointer,
+                now: Instant::now(),
+                width,
+                height,
+            }
+        }
+
+        /// Sends one mouse event at column `x`, row `y` `after` the last
+        /// one; returns the frame drawn after it.
+        fn send(
+            &mut self,
+            m: &mut Model,
+            kind: MouseEventKind,
+            x: u16,
+            y: u16,
+            after: Duration,
+        ) -> String {
+            self.now += after;
+            let event = Event::Mouse(MouseEvent {
+                kind,
+                column: x,
+                row: y,
+                modifiers: KeyModifiers::NONE,
+            });
+            if let Some(action) = self.pointer.action(m, &event, self.now) {
+                update(m, action);
+            }
+            redraw(m, &colour(), self.width, self.height)
+        }
+
+        fn click(&mut self, m: &mut Model, (x, y): (u16, u16)) -> String {
+            self.send(m, LEFT, x, y, Duration::from_secs(1))
+        }
+
+        fn frame(&self, m: &mut Model) -> String {
+            redraw(m, &colour(), self.width, self.height)
+        }
+    }
+
+    /// The column and row where `needle` is drawn in `frame`, the first
+    /// time it appears on a line after row `from`.
+    fn find(frame: &str, needle: &str, from: usize) -> (u16, u16) {
+        for (row, line) in frame.lines().enumerate().skip(from) {
+            if let Some(at) = line.find(needle) {
+                return (zeta::ui::wrap::width(&line[..at]) as u16, row as u16);
+            }
+        }
+        panic!("{needle:?} is not in the frame:\n{frame}");
+    }
+
+    #[test]
+    fn a_step_marker_in_the_header_goes_to_that_step() {
+        let mut m = model_at("underdamped", 1);
+        let mut hand = Hand::new(80, 24);
+        let frame = hand.frame(&mut m);
+        let (x, y) = find(&frame, "■□", 0);
+        let text = hand.click(&mut m, (x + 3, y));
+        assert_eq!(m.step_index(), 3, "the fourth marker");
+        assert!(text.contains("step 4 of 7 ■■■■□□□"), "{text}");
+        // Left of the markers, the header does nothing.
+        hand.click(&mut m, (2, 0));
+        assert_eq!(m.step_index(), 3);
+    }
+
+    #[test]
+    fn a_click_on_a_plot_tab_shows_that_plot() {
+        let mut m = model_at("underdamped", 2);
+        let mut hand = Hand::new(120, 40);
+        let frame = hand.frame(&mut m);
+        let overlay = find(&frame, "overlay phase", 20);
+        hand.click(&mut m, overlay);
+        assert_eq!(m.plot, PlotKind::Overlay);
+        let frame = hand.frame(&mut m);
+        let roots = find(&frame, " roots ", 20);
+        hand.click(&mut m, (roots.0 + 3, roots.1));
+        assert_eq!(m.plot, PlotKind::Roots);
+        // At 80 columns the short strip: ‹ and › step through the plots.
+        let mut hand = Hand::new(80, 24);
+        let frame = hand.frame(&mut m);
+        assert!(frame.contains("‹ roots › 4/5"), "{frame}");
+        let next = find(&frame, "›", 1);
+        hand.click(&mut m, next);
+        assert_eq!(m.plot, PlotKind::Energy);
+        let frame = hand.frame(&mut m);
+        let previous = find(&frame, "‹", 1);
+        hand.click(&mut m, previous);
+        hand.click(&mut m, previous);
+        assert_eq!(m.plot, PlotKind::Phase);
+    }
+
+    #[test]
+    fn a_click_selects_a_parameter_and_a_double_click_edits_it() {
+        let mut m = model_at("explorer", 1);
+        let mut hand = Hand::new(120, 40);
+        let frame = hand.frame(&mut m);
+        let k = find(&frame, "  k ", 20);
+        hand.click(&mut m, k);
+        assert_eq!((m.focus, m.selected_name()), (Focus::Params, "k"));
+        assert_eq!(m.mode, Mode::Browse, "one click only selects");
+        // Two slow clicks are two clicks; a quick second one edits.
+        hand.send(&mut m, LEFT, k.0, k.1, DOUBLE_CLICK * 2);
+        assert_eq!(m.mode, Mode::Browse);
+        hand.send(&mut m, LEFT, k.0, k.1, DOUBLE_CLICK / 2);
+        let Mode::Editing(editing) = &m.mode else {
+            panic!("a double click edits the parameter");
+        };
+        assert_eq!(editing.editor.text(), "40");
+        // While typing, clicks change nothing: the text stays.
+        let lesson = find(&hand.frame(&mut m), "Lesson", 0);
+        hand.click(&mut m, lesson);
+        hand.send(
+            &mut m,
+            MouseEventKind::ScrollDown,
+            lesson.0,
+            lesson.1 + 2,
+            Duration::ZERO,
+        );
+        assert!(matches!(&m.mode, Mode::Editing(e) if e.editor.text() == "40"));
+        assert_eq!(m.focus, Focus::Params);
+    }
+
+    #[test]
+    fn a_click_in_the_lesson_list_opens_that_lesson() {
+        let mut m = model();
+        let mut hand = Hand::new(80, 24);
+        super::play(&mut m, "L", 80, 24);
+        let frame = hand.frame(&mut m);
+        let third = find(&frame, " 3 ", 2);
+        let text = hand.click(&mut m, third);
+        assert_eq!(m.mode, Mode::Browse);
+        assert_eq!((m.lesson_index(), m.step_index()), (2, 0));
+        assert!(text.starts_with("zeta · 3 "), "{text}");
+        // The wheel moves the list's selection.
+        super::play(&mut m, "L", 80, 24);
+        hand.send(&mut m, MouseEventKind::ScrollDown, 40, 10, Duration::ZERO);
+        assert_eq!(m.mode, Mode::LessonList { selected: 3 });
+    }
+
+    #[test]
+    fn the_wheel_scrolls_the_panel_under_the_pointer_and_a_click_focuses() {
+        let mut m = model_at("underdamped", 3);
+        let mut hand = Hand::new(80, 24);
+        let frame = hand.frame(&mut m);
+        let lesson = find(&frame, "Lesson", 0);
+        let (x, y) = (lesson.0, lesson.1 + 3);
+        hand.send(&mut m, MouseEventKind::ScrollDown, x, y, Duration::ZERO);
+        assert_eq!(m.scroll, 3.min(m.scroll_limit));
+        assert!(m.scroll > 0);
+        hand.send(&mut m, MouseEventKind::ScrollUp, x, y, Duration::ZERO);
+        assert_eq!(m.scroll, 0);
+        // Over the parameters it moves the selection; over the plot nothing.
+        let params = find(&frame, "Parameters", 0);
+        let before = m.selected;
+        hand.send(
+            &mut m,
+            MouseEventKind::ScrollDown,
+            params.0,
+            params.1 + 1,
+            Duration::ZERO,
+        );
+        assert_eq!(m.selected, before + 1);
+        let plot = find(&frame, "x(t)", 0);
+        hand.send(
+            &mut m,
+            MouseEventKind::ScrollDown,
+            plot.0,
+            plot.1 + 4,
+            Duration::ZERO,
+        );
+        assert_eq!((m.scroll, m.selected), (0, before + 1));
+        // A click in a panel focuses it.
+        hand.click(&mut m, (plot.0, plot.1 + 4));
+        assert_eq!(m.focus, Focus::Plot);
+        hand.click(&mut m, (x, y));
+        assert_eq!(m.focus, Focus::Lesson);
+        // Zoomed, the plot's tab strip has room for every name, and works.
+        super::play(&mut m, "<tab><tab>z", 80, 24);
+        let frame = hand.frame(&mut m);
+        let energy = find(&frame, "energy", 20);
+        hand.click(&mut m, energy);
+        assert_eq!(m.plot, PlotKind::Energy);
     }
 }

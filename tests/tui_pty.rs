@@ -342,6 +342,53 @@ fn the_mouse_wheel_scrolls_the_lesson() {
     assert_eq!(zeta.exit_code(), 0);
 }
 
+/// Where `text` first shows on the screen: its 1-based column and row,
+/// as SGR mouse reports count them.
+fn position_of(pty: &Pty, text: &str) -> (usize, usize) {
+    let contents = pty.contents();
+    for (row, line) in contents.lines().enumerate() {
+        if let Some(at) = line.find(text) {
+            return (line[..at].chars().count() + 1, row + 1);
+        }
+    }
+    panic!("{text:?} is not on the screen:\n{contents}");
+}
+
+/// A press and release of the left button at 1-based `(column, row)`.
+fn click((column, row): (usize, usize)) -> String {
+    format!("\x1b[<0;{column};{row}M\x1b[<0;{column};{row}m")
+}
+
+#[test]
+fn clicks_go_to_a_step_and_a_plot_and_a_double_click_edits_a_parameter() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = Pty::zeta(&["--lesson", "underdamped"], state.path());
+    zeta.wait_for("step 1 of 7");
+    zeta.assert_in_workbook_modes();
+    // The third marker of the header's progress bar.
+    let (column, row) = position_of(&zeta, "■□");
+    zeta.send(&click((column + 2, row)));
+    zeta.wait_for("step 3 of 7 ■■■□□□□");
+    // A plot's name in the tab strip shows that plot.
+    zeta.send(&click(position_of(&zeta, "roots energy")));
+    zeta.wait_for("┌ roots ─");
+    // A click on k's row selects it; a double click types into it (sent
+    // in one write, so the two presses are well within a double click).
+    let k = position_of(&zeta, "  k ");
+    zeta.send(&click(k));
+    zeta.wait_for("▸ k");
+    zeta.send(&click(k).repeat(2));
+    zeta.wait_for("Enter commit");
+    zeta.send(CTRL_U);
+    zeta.send("160");
+    zeta.send(ENTER);
+    zeta.wait_for("ωn   40.000 rad/s");
+    zeta.send("q");
+    assert_eq!(zeta.exit_code(), 0);
+    zeta.drain();
+    zeta.assert_restored();
+}
+
 #[test]
 fn a_resized_terminal_gets_a_frame_of_its_new_size() {
     let state = tempfile::tempdir().expect("a temporary directory");

@@ -12,9 +12,9 @@ use crate::keymap;
 use super::theme::{Role, Theme};
 use super::wrap::{truncate, width};
 
-/// `zeta · 7 Underdamped motion …      step 2 of 7 ■■□□□□□`.
-pub fn header(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let columns = area.width as usize;
+/// The header's right part, `step 2 of 7 ■■□□□□□ ✓`, and the column in it
+/// where the step markers begin.
+fn progress(model: &Model, theme: &Theme) -> (String, usize) {
     let steps = model.lesson().steps.len();
     let (done, todo) = if theme.ascii {
         ("#", ".")
@@ -24,9 +24,29 @@ pub fn header(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let step = model.step_index() + 1;
     let bar = format!("{}{}", done.repeat(step), todo.repeat(steps - step));
     let solved = if model.is_solved() { " ✓" } else { "" };
-    let right = theme
-        .text(&format!("step {step} of {steps} {bar}{solved}"))
-        .into_owned();
+    let lead = theme.text(&format!("step {step} of {steps} ")).into_owned();
+    let right = format!("{lead}{}", theme.text(&format!("{bar}{solved}")));
+    (right, width(&lead))
+}
+
+/// The step (0-based) whose marker is at column `x` of the header in `area`.
+pub fn step_at(model: &Model, theme: &Theme, area: Rect, x: u16) -> Option<usize> {
+    let (right, bar) = progress(model, theme);
+    let right_width = width(&right) as u16;
+    if right_width + 1 > area.width {
+        return None;
+    }
+    let first = area.right() - right_width + bar as u16;
+    let steps = model.lesson().steps.len() as u16;
+    (first..first + steps)
+        .contains(&x)
+        .then(|| usize::from(x - first))
+}
+
+/// `zeta · 7 Underdamped motion …      step 2 of 7 ■■□□□□□`.
+pub fn header(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let columns = area.width as usize;
+    let (right, _) = progress(model, theme);
     let left = theme
         .text(&format!(
             "zeta{}{} {}",

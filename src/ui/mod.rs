@@ -15,13 +15,14 @@
 
 pub mod ascii;
 mod chrome;
+pub mod hit;
 pub mod layout;
 mod lesson_pane;
 mod overlay;
 mod panel;
 mod params_panel;
 pub mod plot;
-mod plot_pane;
+pub mod plot_pane;
 mod readouts;
 pub mod render;
 pub mod theme;

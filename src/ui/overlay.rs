@@ -2,7 +2,7 @@
 //! lesson list.
 
 use ratatui::buffer::Buffer;
-use ratatui::layout::Rect;
+use ratatui::layout::{Margin, Position, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph, Widget};
 
@@ -25,10 +25,15 @@ fn centred(area: Rect, columns: u16, rows: u16) -> Rect {
     )
 }
 
+/// The bordered box `lines` are drawn in, centred in `area`.
+fn box_for(lines: &[Line<'static>], area: Rect) -> Rect {
+    let wanted_width = lines.iter().map(|l| l.width()).max().unwrap_or(0) as u16 + 4;
+    centred(area, wanted_width.max(24), lines.len() as u16 + 2)
+}
+
 /// Draws `lines` in a bordered box titled `title`, centred in `area`.
 fn boxed(theme: &Theme, title: &str, lines: Vec<Line<'static>>, area: Rect, buf: &mut Buffer) {
-    let wanted_width = lines.iter().map(|l| l.width()).max().unwrap_or(0) as u16 + 4;
-    let rect = centred(area, wanted_width.max(24), lines.len() as u16 + 2);
+    let rect = box_for(&lines, area);
     Clear.render(rect, buf);
     let block = panel::block(theme, title, true);
     let inner = block.inner(rect);
@@ -75,6 +80,31 @@ pub fn help(scroll: usize, theme: &Theme, area: Rect, buf: &mut Buffer) -> usize
 }
 
 pub fn lesson_list(model: &Model, selected: usize, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let (_, lines) = lesson_rows(model, selected, theme, area);
+    boxed(theme, "Lessons (* current)", lines, area, buf);
+}
+
+/// The lesson on the list's row at `at`, when the list is open in `area`.
+pub fn lesson_at(
+    model: &Model,
+    selected: usize,
+    theme: &Theme,
+    area: Rect,
+    at: Position,
+) -> Option<usize> {
+    let (first, lines) = lesson_rows(model, selected, theme, area);
+    let inner = box_for(&lines, area).inner(Margin::new(1, 1));
+    let row = usize::from(at.y.checked_sub(inner.y)?);
+    (inner.contains(at) && row < lines.len()).then_some(first + row)
+}
+
+/// The first lesson the list in `area` shows and its rows, the selected one in view.
+fn lesson_rows(
+    model: &Model,
+    selected: usize,
+    theme: &Theme,
+    area: Rect,
+) -> (usize, Vec<Line<'static>>) {
     let columns = area.width.saturating_sub(4) as usize;
     let rows = area.height.saturating_sub(2) as usize;
     let first = selected.saturating_sub(rows.saturating_sub(1));
@@ -103,5 +133,5 @@ pub fn lesson_list(model: &Model, selected: usize, theme: &Theme, area: Rect, bu
             Line::styled(truncate(&text, columns, theme.ascii), style)
         })
         .collect();
-    boxed(theme, "Lessons (* current)", lines, area, buf);
+    (first, lines)
 }

@@ -35,9 +35,7 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opt
         .map(|p| theme.text(&display_name(&p.name)).into_owned())
         .collect();
     let name_width = symbols.iter().map(|s| width(s)).max().unwrap_or(0).max(3);
-    // Keep the selected row in view when there are more rows than room.
-    let rows = inner.height as usize;
-    let first = model.selected.saturating_sub(rows.saturating_sub(1));
+    let first = first_row(model, inner.height);
     let mut lines = Vec::new();
     let mut cursor = None;
     for (i, (parameter, symbol)) in parameters.iter().zip(&symbols).enumerate().skip(first) {
@@ -82,6 +80,21 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opt
     }
     Paragraph::new(lines).render(inner, buf);
     cursor.filter(|p| inner.contains(*p))
+}
+
+/// The first parameter shown in `rows` rows: the selected one stays in view.
+fn first_row(model: &Model, rows: u16) -> usize {
+    model
+        .selected
+        .saturating_sub(usize::from(rows.saturating_sub(1)))
+}
+
+/// The parameter on row `y` of the panel in `area`, if a row is there.
+pub fn row_at(model: &Model, area: Rect, y: u16) -> Option<usize> {
+    let inner = area.inner(ratatui::layout::Margin::new(1, 1));
+    let row = y.checked_sub(inner.y).filter(|&row| row < inner.height)?;
+    let index = first_row(model, inner.height) + usize::from(row);
+    (index < model.parameters().len()).then_some(index)
 }
 
 /// Why the value being typed was refused, if it was.

@@ -17,9 +17,11 @@ use super::wrap::width;
 
 pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let focused = model.focus == Focus::Plot && model.mode == Mode::Browse;
-    let block =
-        panel::block(theme, plot::title(model.plot), focused)
-        .title_bottom(tabs(model, theme, strip_room(area)));
+    let block = panel::block(theme, plot::title(model.plot), focused).title_bottom(tabs(
+        model,
+        theme,
+        strip_room(area),
+    ));
     let inner = block.inner(area);
     block.render(area, buf);
     let view = PlotView {
@@ -56,7 +58,11 @@ pub fn tab_strip(model: &Model, theme: &Theme, room: usize) -> Vec<Piece> {
     for &kind in &plots {
         all.push((" ".into(), Role::Muted, None));
         if kind == model.plot {
-            all.push((format!("[{}]", name(kind)), Role::Title, Some(Tab::Show(kind))));
+            all.push((
+                format!("[{}]", name(kind)),
+                Role::Title,
+                Some(Tab::Show(kind)),
+            ));
         } else {
             all.push((name(kind), Role::Muted, Some(Tab::Show(kind))));
         }
@@ -65,7 +71,11 @@ pub fn tab_strip(model: &Model, theme: &Theme, room: usize) -> Vec<Piece> {
     if all.iter().map(|(text, ..)| width(text)).sum::<usize>() <= room {
         return all;
     }
-    let (left, right) = if theme.ascii { ("<", ">") } else { ("‹", "›") };
+    let (left, right) = if theme.ascii {
+        ("<", ">")
+    } else {
+        ("‹", "›")
+    };
     let place = plots.iter().position(|&p| p == model.plot).unwrap_or(0) + 1;
     vec![
         (" g: ".into(), Role::Key, None),
