@@ -238,3 +238,99 @@ fn every_plot_name_in_the_strip_is_whole_at_every_width() {
         "{strip:?}"
     );
 }
+
+/// An entry (16–255) of the 256-colour palette as xterm defines it: the
+/// 6×6×6 cube, then 24 greys.
+fn palette_rgb(index: u8) -> [u8; 3] {
+    const LEVELS: [u8; 6] = [0, 95, 135, 175, 215, 255];
+    match index {
+        16..=231 => {
+            let i = usize::from(index - 16);
+            [LEVELS[i / 36], LEVELS[i / 6 % 6], LEVELS[i % 6]]
+        }
+        232.. => [8 + 10 * (index - 232); 3],
+        _ => panic!("entry {index} is one of the 16 colours every terminal theme redefines"),
+    }
+}
+
+/// WCAG 2 relative luminance of an sRGB colour.
+fn luminance(rgb: [u8; 3]) -> f64 {
+    let linear = |c: u8| {
+        let c = f64::from(c) / 255.0;
+        if c <= 0.03928 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    0.2126 * linear(rgb[0]) + 0.7152 * linear(rgb[1]) + 0.0722 * linear(rgb[2])
+}
+
+/// The WCAG contrast ratio of two luminances.
+fn contrast(a: f64, b: f64) -> f64 {
+    (a.max(b) + 0.05) / (a.min(b) + 0.05)
+}
+
+#[test]
+fn every_colour_reads_on_a_dark_and_on_a_light_background() {
+    use ratatui::style::{Color, Style};
+    use zeta::ui::theme::{Role, Series, palette};
+    let theme = colour();
+    let roles = [
+        Role::Text,
+        Role::Muted,
+        Role::Title,
+        Role::Symbolic,
+        Role::Substituted,
+        Role::Value,
+        Role::Zeta,
+        Role::Good,
+        Role::Bad,
+        Role::Selected,
+        Role::Key,
+    ];
+    let series = [
+        Series::Primary,
+        Series::Secondary,
+        Series::Guide,
+        Series::Underdamped,
+        Series::Critical,
+        Series::Overdamped,
+        Series::Kinetic,
+        Series::Potential,
+        Series::Total,
+        Series::Dissipated,
+        Series::Marker,
+    ];
+    let mut styles: Vec<(String, Style)> = roles
+        .iter()
+        .map(|&r| (format!("{r:?}"), theme.style(r)))
+        .chain(series.iter().map(|&s| (format!("curve {s:?}"), theme.series(s))))
+        .collect();
+    styles.push(("border".into(), theme.border(false)));
+    styles.push(("border focused".into(), theme.border(true)));
+    let (black, white) = (0.0, 1.0);
+    let mut table = String::new();
+    for (name, style) in styles {
+        let colour = match style.fg {
+            None | Some(Color::Reset) => "the terminal's own foreground".to_string(),
+            Some(Color::Indexed(index)) => {
+                let l = luminance(palette_rgb(index));
+                let (on_dark, on_light) = (contrast(l, black), contrast(l, white));
+                assert!(on_dark >= 3.0 && on_light >= 3.0, "{name}: {on_dark:.2} / {on_light:.2}");
+                format!("{index:>3}: {on_dark:.1}:1 on black, {on_light:.1}:1 on white")
+            }
+            Some(other) => panic!("{name}: {other:?} is redefined by every terminal theme"),
+        };
+        let modifiers = format!("{:?}", style.add_modifier);
+        table.push_str(&format!("{name:<18} {colour}  {modifiers}\n"));
+    }
+    for colour in palette::ALL {
+        let Color::Indexed(index) = colour else {
+            panic!("{colour:?} is not from the 256-colour palette");
+        };
+        let l = luminance(palette_rgb(index));
+        assert!(contrast(l, black) >= 3.0 && contrast(l, white) >= 3.0, "{index}");
+    }
+    insta::assert_snapshot!("palette-on-dark-and-light", table);
+}

@@ -1,6 +1,12 @@
 //! Every style and symbol of the view, in one place. With `NO_COLOR` set (or
 //! colour off) nothing is coloured: focus, regime and selection are always
 //! also shown by a symbol or a modifier, never by colour alone.
+//!
+//! One palette serves dark and light terminals alike: text is in the
+//! terminal's own foreground (bold for emphasis), and every colour is a
+//! mid-tone of the 256-colour palette (whose entries 16–255 are the same
+//! in every terminal, unlike the 16 named colours, which each terminal
+//! theme redefines) with a contrast of at least 3:1 on black and on white.
 
 use std::borrow::Cow;
 
@@ -82,35 +88,34 @@ impl Theme {
     /// The style of a role.
     pub fn style(&self, role: Role) -> Style {
         let plain = Style::default();
+        let bold = plain.add_modifier(Modifier::BOLD);
         match role {
             Role::Text => plain,
-            Role::Muted => self.paint(plain, Color::DarkGray),
-            Role::Title => plain.add_modifier(Modifier::BOLD),
-            Role::Symbolic => self.paint(plain, Color::Yellow),
-            Role::Substituted => self.paint(plain, Color::Gray),
-            Role::Value => self.paint(plain.add_modifier(Modifier::BOLD), Color::White),
-            Role::Zeta => self.paint(plain.add_modifier(Modifier::BOLD), Color::LightCyan),
-            Role::Good => self.paint(plain, Color::Green),
-            Role::Bad => self.paint(plain.add_modifier(Modifier::BOLD), Color::LightRed),
+            Role::Muted => self.paint(plain, palette::GREY),
+            Role::Title => bold,
+            Role::Symbolic => self.paint(plain, palette::OCHRE),
+            Role::Substituted => self.paint(plain, palette::SLATE),
+            Role::Value => bold,
+            Role::Zeta => self.paint(bold, palette::BLUE),
+            Role::Good => self.paint(plain, palette::GREEN),
+            Role::Bad => self.paint(bold, palette::RED),
             Role::Selected => plain.add_modifier(Modifier::REVERSED),
-            Role::Key => self.paint(plain.add_modifier(Modifier::BOLD), Color::Cyan),
+            Role::Key => self.paint(bold, palette::TEAL),
         }
     }
 
     /// The style of a curve.
     pub fn series(&self, series: Series) -> Style {
         let color = match series {
-            Series::Primary => Color::LightCyan,
-            Series::Secondary => Color::LightMagenta,
-            Series::Guide => Color::DarkGray,
-            Series::Underdamped => Color::LightCyan,
-            Series::Critical => Color::LightGreen,
-            Series::Overdamped => Color::LightYellow,
-            Series::Kinetic => Color::LightRed,
-            Series::Potential => Color::LightBlue,
-            Series::Total => Color::White,
-            Series::Dissipated => Color::Yellow,
-            Series::Marker => Color::LightRed,
+            Series::Primary | Series::Underdamped => palette::BLUE,
+            Series::Secondary => palette::MAGENTA,
+            Series::Guide => palette::GREY,
+            Series::Critical => palette::GREEN,
+            Series::Overdamped => palette::OCHRE,
+            Series::Kinetic | Series::Marker => palette::RED,
+            Series::Potential => palette::ROYAL,
+            Series::Total => Color::Reset,
+            Series::Dissipated => palette::BROWN,
         };
         self.paint(Style::default(), color)
     }
@@ -118,9 +123,9 @@ impl Theme {
     /// The border style of a panel; the focused one is bold (and coloured).
     pub fn border(&self, focused: bool) -> Style {
         if focused {
-            self.paint(Style::default().add_modifier(Modifier::BOLD), Color::Cyan)
+            self.paint(Style::default().add_modifier(Modifier::BOLD), palette::TEAL)
         } else {
-            self.paint(Style::default(), Color::DarkGray)
+            self.paint(Style::default(), palette::GREY)
         }
     }
 
@@ -152,6 +157,39 @@ impl Theme {
     pub fn pointer(&self) -> &'static str {
         if self.ascii { ">" } else { "▸" }
     }
+}
+
+/// The colours, from the 256-colour palette's 6×6×6 cube (16 + 36r + 6g +
+/// b, each level 0, 95, 135, 175, 215, 255) and its greys (232 + n:
+/// 8 + 10n): each has a contrast of at least 3:1 on black and on white.
+pub mod palette {
+    use ratatui::style::Color;
+
+    /// #808080: units, hints, unfocused borders, guides.
+    pub const GREY: Color = Color::Indexed(244);
+    /// #5f8787: formulas with numbers substituted.
+    pub const SLATE: Color = Color::Indexed(66);
+    /// #af8700: formulas in symbols; overdamped curves.
+    pub const OCHRE: Color = Color::Indexed(136);
+    /// #0087af: ζ; the main curve.
+    pub const BLUE: Color = Color::Indexed(31);
+    /// #008787: keys, the focused border.
+    pub const TEAL: Color = Color::Indexed(30);
+    /// #008700: a passed check; critically damped curves.
+    pub const GREEN: Color = Color::Indexed(28);
+    /// #d70000: errors; kinetic energy and markers.
+    pub const RED: Color = Color::Indexed(160);
+    /// #af00af: a second curve compared with the first.
+    pub const MAGENTA: Color = Color::Indexed(127);
+    /// #005fd7: potential energy.
+    pub const ROYAL: Color = Color::Indexed(26);
+    /// #af5f00: dissipated energy.
+    pub const BROWN: Color = Color::Indexed(130);
+
+    /// Every colour above.
+    pub const ALL: [Color; 10] = [
+        GREY, SLATE, OCHRE, BLUE, TEAL, GREEN, RED, MAGENTA, ROYAL, BROWN,
+    ];
 }
 
 const ASCII_BORDER: border::Set<'static> = border::Set {
