@@ -92,11 +92,13 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
 
     #[test]
-    fn any_size_renders_within_its_bounds(width in 0u16..=300, height in 0u16..=100, lesson in 0usize..64, step in 0usize..16, ascii: bool) {
+    fn any_size_renders_within_its_bounds(width in 0u16..=300, height in 0u16..=100, lesson in 0usize..64, step in 0usize..16, ascii: bool, zoomed: bool, focus in 0usize..3) {
         let mut model = model();
         let lesson = lesson % model.lessons().len();
         let step = step % model.lessons()[lesson].steps.len();
         model.open(lesson, step);
+        model.zoomed = zoomed;
+        model.focus = zeta::app::Focus::ALL[focus];
         let (buf, _) = render::frame(&model, &Theme::new(true, ascii), width, height);
         let text = render::text(&buf);
         prop_assert_eq!(text.lines().count(), height as usize);
@@ -305,7 +307,11 @@ fn every_colour_reads_on_a_dark_and_on_a_light_background() {
     let mut styles: Vec<(String, Style)> = roles
         .iter()
         .map(|&r| (format!("{r:?}"), theme.style(r)))
-        .chain(series.iter().map(|&s| (format!("curve {s:?}"), theme.series(s))))
+        .chain(
+            series
+                .iter()
+                .map(|&s| (format!("curve {s:?}"), theme.series(s))),
+        )
         .collect();
     styles.push(("border".into(), theme.border(false)));
     styles.push(("border focused".into(), theme.border(true)));
@@ -317,7 +323,10 @@ fn every_colour_reads_on_a_dark_and_on_a_light_background() {
             Some(Color::Indexed(index)) => {
                 let l = luminance(palette_rgb(index));
                 let (on_dark, on_light) = (contrast(l, black), contrast(l, white));
-                assert!(on_dark >= 3.0 && on_light >= 3.0, "{name}: {on_dark:.2} / {on_light:.2}");
+                assert!(
+                    on_dark >= 3.0 && on_light >= 3.0,
+                    "{name}: {on_dark:.2} / {on_light:.2}"
+                );
                 format!("{index:>3}: {on_dark:.1}:1 on black, {on_light:.1}:1 on white")
             }
             Some(other) => panic!("{name}: {other:?} is redefined by every terminal theme"),
@@ -330,7 +339,10 @@ fn every_colour_reads_on_a_dark_and_on_a_light_background() {
             panic!("{colour:?} is not from the 256-colour palette");
         };
         let l = luminance(palette_rgb(index));
-        assert!(contrast(l, black) >= 3.0 && contrast(l, white) >= 3.0, "{index}");
+        assert!(
+            contrast(l, black) >= 3.0 && contrast(l, white) >= 3.0,
+            "{index}"
+        );
     }
     insta::assert_snapshot!("palette-on-dark-and-light", table);
 }

@@ -316,6 +316,7 @@ fn zoom_gives_the_focused_panel_the_whole_body_and_back() {
         params.contains("v0") && !params.contains("Lesson"),
         "{params}"
     );
+    insta::assert_snapshot!("zoom-params-80x24", frame(&m));
     let plot = play(&mut m, "<tab>", W, H);
     assert!(
         plot.contains("▸ x(t)") && !plot.contains("Parameters"),
@@ -351,33 +352,29 @@ fn footer_hints(frame: &str, sep: &str) -> Vec<String> {
     footer.split(sep).map(str::to_string).collect()
 }
 
+/// Plays `script`; the footer at 80 columns must show each of `hints`.
+fn assert_footer_shows(m: &mut Model, script: &str, hints: &[&str]) {
+    let shown = footer_hints(&play(m, script, W, H), " · ");
+    for hint in hints {
+        assert!(shown.iter().any(|s| s == hint), "{hint}: {shown:?}");
+    }
+}
+
 #[test]
 fn at_80_columns_the_footer_keeps_the_focused_panels_keys() {
     let mut m = model_at("underdamped", 2);
-    let lesson = footer_hints(&play(&mut m, "", W, H), " · ");
-    for hint in [
-        "←→ step",
-        "↑↓ scroll",
-        "t hint",
-        "a answer",
-        "Tab focus",
-        "? help",
-        "q quit",
-    ] {
-        assert!(lesson.contains(&hint.to_string()), "{hint}: {lesson:?}");
-    }
-    let params = footer_hints(&play(&mut m, "<tab>", W, H), " · ");
-    for hint in [
+    let lesson = ["←→ step", "↑↓ scroll", "t hint", "a answer", "Tab focus"];
+    assert_footer_shows(&mut m, "", &lesson);
+    assert_footer_shows(&mut m, "", &["z zoom", "? help", "q quit"]);
+    let params = [
         "↑↓ select",
         "Enter edit",
         "←→/+− nudge",
         "n/p step",
         "q quit",
-    ] {
-        assert!(params.contains(&hint.to_string()), "{hint}: {params:?}");
-    }
-    let plot = footer_hints(&play(&mut m, "<tab>", W, H), " · ");
-    assert!(plot.contains(&"←→ plot".to_string()), "{plot:?}");
+    ];
+    assert_footer_shows(&mut m, "<tab>", &params);
+    assert_footer_shows(&mut m, "<tab>", &["←→ plot", "? help", "q quit"]);
 }
 
 #[test]
@@ -485,6 +482,12 @@ mod mouse {
         fn frame(&self, m: &mut Model) -> String {
             redraw(m, &colour(), self.width, self.height)
         }
+
+        /// Clicks where `needle` is drawn (see [`find`]); returns the frame after.
+        fn click_on(&mut self, m: &mut Model, needle: &str, from: usize) -> String {
+            let at = find(&self.frame(m), needle, from);
+            self.click(m, at)
+        }
     }
 
     /// The column and row where `needle` is drawn in `frame`, the first
@@ -498,6 +501,30 @@ mod mouse {
         panic!("{needle:?} is not in the frame:\n{frame}");
     }
 
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(200))]
+
+        /// Any press or wheel anywhere, in any mode, on any size: no panic,
+        /// and the model stays one the view can draw.
+        #[test]
+        fn any_mouse_event_anywhere_is_safe(
+            width in 0u16..=160, height in 0u16..=60, x in 0u16..=170, y in 0u16..=70,
+            kind in 0usize..4, script in 0usize..5, zoom: bool,
+        ) {
+            let mut m = model_at("spring-pendulum", 3);
+            let scripts = ["", "L", "?", "<tab><enter>", "<tab><tab>"];
+            super::play(&mut m, scripts[script], width.max(60), height.max(18));
+            m.zoomed = zoom;
+            let mut hand = Hand::new(width, height);
+            let kinds = [LEFT, LEFT, MouseEventKind::ScrollDown, MouseEventKind::ScrollUp];
+            hand.send(&mut m, kinds[kind], x, y, Duration::ZERO);
+            let text = hand.send(&mut m, kinds[kind], x, y, Duration::ZERO);
+            proptest::prop_assert_eq!(text.lines().count(), usize::from(height));
+            proptest::prop_assert!(m.selected < m.parameters().len());
+            proptest::prop_assert!(m.plots().contains(&m.plot));
+        }
+    }
+
     #[test]
     fn a_step_marker_in_the_header_goes_to_that_step() {
         let mut m = model_at("underdamped", 1);
@@ -507,6 +534,12 @@ mod mouse {
         let text = hand.click(&mut m, (x + 3, y));
         assert_eq!(m.step_index(), 3, "the fourth marker");
         assert!(text.contains("step 4 of 7 ■■■■□□□"), "{text}");
+        // The current step's marker keeps the step as it is.
+        super::play(&mut m, "jj", 80, 24);
+        let scrolled = m.scroll;
+        assert!(scrolled > 0, "step 4 is longer than the pane");
+        hand.click(&mut m, (x + 3, y));
+        assert_eq!((m.step_index(), m.scroll), (3, scrolled));
         // Left of the markers, the header does nothing.
         hand.click(&mut m, (2, 0));
         assert_eq!(m.step_index(), 3);
@@ -516,25 +549,17 @@ mod mouse {
     fn a_click_on_a_plot_tab_shows_that_plot() {
         let mut m = model_at("underdamped", 2);
         let mut hand = Hand::new(120, 40);
-        let frame = hand.frame(&mut m);
-        let overlay = find(&frame, "overlay phase", 20);
-        hand.click(&mut m, overlay);
+        hand.click_on(&mut m, "overlay phase", 20);
         assert_eq!(m.plot, PlotKind::Overlay);
-        let frame = hand.frame(&mut m);
-        let roots = find(&frame, " roots ", 20);
-        hand.click(&mut m, (roots.0 + 3, roots.1));
+        hand.click_on(&mut m, "roots energy", 20);
         assert_eq!(m.plot, PlotKind::Roots);
         // At 80 columns the short strip: ‹ and › step through the plots.
         let mut hand = Hand::new(80, 24);
-        let frame = hand.frame(&mut m);
-        assert!(frame.contains("‹ roots › 4/5"), "{frame}");
-        let next = find(&frame, "›", 1);
-        hand.click(&mut m, next);
+        let frame = hand.click_on(&mut m, "›", 1);
         assert_eq!(m.plot, PlotKind::Energy);
-        let frame = hand.frame(&mut m);
-        let previous = find(&frame, "‹", 1);
-        hand.click(&mut m, previous);
-        hand.click(&mut m, previous);
+        assert!(frame.contains("‹ energy › 5/5"), "{frame}");
+        hand.click_on(&mut m, "‹", 1);
+        hand.click_on(&mut m, "‹", 1);
         assert_eq!(m.plot, PlotKind::Phase);
     }
 
@@ -574,9 +599,7 @@ mod mouse {
         let mut m = model();
         let mut hand = Hand::new(80, 24);
         super::play(&mut m, "L", 80, 24);
-        let frame = hand.frame(&mut m);
-        let third = find(&frame, " 3 ", 2);
-        let text = hand.click(&mut m, third);
+        let text = hand.click_on(&mut m, " 3 ", 2);
         assert_eq!(m.mode, Mode::Browse);
         assert_eq!((m.lesson_index(), m.step_index()), (2, 0));
         assert!(text.starts_with("zeta · 3 "), "{text}");
@@ -625,9 +648,7 @@ mod mouse {
         assert_eq!(m.focus, Focus::Lesson);
         // Zoomed, the plot's tab strip has room for every name, and works.
         super::play(&mut m, "<tab><tab>z", 80, 24);
-        let frame = hand.frame(&mut m);
-        let energy = find(&frame, "energy", 20);
-        hand.click(&mut m, energy);
+        hand.click_on(&mut m, "energy", 20);
         assert_eq!(m.plot, PlotKind::Energy);
     }
 }

@@ -342,9 +342,10 @@ fn the_mouse_wheel_scrolls_the_lesson() {
     assert_eq!(zeta.exit_code(), 0);
 }
 
-/// Where `text` first shows on the screen: its 1-based column and row,
-/// as SGR mouse reports count them.
+/// Where `text` first shows on the screen, once it does: its 1-based
+/// column and row, as SGR mouse reports count them.
 fn position_of(pty: &Pty, text: &str) -> (usize, usize) {
+    pty.wait_for(text);
     let contents = pty.contents();
     for (row, line) in contents.lines().enumerate() {
         if let Some(at) = line.find(text) {

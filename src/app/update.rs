@@ -49,7 +49,11 @@ pub fn update(model: &mut Model, action: Action) {
                 model.open(index, 0);
             }
         }
-        Action::GoToStep(step) => model.open(model.lesson_index(), step),
+        // The current step stays as it is (its scroll, its answer's verdict).
+        Action::GoToStep(step) if step != model.step_index() => {
+            model.open(model.lesson_index(), step)
+        }
+        Action::GoToStep(_) => {}
         Action::FocusOn(focus) => model.focus = focus,
         Action::PickParam(index) => {
             model.focus = Focus::Params;
