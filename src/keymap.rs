@@ -1,13 +1,14 @@
 //! The only place that knows terminal keys: each binding maps a key, in the
 //! contexts where it works, to an [`Action`]. The footer and the help
-//! overlay are generated from the same table, so they cannot drift.
+//! overlay are generated from the same table, so they cannot drift. The
+//! mouse, which does nothing a key cannot, is in [`mouse`].
 
 use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 use crate::app::action::EditorAction;
 use crate::app::{Action, Focus, Mode, Model};
 
-mod mouse;
+pub mod mouse;
 pub use mouse::{DOUBLE_CLICK, Pointer};
 
 /// Where a binding works.
@@ -681,7 +682,8 @@ pub struct Hint {
     pub keys: &'static str,
     /// What they do: `step`.
     pub what: &'static str,
-    /// 0 for the most important; see [`FOOTER_PRIORITY`].
+    /// Its rank, the most important lowest: the essentials, then the keys
+    /// of the focused panel or open mode, then the rest.
     pub priority: usize,
 }
 
