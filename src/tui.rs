@@ -2,8 +2,8 @@
 //! [`Action`] with the keymap, [`update`], draw again.
 //!
 //! The terminal is put in raw mode on the alternate screen, with mouse
-//! capture (clicks and the wheel, see [`keymap::Pointer`]) and bracketed
-//! paste (a paste goes into the editor whole). It is restored on every way out: quit, error,
+//! capture (see [`keymap::Pointer`]) and bracketed paste (a paste goes
+//! into the editor whole). It is restored on every way out: quit, error,
 //! SIGTERM, SIGHUP, SIGINT, SIGQUIT and panic. When the terminal goes away
 //! (hang-up, end of input, a failed write) the loop ends at once.
 //!
