@@ -191,6 +191,12 @@ impl Pty {
             vt100::MouseProtocolMode::None,
             "the mouse is not captured"
         );
+        // SGR reports: any column, not only the first 223.
+        assert_eq!(
+            screen.mouse_protocol_encoding(),
+            vt100::MouseProtocolEncoding::Sgr,
+            "mouse reports are not in the SGR encoding"
+        );
     }
 
     fn assert_restored(&self) {
