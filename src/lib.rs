@@ -7,6 +7,7 @@
 
 pub mod app;
 pub mod cli;
+pub mod export;
 pub mod expr;
 pub mod format;
 pub mod inputs;

@@ -1,13 +1,17 @@
 //! `zeta plot`: a textplots chart of x(t) on stdout, with the ±envelope when
-//! the motion oscillates and a caption with ζ and the regime.
+//! the motion oscillates and a caption with ζ and the regime; or, with
+//! `--format svg`, any theory plot of the workbook as an SVG picture.
 
-use clap::Args;
+use clap::{Args, ValueEnum};
 use textplots::{Chart, LabelBuilder, LabelFormat, Plot, Shape};
 
 use super::CliError;
 use super::response::MotionArgs;
+use crate::export::{self, svg};
 use crate::format::{compact, damping_ratio};
+use crate::lesson::{PlotKind, TimePlot};
 use crate::physics::{ClosedForm, Derived, Params, Response};
+use crate::ui::plot::{self as plots, PlotInput, kinds};
 
 /// textplots draws with Braille: 2 dots a column, 4 dots a row.
 const DOTS_PER_COLUMN: u32 = 2;
@@ -24,7 +28,7 @@ const SAMPLES_PER_DOT: u32 = 4;
 /// A chart of x(t) in the terminal.
 #[derive(Debug, Clone, Args)]
 #[command(
-    after_help = "Examples:\n  zeta plot --t-end 2\n  zeta plot --c 8 --width 60 --height 15"
+    after_help = "Examples:\n  zeta plot --t-end 2\n  zeta plot --c 8 --width 60 --height 15\n  zeta plot --format svg > response.svg\n  zeta plot --format svg --kind roots --c 8 > roots.svg"
 )]
 pub struct PlotArgs {
     #[command(flatten)]
@@ -45,10 +49,59 @@ pub struct PlotArgs {
         allow_hyphen_values = true
     )]
     pub height: u32,
+    /// A chart in the terminal (text), or an SVG picture for a report (svg)
+    #[arg(long, value_enum, default_value_t = PlotFormat::Text)]
+    pub format: PlotFormat,
+    /// Which plot: the workbook's theory plots (all of them as svg; the text chart is x(t))
+    #[arg(long, value_enum, default_value_t = KindArg::Response)]
+    pub kind: KindArg,
+}
+
+/// `--format` values of `zeta plot`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PlotFormat {
+    Text,
+    Svg,
+}
+
+/// `--kind` values: the plots of a theory lesson.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum KindArg {
+    Response,
+    Overlay,
+    Phase,
+    Roots,
+    Energy,
+}
+
+impl From<KindArg> for PlotKind {
+    fn from(kind: KindArg) -> PlotKind {
+        match kind {
+            KindArg::Response => PlotKind::Response,
+            KindArg::Overlay => PlotKind::Overlay,
+            KindArg::Phase => PlotKind::Phase,
+            KindArg::Roots => PlotKind::Roots,
+            KindArg::Energy => PlotKind::Energy,
+        }
+    }
 }
 
 pub fn run(args: &PlotArgs) -> Result<String, CliError> {
     let (params, t_end) = args.motion.resolve()?;
+    let kind = PlotKind::from(args.kind);
+    match args.format {
+        PlotFormat::Svg => return picture(kind, &params, t_end),
+        PlotFormat::Text if kind != PlotKind::Response => {
+            return Err(CliError::option(
+                "kind",
+                format!(
+                    "the text chart shows x(t) only; for the {} plot use --format svg",
+                    kind.name()
+                ),
+            ));
+        }
+        PlotFormat::Text => {}
+    }
     let columns = args.width.clamp(MIN_COLUMNS, MAX_COLUMNS);
     let rows = args.height.clamp(MIN_ROWS, MAX_ROWS);
     Ok(format!(
@@ -123,4 +176,22 @@ fn chart(params: &Params, t_end: f64, columns: u32, rows: u32) -> String {
     chart.axis();
     chart.figures();
     chart.to_string()
+}
+
+/// The workbook's figure of `kind` over [0, t_end] as an SVG document, with
+/// the plot and the parameters in its title.
+fn picture(kind: PlotKind, params: &Params, t_end: f64) -> Result<String, CliError> {
+    let input = PlotInput {
+        options: TimePlot {
+            span: Some(t_end),
+            ..TimePlot::default()
+        },
+        ..PlotInput::theory(params)
+    };
+    let figure = kinds::figure(kind, &input, export::SAMPLES);
+    let title = [
+        format!("{} of m·ẍ + c·ẋ + k·x = 0", plots::title(kind)),
+        export::theory_parameters_line(params),
+    ];
+    svg::svg(&figure, &title).map_err(CliError::failure)
 }

@@ -1,0 +1,144 @@
+//! What a report takes from the command line: `zeta plot --format svg`
+//! (every theory plot as an SVG picture of the workbook's own figure).
+
+mod common;
+
+use roxmltree::{Document, Node};
+use zeta::export::SAMPLES;
+use zeta::lesson::PlotKind;
+use zeta::physics::{Figures, Params, Response};
+use zeta::ui::plot::figure::Figure;
+use zeta::ui::plot::{PlotInput, kinds};
+
+use common::cli::{bad, success};
+
+/// The texts of every `<text>` element, trimmed.
+fn texts(svg: &Document) -> Vec<String> {
+    svg.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text())
+        .map(|t| t.trim().to_string())
+        .collect()
+}
+
+/// The points of a `<polyline>`, in pixels.
+fn points(node: Node) -> Vec<(f64, f64)> {
+    node.attribute("points")
+        .unwrap_or_default()
+        .split_whitespace()
+        .map(|pair| {
+            let (x, y) = pair.split_once(',').expect("x,y");
+            (x.parse().unwrap(), y.parse().unwrap())
+        })
+        .collect()
+}
+
+/// The figure `zeta plot --format svg --kind KIND` draws for the default
+/// parameters: the workbook's, over the natural span.
+fn figure(kind: PlotKind) -> Figure {
+    let params = Params::REFERENCE;
+    let span = Figures::new(&Response::new(&params)).natural_span;
+    let input = PlotInput {
+        options: zeta::lesson::TimePlot {
+            span: Some(span),
+            ..Default::default()
+        },
+        ..PlotInput::theory(&params)
+    };
+    kinds::figure(kind, &input, SAMPLES)
+}
+
+#[test]
+fn every_plot_kind_is_a_well_formed_svg_with_title_axes_and_legend() {
+    for (kind, name) in [
+        (PlotKind::Response, "response"),
+        (PlotKind::Overlay, "overlay"),
+        (PlotKind::Phase, "phase"),
+        (PlotKind::Roots, "roots"),
+        (PlotKind::Energy, "energy"),
+    ] {
+        let text = success(&["plot", "--format", "svg", "--kind", name]);
+        let svg = Document::parse(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(svg.root_element().has_tag_name("svg"), "{name}");
+        let texts = texts(&svg);
+        let figure = figure(kind);
+        let wanted = [
+            "m = 0.1 kg · c = 0.5 N·s/m · k = 40 N/m · x0 = 0.1 m · v0 = 10 m/s · ζ = 0.125 (underdamped)"
+                .to_string(),
+            figure.x_axis.title(),
+            figure.y_axis.title(),
+        ];
+        let legend = figure.curves.iter().map(|c| c.label.clone());
+        let markers = figure.markers.iter().map(|m| m.label.clone());
+        for want in wanted.into_iter().chain(legend).chain(markers) {
+            assert!(
+                texts.iter().any(|t| t.ends_with(&want)),
+                "{name}: no {want:?} in {texts:?}"
+            );
+        }
+        assert!(texts[0].starts_with(zeta::ui::plot::title(kind)), "{name}: {texts:?}");
+    }
+}
+
+#[test]
+fn the_svg_holds_every_point_of_the_curve_where_the_axes_put_it() {
+    let text = success(&["plot", "--format", "svg"]);
+    let svg = Document::parse(&text).unwrap();
+    let figure = figure(PlotKind::Response);
+    let curve = &figure.curves[0].points;
+    // x(t) is the one line with a point per sample.
+    let lines: Vec<Vec<(f64, f64)>> = svg
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline"))
+        .map(points)
+        .filter(|p| p.len() == curve.len())
+        .collect();
+    assert_eq!(lines.len(), 1, "one polyline of {} points", curve.len());
+    let drawn = &lines[0];
+    // The axes map t and x affinely to pixels (y down): find that map from
+    // the axis ranges' corner points, then every sample must lie on it.
+    let (t, x) = (figure.x_axis.range, figure.y_axis.range);
+    let (first, last) = (drawn[0], drawn[drawn.len() - 1]);
+    let px_per_s = (last.0 - first.0) / (curve[curve.len() - 1].0 - curve[0].0);
+    assert!(px_per_s > 0.0);
+    let by_x = |a: &usize, b: &usize| curve[*a].1.total_cmp(&curve[*b].1);
+    let top = (0..curve.len()).max_by(by_x).unwrap();
+    let bottom = (0..curve.len()).min_by(by_x).unwrap();
+    let px_per_m = (drawn[bottom].1 - drawn[top].1) / (curve[top].1 - curve[bottom].1);
+    assert!(px_per_m > 0.0, "x grows upwards");
+    let to_pixel = |(ts, xs): (f64, f64)| {
+        (
+            first.0 + (ts - curve[0].0) * px_per_s,
+            drawn[top].1 - (xs - curve[top].1) * px_per_m,
+        )
+    };
+    for (i, (&sample, &pixel)) in curve.iter().zip(drawn).enumerate() {
+        let (want_x, want_y) = to_pixel(sample);
+        assert!(
+            (pixel.0 - want_x).abs() <= 1.0 && (pixel.1 - want_y).abs() <= 1.0,
+            "sample {i} {sample:?} drawn at {pixel:?}, not ({want_x}, {want_y})"
+        );
+    }
+    // The whole plotting area lies inside the picture.
+    let (width, height) = zeta::export::svg::SIZE;
+    for corner in [(t.low, x.low), (t.high, x.high)] {
+        let (px, py) = to_pixel(corner);
+        assert!((0.0..=f64::from(width)).contains(&px), "{corner:?} → {px}");
+        assert!((0.0..=f64::from(height)).contains(&py), "{corner:?} → {py}");
+    }
+}
+
+#[test]
+fn the_text_chart_stays_as_it_was_and_refuses_other_kinds() {
+    assert_eq!(
+        success(&["plot"]),
+        success(&["plot", "--format", "text", "--kind", "response"])
+    );
+    assert!(success(&["plot"]).starts_with("x(t) in m for t from 0 to"));
+    let message = bad(&["plot", "--kind", "roots"]);
+    assert!(message.contains("--kind") && message.contains("--format svg"), "{message}");
+    let message = bad(&["plot", "--format", "png"]);
+    assert!(message.contains("png"), "{message}");
+    let message = bad(&["plot", "--format", "svg", "--m", "-1"]);
+    assert!(message.contains("--m"), "{message}");
+}
