@@ -380,7 +380,7 @@ pub static BINDINGS: &[Binding] = &[
     },
     Binding {
         context: Context::Focused(Focus::Params),
-        keys: &[key(KeyCode::Enter), ch('e')],
+        keys: &[key(KeyCode::Enter)],
         label: "Enter",
         help: "type a value or an expression (e.g. 2*sqrt(k*m))",
         footer: "edit",
@@ -542,6 +542,14 @@ pub static BINDINGS: &[Binding] = &[
     },
     Binding {
         context: Context::Browse,
+        keys: &[ch('e')],
+        label: "e",
+        help: "export the plot as an SVG and a CSV",
+        footer: "export",
+        action: Action::Export,
+    },
+    Binding {
+        context: Context::Browse,
         keys: &[key(KeyCode::Tab)],
         label: "Tab",
         help: "move focus: lesson, parameters, plot (Shift-Tab: back)",
@@ -664,6 +672,7 @@ const FOOTER_PRIORITY: &[&str] = &[
     "lessons",
     "frame",
     "speed",
+    "export",
 ];
 
 /// One hint of the footer.

@@ -287,3 +287,58 @@ fn the_animation_plays_pauses_steps_and_changes_speed() {
     play(&mut m, "<space>.f", W, H);
     assert_eq!(m.animation, before);
 }
+
+#[test]
+fn exporting_the_plot_writes_its_svg_and_csv_and_never_overwrites() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let mut m = model_at("spring-pendulum", 8);
+    m.export_dir = dir.path().to_path_buf();
+    assert_eq!(m.plot, PlotKind::Response);
+    let text = play(&mut m, "e", W, H);
+    let svg_path = dir.path().join("zeta-spring-pendulum-8-response.svg");
+    let csv_path = dir.path().join("zeta-spring-pendulum-8-response.csv");
+    let notice = m.notice.clone().unwrap_or_default();
+    assert_eq!(
+        notice,
+        format!("exported {} and {}", svg_path.display(), csv_path.display())
+    );
+    assert!(text.contains("exported"), "{text}");
+    // The SVG: the step's title, its band and instant, the axes with units.
+    let svg = std::fs::read_to_string(&svg_path).expect("the SVG is written");
+    let document = roxmltree::Document::parse(&svg).expect("well-formed XML");
+    let texts: Vec<&str> = document
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text())
+        .map(str::trim)
+        .collect();
+    let steps = m.lesson().steps.len();
+    let heading = format!("{} · step 8 of {steps}: {}", m.lesson().title, m.step().title);
+    assert!(texts[0].starts_with(&heading), "{texts:?}");
+    assert!(
+        texts[1].starts_with("c = 10 N·s/m · m = 2 kg · l = 0.5 m")
+            && texts[1].contains("θ0 = 0.175 rad · θ̇0 = 0 rad/s · ζ = 0.133 (underdamped)"),
+        "{texts:?}"
+    );
+    for want in ["±0.0035 rad", "t = 3 s", "θ(t)", "θ [rad]", "t [s]"] {
+        assert!(texts.contains(&want), "no {want:?} in {texts:?}");
+    }
+    // The CSV: the header names the axes with units; θ(t) starts at θ0.
+    let csv = std::fs::read_to_string(&csv_path).expect("the CSV is written");
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("series,piece,t [s],θ [rad]"));
+    assert_eq!(lines.next(), Some("θ(t),0,0,0.175"));
+    let theta_rows = csv.lines().filter(|l| l.starts_with("θ(t),0,")).count();
+    assert_eq!(theta_rows, zeta::export::SAMPLES);
+    // Again: numbered names, the first files untouched.
+    play(&mut m, "e", W, H);
+    assert!(dir.path().join("zeta-spring-pendulum-8-response-1.svg").exists());
+    assert!(dir.path().join("zeta-spring-pendulum-8-response-1.csv").exists());
+    assert_eq!(std::fs::read_to_string(&svg_path).unwrap(), svg);
+    // A folder that cannot be written: a notice, no panic, nothing written.
+    m.export_dir = dir.path().join("missing");
+    play(&mut m, "e", W, H);
+    let notice = m.notice.clone().unwrap_or_default();
+    assert!(notice.starts_with("cannot export the plot to"), "{notice}");
+    assert!(!m.export_dir.exists());
+}

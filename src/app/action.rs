@@ -19,6 +19,8 @@ pub enum Action {
     FocusPrev,
     /// Show the next (or previous) plot.
     CyclePlot(isize),
+    /// Write what the plot pane shows as an SVG and a CSV into the export folder.
+    Export,
     ToggleHelp,
     /// Close what is open (help, list, editor); at the top, focus the lesson.
     Back,

@@ -4,6 +4,7 @@
 
 pub mod action;
 pub mod editor;
+pub mod export;
 pub mod model;
 pub mod update;
 

@@ -3,6 +3,7 @@
 //! readout can go stale.
 
 use std::collections::{BTreeMap, BTreeSet};
+use std::path::PathBuf;
 
 use crate::lesson::{
     Attempt, Grade, Lesson, ParameterSpec, PhysicsScope, PlotKind, Setting, SettingError, Step,
@@ -120,6 +121,8 @@ pub struct Model {
     pub notice: Option<String>,
     /// The clock of the animation plot.
     pub animation: Animation,
+    /// Where `e` writes the plot's SVG and CSV (`--export-dir`; the current folder).
+    pub export_dir: PathBuf,
     pub quit: bool,
 }
 
@@ -171,6 +174,7 @@ impl Model {
             feedback: None,
             notice: None,
             animation: Animation::START,
+            export_dir: PathBuf::from("."),
             quit: false,
         })
     }

@@ -50,6 +50,7 @@ pub fn update(model: &mut Model, action: Action) {
             let index = plots.iter().position(|&p| p == model.plot).unwrap_or(0);
             model.plot = plots[wrap(index, by, plots.len())];
         }
+        Action::Export => export(model),
         Action::ToggleHelp => {
             model.help_scroll = 0;
             model.mode = match model.mode {
@@ -286,6 +287,17 @@ fn apply_preset(model: &mut Model, index: usize) {
         }
         Err(error) => model.notice = Some(format!("preset {}: {error}", preset.name)),
     }
+}
+
+/// Exports the plot; the notice names both files, or says why it failed.
+fn export(model: &mut Model) {
+    model.notice = Some(match super::export::export(model) {
+        Ok(paths) => {
+            let names: Vec<String> = paths.iter().map(|p| p.display().to_string()).collect();
+            format!("exported {}", names.join(" and "))
+        }
+        Err(message) => message,
+    });
 }
 
 fn hint(model: &mut Model) {

@@ -52,6 +52,9 @@ pub struct Cli {
     /// Draw the workbook with ASCII only: no Braille, no box drawing
     #[arg(long)]
     pub ascii: bool,
+    /// Where the workbook's e writes the plot's SVG and CSV [default: the current folder]
+    #[arg(long, value_name = "DIR")]
+    pub export_dir: Option<std::path::PathBuf>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -85,11 +88,18 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
             lesson: cli.lesson.as_deref(),
             ascii: cli.ascii,
             lessons_dir: cli.lessons.as_deref(),
+            export_dir: cli.export_dir.as_deref(),
         };
         return workbook::run(args).unwrap_or_else(|error| error.report());
     };
-    if cli.lesson.is_some() || cli.ascii {
-        let option = if cli.ascii { "ascii" } else { "lesson" };
+    if cli.lesson.is_some() || cli.ascii || cli.export_dir.is_some() {
+        let option = if cli.ascii {
+            "ascii"
+        } else if cli.lesson.is_some() {
+            "lesson"
+        } else {
+            "export-dir"
+        };
         return CliError::option(
             option,
             "opens the workbook: give it without a command (zeta render takes its own)",

@@ -21,6 +21,8 @@ pub struct WorkbookArgs<'a> {
     pub ascii: bool,
     /// `--lessons DIR`.
     pub lessons_dir: Option<&'a Path>,
+    /// `--export-dir DIR`: where `e` writes.
+    pub export_dir: Option<&'a Path>,
 }
 
 /// Opens the workbook; returns when the student quits or the terminal goes.
@@ -36,6 +38,9 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
         ));
     }
     let mut model = Model::new(lessons).ok_or_else(|| CliError::input("there are no lessons"))?;
+    if let Some(dir) = args.export_dir {
+        model.export_dir = dir.to_path_buf();
+    }
     let place = match index {
         Some(index) => {
             model.open(index, 0);

@@ -1,0 +1,66 @@
+//! The workbook's `e`: what the plot pane shows, as an SVG and a CSV in the
+//! export folder, named after the lesson, step and plot
+//! (`zeta-underdamped-2-response.svg`, numbered when taken).
+
+use std::path::PathBuf;
+
+use crate::export::{self, Report, files};
+use crate::lesson::display_name;
+use crate::ui::plot::{self, PlotInput, kinds};
+
+use super::model::Model;
+
+/// Writes the plot pane's figure; the paths written, or why not (in words).
+pub fn export(model: &Model) -> Result<Vec<PathBuf>, String> {
+    let setting = model.setting();
+    let input = PlotInput {
+        params: setting.params(),
+        values: setting.values(),
+        options: model.step().time_plot(setting),
+        model: model.lesson().inputs.kind(),
+        time: model.animation_time(),
+    };
+    let figure = kinds::figure(model.plot, &input, export::SAMPLES);
+    let report = Report::new(&figure, &title(model))?;
+    files::write_new(&model.export_dir, &stem(model), &report.files()).map_err(|error| {
+        format!(
+            "cannot export the plot to {}: {error}",
+            model.export_dir.display()
+        )
+    })
+}
+
+/// `zeta-<lesson id>-<step from 1>-<plot>`.
+fn stem(model: &Model) -> String {
+    format!(
+        "zeta-{}-{}-{}",
+        model.lesson().id,
+        model.step_index() + 1,
+        model.plot.name()
+    )
+}
+
+/// The lesson, step and plot; then the lesson's parameters with their
+/// units, ζ and the regime.
+fn title(model: &Model) -> [String; 2] {
+    let lesson = model.lesson();
+    let heading = format!(
+        "{} · step {} of {}: {} · {}",
+        lesson.title,
+        model.step_index() + 1,
+        lesson.steps.len(),
+        model.step().title,
+        plot::title(model.plot)
+    );
+    let setting = model.setting();
+    let named: Vec<(String, f64, &str)> = model
+        .parameters()
+        .iter()
+        .filter_map(|spec| {
+            let value = setting.value(&spec.name)?;
+            Some((display_name(&spec.name), value, spec.unit.as_str()))
+        })
+        .collect();
+    let named = named.iter().map(|(name, value, unit)| (name.as_str(), *value, *unit));
+    [heading, export::parameters_line(named, model.params())]
+}
