@@ -142,3 +142,31 @@ fn the_text_chart_stays_as_it_was_and_refuses_other_kinds() {
     let message = bad(&["plot", "--format", "svg", "--m", "-1"]);
     assert!(message.contains("--m"), "{message}");
 }
+
+#[test]
+fn solve_as_markdown_is_a_table_of_quantities_with_units_and_the_closed_form() {
+    let text = success(&["solve", "--format", "markdown"]);
+    insta::assert_snapshot!("solve-markdown", text);
+    // Overdamped: no ωd, two real exponentials.
+    let text = success(&["solve", "--format", "markdown", "--c", "8"]);
+    assert!(text.contains("| damping ratio c/c_cr | ζ | 2.000 |  |\n"), "{text}");
+    assert!(text.contains("| the motion does not oscillate | ωd | none |  |\n"), "{text}");
+    assert!(text.contains("| stiffness | k | 40.000 | N/m |\n"), "{text}");
+    assert!(text.contains("Regime: **overdamped**"), "{text}");
+    assert!(text.contains("```text\nx(t) = a1·e^(λ1·t) + a2·e^(λ2·t)"), "{text}");
+    // Every table row has as many cells as its header.
+    for line in text.lines().filter(|l| l.starts_with('|')) {
+        let cells = line.replace("\\|", "").matches('|').count();
+        assert!(cells == 5 || cells == 3, "{line}");
+    }
+}
+
+#[test]
+fn solve_json_is_also_format_json_and_the_two_do_not_mix() {
+    assert_eq!(
+        success(&["solve", "--json"]),
+        success(&["solve", "--format", "json"])
+    );
+    let message = bad(&["solve", "--json", "--format", "markdown"]);
+    assert!(message.contains("--json") && message.contains("--format"), "{message}");
+}

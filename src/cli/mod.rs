@@ -8,6 +8,7 @@
 mod error;
 pub mod example;
 pub mod lessons;
+pub mod markdown;
 pub mod output;
 pub mod params;
 pub mod plot;

@@ -3,39 +3,58 @@
 
 use std::fmt::Write as _;
 
-use clap::Args;
+use clap::{Args, ValueEnum};
 use nalgebra::Complex;
 use serde_json::{Value, json};
 
 use super::CliError;
+use super::markdown;
 use super::params::ParamArgs;
-use crate::format::{compact, damping_ratio, number, quantity};
+use crate::format::{compact, damping_ratio, number, quantity, with_unit};
 use crate::physics::figures::{Extremum, TimeConstants};
-use crate::physics::{Analysis, ClosedForm, Figures, Regime};
+use crate::physics::{Analysis, ClosedForm, Derived, Figures, Params, Regime};
 
 /// Derived quantities, regime, roots, closed form and figures of one system.
 #[derive(Debug, Clone, Args)]
 #[command(
-    after_help = "Examples:\n  zeta solve\n  zeta solve --c 8\n  zeta solve --c \"2*sqrt(k*m)\" --json"
+    after_help = "Examples:\n  zeta solve\n  zeta solve --c 8\n  zeta solve --c \"2*sqrt(k*m)\" --json\n  zeta solve --c 8 --format markdown >> report.md"
 )]
 pub struct SolveArgs {
     #[command(flatten)]
     pub params: ParamArgs,
-    /// Print one JSON object instead of the report
-    #[arg(long)]
+    /// The report to read (text), one JSON object (json), or tables to paste into a report (markdown)
+    #[arg(long, value_enum, default_value_t = SolveFormat::Text)]
+    pub format: SolveFormat,
+    /// The same as --format json
+    #[arg(long, conflicts_with = "format")]
     pub json: bool,
+}
+
+/// `--format` values of `zeta solve`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SolveFormat {
+    Text,
+    Json,
+    Markdown,
 }
 
 pub fn run(args: &SolveArgs) -> Result<String, CliError> {
     let params = args.params.resolve()?;
     let solution = Analysis::new(&params).map_err(|error| CliError::option(error.name(), error))?;
-    Ok(if args.json {
-        let mut text = serde_json::to_string_pretty(&to_json(&solution))
-            .map_err(|error| CliError::failure(error.to_string()))?;
-        text.push('\n');
-        text
+    let format = if args.json {
+        SolveFormat::Json
     } else {
-        report(&solution)
+        args.format
+    };
+    Ok(match format {
+        SolveFormat::Json => {
+            let mut text = serde_json::to_string_pretty(&to_json(&solution))
+                .map_err(|error| CliError::failure(error.to_string()))?;
+            text.push('\n');
+            text
+        }
+        SolveFormat::Markdown => markdown_report(&solution),
+        SolveFormat::Text => report(&solution),
     })
 }
 
@@ -59,80 +78,129 @@ fn complex(z: Complex<f64>) -> String {
     }
 }
 
-/// A row of the report: symbol, value with unit, meaning.
-fn row(out: &mut String, symbol: &str, value: &str, meaning: &str) {
-    let _ = writeln!(out, "  {symbol:<5} = {value:<22} {meaning}");
+/// One quantity of the report: its symbol, its value as text, its unit
+/// (empty for a pure number or none) and what it is.
+struct Quantity {
+    symbol: &'static str,
+    value: String,
+    unit: &'static str,
+    meaning: &'static str,
 }
 
-fn report(s: &Analysis) -> String {
-    let (p, d, f) = (&s.params, &s.derived, &s.figures);
-    let mut out = String::from("m·ẍ + c·ẋ + k·x = 0, x(0) = x0, ẋ(0) = v0\n\nparameters\n");
-    row(&mut out, "m", &quantity(p.m, "kg"), "mass");
-    row(
-        &mut out,
-        "c",
-        &quantity(p.c, "N·s/m"),
-        "damping coefficient",
-    );
-    row(&mut out, "k", &quantity(p.k, "N/m"), "stiffness");
-    row(&mut out, "x0", &quantity(p.x0, "m"), "initial displacement");
-    row(&mut out, "v0", &quantity(p.v0, "m/s"), "initial velocity");
-    out.push_str("\nderived\n");
-    row(
-        &mut out,
-        "ωn",
-        &quantity(d.omega_n, "rad/s"),
-        "natural frequency √(k/m)",
-    );
-    row(
-        &mut out,
-        "c_cr",
-        &quantity(d.c_cr, "N·s/m"),
-        "critical damping 2√(km)",
-    );
-    row(
-        &mut out,
-        "ζ",
-        &damping_ratio(d.zeta),
-        "damping ratio c/c_cr",
-    );
-    row(
-        &mut out,
-        "ζωn",
-        &quantity(d.decay_rate, "1/s"),
-        "decay rate c/(2m)",
-    );
-    match d.omega_d {
-        Some(omega_d) => row(
-            &mut out,
+fn quantity_row(symbol: &'static str, value: f64, unit: &'static str, meaning: &'static str) -> Quantity {
+    Quantity {
+        symbol,
+        value: number(value),
+        unit,
+        meaning,
+    }
+}
+
+/// m, c, k, x0, v0.
+fn parameter_rows(p: &Params) -> Vec<Quantity> {
+    vec![
+        quantity_row("m", p.m, "kg", "mass"),
+        quantity_row("c", p.c, "N·s/m", "damping coefficient"),
+        quantity_row("k", p.k, "N/m", "stiffness"),
+        quantity_row("x0", p.x0, "m", "initial displacement"),
+        quantity_row("v0", p.v0, "m/s", "initial velocity"),
+    ]
+}
+
+/// ωn, c_cr, ζ, ζωn, ωd (or none) and the two roots.
+fn derived_rows(d: &Derived) -> Vec<Quantity> {
+    let omega_d = match d.omega_d {
+        Some(omega_d) => quantity_row(
             "ωd",
-            &quantity(omega_d, "rad/s"),
+            omega_d,
+            "rad/s",
             "damped natural frequency ωn√(1 − ζ²)",
         ),
-        None => row(&mut out, "ωd", "none", "the motion does not oscillate"),
+        None => Quantity {
+            symbol: "ωd",
+            value: "none".to_string(),
+            unit: "",
+            meaning: "the motion does not oscillate",
+        },
+    };
+    let root = |symbol, z| Quantity {
+        symbol,
+        value: complex(z),
+        unit: "1/s",
+        meaning: "root of m·λ² + c·λ + k = 0",
+    };
+    vec![
+        quantity_row("ωn", d.omega_n, "rad/s", "natural frequency √(k/m)"),
+        quantity_row("c_cr", d.c_cr, "N·s/m", "critical damping 2√(km)"),
+        Quantity {
+            symbol: "ζ",
+            value: damping_ratio(d.zeta),
+            unit: "",
+            meaning: "damping ratio c/c_cr",
+        },
+        quantity_row("ζωn", d.decay_rate, "1/s", "decay rate c/(2m)"),
+        omega_d,
+        root("λ1", d.roots[0]),
+        root("λ2", d.roots[1]),
+    ]
+}
+
+/// The equation and its initial conditions, the first line of every report.
+const EQUATION: &str = "m·ẍ + c·ẋ + k·x = 0, x(0) = x0, ẋ(0) = v0";
+
+fn report(s: &Analysis) -> String {
+    let mut out = format!("{EQUATION}\n");
+    for (heading, rows) in [
+        ("parameters", parameter_rows(&s.params)),
+        ("derived", derived_rows(&s.derived)),
+    ] {
+        let _ = writeln!(out, "\n{heading}");
+        for q in rows {
+            let value = with_unit(q.value, q.unit);
+            let _ = writeln!(out, "  {:<5} = {value:<22} {}", q.symbol, q.meaning);
+        }
     }
-    row(
-        &mut out,
-        "λ1",
-        &format!("{} 1/s", complex(d.roots[0])),
-        "root of m·λ² + c·λ + k = 0",
-    );
-    row(
-        &mut out,
-        "λ2",
-        &format!("{} 1/s", complex(d.roots[1])),
-        "root of m·λ² + c·λ + k = 0",
-    );
+    let d = &s.derived;
     let _ = writeln!(out, "\nregime: {} ({})", d.regime, regime_meaning(d.regime));
     out.push_str("\nclosed form\n");
     for line in closed_form_lines(&s.closed_form) {
         let _ = writeln!(out, "  {line}");
     }
     out.push_str("\nfigures\n");
-    for (label, value) in figure_rows(f) {
+    for (label, value) in figure_rows(&s.figures) {
         let _ = writeln!(out, "  {label:<24} {value}");
     }
     out
+}
+
+/// The report as Markdown: the quantities as a table (symbol, value, unit,
+/// meaning), the regime, the closed form in a fenced block and the figures.
+fn markdown_report(s: &Analysis) -> String {
+    let d = &s.derived;
+    let quantities: Vec<[String; 4]> = parameter_rows(&s.params)
+        .into_iter()
+        .chain(derived_rows(d))
+        .map(|q| {
+            [
+                q.meaning.to_string(),
+                q.symbol.to_string(),
+                q.value,
+                q.unit.to_string(),
+            ]
+        })
+        .collect();
+    let figures: Vec<[String; 2]> = figure_rows(&s.figures)
+        .into_iter()
+        .map(|(label, value)| [label.to_string(), value])
+        .collect();
+    format!(
+        "**{EQUATION}**\n\n{}\nRegime: **{}** ({}).\n\nClosed form:\n\n{}\n{}",
+        markdown::table(["quantity", "symbol", "value", "unit"], &quantities),
+        d.regime,
+        regime_meaning(d.regime),
+        markdown::fenced(&closed_form_lines(&s.closed_form)),
+        markdown::table(["figure", "value"], &figures),
+    )
 }
 
 /// The textbook form, the same with numbers, and its constants.
