@@ -170,3 +170,80 @@ fn solve_json_is_also_format_json_and_the_two_do_not_mix() {
     let message = bad(&["solve", "--json", "--format", "markdown"]);
     assert!(message.contains("--json") && message.contains("--format"), "{message}");
 }
+
+/// The commands of `zeta`, from its own definition (`help` has no page).
+fn commands() -> Vec<String> {
+    use clap::CommandFactory;
+    zeta::cli::Cli::command()
+        .get_subcommands()
+        .map(|c| c.get_name().to_string())
+        .filter(|name| name != "help")
+        .collect()
+}
+
+#[test]
+fn completions_are_generated_for_every_shell_with_every_command() {
+    let commands = commands();
+    assert!(commands.len() >= 10, "{commands:?}");
+    for shell in ["bash", "zsh", "fish", "powershell"] {
+        let script = success(&["completions", shell]);
+        for command in &commands {
+            assert!(script.contains(command.as_str()), "{shell}: no {command}");
+        }
+        for option in ["export-dir", "format", "kind"] {
+            assert!(script.contains(option), "{shell}: no {option}");
+        }
+    }
+    assert!(success(&["completions", "bash"]).contains("complete -F _zeta"));
+    assert!(success(&["completions", "fish"]).starts_with("# Print an optspec"));
+    let message = bad(&["completions", "tcsh"]);
+    assert!(message.contains("tcsh"), "{message}");
+}
+
+#[test]
+fn the_man_page_lists_every_command_and_each_has_its_own() {
+    let page = success(&["man"]);
+    assert!(page.contains(".TH zeta 1"), "{page}");
+    for command in commands() {
+        let roff_name = format!("zeta\\-{}(1)", command.replace('-', "\\-"));
+        assert!(page.contains(&roff_name), "no {roff_name} in zeta(1)");
+        let own = success(&["man", &command]);
+        assert!(own.contains(&format!(".TH zeta-{command} 1")), "{command}");
+    }
+    assert!(!page.contains("zeta\\-help"), "help has no page");
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let out = dir.path().to_str().expect("a UTF-8 path");
+    success(&["man", "--out-dir", out]);
+    for name in std::iter::once("zeta".to_string()).chain(commands().iter().map(|c| format!("zeta-{c}"))) {
+        assert!(dir.path().join(format!("{name}.1")).is_file(), "no {name}.1");
+    }
+    let message = bad(&["man", "nope"]);
+    assert!(message.contains("'nope'") && message.contains("solve"), "{message}");
+    let missing = dir.path().join("missing");
+    let message = bad(&["man", "--out-dir", missing.to_str().unwrap()]);
+    assert!(message.contains("--out-dir"), "{message}");
+}
+
+#[test]
+fn cargo_install_builds_the_binary_the_readme_names() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let manifest: toml::Table = std::fs::read_to_string(format!("{root}/Cargo.toml"))
+        .expect("Cargo.toml")
+        .parse()
+        .expect("valid TOML");
+    let bins = manifest["bin"].as_array().expect("[[bin]]");
+    assert_eq!(bins.len(), 1, "cargo install puts one binary on the PATH");
+    assert_eq!(bins[0]["name"].as_str(), Some("zeta"));
+    let path = bins[0]["path"].as_str().expect("a path");
+    assert!(std::path::Path::new(root).join(path).is_file(), "{path}");
+    assert_eq!(manifest["package"]["default-run"].as_str(), Some("zeta"));
+    let readme = std::fs::read_to_string(format!("{root}/README.md")).expect("README.md");
+    for line in [
+        "cargo install --path .",
+        "~/.cargo/bin/zeta",
+        "zeta completions bash",
+        "zeta man --out-dir",
+    ] {
+        assert!(readme.contains(line), "README: no {line:?}");
+    }
+}

@@ -5,9 +5,11 @@
 //! Every failure is one line on stderr and exit status 2 for bad input (1
 //! for anything else); nothing is written on stdout then.
 
+pub mod completions;
 mod error;
 pub mod example;
 pub mod lessons;
+pub mod man;
 pub mod markdown;
 pub mod output;
 pub mod params;
@@ -39,7 +41,7 @@ pub use error::CliError;
                   PARAMS (for solve, response, plot): --m --c --k --x0 --v0, each a number or an\n\
                   expression that may use the others, e.g. --c \"2*sqrt(k*m)\".\n\
                   Defaults: m = 0.1 kg, c = 0.5 N·s/m, k = 40 N/m, x0 = 0.1 m, v0 = 10 m/s.\n\n\
-                  Examples:\n  zeta\n  zeta --lesson underdamped --ascii\n  zeta solve --c 4\n  zeta response --t-end 2 --samples 5\n  zeta plot --c 8"
+                  Examples:\n  zeta\n  zeta --lesson underdamped --ascii\n  zeta solve --c 4\n  zeta response --t-end 2 --samples 5\n  zeta plot --c 8\n  zeta plot --format svg --kind phase > phase.svg\n  zeta --export-dir ~/report   (then e in the workbook)"
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -60,11 +62,11 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Derived quantities, regime, roots, closed form and figures of one system
+    /// Derived quantities, regime, roots, closed form and figures of one system (text, JSON or Markdown)
     Solve(solve::SolveArgs),
     /// The response x, v, a sampled at N times, as CSV or JSON
     Response(response::ResponseArgs),
-    /// A chart of x(t) in the terminal
+    /// A chart of x(t) in the terminal, or any theory plot as an SVG picture
     Plot(plot::PlotArgs),
     /// A worked example simulated (spring-pendulum, bicycle-suspension), as CSV or JSON
     Simulate(simulate::SimulateArgs),
@@ -76,6 +78,10 @@ pub enum Command {
     Lessons(lessons::LessonsArgs),
     /// Validate lesson files (exit 2 listing every problem as file:line:column)
     CheckLessons(lessons::CheckLessonsArgs),
+    /// A completion script for bash, zsh, fish or powershell
+    Completions(completions::CompletionsArgs),
+    /// The manual pages in roff: zeta(1), or one command's (zeta man | man -l -)
+    Man(man::ManArgs),
 }
 
 /// Parses `args` (the first is the program name) and runs the command.
@@ -117,6 +123,8 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::Render(args) => render::run(args, cli.lessons.as_deref()).and_then(print),
         Command::Lessons(args) => lessons::list(args, cli.lessons.as_deref()).and_then(print),
         Command::CheckLessons(args) => lessons::check(args, cli.lessons.as_deref()).and_then(print),
+        Command::Completions(args) => completions::run(args).and_then(print),
+        Command::Man(args) => man::run(args).and_then(print),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
