@@ -50,13 +50,9 @@ fn figure(kind: PlotKind) -> Figure {
 
 #[test]
 fn every_plot_kind_is_a_well_formed_svg_with_title_axes_and_legend() {
-    for (kind, name) in [
-        (PlotKind::Response, "response"),
-        (PlotKind::Overlay, "overlay"),
-        (PlotKind::Phase, "phase"),
-        (PlotKind::Roots, "roots"),
-        (PlotKind::Energy, "energy"),
-    ] {
+    // Every plot a theory lesson has, by its lesson-file name.
+    for kind in PlotKind::ALL {
+        let name = kind.name();
         let text = success(&["plot", "--format", "svg", "--kind", name]);
         let svg = Document::parse(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(svg.root_element().has_tag_name("svg"), "{name}");
@@ -76,7 +72,10 @@ fn every_plot_kind_is_a_well_formed_svg_with_title_axes_and_legend() {
                 "{name}: no {want:?} in {texts:?}"
             );
         }
-        assert!(texts[0].starts_with(zeta::ui::plot::title(kind)), "{name}: {texts:?}");
+        assert!(
+            texts[0].starts_with(zeta::ui::plot::title(kind)),
+            "{name}: {texts:?}"
+        );
     }
 }
 
@@ -136,7 +135,10 @@ fn the_text_chart_stays_as_it_was_and_refuses_other_kinds() {
     );
     assert!(success(&["plot"]).starts_with("x(t) in m for t from 0 to"));
     let message = bad(&["plot", "--kind", "roots"]);
-    assert!(message.contains("--kind") && message.contains("--format svg"), "{message}");
+    assert!(
+        message.contains("--kind") && message.contains("--format svg"),
+        "{message}"
+    );
     let message = bad(&["plot", "--format", "png"]);
     assert!(message.contains("png"), "{message}");
     let message = bad(&["plot", "--format", "svg", "--m", "-1"]);
@@ -149,11 +151,23 @@ fn solve_as_markdown_is_a_table_of_quantities_with_units_and_the_closed_form() {
     insta::assert_snapshot!("solve-markdown", text);
     // Overdamped: no ωd, two real exponentials.
     let text = success(&["solve", "--format", "markdown", "--c", "8"]);
-    assert!(text.contains("| damping ratio c/c_cr | ζ | 2.000 |  |\n"), "{text}");
-    assert!(text.contains("| the motion does not oscillate | ωd | none |  |\n"), "{text}");
-    assert!(text.contains("| stiffness | k | 40.000 | N/m |\n"), "{text}");
+    assert!(
+        text.contains("| damping ratio c/c_cr | ζ | 2.000 |  |\n"),
+        "{text}"
+    );
+    assert!(
+        text.contains("| the motion does not oscillate | ωd | none |  |\n"),
+        "{text}"
+    );
+    assert!(
+        text.contains("| stiffness | k | 40.000 | N/m |\n"),
+        "{text}"
+    );
     assert!(text.contains("Regime: **overdamped**"), "{text}");
-    assert!(text.contains("```text\nx(t) = a1·e^(λ1·t) + a2·e^(λ2·t)"), "{text}");
+    assert!(
+        text.contains("```text\nx(t) = a1·e^(λ1·t) + a2·e^(λ2·t)"),
+        "{text}"
+    );
     // Every table row has as many cells as its header.
     for line in text.lines().filter(|l| l.starts_with('|')) {
         let cells = line.replace("\\|", "").matches('|').count();
@@ -168,7 +182,10 @@ fn solve_json_is_also_format_json_and_the_two_do_not_mix() {
         success(&["solve", "--format", "json"])
     );
     let message = bad(&["solve", "--json", "--format", "markdown"]);
-    assert!(message.contains("--json") && message.contains("--format"), "{message}");
+    assert!(
+        message.contains("--json") && message.contains("--format"),
+        "{message}"
+    );
 }
 
 /// The commands of `zeta`, from its own definition (`help` has no page).
@@ -214,11 +231,19 @@ fn the_man_page_lists_every_command_and_each_has_its_own() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let out = dir.path().to_str().expect("a UTF-8 path");
     success(&["man", "--out-dir", out]);
-    for name in std::iter::once("zeta".to_string()).chain(commands().iter().map(|c| format!("zeta-{c}"))) {
-        assert!(dir.path().join(format!("{name}.1")).is_file(), "no {name}.1");
+    for name in
+        std::iter::once("zeta".to_string()).chain(commands().iter().map(|c| format!("zeta-{c}")))
+    {
+        assert!(
+            dir.path().join(format!("{name}.1")).is_file(),
+            "no {name}.1"
+        );
     }
     let message = bad(&["man", "nope"]);
-    assert!(message.contains("'nope'") && message.contains("solve"), "{message}");
+    assert!(
+        message.contains("'nope'") && message.contains("solve"),
+        "{message}"
+    );
     let missing = dir.path().join("missing");
     let message = bad(&["man", "--out-dir", missing.to_str().unwrap()]);
     assert!(message.contains("--out-dir"), "{message}");

@@ -313,7 +313,11 @@ fn exporting_the_plot_writes_its_svg_and_csv_and_never_overwrites() {
         .map(str::trim)
         .collect();
     let steps = m.lesson().steps.len();
-    let heading = format!("{} · step 8 of {steps}: {}", m.lesson().title, m.step().title);
+    let heading = format!(
+        "{} · step 8 of {steps}: {}",
+        m.lesson().title,
+        m.step().title
+    );
     assert!(texts[0].starts_with(&heading), "{texts:?}");
     assert!(
         texts[1].starts_with("c = 10 N·s/m · m = 2 kg · l = 0.5 m")
@@ -332,8 +336,16 @@ fn exporting_the_plot_writes_its_svg_and_csv_and_never_overwrites() {
     assert_eq!(theta_rows, zeta::export::SAMPLES);
     // Again: numbered names, the first files untouched.
     play(&mut m, "e", W, H);
-    assert!(dir.path().join("zeta-spring-pendulum-8-response-1.svg").exists());
-    assert!(dir.path().join("zeta-spring-pendulum-8-response-1.csv").exists());
+    assert!(
+        dir.path()
+            .join("zeta-spring-pendulum-8-response-1.svg")
+            .exists()
+    );
+    assert!(
+        dir.path()
+            .join("zeta-spring-pendulum-8-response-1.csv")
+            .exists()
+    );
     assert_eq!(std::fs::read_to_string(&svg_path).unwrap(), svg);
     // A folder that cannot be written: a notice, no panic, nothing written.
     m.export_dir = dir.path().join("missing");

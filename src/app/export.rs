@@ -61,6 +61,8 @@ fn title(model: &Model) -> [String; 2] {
             Some((display_name(&spec.name), value, spec.unit.as_str()))
         })
         .collect();
-    let named = named.iter().map(|(name, value, unit)| (name.as_str(), *value, *unit));
+    let named = named
+        .iter()
+        .map(|(name, value, unit)| (name.as_str(), *value, *unit));
     [heading, export::parameters_line(named, model.params())]
 }

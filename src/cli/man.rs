@@ -28,7 +28,10 @@ pub fn run(args: &ManArgs) -> Result<String, CliError> {
     zeta.build();
     if let Some(dir) = &args.out_dir {
         clap_mangen::generate_to(zeta, dir).map_err(|error| {
-            CliError::option("out-dir", format!("cannot write to {}: {error}", dir.display()))
+            CliError::option(
+                "out-dir",
+                format!("cannot write to {}: {error}", dir.display()),
+            )
         })?;
         return Ok(format!(
             "wrote zeta.1 and zeta-COMMAND.1 for each command into {}\n",

@@ -87,7 +87,12 @@ struct Quantity {
     meaning: &'static str,
 }
 
-fn quantity_row(symbol: &'static str, value: f64, unit: &'static str, meaning: &'static str) -> Quantity {
+fn quantity_row(
+    symbol: &'static str,
+    value: f64,
+    unit: &'static str,
+    meaning: &'static str,
+) -> Quantity {
     Quantity {
         symbol,
         value: number(value),

@@ -72,12 +72,18 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let files = [("svg", "<svg/>"), ("csv", "a\n")];
         let first = write_new(dir.path(), "plot", &files).unwrap();
-        assert_eq!(first, [dir.path().join("plot.svg"), dir.path().join("plot.csv")]);
+        assert_eq!(
+            first,
+            [dir.path().join("plot.svg"), dir.path().join("plot.csv")]
+        );
         // A CSV alone already taking the next name moves both on.
         std::fs::write(dir.path().join("plot-1.csv"), "mine").unwrap();
         let second = write_new(dir.path(), "plot", &[("svg", "two"), ("csv", "two")]).unwrap();
         assert_eq!(second[0], dir.path().join("plot-2.svg"));
-        assert_eq!(std::fs::read_to_string(dir.path().join("plot-1.csv")).unwrap(), "mine");
+        assert_eq!(
+            std::fs::read_to_string(dir.path().join("plot-1.csv")).unwrap(),
+            "mine"
+        );
         assert_eq!(std::fs::read_to_string(&first[0]).unwrap(), "<svg/>");
         assert!(!dir.path().join("plot-1.svg").exists());
     }

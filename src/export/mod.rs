@@ -58,7 +58,10 @@ pub fn parameters_line<'a>(
 /// [`parameters_line`] of m, c, k, x0, v0 themselves.
 pub fn theory_parameters_line(params: &Params) -> String {
     let named = params.named().into_iter().zip(UNITS);
-    parameters_line(named.map(|((name, value), unit)| (name, value, unit)), params)
+    parameters_line(
+        named.map(|((name, value), unit)| (name, value, unit)),
+        params,
+    )
 }
 
 #[cfg(test)]

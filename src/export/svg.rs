@@ -65,8 +65,7 @@ pub fn svg(figure: &Figure, title: &[String]) -> Result<String, String> {
 }
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
-type Chart<'a> =
-    ChartContext<'a, SVGBackend<'a>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+type Chart<'a> = ChartContext<'a, SVGBackend<'a>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 type Failure<'a> = DrawingAreaErrorKind<<SVGBackend<'a> as DrawingBackend>::ErrorType>;
 
 fn draw<'a>(root: &Area<'a>, figure: &Figure, title: &[String]) -> Result<(), Failure<'a>> {
@@ -125,7 +124,11 @@ fn draw<'a>(root: &Area<'a>, figure: &Figure, title: &[String]) -> Result<(), Fa
         let style = TextStyle::from((FONT, 14).into_font()).pos(Pos::new(HPos::Left, VPos::Bottom));
         chart.draw_series([Text::new(format!(" {}", marker.label), at, style)])?;
     }
-    let named: Vec<&Curve> = figure.curves.iter().filter(|c| !c.label.is_empty()).collect();
+    let named: Vec<&Curve> = figure
+        .curves
+        .iter()
+        .filter(|c| !c.label.is_empty())
+        .collect();
     for curve in &named {
         legend_entry(&mut chart, curve)?;
     }
@@ -215,5 +218,72 @@ fn ranges(figure: &Figure, width: f64, height: f64) -> (Range, Range) {
         (x, widen(y, x_per_px * height))
     } else {
         (widen(x, y_per_px * width), y)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ui::plot::figure::{Axis, Guide, Marker};
+
+    fn figure(curves: Vec<Curve>, equal_aspect: bool) -> Figure {
+        Figure {
+            x_axis: Axis::new("Re λ", "1/s", Range::new(-4.0, 0.0)),
+            y_axis: Axis::new("Im λ", "1/s", Range::new(-1.0, 1.0)),
+            curves,
+            guides: vec![
+                Guide::horizontal(0.0),
+                Guide::vertical(5.0).labelled("outside"),
+            ],
+            markers: vec![Marker::new(-1.0, 0.5, "λ1")],
+            equal_aspect,
+            caption: String::new(),
+        }
+    }
+
+    #[test]
+    fn an_equal_aspect_gives_both_axes_one_scale() {
+        let (x, y) = ranges(&figure(Vec::new(), true), 800.0, 400.0);
+        assert_eq!(x, Range::new(-4.0, 0.0));
+        assert_eq!(x.span() / 800.0, y.span() / 400.0);
+        assert_eq!(y.low + y.high, 0.0, "widened about its middle");
+        let (x, y) = ranges(&figure(Vec::new(), false), 800.0, 400.0);
+        assert_eq!((x, y), (Range::new(-4.0, 0.0), Range::new(-1.0, 1.0)));
+    }
+
+    #[test]
+    fn broken_and_empty_curves_draw_their_pieces_only() {
+        let broken = Curve::new(
+            "",
+            Series::Primary,
+            Stroke::Solid,
+            vec![
+                (-3.0, 0.0),
+                (-2.0, 0.5),
+                Curve::BREAK,
+                (-1.0, f64::INFINITY),
+                (0.0, 0.0),
+            ],
+        );
+        let empty = Curve::new("nothing", Series::Guide, Stroke::Dashed, Vec::new());
+        let text = svg(&figure(vec![broken, empty], true), &["a title".to_string()]).unwrap();
+        let document = roxmltree::Document::parse(&text).unwrap();
+        let lines: Vec<&str> = document
+            .descendants()
+            .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some("#1F77B4"))
+            .filter_map(|n| n.attribute("points"))
+            .collect();
+        assert_eq!(lines.len(), 1, "the lone point is left out: {lines:?}");
+        assert_eq!(lines[0].split_whitespace().count(), 2);
+        let texts: Vec<&str> = document
+            .descendants()
+            .filter_map(|n| n.text())
+            .map(str::trim)
+            .collect();
+        assert!(texts.contains(&"a title") && texts.contains(&"nothing") && texts.contains(&"λ1"));
+        assert!(
+            !texts.contains(&"outside"),
+            "a guide outside the range is left out"
+        );
     }
 }
