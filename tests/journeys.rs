@@ -347,6 +347,13 @@ fn exporting_the_plot_writes_its_svg_and_csv_and_never_overwrites() {
             .exists()
     );
     assert_eq!(std::fs::read_to_string(&svg_path).unwrap(), svg);
+    // Every plot of the lesson, the simulation and the animation included.
+    for _ in 1..m.plots().len() {
+        play(&mut m, "ge", W, H);
+        let name = format!("zeta-spring-pendulum-8-{}.svg", m.plot.name());
+        let svg = std::fs::read_to_string(dir.path().join(&name)).expect(&name);
+        roxmltree::Document::parse(&svg).unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
     // A folder that cannot be written: a notice, no panic, nothing written.
     m.export_dir = dir.path().join("missing");
     play(&mut m, "e", W, H);

@@ -292,12 +292,19 @@ fn apply_preset(model: &mut Model, index: usize) {
 /// Exports the plot; the notice names both files, or says why it failed.
 fn export(model: &mut Model) {
     model.notice = Some(match super::export::export(model) {
-        Ok(paths) => {
-            let names: Vec<String> = paths.iter().map(|p| p.display().to_string()).collect();
-            format!("exported {}", names.join(" and "))
-        }
+        Ok(paths) => exported(&paths),
         Err(message) => message,
     });
+}
+
+/// `exported a.svg and a.csv`: the paths as written, less a leading `./`
+/// (the footer is narrow).
+fn exported(paths: &[std::path::PathBuf]) -> String {
+    let names: Vec<String> = paths
+        .iter()
+        .map(|path| path.strip_prefix(".").unwrap_or(path).display().to_string())
+        .collect();
+    format!("exported {}", names.join(" and "))
 }
 
 fn hint(model: &mut Model) {
@@ -318,6 +325,15 @@ fn hint(model: &mut Model) {
 mod tests {
     use super::*;
     use crate::lesson::loader;
+    use std::path::Path;
+
+    #[test]
+    fn the_export_notice_names_both_files_without_a_leading_dot() {
+        let here = [Path::new(".").join("a.svg"), Path::new(".").join("a.csv")];
+        assert_eq!(exported(&here), "exported a.svg and a.csv");
+        let there = [Path::new("/tmp/r").join("a.svg")];
+        assert_eq!(exported(&there), "exported /tmp/r/a.svg");
+    }
 
     #[test]
     fn a_notice_outlives_the_views_scroll_report_but_not_the_next_action() {
