@@ -382,7 +382,7 @@ pub static BINDINGS: &[Binding] = &[
     },
     Binding {
         context: Context::Focused(Focus::Params),
-        keys: &[key(KeyCode::Enter), ch('e')],
+        keys: &[key(KeyCode::Enter)],
         label: "Enter",
         help: "type a value or an expression (e.g. 2*sqrt(k*m))",
         footer: "edit",
@@ -544,6 +544,14 @@ pub static BINDINGS: &[Binding] = &[
     },
     Binding {
         context: Context::Browse,
+        keys: &[ch('e')],
+        label: "e",
+        help: "export the plot as an SVG and a CSV",
+        footer: "export",
+        action: Action::Export,
+    },
+    Binding {
+        context: Context::Browse,
         keys: &[key(KeyCode::Tab)],
         label: "Tab",
         help: "move focus: lesson, parameters, plot (Shift-Tab: back)",
@@ -670,6 +678,7 @@ const FOOTER_PRIORITY: &[&str] = &[
     "lessons",
     "frame",
     "speed",
+    "export",
 ];
 
 /// How many words at the head of [`FOOTER_PRIORITY`] outrank the focused panel's keys.

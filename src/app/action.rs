@@ -31,6 +31,8 @@ pub enum Action {
     OpenLesson(usize),
     /// Give the focused panel the whole body, or share it again.
     ToggleZoom,
+    /// Write what the plot pane shows as an SVG and a CSV into the export folder.
+    Export,
     ToggleHelp,
     /// Close what is open (help, list, editor); at the top, focus the lesson.
     Back,
