@@ -2,25 +2,23 @@
 //! exercises they solved, kept as JSON in the user's state directory so that
 //! `zeta` resumes where they left off.
 //!
-//! The file is replaced atomically (a temporary file in the same directory,
-//! written and synced, then renamed over the old one, then the directory
-//! synced), so a crash at any moment leaves either the old or the new file.
-//! A file that cannot be used means a fresh start with a notice, never an
-//! error: progress is a convenience, not a precondition.
+//! Progress is a convenience, not a precondition, and it is the student's:
+//! a file that cannot be used means a fresh start with a notice, never an
+//! error, and never the loss of the file (see [`store`] for how it is kept
+//! safe from crashes, damage, newer versions and two workbooks at once).
+
+mod file;
+mod store;
 
 use std::collections::BTreeSet;
 use std::ffi::OsString;
-use std::fmt;
-use std::fs::{self, File};
-use std::io::{self, Write};
+use std::fs;
 use std::path::{Path, PathBuf};
 
-use serde::{Deserialize, Serialize};
+pub use file::{FORMAT_VERSION, LoadError, Saved, parse, to_text};
+pub use store::{Current, Refusal, STALE_AFTER, SetAside, Store};
 
 use crate::app::Model;
-
-/// The version of the file format this build reads and writes.
-pub const FORMAT_VERSION: u32 = 1;
 
 /// The environment variable naming the state directory outright (tests use it).
 pub const STATE_DIR_VAR: &str = "ZETA_STATE_DIR";
@@ -45,104 +43,6 @@ impl Progress {
             solved: model.solved().clone(),
         }
     }
-
-    /// Opens the saved lesson and step (a step past the lesson's end opens
-    /// its last: lessons may shrink) and restores the solved exercises.
-    /// A lesson that is not among the model's changes nothing.
-    pub fn restore_into(&self, model: &mut Model) -> Result<(), LoadError> {
-        let index = model
-            .lessons()
-            .iter()
-            .position(|l| l.id == self.lesson)
-            .ok_or_else(|| LoadError::UnknownLesson(self.lesson.clone()))?;
-        model.open(index, self.step - 1);
-        model.restore_solved(self.solved.iter().cloned());
-        Ok(())
-    }
-}
-
-/// The file as stored.
-#[derive(Debug, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ProgressFile {
-    format_version: u32,
-    lesson: String,
-    step: usize,
-    #[serde(default)]
-    solved: BTreeSet<String>,
-}
-
-/// Just the version, read first so that a future format is reported as
-/// such rather than as garbage.
-#[derive(Deserialize)]
-struct Version {
-    format_version: u32,
-}
-
-/// Why a progress file cannot be used.
-#[derive(Debug)]
-pub enum LoadError {
-    Unreadable(io::Error),
-    Empty,
-    /// Not JSON, truncated, or missing fields.
-    Malformed(String),
-    /// Written by another version of zeta.
-    Version(u32),
-    /// Steps count from 1.
-    StepZero,
-    /// The lesson is not among the lessons loaded.
-    UnknownLesson(String),
-}
-
-impl fmt::Display for LoadError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            LoadError::Unreadable(error) => write!(f, "{error}"),
-            LoadError::Empty => f.write_str("the file is empty"),
-            LoadError::Malformed(detail) => write!(f, "{detail}"),
-            LoadError::Version(found) => write!(
-                f,
-                "format version {found}, this zeta reads version {FORMAT_VERSION}"
-            ),
-            LoadError::StepZero => f.write_str("step 0 does not exist"),
-            LoadError::UnknownLesson(id) => write!(f, "there is no lesson '{id}' here"),
-        }
-    }
-}
-
-impl std::error::Error for LoadError {}
-
-/// Parses the text of a progress file.
-pub fn parse(text: &str) -> Result<Progress, LoadError> {
-    if text.trim().is_empty() {
-        return Err(LoadError::Empty);
-    }
-    let malformed = |error: serde_json::Error| LoadError::Malformed(error.to_string());
-    let version: Version = serde_json::from_str(text).map_err(malformed)?;
-    if version.format_version != FORMAT_VERSION {
-        return Err(LoadError::Version(version.format_version));
-    }
-    let file: ProgressFile = serde_json::from_str(text).map_err(malformed)?;
-    if file.step == 0 {
-        return Err(LoadError::StepZero);
-    }
-    Ok(Progress {
-        lesson: file.lesson,
-        step: file.step,
-        solved: file.solved,
-    })
-}
-
-/// The text of a progress file, ending in a newline.
-pub fn to_text(progress: &Progress) -> String {
-    let file = ProgressFile {
-        format_version: FORMAT_VERSION,
-        lesson: progress.lesson.clone(),
-        step: progress.step,
-        solved: progress.solved.clone(),
-    };
-    // Serializing strings, numbers and a set of strings cannot fail.
-    serde_json::to_string_pretty(&file).unwrap_or_default() + "\n"
 }
 
 /// The state directory: `$ZETA_STATE_DIR`, else `$XDG_STATE_HOME/zeta`, else
@@ -179,108 +79,21 @@ fn fnv1a(bytes: &[u8]) -> u64 {
     })
 }
 
-/// One progress file.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Store {
-    path: PathBuf,
-}
-
 impl Store {
-    /// The store at `path` (its directory is created on the first save).
-    pub fn at(path: impl Into<PathBuf>) -> Store {
-        Store { path: path.into() }
-    }
-
     /// The store for a set of lessons in the user's state directory, from the
     /// process environment; `None` when no directory is known.
     pub fn locate(lessons_dir: Option<&Path>) -> Option<Store> {
         let dir = state_dir(|name| std::env::var_os(name))?;
         Some(Store::at(dir.join(file_name(lessons_dir))))
     }
-
-    pub fn path(&self) -> &Path {
-        &self.path
-    }
-
-    /// The saved progress; `Ok(None)` when nothing was saved yet.
-    pub fn load(&self) -> Result<Option<Progress>, LoadError> {
-        match fs::read(&self.path) {
-            Ok(bytes) => {
-                let text = String::from_utf8(bytes)
-                    .map_err(|_| LoadError::Malformed("the file is not UTF-8 text".into()))?;
-                parse(&text).map(Some)
-            }
-            Err(error) if error.kind() == io::ErrorKind::NotFound => Ok(None),
-            Err(error) => Err(LoadError::Unreadable(error)),
-        }
-    }
-
-    /// Replaces the file atomically: [`Store::write_temporary`], then
-    /// [`Store::replace_with`]. On failure the old file is untouched.
-    pub fn save(&self, progress: &Progress) -> io::Result<()> {
-        let temporary = self.write_temporary(progress)?;
-        self.replace_with(&temporary).inspect_err(|_| {
-            let _ = fs::remove_file(&temporary);
-        })
-    }
-
-    /// The temporary file a save writes first, next to the real one.
-    pub fn temporary_path(&self) -> PathBuf {
-        let name = self.path.file_name().unwrap_or_default().to_string_lossy();
-        self.path
-            .with_file_name(format!(".{name}.{}.tmp", std::process::id()))
-    }
-
-    /// First half of a save: creates the directory if missing, writes the
-    /// progress to the temporary file and syncs it to disk.
-    pub fn write_temporary(&self, progress: &Progress) -> io::Result<PathBuf> {
-        if let Some(dir) = self.directory() {
-            fs::create_dir_all(dir)?;
-        }
-        let temporary = self.temporary_path();
-        let written = File::create(&temporary).and_then(|mut file| {
-            file.write_all(to_text(progress).as_bytes())?;
-            file.sync_all()
-        });
-        match written {
-            Ok(()) => Ok(temporary),
-            Err(error) => {
-                let _ = fs::remove_file(&temporary);
-                Err(error)
-            }
-        }
-    }
-
-    /// Second half: renames `temporary` over the file, then syncs the
-    /// directory so that the rename itself is durable.
-    pub fn replace_with(&self, temporary: &Path) -> io::Result<()> {
-        fs::rename(temporary, &self.path)?;
-        match self.directory() {
-            Some(dir) => sync_directory(dir),
-            None => Ok(()),
-        }
-    }
-
-    fn directory(&self) -> Option<&Path> {
-        self.path.parent().filter(|d| !d.as_os_str().is_empty())
-    }
-}
-
-#[cfg(unix)]
-fn sync_directory(dir: &Path) -> io::Result<()> {
-    File::open(dir)?.sync_all()
-}
-
-/// Directories cannot be opened as files here; the rename is what there is.
-#[cfg(not(unix))]
-fn sync_directory(_dir: &Path) -> io::Result<()> {
-    Ok(())
 }
 
 /// Keeps the progress file in step with the model: resumes from it at the
 /// start, then saves after every update that changed the progress.
 #[derive(Debug)]
 pub struct Autosave {
+    /// `None` without a state directory, or when this session does not
+    /// save (the notice said why).
     store: Option<Store>,
     /// The progress last saved (or loaded, or attempted): nothing is
     /// written while the model still shows it.
@@ -298,38 +111,58 @@ pub enum Place {
 }
 
 impl Autosave {
-    /// Restores the saved progress into `model`; a file that cannot be used
-    /// means a fresh start and a notice saying why. Without a store nothing
-    /// is loaded or saved.
+    /// Restores the saved progress into `model`. Every solved exercise the
+    /// file holds is restored; a position that cannot be used (a lesson
+    /// that is gone, step 0) only opens the first lesson. A damaged file is
+    /// kept as a backup and the workbook starts fresh; a file from a newer
+    /// zeta, or one that cannot be read, is left alone and this session is
+    /// not saved. Each of these is said in `model.notice`.
     pub fn start(model: &mut Model, store: Option<Store>, place: Place) -> Autosave {
-        let loaded = store.as_ref().map(Store::load).transpose();
-        let restored = match loaded {
-            Ok(Some(Some(progress))) => match place {
-                Place::Resume => progress.restore_into(model).map(|()| true),
-                Place::Keep => {
-                    model.restore_solved(progress.solved);
-                    Ok(false)
-                }
-            },
-            Ok(_) => Ok(false),
-            Err(error) => Err(error),
+        let Some(store) = store else {
+            return Autosave {
+                store: None,
+                last: None,
+            };
         };
-        let last = match restored {
-            Ok(true) => Some(Progress::of(model)),
-            Ok(false) => None,
-            Err(error) => {
+        let current = match store.open() {
+            Ok(current) => current,
+            Err(refusal) => {
                 model.notice = Some(format!(
-                    "your saved progress could not be read ({error}); starting fresh"
+                    "your saved progress in {} is left as it is ({refusal}); this session's progress is not saved",
+                    store.path().display()
                 ));
-                None
+                return Autosave {
+                    store: None,
+                    last: None,
+                };
             }
         };
-        Autosave { store, last }
+        let mut notes = Vec::new();
+        if let Some(set_aside) = &current.set_aside {
+            notes.push(set_aside_note(set_aside, current.saved.is_none()));
+        }
+        let resumed = match current.saved {
+            Some(saved) => restore(model, saved, place).unwrap_or_else(|why| {
+                notes.push(format!(
+                    "your saved place could not be used ({why}), so the workbook opens at the first lesson; your solved exercises are kept"
+                ));
+                false
+            }),
+            None => false,
+        };
+        if !notes.is_empty() {
+            model.notice = Some(notes.join("; "));
+        }
+        let last = (resumed && current.set_aside.is_none()).then(|| Progress::of(model));
+        Autosave {
+            store: Some(store),
+            last,
+        }
     }
 
-    /// Saves the model's progress if it changed since the last save; a
-    /// failure is reported in `model.notice` (once per change) and the
-    /// workbook goes on.
+    /// Saves the model's progress if it changed since the last save (merged
+    /// with the file, see [`Store::save`]); a failure is reported in
+    /// `model.notice` (once per change) and the workbook goes on.
     pub fn after_update(&mut self, model: &mut Model) {
         let Some(store) = &self.store else {
             return;
@@ -338,14 +171,48 @@ impl Autosave {
         if self.last.as_ref() == Some(&progress) {
             return;
         }
-        if let Err(error) = store.save(&progress) {
-            model.notice = Some(format!(
-                "your progress could not be saved to {} ({error})",
-                store.path().display()
-            ));
+        match store.save(&progress) {
+            Ok(None) => {}
+            Ok(Some(set_aside)) => model.notice = Some(set_aside_note(&set_aside, true)),
+            Err(refusal) => {
+                model.notice = Some(format!(
+                    "your progress could not be saved to {} ({refusal})",
+                    store.path().display()
+                ));
+            }
         }
         self.last = Some(progress);
     }
+}
+
+/// Restores the solved exercises of `saved` and, for [`Place::Resume`],
+/// opens its lesson and step (a step past the lesson's end opens its last:
+/// lessons may shrink). `Ok(true)` when the saved place was opened, `Err`
+/// saying why it could not be.
+fn restore(model: &mut Model, saved: Saved, place: Place) -> Result<bool, String> {
+    model.restore_solved(saved.solved);
+    if place == Place::Keep {
+        return Ok(false);
+    }
+    let (lesson, step) = saved.position?;
+    let index = model
+        .lessons()
+        .iter()
+        .position(|l| l.id == lesson)
+        .ok_or_else(|| format!("there is no lesson '{lesson}' here"))?;
+    model.open(index, step - 1);
+    Ok(true)
+}
+
+/// The notice for a file kept as a backup; `fresh` when nothing of it
+/// could be used.
+fn set_aside_note(set_aside: &SetAside, fresh: bool) -> String {
+    let then = if fresh { "; starting fresh" } else { "" };
+    format!(
+        "your saved progress could not be read whole ({}); the old file is kept as {}{then}",
+        set_aside.why,
+        set_aside.backup.display()
+    )
 }
 
 #[cfg(test)]
@@ -391,53 +258,5 @@ mod tests {
         assert_eq!(fnv1a(b""), 0xcbf2_9ce4_8422_2325);
         assert_eq!(fnv1a(b"a"), 0xaf63_dc4c_8601_ec8c);
         assert_eq!(fnv1a(b"foobar"), 0x8594_4171_f739_67e8);
-    }
-
-    #[test]
-    fn text_round_trips() {
-        let progress = Progress {
-            lesson: "underdamped".into(),
-            step: 3,
-            solved: ["underdamped/The envelope".to_string()].into(),
-        };
-        let text = to_text(&progress);
-        assert!(text.contains("\"format_version\": 1"), "{text}");
-        assert_eq!(parse(&text).ok(), Some(progress));
-    }
-
-    #[test]
-    fn bad_texts_say_why() {
-        let cases = [
-            ("", "the file is empty"),
-            ("  \n", "the file is empty"),
-            ("{\"format_version\": 1, \"lesson\": \"roots\"", "EOF"),
-            ("not json", "expected"),
-            (
-                "{\"format_version\": 9, \"lesson\": \"x\", \"step\": 1}",
-                "version 9",
-            ),
-            ("{\"lesson\": \"x\", \"step\": 1}", "format_version"),
-            (
-                "{\"format_version\": 1, \"lesson\": \"x\", \"step\": 0}",
-                "step 0",
-            ),
-            (
-                "{\"format_version\": 1, \"lesson\": \"x\", \"step\": -1}",
-                "invalid value",
-            ),
-            (
-                "{\"format_version\": 1, \"lesson\": 5, \"step\": 1}",
-                "invalid type",
-            ),
-        ];
-        for (text, reason) in cases {
-            match parse(text) {
-                Ok(progress) => panic!("{text:?} parsed as {progress:?}"),
-                Err(error) => assert!(
-                    error.to_string().contains(reason),
-                    "{text:?}: {error} should mention {reason:?}"
-                ),
-            }
-        }
     }
 }

@@ -1,15 +1,17 @@
-//! Progress: saved atomically, read back exactly, and anything unusable in
-//! the file means a fresh start with a notice, never a crash.
+//! Progress: saved atomically and merged under a lock, read back exactly;
+//! whatever is wrong with the file, the student's solved exercises are
+//! never destroyed: a bad position resets only the position, a damaged
+//! file is kept as a backup, a newer or unreadable one is never written.
 
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::thread;
-use std::time::{Duration, Instant};
+use std::time::{Duration, Instant, SystemTime};
 
 use zeta::app::Model;
 use zeta::lesson::loader;
-use zeta::progress::{Autosave, FORMAT_VERSION, Place, Progress, Store};
+use zeta::progress::{Autosave, FORMAT_VERSION, Place, Progress, STALE_AFTER, Store, to_text};
 
 fn model() -> Model {
     let lessons = loader::load_embedded().expect("the built-in lessons load");
@@ -36,25 +38,55 @@ fn store_in(dir: &Path) -> Store {
     Store::at(dir.join("progress.json"))
 }
 
+/// The progress in the store's file, if it has a usable position.
+fn loaded(store: &Store) -> Option<Progress> {
+    let saved = store.load().ok().flatten()?;
+    let (lesson, step) = saved.position.ok()?;
+    Some(Progress {
+        lesson,
+        step,
+        solved: saved.solved,
+    })
+}
+
+/// The names in `dir` other than the progress file and its lock file.
+fn others(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = fs::read_dir(dir)
+        .expect("the directory")
+        .map(|e| e.expect("an entry").file_name().to_string_lossy().into_owned())
+        .filter(|n| n != "progress.json" && n != ".progress.json.lock")
+        .collect();
+    names.sort();
+    names
+}
+
+/// A model started from a file holding `text`, and its autosave.
+fn started_from(dir: &Path, text: &[u8]) -> (Model, Autosave, Store) {
+    let store = store_in(dir);
+    fs::write(store.path(), text).expect("the file is written");
+    let mut model = model();
+    let autosave = Autosave::start(&mut model, Some(store.clone()), Place::Resume);
+    (model, autosave, store)
+}
+
 #[test]
 fn progress_round_trips_through_the_file() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let store = store_in(dir.path());
-    assert_eq!(store.load().ok().flatten(), None, "nothing saved yet");
+    assert_eq!(loaded(&store), None, "nothing saved yet");
     let saved = progress("underdamped", 3, &["underdamped/a", "roots/b"]);
     store.save(&saved).expect("the save succeeds");
-    assert_eq!(store.load().ok().flatten(), Some(saved));
+    assert_eq!(loaded(&store), Some(saved));
     let text = fs::read_to_string(store.path()).expect("the file");
     assert!(
         text.contains(&format!("\"format_version\": {FORMAT_VERSION}")),
         "{text}"
     );
-    let leftovers: Vec<PathBuf> = fs::read_dir(dir.path())
-        .expect("the directory")
-        .map(|e| e.expect("an entry").path())
-        .filter(|p| p != store.path())
-        .collect();
-    assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+    assert!(
+        others(dir.path()).is_empty(),
+        "{:?} left",
+        others(dir.path())
+    );
 }
 
 #[test]
@@ -104,8 +136,71 @@ fn a_step_past_a_shrunk_lesson_opens_its_last_step() {
 }
 
 #[test]
-fn unusable_files_mean_a_fresh_start_with_a_notice() {
-    let saved = zeta::progress::to_text(&progress("underdamped", 2, &["underdamped/a"]));
+fn an_unusable_position_resets_only_the_position() {
+    let solved = r#""solved": ["roots/a", "gone/b"]"#;
+    let cases = [
+        (
+            format!(r#"{{"format_version": 1, "lesson": "no-such-lesson", "step": 2, {solved}}}"#),
+            "no lesson 'no-such-lesson'",
+        ),
+        (
+            format!(r#"{{"format_version": 1, "lesson": "roots", "step": 0, {solved}}}"#),
+            "step 0 does not exist",
+        ),
+        (
+            format!(r#"{{"format_version": 1, "lesson": "roots", "step": -3, {solved}}}"#),
+            "step -3",
+        ),
+        (
+            format!(r#"{{"format_version": 1, "lesson": "roots", {solved}}}"#),
+            "no step",
+        ),
+    ];
+    for (text, reason) in cases {
+        let dir = tempfile::tempdir().expect("a temporary directory");
+        let (mut model, mut autosave, store) = started_from(dir.path(), text.as_bytes());
+        assert_eq!((model.lesson_index(), model.step_index()), (0, 0), "{text}");
+        assert!(
+            model.solved().contains("roots/a") && model.solved().contains("gone/b"),
+            "{text}: {:?}",
+            model.solved()
+        );
+        let notice = model.notice.clone().unwrap_or_default();
+        assert!(
+            notice.contains(reason) && notice.contains("your solved exercises are kept"),
+            "{text}: {notice:?}"
+        );
+        autosave.after_update(&mut model);
+        let saved = loaded(&store).expect("saved with the first lesson's position");
+        assert_eq!(saved.step, 1, "{text}");
+        assert!(
+            saved.solved.contains("roots/a") && saved.solved.contains("gone/b"),
+            "{text}: {saved:?}"
+        );
+        assert!(others(dir.path()).is_empty(), "{text}: no backup needed");
+    }
+}
+
+#[test]
+fn unknown_fields_are_kept_on_save() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let text = r#"{"format_version": 1, "lesson": "roots", "step": 1, "solved": [],
+        "theme": {"colours": ["dark", 3]}, "notes": "from a teacher"}"#;
+    let (mut model, mut autosave, store) = started_from(dir.path(), text.as_bytes());
+    assert_eq!(model.notice, None, "an unknown field is no problem");
+    model.open(lesson_index(&model, "overdamped"), 1);
+    autosave.after_update(&mut model);
+    let saved = store.load().expect("reads").expect("exists");
+    assert_eq!(saved.position, Ok(("overdamped".to_string(), 2)));
+    assert_eq!(
+        serde_json::Value::Object(saved.extra),
+        serde_json::json!({"theme": {"colours": ["dark", 3]}, "notes": "from a teacher"})
+    );
+}
+
+#[test]
+fn a_damaged_file_is_kept_beside_the_fresh_one_and_named() {
+    let saved = to_text(&progress("underdamped", 2, &["underdamped/a"]), &Default::default());
     let cases: Vec<(&str, Vec<u8>, &str)> = vec![
         ("empty", Vec::new(), "empty"),
         (
@@ -116,67 +211,109 @@ fn unusable_files_mean_a_fresh_start_with_a_notice() {
         ("garbage", b"\x00\xffzeta\x01".to_vec(), "UTF-8"),
         ("not json", b"lesson = 3".to_vec(), "expected"),
         (
-            "wrong version",
-            saved
-                .replace(
-                    &format!("\"format_version\": {FORMAT_VERSION}"),
-                    "\"format_version\": 99",
-                )
-                .into_bytes(),
-            "version 99",
-        ),
-        (
-            "unknown lesson",
-            saved
-                .replace("\"underdamped\"", "\"no-such-lesson\"")
-                .into_bytes(),
-            "no lesson 'no-such-lesson'",
+            "no version",
+            br#"{"lesson": "roots", "step": 1}"#.to_vec(),
+            "no format_version",
         ),
     ];
     for (name, bytes, reason) in cases {
         let dir = tempfile::tempdir().expect("a temporary directory");
-        let store = store_in(dir.path());
-        fs::write(store.path(), &bytes).expect("the file is written");
-        let mut model = model();
-        let mut autosave = Autosave::start(&mut model, Some(store.clone()), Place::Resume);
+        let (mut model, mut autosave, store) = started_from(dir.path(), &bytes);
         assert_eq!(
             (model.lesson_index(), model.step_index()),
             (0, 0),
             "{name}: a fresh start"
         );
         assert!(model.solved().is_empty(), "{name}: nothing restored");
+        let backups = others(dir.path());
+        assert_eq!(backups.len(), 1, "{name}: {backups:?}");
+        assert!(backups[0].starts_with("progress.json.bak-"), "{name}");
+        let backup = dir.path().join(&backups[0]);
+        assert_eq!(fs::read(&backup).ok(), Some(bytes), "{name}: kept exactly");
         let notice = model.notice.clone().unwrap_or_default();
         assert!(
-            notice.starts_with("your saved progress could not be read (")
-                && notice.ends_with("); starting fresh")
-                && notice.contains(reason),
-            "{name}: {notice:?} should mention {reason:?}"
+            notice.contains(reason)
+                && notice.contains(&backup.display().to_string())
+                && notice.ends_with("starting fresh"),
+            "{name}: {notice:?} should mention {reason:?} and the backup"
         );
         autosave.after_update(&mut model);
-        assert_eq!(
-            store.load().ok().flatten(),
-            Some(Progress::of(&model)),
-            "{name}: the fresh start replaces the file"
-        );
+        assert_eq!(loaded(&store), Some(Progress::of(&model)), "{name}");
+        assert_eq!(others(dir.path()), backups, "{name}: the backup stays");
     }
 }
 
 #[test]
-fn an_unreadable_file_is_a_fresh_start_too() {
+fn solved_entries_that_are_not_keys_send_the_file_to_a_backup_but_keep_the_keys() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let text = br#"{"format_version": 1, "lesson": "roots", "step": 2, "solved": ["roots/a", 7]}"#;
+    let (mut model, mut autosave, store) = started_from(dir.path(), text);
+    assert_eq!((model.lesson().id.as_str(), model.step_index()), ("roots", 1));
+    assert!(model.solved().contains("roots/a"));
+    let backups = others(dir.path());
+    assert_eq!(backups.len(), 1, "{backups:?}");
+    assert_eq!(fs::read(dir.path().join(&backups[0])).ok(), Some(text.to_vec()));
+    assert!(
+        model.notice.as_deref().is_some_and(|n| n.contains(&backups[0])),
+        "{:?}",
+        model.notice
+    );
+    autosave.after_update(&mut model);
+    assert!(loaded(&store).is_some_and(|p| p.solved.contains("roots/a")));
+}
+
+#[test]
+fn a_file_from_a_newer_zeta_is_never_rewritten() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let text = br#"{"format_version": 2, "lesson": "roots", "solved": {"roots/a": "2026"}}"#;
+    let (mut newer, mut autosave, store) = started_from(dir.path(), text);
+    let notice = newer.notice.clone().unwrap_or_default();
+    assert!(
+        notice.contains("format version 2, from a newer zeta")
+            && notice.contains("is not saved"),
+        "{notice:?}"
+    );
+    newer.open(lesson_index(&newer, "overdamped"), 1);
+    autosave.after_update(&mut newer);
+    assert_eq!(fs::read(store.path()).ok(), Some(text.to_vec()));
+    assert!(others(dir.path()).is_empty(), "{:?}", others(dir.path()));
+
+    // A newer zeta writing while this one runs is not overwritten either.
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    let mut fresh = model();
+    let mut autosave = Autosave::start(&mut fresh, Some(store.clone()), Place::Resume);
+    fs::write(store.path(), text).expect("written by a newer zeta");
+    fresh.open(1, 0);
+    autosave.after_update(&mut fresh);
+    assert_eq!(fs::read(store.path()).ok(), Some(text.to_vec()));
+    assert!(
+        fresh.notice.as_deref().is_some_and(|n| n.contains("newer zeta")),
+        "{:?}",
+        fresh.notice
+    );
+}
+
+#[test]
+fn an_unreadable_file_is_not_clobbered() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let store = store_in(dir.path());
     fs::create_dir(store.path()).expect("a directory where the file should be");
+    fs::write(store.path().join("keep"), "x").expect("written");
     let mut model = model();
-    Autosave::start(&mut model, Some(store), Place::Resume);
+    let mut autosave = Autosave::start(&mut model, Some(store.clone()), Place::Resume);
     assert_eq!((model.lesson_index(), model.step_index()), (0, 0));
     assert!(
         model
             .notice
             .as_deref()
-            .is_some_and(|n| n.ends_with("starting fresh")),
+            .is_some_and(|n| n.contains("is left as it is") && n.contains("not saved")),
         "{:?}",
         model.notice
     );
+    model.open(1, 0);
+    autosave.after_update(&mut model);
+    assert!(store.path().join("keep").exists(), "the file is untouched");
 }
 
 #[test]
@@ -186,7 +323,7 @@ fn the_directory_is_created_when_missing() {
     store
         .save(&progress("roots", 1, &[]))
         .expect("the save creates the directories");
-    assert_eq!(store.load().ok().flatten(), Some(progress("roots", 1, &[])));
+    assert_eq!(loaded(&store), Some(progress("roots", 1, &[])));
 }
 
 #[test]
@@ -205,7 +342,7 @@ fn autosave_writes_only_when_the_progress_changes() {
 
     model.open(0, 1);
     autosave.after_update(&mut model);
-    assert_eq!(store.load().ok().flatten().map(|p| p.step), Some(2));
+    assert_eq!(loaded(&store).map(|p| p.step), Some(2));
 }
 
 #[test]
@@ -216,13 +353,7 @@ fn a_failed_save_is_a_notice() {
     let store = Store::at(blocker.join("progress.json"));
     let mut model = model();
     let mut autosave = Autosave::start(&mut model, Some(store), Place::Resume);
-    // Reading through a file as if it were a directory fails too.
-    assert!(
-        model
-            .notice
-            .take()
-            .is_some_and(|n| n.contains("could not be read"))
-    );
+    assert_eq!(model.notice, None, "no file there: nothing to read");
     autosave.after_update(&mut model);
     let notice = model.notice.clone().unwrap_or_default();
     assert!(
@@ -238,41 +369,133 @@ fn a_save_interrupted_before_the_rename_leaves_the_old_file() {
     let old = progress("roots", 2, &["roots/a"]);
     store.save(&old).expect("saved");
 
-    // Died after writing the temporary file, before renaming it.
-    let new = progress("overdamped", 1, &[]);
-    let temporary = store.write_temporary(&new).expect("written");
-    assert_eq!(store.load().ok().flatten(), Some(old.clone()));
-
     // Died half-way through writing the temporary file.
-    let text = zeta::progress::to_text(&new);
+    let new = progress("overdamped", 1, &["overdamped/b"]);
+    let text = to_text(&new, &Default::default());
+    let temporary = store.temporary_path();
     fs::write(&temporary, &text.as_bytes()[..text.len() / 3]).expect("written");
-    assert_eq!(store.load().ok().flatten(), Some(old));
+    assert_eq!(loaded(&store), Some(old));
 
     // The next save goes through the same temporary name and succeeds.
     store.save(&new).expect("saved");
-    assert_eq!(store.load().ok().flatten(), Some(new));
+    let merged = progress("overdamped", 1, &["roots/a", "overdamped/b"]);
+    assert_eq!(loaded(&store), Some(merged));
     assert!(!temporary.exists());
 }
 
-/// The environment variable that turns [`save_loop_child`] into a process
-/// that saves forever into the directory it names.
-const SAVE_LOOP_DIR: &str = "ZETA_TEST_SAVE_LOOP_DIR";
-
-/// Not a test by itself: run by [`a_process_killed_at_any_moment_of_a_save_leaves_a_readable_file`]
-/// as a child that saves alternating progress until it is killed.
 #[test]
+fn a_workbook_that_only_moved_keeps_what_another_solved() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    let mut a = model();
+    let mut b = model();
+    let mut autosave_a = Autosave::start(&mut a, Some(store.clone()), Place::Resume);
+    let mut autosave_b = Autosave::start(&mut b, Some(store.clone()), Place::Resume);
+    a.restore_solved(["roots/solved by a".to_string()]);
+    autosave_a.after_update(&mut a);
+    b.open(lesson_index(&b, "overdamped"), 2);
+    autosave_b.after_update(&mut b);
+    assert_eq!(
+        loaded(&store),
+        Some(progress("overdamped", 3, &["roots/solved by a"])),
+        "the union of the solved, the position of the last saver"
+    );
+}
+
+#[test]
+fn saves_from_many_threads_lose_no_solved_exercise() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let writers: Vec<_> = (0..4)
+        .map(|writer| {
+            let store = store_in(dir.path());
+            thread::spawn(move || {
+                let mut mine = Vec::new();
+                for i in 0..15 {
+                    mine.push(format!("w{writer}/{i}"));
+                    let refs: Vec<&str> = mine.iter().map(String::as_str).collect();
+                    store
+                        .save(&progress("roots", writer + 1, &refs))
+                        .expect("saved");
+                }
+            })
+        })
+        .collect();
+    for writer in writers {
+        writer.join().expect("the writer finishes");
+    }
+    let solved = loaded(&store_in(dir.path())).expect("saved").solved;
+    assert_eq!(solved.len(), 60, "{solved:?}");
+    assert!(others(dir.path()).is_empty(), "{:?}", others(dir.path()));
+}
+
+/// The environment variable that turns the `#[ignore]`d child helpers
+/// below into processes that save into the directory it names.
+const CHILD_DIR: &str = "ZETA_TEST_PROGRESS_CHILD_DIR";
+/// Which writer a [`marks_child`] is.
+const CHILD_WRITER: &str = "ZETA_TEST_PROGRESS_CHILD_WRITER";
+
+/// Runs the `#[ignore]`d test `name` of this binary as a child process.
+fn child(name: &str, dir: &Path, writer: usize) -> Command {
+    let exe = std::env::current_exe().expect("the test binary");
+    let mut command = Command::new(exe);
+    command
+        .args([name, "--exact", "--ignored", "--test-threads=1"])
+        .env(CHILD_DIR, dir)
+        .env(CHILD_WRITER, writer.to_string())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null());
+    command
+}
+
+fn child_store() -> Store {
+    store_in(Path::new(
+        &std::env::var_os(CHILD_DIR).expect("run by a parent test"),
+    ))
+}
+
+/// A child of [`two_processes_saving_at_once_lose_nothing`]: saves 20
+/// solved exercises of its own, one save each.
+#[test]
+#[ignore = "a child process of two_processes_saving_at_once_lose_nothing"]
+fn marks_child() {
+    let store = child_store();
+    let writer = std::env::var(CHILD_WRITER).expect("a writer number");
+    let mut mine = Vec::new();
+    for i in 0..20 {
+        mine.push(format!("p{writer}/{i}"));
+        let refs: Vec<&str> = mine.iter().map(String::as_str).collect();
+        store.save(&progress("roots", 1, &refs)).expect("saved");
+    }
+}
+
+#[test]
+fn two_processes_saving_at_once_lose_nothing() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let children: Vec<_> = (0..2)
+        .map(|writer| {
+            child("marks_child", dir.path(), writer)
+                .spawn()
+                .expect("the child starts")
+        })
+        .collect();
+    for mut child in children {
+        assert!(child.wait().expect("the child ends").success());
+    }
+    let solved = loaded(&store_in(dir.path())).expect("saved").solved;
+    assert_eq!(solved.len(), 40, "{solved:?}");
+}
+
+/// A child of [`a_process_killed_at_any_moment_of_a_save_leaves_a_readable_file`]:
+/// saves alternating progress until it is killed.
+#[test]
+#[ignore = "a child process of a_process_killed_at_any_moment_of_a_save_leaves_a_readable_file"]
 fn save_loop_child() {
-    let Some(dir) = std::env::var_os(SAVE_LOOP_DIR) else {
-        return;
-    };
-    let store = store_in(Path::new(&dir));
+    let store = child_store();
     for round in 0usize.. {
         let step = round % 3 + 1;
-        let solved: Vec<String> = (0..round % 50).map(|i| format!("roots/{i}")).collect();
-        let refs: Vec<&str> = solved.iter().map(String::as_str).collect();
-        if store.save(&progress("roots", step, &refs)).is_err() {
-            return;
-        }
+        store
+            .save(&progress("roots", step, &["roots/a"]))
+            .expect("saved");
     }
 }
 
@@ -280,14 +503,9 @@ fn save_loop_child() {
 fn a_process_killed_at_any_moment_of_a_save_leaves_a_readable_file() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let store = store_in(dir.path());
-    let exe = std::env::current_exe().expect("the test binary");
     for kill in 0..10 {
         let before = fs::read(store.path()).ok();
-        let mut child = Command::new(&exe)
-            .args(["save_loop_child", "--exact", "--test-threads=1"])
-            .env(SAVE_LOOP_DIR, dir.path())
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
+        let mut child = child("save_loop_child", dir.path(), 0)
             .spawn()
             .expect("the child starts");
         // Wait until the child has replaced the file at least once, then
@@ -302,10 +520,57 @@ fn a_process_killed_at_any_moment_of_a_save_leaves_a_readable_file() {
         }
         child.kill().expect("the child is killed");
         child.wait().expect("the child is reaped");
-        let loaded = store.load();
+        let loaded = loaded(&store);
         assert!(
-            matches!(&loaded, Ok(Some(p)) if p.lesson == "roots" && (1..=3).contains(&p.step)),
+            loaded
+                .as_ref()
+                .is_some_and(|p| p.lesson == "roots" && (1..=3).contains(&p.step)),
             "kill {kill}: {loaded:?}"
         );
+    }
+    // The killed children left their temporary files, if any, behind:
+    // opening the store removes them all, and keeps the progress.
+    let mut model = model();
+    Autosave::start(&mut model, Some(store.clone()), Place::Resume);
+    assert_eq!(others(dir.path()), Vec::<String>::new());
+    assert_eq!(model.lesson().id, "roots");
+}
+
+/// Makes `path` look last written `age` ago.
+fn age(path: &Path, age: Duration) {
+    let file = fs::File::options().write(true).open(path).expect("opens");
+    file.set_modified(SystemTime::now() - age)
+        .expect("the time is set");
+}
+
+#[test]
+fn only_stale_temporary_files_are_removed() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    store.save(&progress("roots", 1, &[])).expect("saved");
+    let dead = {
+        let mut gone = Command::new("true").spawn().expect("a process starts");
+        gone.wait().expect("and ends");
+        gone.id()
+    };
+    let temporary = |pid: u32| -> PathBuf { dir.path().join(format!(".progress.json.{pid}.tmp")) };
+    let live = std::process::id();
+    let kept = [
+        temporary(live),
+        dir.path().join(".other.json.1.tmp"),
+        dir.path().join(".progress.json.x.tmp"),
+    ];
+    let removed = [temporary(dead), temporary(1)];
+    for path in kept.iter().chain(&removed) {
+        fs::write(path, "{").expect("written");
+    }
+    // pid 1 runs, but its file is too old to be a save in progress.
+    age(&removed[1], STALE_AFTER * 2);
+    Autosave::start(&mut model(), Some(store), Place::Resume);
+    for path in &kept {
+        assert!(path.exists(), "{} should be kept", path.display());
+    }
+    for path in &removed {
+        assert!(!path.exists(), "{} should be removed", path.display());
     }
 }

@@ -16,7 +16,7 @@ use std::thread;
 use std::time::{Duration, Instant};
 
 use portable_pty::{Child, CommandBuilder, MasterPty, PtySize, native_pty_system};
-use zeta::progress::{Progress, Store};
+use zeta::progress::Store;
 
 const BIN: &str = env!("CARGO_BIN_EXE_zeta");
 const ROWS: u16 = 30;
@@ -282,8 +282,8 @@ fn a_student_makes_c_critical_quits_and_resumes_at_the_same_step() {
         .load()
         .expect("the progress file reads")
         .expect("the progress file exists");
-    assert_eq!(saved.step, 2, "{saved:?}");
-    let first_lesson = saved.lesson.clone();
+    let (first_lesson, step) = saved.position.clone().expect("a position");
+    assert_eq!(step, 2, "{saved:?}");
 
     let mut again = Pty::zeta(&[], state.path());
     again.wait_for("step 2 of");
@@ -293,8 +293,8 @@ fn a_student_makes_c_critical_quits_and_resumes_at_the_same_step() {
     again.assert_restored();
     let resaved = Store::at(state.path().join("progress.json")).load();
     assert_eq!(
-        resaved.ok().flatten().map(|p: Progress| (p.lesson, p.step)),
-        Some((first_lesson, 2))
+        resaved.ok().flatten().map(|p| p.position),
+        Some(Ok((first_lesson, 2)))
     );
 }
 

@@ -1,0 +1,336 @@
+//! One progress file on disk, shared safely by every workbook that opens it.
+//!
+//! A save is read–merge–write under an advisory lock on a lock file beside
+//! it (`.progress.json.lock`): the solved exercises become the union of the
+//! file's and the saver's, the position is the saver's, unknown fields stay.
+//! The write is atomic: a temporary file (`.progress.json.<pid>.tmp`) is
+//! written and synced, renamed over the file, and the directory synced, so a
+//! crash at any moment leaves the old file or the new one. Temporary files
+//! left by a killed writer are removed when a workbook opens the store.
+//!
+//! A file is never destroyed: a damaged one (or one a rewrite would lose
+//! something of) is first renamed to `progress.json.bak-<unix seconds>`; a
+//! file from a newer zeta, or one that cannot be read, is never written.
+
+use std::fs::{self, File};
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, SystemTime};
+
+use super::Progress;
+use super::file::{self, LoadError, Saved};
+
+/// A temporary file older than this is stale whoever wrote it: a save
+/// takes milliseconds.
+pub const STALE_AFTER: Duration = Duration::from_secs(10);
+
+/// One progress file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Store {
+    path: PathBuf,
+}
+
+/// The file as it is now, once anything a rewrite would lose is set aside.
+#[derive(Debug)]
+pub struct Current {
+    /// What it holds; `None` when there is no file (or it was set aside
+    /// as damaged).
+    pub saved: Option<Saved>,
+    /// Where the old file was kept, and why.
+    pub set_aside: Option<SetAside>,
+}
+
+/// A file kept under another name before it was replaced.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SetAside {
+    pub backup: PathBuf,
+    /// What was wrong with it.
+    pub why: String,
+}
+
+/// Why the file was not written (and is left as it is).
+#[derive(Debug)]
+pub enum Refusal {
+    /// It exists but cannot be read.
+    Unreadable(io::Error),
+    /// A newer zeta wrote it.
+    Newer(u64),
+    /// It is damaged, and renaming it to a backup failed.
+    NotSetAside { why: String, error: io::Error },
+    /// Locking or writing failed.
+    Io(io::Error),
+}
+
+impl std::fmt::Display for Refusal {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Refusal::Unreadable(error) => write!(f, "it cannot be read: {error}"),
+            Refusal::Newer(version) => write!(f, "{}", LoadError::Newer(*version)),
+            Refusal::NotSetAside { why, error } => {
+                write!(f, "it is damaged ({why}) and could not be set aside: {error}")
+            }
+            Refusal::Io(error) => write!(f, "{error}"),
+        }
+    }
+}
+
+impl Store {
+    /// The store at `path` (its directory is created on the first save).
+    pub fn at(path: impl Into<PathBuf>) -> Store {
+        Store { path: path.into() }
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// The saved progress; `Ok(None)` when nothing was saved yet.
+    pub fn load(&self) -> Result<Option<Saved>, LoadError> {
+        match fs::read(&self.path) {
+            Ok(bytes) => file::parse(&bytes).map(Some),
+            Err(error) if nothing_there(&error) => Ok(None),
+            Err(error) => Err(LoadError::Unreadable(error)),
+        }
+    }
+
+    /// What a workbook opening the store starts from: removes stale
+    /// temporary files, then reads the file, setting a damaged one aside.
+    /// Works without the lock where it cannot be taken (a read-only
+    /// directory), then removing and setting aside nothing.
+    pub fn open(&self) -> Result<Current, Refusal> {
+        let _lock = match self.lock() {
+            Ok(lock) => lock,
+            Err(error) => return self.open_unlocked(error),
+        };
+        self.remove_stale_temporaries();
+        self.current()
+    }
+
+    /// [`Store::open`] when the lock could not be taken: `lock_error`.
+    fn open_unlocked(&self, lock_error: io::Error) -> Result<Current, Refusal> {
+        match self.load() {
+            Ok(saved) => Ok(Current {
+                saved,
+                set_aside: None,
+            }),
+            Err(error) if error.is_damaged() => Err(Refusal::NotSetAside {
+                why: error.to_string(),
+                error: lock_error,
+            }),
+            Err(error) => Err(refusal(error)),
+        }
+    }
+
+    /// Saves `progress` merged with the file as it is now (see the module
+    /// doc); says whether an old file had to be set aside first. On any
+    /// failure the file is as it was.
+    pub fn save(&self, progress: &Progress) -> Result<Option<SetAside>, Refusal> {
+        if let Some(dir) = self.directory() {
+            fs::create_dir_all(dir).map_err(Refusal::Io)?;
+        }
+        let _lock = self.lock().map_err(Refusal::Io)?;
+        let current = self.current()?;
+        let mut merged = progress.clone();
+        let extra = match current.saved {
+            Some(saved) => {
+                merged.solved.extend(saved.solved);
+                saved.extra
+            }
+            None => Default::default(),
+        };
+        let temporary = self
+            .write_temporary(&file::to_text(&merged, &extra))
+            .map_err(Refusal::Io)?;
+        self.replace_with(&temporary)
+            .inspect_err(|_| {
+                let _ = fs::remove_file(&temporary);
+            })
+            .map_err(Refusal::Io)?;
+        Ok(current.set_aside)
+    }
+
+    /// The file as it is now; a damaged one, or one with solved entries a
+    /// rewrite would drop, is renamed to a backup first. Call under the lock.
+    fn current(&self) -> Result<Current, Refusal> {
+        let (saved, why) = match self.load() {
+            Ok(Some(saved)) if saved.dropped > 0 => {
+                let why = format!("{} solved entries are not exercise keys", saved.dropped);
+                (Some(saved), why)
+            }
+            Ok(saved) => {
+                return Ok(Current {
+                    saved,
+                    set_aside: None,
+                });
+            }
+            Err(error) if error.is_damaged() => (None, error.to_string()),
+            Err(error) => return Err(refusal(error)),
+        };
+        match self.set_aside() {
+            Ok(backup) => Ok(Current {
+                saved,
+                set_aside: Some(SetAside { backup, why }),
+            }),
+            Err(error) => Err(Refusal::NotSetAside { why, error }),
+        }
+    }
+
+    /// Renames the file to the first free `<name>.bak-<unix seconds>[-n]`.
+    fn set_aside(&self) -> io::Result<PathBuf> {
+        let seconds = SystemTime::now()
+            .duration_since(SystemTime::UNIX_EPOCH)
+            .map_or(0, |d| d.as_secs());
+        let stem = format!("{}.bak-{seconds}", self.file_name());
+        let backup = (1..)
+            .map(|n| match n {
+                1 => self.path.with_file_name(&stem),
+                n => self.path.with_file_name(format!("{stem}-{n}")),
+            })
+            .find(|candidate| !candidate.exists())
+            .unwrap_or_else(|| self.path.with_file_name(&stem));
+        fs::rename(&self.path, &backup)?;
+        Ok(backup)
+    }
+
+    /// Takes the advisory lock on the lock file beside the progress file,
+    /// waiting for another workbook's save to finish; released when the
+    /// returned file is dropped (or its process dies).
+    fn lock(&self) -> io::Result<File> {
+        let lock = File::options()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(self.sibling(".", ".lock"))?;
+        lock.lock()?;
+        Ok(lock)
+    }
+
+    /// The temporary file this process's saves write first.
+    pub fn temporary_path(&self) -> PathBuf {
+        self.sibling(".", &format!(".{}.tmp", std::process::id()))
+    }
+
+    /// Writes `text` to the temporary file and syncs it to disk.
+    fn write_temporary(&self, text: &str) -> io::Result<PathBuf> {
+        let temporary = self.temporary_path();
+        let written = File::create(&temporary).and_then(|mut file| {
+            file.write_all(text.as_bytes())?;
+            file.sync_all()
+        });
+        match written {
+            Ok(()) => Ok(temporary),
+            Err(error) => {
+                let _ = fs::remove_file(&temporary);
+                Err(error)
+            }
+        }
+    }
+
+    /// Renames `temporary` over the file, then syncs the directory so that
+    /// the rename itself is durable.
+    fn replace_with(&self, temporary: &Path) -> io::Result<()> {
+        fs::rename(temporary, &self.path)?;
+        match self.directory() {
+            Some(dir) => sync_directory(dir),
+            None => Ok(()),
+        }
+    }
+
+    /// Removes the temporary files of writers that died mid-save: those of
+    /// a process that no longer runs, or older than [`STALE_AFTER`] (a
+    /// process id may have been reused). Call under the lock, so that no
+    /// writer that locks is between writing and renaming its own.
+    fn remove_stale_temporaries(&self) {
+        let Some(entries) = self.directory().and_then(|dir| fs::read_dir(dir).ok()) else {
+            return;
+        };
+        let prefix = format!(".{}.", self.file_name());
+        for entry in entries.flatten() {
+            let name = entry.file_name();
+            let Some(pid) = name
+                .to_str()
+                .and_then(|n| n.strip_prefix(&prefix))
+                .and_then(|n| n.strip_suffix(".tmp"))
+                .and_then(|pid| pid.parse::<u32>().ok())
+            else {
+                continue;
+            };
+            let old = entry
+                .metadata()
+                .and_then(|m| m.modified())
+                .ok()
+                .and_then(|modified| modified.elapsed().ok())
+                .is_some_and(|age| age > STALE_AFTER);
+            if old || !process_runs(pid) {
+                let _ = fs::remove_file(entry.path());
+            }
+        }
+    }
+
+    /// `<before><file name><after>` in the file's directory.
+    fn sibling(&self, before: &str, after: &str) -> PathBuf {
+        self.path
+            .with_file_name(format!("{before}{}{after}", self.file_name()))
+    }
+
+    fn file_name(&self) -> String {
+        self.path
+            .file_name()
+            .unwrap_or_default()
+            .to_string_lossy()
+            .into_owned()
+    }
+
+    fn directory(&self) -> Option<&Path> {
+        self.path.parent().filter(|d| !d.as_os_str().is_empty())
+    }
+}
+
+/// A read error that means there is no file (not a file that is unusable):
+/// it is missing, or a component of its path is not a directory.
+fn nothing_there(error: &io::Error) -> bool {
+    matches!(
+        error.kind(),
+        io::ErrorKind::NotFound | io::ErrorKind::NotADirectory
+    )
+}
+
+/// The refusal for a file that is not damaged but cannot be used.
+fn refusal(error: LoadError) -> Refusal {
+    match error {
+        LoadError::Newer(version) => Refusal::Newer(version),
+        LoadError::Unreadable(error) => Refusal::Unreadable(error),
+        // Callers deal with damaged files first; one that came here would
+        // be left alone, like an unreadable one.
+        damaged => Refusal::Unreadable(io::Error::other(damaged.to_string())),
+    }
+}
+
+/// Whether process `pid` is running (a process of another user counts).
+#[cfg(unix)]
+fn process_runs(pid: u32) -> bool {
+    let Some(pid) = i32::try_from(pid).ok().and_then(rustix::process::Pid::from_raw) else {
+        return false;
+    };
+    !matches!(
+        rustix::process::test_kill_process(pid),
+        Err(rustix::io::Errno::SRCH)
+    )
+}
+
+/// Without a way to ask, every writer counts as running: only age decides.
+#[cfg(not(unix))]
+fn process_runs(_pid: u32) -> bool {
+    true
+}
+
+#[cfg(unix)]
+fn sync_directory(dir: &Path) -> io::Result<()> {
+    File::open(dir)?.sync_all()
+}
+
+/// Directories cannot be opened as files here; the rename is what there is.
+#[cfg(not(unix))]
+fn sync_directory(_dir: &Path) -> io::Result<()> {
+    Ok(())
+}
