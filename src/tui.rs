@@ -12,6 +12,11 @@
 //! for an event, a signal, or every [`TICK`] to check that the terminal is
 //! still there (crossterm's reader does not report a hung-up terminal: it
 //! retries the read), so it never spins and never outlives its terminal.
+//!
+//! A [`watchdog`] ends the workbook (terminal restored) on a signal, or on
+//! q, Esc or Ctrl-C, even while the loop is stuck in a slow computation.
+
+mod watchdog;
 
 use std::io::{self, IsTerminal, Write};
 use std::sync::Once;
@@ -24,7 +29,7 @@ use ratatui::Terminal;
 use ratatui::backend::CrosstermBackend;
 use ratatui::crossterm::event::{
     self, DisableBracketedPaste, DisableMouseCapture, EnableBracketedPaste, EnableMouseCapture,
-    Event,
+    Event, KeyCode, KeyEventKind, KeyModifiers,
 };
 use ratatui::crossterm::terminal::{
     EnterAlternateScreen, LeaveAlternateScreen, disable_raw_mode, enable_raw_mode,
@@ -34,6 +39,8 @@ use ratatui::crossterm::{cursor, execute};
 use crate::app::{Action, Model, update};
 use crate::keymap;
 use crate::ui::{self, theme::Theme};
+
+use watchdog::{Watch, Watchdog};
 
 /// How often the loop wakes without input to check that the terminal is
 /// still there.
@@ -84,7 +91,8 @@ pub fn run(
     mut after_update: impl FnMut(&mut Model),
 ) -> io::Result<Exit> {
     let (sender, inputs) = mpsc::channel();
-    let _signals = signals::forward(sender.clone())?;
+    let watchdog = Watchdog::start(|| ACTIVE.load(Ordering::SeqCst), restore, stdin_hung_up);
+    let _signals = signals::forward(sender.clone(), watchdog.watch())?;
     // Declared before the session, so dropped after it has restored the
     // terminal: ratatui's Terminal shows the cursor when dropped.
     let mut terminal = Terminal::new(CrosstermBackend::new(FrameWriter::default()))?;
@@ -92,12 +100,13 @@ pub fn run(
     // Opens crossterm's event source (it registers for SIGWINCH) before the
     // first frame, so that a resize right after it is not lost.
     event::poll(Duration::ZERO)?;
-    spawn_event_reader(sender);
+    spawn_event_reader(sender, watchdog.watch());
     Ok(event_loop(
         &mut terminal,
         model,
         theme,
         &inputs,
+        &watchdog.watch(),
         &mut after_update,
     ))
 }
@@ -134,22 +143,33 @@ impl Write for FrameWriter {
 
 /// Draws, then reads, maps, updates and draws until the student quits or
 /// the terminal goes; a frame that cannot be written means the latter.
+/// All but the wait for input is work that `watch` watches.
 fn event_loop(
     terminal: &mut Screen,
     model: &mut Model,
     theme: &Theme,
     inputs: &Receiver<Input>,
+    watch: &Watch,
     after_update: &mut impl FnMut(&mut Model),
 ) -> Exit {
+    let first = watch.working();
     if draw(terminal, model, theme).is_err() {
         return Exit::HungUp;
     }
+    drop(first);
     let mut last_frame = Instant::now();
     while !model.quit {
         let playing = model.animation.playing && model.is_animating();
         let wait = if playing { FRAME } else { TICK };
-        let event = match inputs.recv_timeout(wait) {
-            Ok(Input::Event(event)) => Some(event),
+        let input = inputs.recv_timeout(wait);
+        let _work = watch.working();
+        let event = match input {
+            Ok(Input::Event(event)) => {
+                if is_stop_key(&event) {
+                    watch.stop_key_read();
+                }
+                Some(event)
+            }
             Ok(Input::Signal(number)) => return Exit::Signal(number),
             Ok(Input::ReadFailed) | Err(RecvTimeoutError::Disconnected) => return Exit::HungUp,
             Err(RecvTimeoutError::Timeout) if stdin_hung_up() => return Exit::HungUp,
@@ -200,13 +220,19 @@ enum Input {
     Signal(i32),
 }
 
-/// Reads terminal events on a thread of its own, forever; the thread ends
-/// when a read fails or the loop has gone (and with the process).
-fn spawn_event_reader(sender: Sender<Input>) {
+/// Reads terminal events on a thread of its own, forever, telling `watch`
+/// of every stop key it passes on; the thread ends when a read fails or the loop has
+/// gone (and with the process).
+fn spawn_event_reader(sender: Sender<Input>, watch: Watch) {
     thread::spawn(move || {
         loop {
             let input = match event::read() {
-                Ok(event) => Input::Event(event),
+                Ok(event) => {
+                    if is_stop_key(&event) {
+                        watch.stop_key_sent();
+                    }
+                    Input::Event(event)
+                }
                 Err(_) => Input::ReadFailed,
             };
             let failed = matches!(input, Input::ReadFailed);
@@ -215,6 +241,21 @@ fn spawn_event_reader(sender: Sender<Input>) {
             }
         }
     });
+}
+
+/// Whether `event` is a press of q, Esc or Ctrl-C: the keys that end a
+/// stuck workbook (see [`watchdog`]).
+fn is_stop_key(event: &Event) -> bool {
+    let Event::Key(key) = event else {
+        return false;
+    };
+    let plain = key.modifiers - KeyModifiers::SHIFT;
+    key.kind != KeyEventKind::Release
+        && match key.code {
+            KeyCode::Char('q') | KeyCode::Esc => plain.is_empty(),
+            KeyCode::Char('c') => plain == KeyModifiers::CONTROL,
+            _ => false,
+        }
 }
 
 /// Whether the terminal on stdin has hung up.
@@ -306,6 +347,7 @@ mod signals {
     use signal_hook::iterator::{Handle, Signals};
 
     use super::Input;
+    use super::watchdog::Watch;
 
     /// Stops forwarding (and handling) when dropped.
     pub struct Forwarding(Handle);
@@ -316,12 +358,14 @@ mod signals {
         }
     }
 
-    /// Forwards SIGTERM, SIGHUP, SIGINT and SIGQUIT to `sender`.
-    pub fn forward(sender: Sender<Input>) -> io::Result<Forwarding> {
+    /// Forwards SIGTERM, SIGHUP, SIGINT and SIGQUIT to `sender`, and tells
+    /// `watch`, which ends the process if the loop does not answer.
+    pub fn forward(sender: Sender<Input>, watch: Watch) -> io::Result<Forwarding> {
         let mut signals = Signals::new([SIGTERM, SIGHUP, SIGINT, SIGQUIT])?;
         let handle = signals.handle();
         thread::spawn(move || {
             for number in signals.forever() {
+                watch.signal(number);
                 if sender.send(Input::Signal(number)).is_err() {
                     return;
                 }
@@ -339,10 +383,11 @@ mod signals {
     use std::sync::mpsc::Sender;
 
     use super::Input;
+    use super::watchdog::Watch;
 
     pub struct Forwarding;
 
-    pub fn forward(_sender: Sender<Input>) -> io::Result<Forwarding> {
+    pub fn forward(_sender: Sender<Input>, _watch: Watch) -> io::Result<Forwarding> {
         Ok(Forwarding)
     }
 }
@@ -358,5 +403,19 @@ mod tests {
         assert_eq!(Exit::Signal(1).status(), 129);
         assert_eq!(Exit::HungUp.status(), 129);
         assert_eq!(Exit::Signal(-3).status(), 128);
+    }
+
+    #[test]
+    fn q_esc_and_ctrl_c_are_the_stop_keys() {
+        use ratatui::crossterm::event::KeyEvent;
+        let press = |code, modifiers| Event::Key(KeyEvent::new(code, modifiers));
+        let none = KeyModifiers::NONE;
+        assert!(is_stop_key(&press(KeyCode::Char('q'), none)));
+        assert!(is_stop_key(&press(KeyCode::Esc, none)));
+        assert!(is_stop_key(&press(KeyCode::Char('c'), KeyModifiers::CONTROL)));
+        assert!(!is_stop_key(&press(KeyCode::Char('c'), none)));
+        assert!(!is_stop_key(&press(KeyCode::Char('q'), KeyModifiers::ALT)));
+        assert!(!is_stop_key(&press(KeyCode::Enter, none)));
+        assert!(!is_stop_key(&Event::Paste("q".into())));
     }
 }

@@ -37,11 +37,22 @@ struct Pty {
     stop: Arc<AtomicBool>,
     /// Says the reader has seen the end of the output (and dropped its end).
     reader_done: Receiver<()>,
+    /// The terminal's line modes before the program started (cooked).
+    cooked_modes: Option<LineModes>,
 }
+
+/// The input and local (line discipline) flags of a terminal, as Debug text:
+/// raw mode changes both.
+type LineModes = String;
 
 impl Pty {
     /// Starts `program args` at 100×30 with the state directory `state`.
     fn spawn(program: &str, args: &[&str], state: &Path) -> Pty {
+        Pty::spawn_with(program, args, state, &[])
+    }
+
+    /// [`Pty::spawn`] with the environment variables `env` set too.
+    fn spawn_with(program: &str, args: &[&str], state: &Path, env: &[(&str, &str)]) -> Pty {
         let pair = native_pty_system()
             .openpty(PtySize {
                 rows: ROWS,
@@ -55,6 +66,10 @@ impl Pty {
         command.env("TERM", "xterm-256color");
         command.env("ZETA_STATE_DIR", state);
         command.env_remove("NO_COLOR");
+        for (name, value) in env {
+            command.env(name, value);
+        }
+        let cooked_modes = line_modes(&*pair.master);
         let child = pair.slave.spawn_command(command).expect("zeta starts");
         drop(pair.slave);
         let reader = pair.master.try_clone_reader().expect("a reader");
@@ -78,6 +93,7 @@ impl Pty {
             screen,
             stop,
             reader_done,
+            cooked_modes,
         }
     }
 
@@ -182,6 +198,8 @@ impl Pty {
     /// The modes the workbook runs in: alternate screen, mouse reports,
     /// bracketed paste.
     fn assert_in_workbook_modes(&self) {
+        let master = self.master.as_ref().expect("the terminal is open");
+        assert_ne!(line_modes(&**master), self.cooked_modes, "not in raw mode");
         let parser = self.screen.lock().expect("screen");
         let screen = parser.screen();
         assert!(screen.alternate_screen(), "not on the alternate screen");
@@ -194,6 +212,13 @@ impl Pty {
     }
 
     fn assert_restored(&self) {
+        if let Some(master) = &self.master {
+            assert_eq!(
+                line_modes(&**master),
+                self.cooked_modes,
+                "the terminal is still in raw mode"
+            );
+        }
         let parser = self.screen.lock().expect("screen");
         let screen = parser.screen();
         assert!(!screen.alternate_screen(), "still on the alternate screen");
@@ -235,6 +260,13 @@ fn feed(
     }
     drop(reader);
     let _ = done.send(());
+}
+
+/// The line modes of the terminal `master` drives.
+fn line_modes(master: &dyn MasterPty) -> Option<LineModes> {
+    master
+        .get_termios()
+        .map(|t| format!("{:?} {:?}", t.input_flags, t.local_flags))
 }
 
 fn kill(signal: &str, pid: u32) {
@@ -361,6 +393,65 @@ fn sigterm_ends_zeta_at_once_and_restores_the_terminal() {
     zeta.wait_for("step 1 of");
     kill("-TERM", zeta.pid());
     assert_eq!(zeta.exit_code(), 128 + 15);
+    zeta.drain();
+    zeta.assert_restored();
+}
+
+/// zeta whose every parameter commit takes ten minutes (the test hook),
+/// stuck in one: c is committed as it is. Returns once the commit has begun.
+fn stuck_zeta(state: &Path) -> Pty {
+    use zeta::app::test_hook::{SLOW_COMMIT_MARK_VAR, SLOW_COMMIT_VAR};
+    let mark = state.join("stuck");
+    let mark_text = mark.to_string_lossy();
+    let slow = [(SLOW_COMMIT_VAR, "600"), (SLOW_COMMIT_MARK_VAR, &*mark_text)];
+    let mut zeta = Pty::spawn_with(BIN, &[], state, &slow);
+    zeta.wait_for("step 1 of");
+    zeta.assert_in_workbook_modes();
+    zeta.send(TAB);
+    zeta.wait_for("▸ c");
+    zeta.send(ENTER);
+    zeta.wait_for("commit");
+    zeta.send(ENTER);
+    zeta.wait_until("the slow commit", |_| mark.exists());
+    zeta
+}
+
+#[test]
+fn q_ends_zeta_and_restores_the_terminal_while_a_computation_is_stuck() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = stuck_zeta(state.path());
+    zeta.send("q");
+    assert_eq!(zeta.exit_code(), 0, "zeta quits");
+    zeta.drain();
+    zeta.assert_restored();
+}
+
+#[test]
+fn ctrl_c_ends_zeta_while_a_computation_is_stuck() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = stuck_zeta(state.path());
+    zeta.send(CTRL_C);
+    assert_eq!(zeta.exit_code(), 0, "zeta quits");
+    zeta.drain();
+    zeta.assert_restored();
+}
+
+#[test]
+fn sigterm_ends_zeta_and_restores_the_terminal_while_a_computation_is_stuck() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = stuck_zeta(state.path());
+    kill("-TERM", zeta.pid());
+    assert_eq!(zeta.exit_code(), 128 + 15);
+    zeta.drain();
+    zeta.assert_restored();
+}
+
+#[test]
+fn sighup_ends_zeta_while_a_computation_is_stuck() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = stuck_zeta(state.path());
+    kill("-HUP", zeta.pid());
+    assert_eq!(zeta.exit_code(), 128 + 1);
     zeta.drain();
     zeta.assert_restored();
 }

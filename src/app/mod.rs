@@ -5,6 +5,7 @@
 pub mod action;
 pub mod editor;
 pub mod model;
+pub mod test_hook;
 pub mod update;
 
 pub use action::Action;

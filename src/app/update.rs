@@ -206,6 +206,7 @@ fn commit(model: &mut Model) {
 /// Sets parameter `index` to `text` if every parameter still resolves to a
 /// valid system; otherwise the message names what is wrong.
 fn commit_param(model: &mut Model, index: usize, text: &str) -> Result<(), String> {
+    super::test_hook::slow_commit();
     let mut texts = model.texts().to_vec();
     texts[index] = text.trim().to_string();
     model.set_texts(texts).map_err(|e| e.to_string())
