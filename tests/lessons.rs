@@ -708,3 +708,109 @@ fn opening_checks_the_start_and_check_lessons_checks_every_preset() {
     );
     assert!(loader::load_checked(&[source], Depth::AtStart).is_ok());
 }
+
+/// The problems `zeta check-lessons DIR` prints, with DIR left out, and
+/// its exit status.
+fn check_lessons_in(dir: &Path) -> (Option<i32>, Vec<String>) {
+    let output = zeta(&["check-lessons", &dir.display().to_string()]);
+    if output.status.code() != Some(0) {
+        assert_eq!(text(&output.stdout), "", "nothing on stdout");
+    }
+    let prefix = format!("{}/", dir.display());
+    let lines = text(&output.stderr)
+        .lines()
+        .map(|line| line.replace(&prefix, ""))
+        .collect();
+    (output.status.code(), lines)
+}
+
+#[test]
+fn a_value_problem_is_reported_once_and_only_where_it_is() {
+    let (status, lines) = check_lessons_in(&Path::new(FIXTURES).join("value-problems"));
+    assert_eq!(status, Some(2));
+    assert_eq!(
+        lines,
+        [
+            "long-answer.toml:32:10: the expression is too long (301 characters; at most 256)",
+            "nan-mass.toml:9:5: m must be a finite number",
+            "zeta: 2 problems in the lesson files",
+        ]
+    );
+}
+
+#[test]
+fn a_file_that_is_not_utf8_is_named_at_its_first_bad_byte() {
+    let (status, lines) = check_lessons_in(&Path::new(FIXTURES).join("not-utf8"));
+    assert_eq!(status, Some(2));
+    assert_eq!(
+        lines,
+        [
+            "latin-1.toml:3:24: the file is not UTF-8 text: byte 0xE9 here is not valid UTF-8 (save the file as UTF-8)",
+            "zeta: 1 problem in the lesson files",
+        ]
+    );
+}
+
+#[test]
+fn a_lesson_file_over_the_size_cap_is_refused_unread() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let good = std::fs::read(Path::new(FIXTURES).join("good/a-first.toml")).expect("a lesson");
+    let mut big = good.clone();
+    big.resize(zeta::lesson::source::MAX_BYTES as usize + 1, b'\n');
+    std::fs::write(dir.path().join("big.toml"), &big).expect("written");
+    std::fs::write(dir.path().join("good.toml"), &good).expect("written");
+    let (status, lines) = check_lessons_in(dir.path());
+    assert_eq!(status, Some(2));
+    assert_eq!(
+        lines,
+        [
+            "big.toml: the file is 1000001 bytes; a lesson file may be at most 1000000 bytes (1 MB)",
+            "zeta: 1 problem in the lesson files",
+        ]
+    );
+    // At the cap exactly, the same file is a lesson.
+    big.truncate(zeta::lesson::source::MAX_BYTES as usize);
+    std::fs::write(dir.path().join("big.toml"), &big).expect("written");
+    std::fs::remove_file(dir.path().join("good.toml")).expect("removed");
+    assert_eq!(check_lessons_in(dir.path()).0, Some(0));
+}
+
+#[cfg(unix)]
+#[test]
+fn entries_that_are_not_lesson_files_are_reported_not_skipped() {
+    use std::os::unix::fs::symlink;
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let at = |name: &str| dir.path().join(name);
+    std::fs::copy(Path::new(FIXTURES).join("good/a-first.toml"), at("a.toml")).expect("copied");
+    symlink(at("nowhere.txt"), at("dangling.toml")).expect("a symbolic link");
+    symlink(at("loop-b.toml"), at("loop-a.toml")).expect("a symbolic link");
+    symlink(at("loop-a.toml"), at("loop-b.toml")).expect("a symbolic link");
+    symlink(at("a.toml"), at("linked.toml")).expect("a symbolic link");
+    std::fs::create_dir(at("folder.toml")).expect("a folder");
+    let fifo = std::process::Command::new("mkfifo")
+        .arg(at("pipe.toml"))
+        .status()
+        .expect("mkfifo runs");
+    assert!(fifo.success());
+    let (status, lines) = check_lessons_in(dir.path());
+    assert_eq!(status, Some(2));
+    assert_eq!(lines.len(), 6, "{lines:#?}");
+    assert_eq!(
+        lines[0],
+        "dangling.toml: is a symbolic link to nothing: its target does not exist"
+    );
+    assert_eq!(lines[1], "folder.toml: is a folder, not a lesson file");
+    for (line, name) in lines[2..4].iter().zip(["loop-a.toml", "loop-b.toml"]) {
+        assert!(
+            line.starts_with(&format!(
+                "{name}: is a symbolic link that cannot be followed (a loop?): "
+            )),
+            "{line}"
+        );
+    }
+    assert_eq!(
+        lines[4],
+        "pipe.toml: is not a regular file (a FIFO, socket or device), so it is not read"
+    );
+    assert_eq!(lines[5], "zeta: 5 problems in the lesson files");
+}

@@ -5,6 +5,7 @@
 //! fails with every problem found, each naming `file:line:column`.
 
 use std::fs;
+use std::io::{self, Read};
 use std::path::Path;
 
 use serde::Deserialize;
@@ -12,7 +13,7 @@ use toml::Spanned;
 
 use super::Lesson;
 use super::schema::LessonFile;
-use super::source::{Problem, Source};
+use super::source::{self, MAX_BYTES, Problem, Source};
 use super::validate::{self, Compiled, Depth};
 
 include!(concat!(env!("OUT_DIR"), "/embedded_lessons.rs"));
@@ -28,45 +29,85 @@ pub fn embedded_sources() -> Vec<Source> {
         .collect()
 }
 
-/// The `*.toml` files of `dir`, sorted by file name; a folder that cannot
-/// be read, a file that is not UTF-8 text or a folder without lesson files
-/// is a problem.
+/// The `*.toml` files of `dir`, sorted by file name. A folder that cannot
+/// be read, a folder without lesson files, and every `*.toml` entry that is
+/// not a readable UTF-8 file of at most [`MAX_BYTES`] (a folder, a FIFO, a
+/// symbolic link to nothing or in a loop) is a problem, never skipped.
 pub fn read_dir(dir: &Path) -> Result<Vec<Source>, Vec<Problem>> {
-    let folder = dir.display().to_string();
-    let whole = |message: String| Problem {
-        file: folder.clone(),
+    let whole = |file: String, message: String| Problem {
+        file,
         location: None,
         message,
     };
-    let entries =
-        fs::read_dir(dir).map_err(|e| vec![whole(format!("cannot read the folder: {e}"))])?;
-    let mut paths: Vec<_> = entries
-        .filter_map(|entry| entry.ok().map(|e| e.path()))
-        .filter(|path| path.is_file() && path.extension().is_some_and(|ext| ext == "toml"))
-        .collect();
+    let folder = dir.display().to_string();
+    let entries = fs::read_dir(dir)
+        .map_err(|e| vec![whole(folder.clone(), format!("cannot read the folder: {e}"))])?;
+    let mut problems = Vec::new();
+    let mut paths = Vec::new();
+    for entry in entries {
+        match entry {
+            Ok(entry) => paths.push(entry.path()),
+            Err(e) => problems.push(whole(folder.clone(), format!("cannot read the folder: {e}"))),
+        }
+    }
+    paths.retain(|path| path.extension().is_some_and(|ext| ext == "toml"));
     paths.sort();
-    if paths.is_empty() {
+    if paths.is_empty() && problems.is_empty() {
         return Err(vec![whole(
+            folder,
             "no lesson files (*.toml) in this folder".to_string(),
         )]);
     }
     let mut sources = Vec::new();
-    let mut problems = Vec::new();
     for path in paths {
-        let name = path.display().to_string();
-        match fs::read_to_string(&path) {
-            Ok(text) => sources.push(Source { name, text }),
-            Err(e) => problems.push(Problem {
-                file: name,
-                location: None,
-                message: format!("cannot read the file: {e}"),
-            }),
+        match read_file(&path) {
+            Ok(source) => sources.push(source),
+            Err(problem) => problems.push(problem),
         }
     }
     if problems.is_empty() {
         Ok(sources)
     } else {
         Err(problems)
+    }
+}
+
+/// The lesson file at `path`, if it is a regular file (or a link to one)
+/// of UTF-8 text within the size cap; anything else is never opened.
+fn read_file(path: &Path) -> Result<Source, Problem> {
+    let name = path.display().to_string();
+    let problem = |message: String| Problem {
+        file: name.clone(),
+        location: None,
+        message,
+    };
+    let metadata = fs::metadata(path).map_err(|e| problem(unfollowable(path, &e)))?;
+    if metadata.is_dir() {
+        return Err(problem("is a folder, not a lesson file".into()));
+    }
+    if !metadata.is_file() {
+        return Err(problem(
+            "is not a regular file (a FIFO, socket or device), so it is not read".into(),
+        ));
+    }
+    if metadata.len() > MAX_BYTES {
+        return Err(problem(source::too_large(metadata.len())));
+    }
+    let mut bytes = Vec::new();
+    fs::File::open(path)
+        .and_then(|file| file.take(MAX_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(|e| problem(format!("cannot read the file: {e}")))?;
+    Source::from_bytes(name.clone(), bytes)
+}
+
+/// Why the entry at `path` cannot be followed to a file: `error`, said of
+/// a symbolic link when it is one.
+fn unfollowable(path: &Path, error: &io::Error) -> String {
+    let is_link = fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
+    match (is_link, error.kind()) {
+        (true, io::ErrorKind::NotFound) => "is a symbolic link to nothing: its target does not exist".into(),
+        (true, _) => format!("is a symbolic link that cannot be followed (a loop?): {error}"),
+        (false, _) => format!("cannot read the file: {error}"),
     }
 }
 

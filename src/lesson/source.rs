@@ -4,6 +4,11 @@
 use std::fmt;
 use std::ops::Range;
 
+/// The largest lesson file zeta reads, in bytes (1 MB): the longest
+/// shipped lesson is under 10 kB, and checking a file costs time and
+/// memory in proportion to its size.
+pub const MAX_BYTES: u64 = 1_000_000;
+
 /// One lesson file: the name problems are reported under, and its text.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Source {
@@ -47,19 +52,40 @@ impl fmt::Display for Problem {
 }
 
 impl Source {
+    /// The file `name` with the contents `bytes`, if they are UTF-8 text
+    /// of at most [`MAX_BYTES`]; otherwise the problem, at the first byte
+    /// that is not UTF-8.
+    pub fn from_bytes(name: String, bytes: Vec<u8>) -> Result<Source, Problem> {
+        if bytes.len() as u64 > MAX_BYTES {
+            return Err(Problem {
+                file: name,
+                location: None,
+                message: too_large(bytes.len() as u64),
+            });
+        }
+        match String::from_utf8(bytes) {
+            Ok(text) => Ok(Source { name, text }),
+            Err(error) => {
+                let bytes = error.as_bytes();
+                let valid = error.utf8_error().valid_up_to();
+                // The prefix before the first bad byte is UTF-8 by definition.
+                let before = std::str::from_utf8(&bytes[..valid]).unwrap_or_default();
+                Err(Problem {
+                    file: name,
+                    location: Some(location_in(before, valid)),
+                    message: format!(
+                        "the file is not UTF-8 text: byte 0x{:02X} here is not valid UTF-8 (save the file as UTF-8)",
+                        bytes[valid]
+                    ),
+                })
+            }
+        }
+    }
+
     /// The location of byte `offset` of the text (clamped to its end and
     /// moved back to a character boundary).
     pub fn location(&self, offset: usize) -> Location {
-        let mut offset = offset.min(self.text.len());
-        while !self.text.is_char_boundary(offset) {
-            offset -= 1;
-        }
-        let before = &self.text[..offset];
-        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-        Location {
-            line: before.matches('\n').count() + 1,
-            column: before[line_start..].chars().count() + 1,
-        }
+        location_in(&self.text, offset)
     }
 
     /// The location of character `column` (from 0) of the value of the TOML
@@ -98,6 +124,26 @@ impl Source {
             location,
             message: message.into(),
         }
+    }
+}
+
+/// The message for a file of `bytes` bytes, more than [`MAX_BYTES`].
+pub fn too_large(bytes: u64) -> String {
+    format!("the file is {bytes} bytes; a lesson file may be at most {MAX_BYTES} bytes (1 MB)")
+}
+
+/// The location of byte `offset` of `text` (clamped to its end and moved
+/// back to a character boundary).
+fn location_in(text: &str, offset: usize) -> Location {
+    let mut offset = offset.min(text.len());
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
+    let before = &text[..offset];
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    Location {
+        line: before.matches('\n').count() + 1,
+        column: before[line_start..].chars().count() + 1,
     }
 }
 
@@ -152,6 +198,29 @@ mod tests {
         assert_eq!(
             s.string_location(15..25, Some(1)),
             Location { line: 2, column: 5 }
+        );
+    }
+
+    #[test]
+    fn a_byte_that_is_not_utf8_is_named_at_its_line_and_column() {
+        let bytes = b"id = \"a\"\ntitle = \"\xce\xb6 \xff\"\n".to_vec();
+        let problem = Source::from_bytes("a.toml".into(), bytes).unwrap_err();
+        assert_eq!(
+            problem.to_string(),
+            "a.toml:2:12: the file is not UTF-8 text: byte 0xFF here is not valid UTF-8 (save the file as UTF-8)"
+        );
+    }
+
+    #[test]
+    fn a_file_past_the_size_cap_is_refused_whole() {
+        let at_cap = vec![b'#'; MAX_BYTES as usize];
+        assert!(Source::from_bytes("a.toml".into(), at_cap.clone()).is_ok());
+        let mut over = at_cap;
+        over.push(b'\n');
+        let problem = Source::from_bytes("a.toml".into(), over).unwrap_err();
+        assert_eq!(
+            problem.to_string(),
+            "a.toml: the file is 1000001 bytes; a lesson file may be at most 1000000 bytes (1 MB)"
         );
     }
 

@@ -97,6 +97,7 @@ pub fn compile(source: &Source, file: &LessonFile, depth: Depth) -> Compiled {
         source,
         problems: Vec::new(),
         depth,
+        not_finite: Vec::new(),
     };
     let lesson = checker.lesson(file);
     let problems = checker.problems;
@@ -170,6 +171,9 @@ struct Checker<'a> {
     source: &'a Source,
     problems: Vec<Problem>,
     depth: Depth,
+    /// Where values that are not finite numbers start: reported once as
+    /// such, not again when they fail to resolve.
+    not_finite: Vec<usize>,
 }
 
 /// How much of a lesson is evaluated while it is checked.
@@ -246,7 +250,9 @@ impl Checker<'_> {
             .iter()
             .map(|step| self.step(step, inputs, evaluated_at.as_ref()))
             .collect();
-        if !steps.is_empty() && steps.iter().all(|s| s.exercise.is_none()) {
+        // An exercise with a problem of its own is still an exercise.
+        let exercises = file.steps.get_ref().iter().filter(|s| s.get_ref().exercise.is_some());
+        if !steps.is_empty() && exercises.count() == 0 {
             self.at(
                 id_at,
                 format!("lesson '{id}' has no exercise: give at least one step a [steps.exercise]"),
@@ -319,6 +325,7 @@ impl Checker<'_> {
                 value.span().start,
                 format!("{what} must be a finite number"),
             );
+            self.not_finite.push(value.span().start);
         }
         value.get_ref().text()
     }
@@ -341,6 +348,7 @@ impl Checker<'_> {
         };
         let message = format!("{context}{message}");
         match spans.of(error.name()) {
+            Some(span) if self.not_finite.contains(&span.start) => {}
             Some(span) => self.in_string(span, column, message),
             None => self.at(spans.fallback, message),
         }
