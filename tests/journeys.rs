@@ -287,3 +287,31 @@ fn the_animation_plays_pauses_steps_and_changes_speed() {
     play(&mut m, "<space>.f", W, H);
     assert_eq!(m.animation, before);
 }
+
+#[test]
+fn a_paste_too_long_is_refused_whole_and_said_so() {
+    use ratatui::crossterm::event::Event;
+    let mut m = model_at("damping-ratio", 1);
+    play(&mut m, "<tab><enter><c-u>2*", W, H);
+    let long = format!("sqrt(k*m){}", "+0".repeat(130));
+    let paste = Event::Paste(long.clone());
+    let action = zeta::keymap::action_for_event(&m, &paste).expect("the editor takes a paste");
+    zeta::app::update(&mut m, action);
+    let text = play(&mut m, "", W, H);
+    let Mode::Editing(editing) = &m.mode else {
+        panic!("still editing: {:?}", m.mode);
+    };
+    assert_eq!(editing.editor.text(), "2*", "nothing was pasted");
+    assert!(
+        text.contains("✗ too long to paste: 271 > 256 chars"),
+        "{text}"
+    );
+    assert!(!text.contains("column"), "no column is blamed: {text}");
+    // What fits goes in whole, and commits.
+    let fits = Event::Paste("sqrt(k*m)".into());
+    let action = zeta::keymap::action_for_event(&m, &fits).expect("the editor takes a paste");
+    zeta::app::update(&mut m, action);
+    let text = play(&mut m, "<enter>", W, H);
+    assert_eq!(m.params().c, 4.0);
+    assert!(text.contains("ζ = 1.000  critically damped"), "{text}");
+}

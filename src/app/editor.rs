@@ -4,7 +4,8 @@
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum EditorAction {
     Insert(char),
-    /// Pasted text; line breaks and other control characters are dropped.
+    /// Pasted text; line breaks and other control characters are dropped,
+    /// tabs become spaces. A paste that would not fit is refused whole.
     Paste(String),
     Backspace,
     Delete,
@@ -43,10 +44,25 @@ impl LineEditor {
         self.cursor
     }
 
-    pub fn apply(&mut self, action: &EditorAction) {
+    /// Applies `action`; a character or paste that would make the text
+    /// longer than [`MAX_CHARS`] is refused whole, with the reason, and the
+    /// text stays as it was.
+    pub fn apply(&mut self, action: &EditorAction) -> Result<(), String> {
         match action {
-            EditorAction::Insert(c) => self.insert(*c),
-            EditorAction::Paste(text) => self.insert_text(text),
+            EditorAction::Insert(c) => {
+                if self.chars.len() >= MAX_CHARS && !c.is_control() {
+                    return Err(format!("at most {MAX_CHARS} characters"));
+                }
+                self.insert(*c);
+            }
+            EditorAction::Paste(text) => {
+                let pasted: Vec<char> = text.chars().filter_map(pastable).collect();
+                let length = self.chars.len() + pasted.len();
+                if length > MAX_CHARS {
+                    return Err(format!("too long to paste: {length} > {MAX_CHARS} chars"));
+                }
+                pasted.into_iter().for_each(|c| self.insert(c));
+            }
             EditorAction::Backspace => {
                 if self.cursor > 0 {
                     self.cursor -= 1;
@@ -67,6 +83,7 @@ impl LineEditor {
                 self.cursor = 0;
             }
         }
+        Ok(())
     }
 
     fn insert(&mut self, c: char) {
@@ -77,9 +94,17 @@ impl LineEditor {
     }
 
     fn insert_text(&mut self, text: &str) {
-        for c in text.chars() {
-            self.insert(if c == '\t' { ' ' } else { c });
-        }
+        text.chars().filter_map(pastable).for_each(|c| self.insert(c));
+    }
+}
+
+/// What a character of pasted text becomes: a tab a space, other control
+/// characters (line breaks) nothing.
+fn pastable(c: char) -> Option<char> {
+    match c {
+        '\t' => Some(' '),
+        c if c.is_control() => None,
+        c => Some(c),
     }
 }
 
@@ -91,7 +116,7 @@ mod tests {
     fn edit(text: &str, actions: &[EditorAction]) -> (String, usize) {
         let mut editor = LineEditor::new(text);
         for action in actions {
-            editor.apply(action);
+            let _ = editor.apply(action);
         }
         (editor.text(), editor.cursor())
     }
@@ -123,7 +148,24 @@ mod tests {
             edit("", &[Paste("2*sqrt(\nk*m)\r".into())]),
             ("2*sqrt(k*m)".into(), 11)
         );
-        let long = "1".repeat(MAX_CHARS + 50);
-        assert_eq!(edit("", &[Paste(long)]).0.chars().count(), MAX_CHARS);
+    }
+
+    #[test]
+    fn what_would_not_fit_is_refused_whole_and_said() {
+        let mut editor = LineEditor::new("2*");
+        let long = "1".repeat(MAX_CHARS - 1);
+        assert_eq!(
+            editor.apply(&Paste(long.clone())),
+            Err(format!("too long to paste: {} > {MAX_CHARS} chars", MAX_CHARS + 1))
+        );
+        assert_eq!(editor.text(), "2*", "the text is as it was");
+        assert_eq!(editor.apply(&Paste(long[1..].to_string())), Ok(()));
+        assert_eq!(editor.text().chars().count(), MAX_CHARS, "a paste that fits, whole");
+        assert_eq!(
+            editor.apply(&Insert('1')),
+            Err(format!("at most {MAX_CHARS} characters"))
+        );
+        assert_eq!(editor.apply(&Backspace), Ok(()));
+        assert_eq!(editor.apply(&Insert('1')), Ok(()));
     }
 }

@@ -113,8 +113,7 @@ pub fn update(model: &mut Model, action: Action) {
         }
         Action::Editor(edit) => {
             if let Mode::Editing(editing) = &mut model.mode {
-                editing.editor.apply(&edit);
-                editing.error = None;
+                editing.error = editing.editor.apply(&edit).err();
             }
         }
         Action::Commit => commit(model),
