@@ -4,7 +4,7 @@
 //!
 //! Progress is a convenience, not a precondition, and it is the student's:
 //! a file that cannot be used means a fresh start with a notice, never an
-//! error, and never the loss of the file (see [`store`] for how it is kept
+//! error, and never the loss of the file (see [`Store`] for how it is kept
 //! safe from crashes, damage, newer versions and two workbooks at once).
 
 mod file;

@@ -412,7 +412,10 @@ mod tests {
         let none = KeyModifiers::NONE;
         assert!(is_stop_key(&press(KeyCode::Char('q'), none)));
         assert!(is_stop_key(&press(KeyCode::Esc, none)));
-        assert!(is_stop_key(&press(KeyCode::Char('c'), KeyModifiers::CONTROL)));
+        assert!(is_stop_key(&press(
+            KeyCode::Char('c'),
+            KeyModifiers::CONTROL
+        )));
         assert!(!is_stop_key(&press(KeyCode::Char('c'), none)));
         assert!(!is_stop_key(&press(KeyCode::Char('q'), KeyModifiers::ALT)));
         assert!(!is_stop_key(&press(KeyCode::Enter, none)));

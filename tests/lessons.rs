@@ -725,30 +725,29 @@ fn check_lessons_in(dir: &Path) -> (Option<i32>, Vec<String>) {
 }
 
 #[test]
-fn a_value_problem_is_reported_once_and_only_where_it_is() {
-    let (status, lines) = check_lessons_in(&Path::new(FIXTURES).join("value-problems"));
-    assert_eq!(status, Some(2));
-    assert_eq!(
-        lines,
-        [
-            "long-answer.toml:32:10: the expression is too long (301 characters; at most 256)",
-            "nan-mass.toml:9:5: m must be a finite number",
-            "zeta: 2 problems in the lesson files",
-        ]
-    );
-}
-
-#[test]
-fn a_file_that_is_not_utf8_is_named_at_its_first_bad_byte() {
-    let (status, lines) = check_lessons_in(&Path::new(FIXTURES).join("not-utf8"));
-    assert_eq!(status, Some(2));
-    assert_eq!(
-        lines,
-        [
-            "latin-1.toml:3:24: the file is not UTF-8 text: byte 0xE9 here is not valid UTF-8 (save the file as UTF-8)",
-            "zeta: 1 problem in the lesson files",
-        ]
-    );
+fn value_and_encoding_problems_are_reported_once_at_their_place() {
+    let cases = [
+        (
+            "value-problems",
+            vec![
+                "long-answer.toml:32:10: the expression is too long (301 characters; at most 256)",
+                "nan-mass.toml:9:5: m must be a finite number",
+                "zeta: 2 problems in the lesson files",
+            ],
+        ),
+        (
+            "not-utf8",
+            vec![
+                "latin-1.toml:3:24: the file is not UTF-8 text: byte 0xE9 here is not valid UTF-8 (save the file as UTF-8)",
+                "zeta: 1 problem in the lesson files",
+            ],
+        ),
+    ];
+    for (folder, expected) in cases {
+        let (status, lines) = check_lessons_in(&Path::new(FIXTURES).join(folder));
+        assert_eq!(status, Some(2), "{folder}");
+        assert_eq!(lines, expected, "{folder}");
+    }
 }
 
 #[test]

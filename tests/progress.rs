@@ -53,7 +53,12 @@ fn loaded(store: &Store) -> Option<Progress> {
 fn others(dir: &Path) -> Vec<String> {
     let mut names: Vec<String> = fs::read_dir(dir)
         .expect("the directory")
-        .map(|e| e.expect("an entry").file_name().to_string_lossy().into_owned())
+        .map(|e| {
+            e.expect("an entry")
+                .file_name()
+                .to_string_lossy()
+                .into_owned()
+        })
         .filter(|n| n != "progress.json" && n != ".progress.json.lock")
         .collect();
     names.sort();
@@ -200,7 +205,10 @@ fn unknown_fields_are_kept_on_save() {
 
 #[test]
 fn a_damaged_file_is_kept_beside_the_fresh_one_and_named() {
-    let saved = to_text(&progress("underdamped", 2, &["underdamped/a"]), &Default::default());
+    let saved = to_text(
+        &progress("underdamped", 2, &["underdamped/a"]),
+        &Default::default(),
+    );
     let cases: Vec<(&str, Vec<u8>, &str)> = vec![
         ("empty", Vec::new(), "empty"),
         (
@@ -248,13 +256,22 @@ fn solved_entries_that_are_not_keys_send_the_file_to_a_backup_but_keep_the_keys(
     let dir = tempfile::tempdir().expect("a temporary directory");
     let text = br#"{"format_version": 1, "lesson": "roots", "step": 2, "solved": ["roots/a", 7]}"#;
     let (mut model, mut autosave, store) = started_from(dir.path(), text);
-    assert_eq!((model.lesson().id.as_str(), model.step_index()), ("roots", 1));
+    assert_eq!(
+        (model.lesson().id.as_str(), model.step_index()),
+        ("roots", 1)
+    );
     assert!(model.solved().contains("roots/a"));
     let backups = others(dir.path());
     assert_eq!(backups.len(), 1, "{backups:?}");
-    assert_eq!(fs::read(dir.path().join(&backups[0])).ok(), Some(text.to_vec()));
+    assert_eq!(
+        fs::read(dir.path().join(&backups[0])).ok(),
+        Some(text.to_vec())
+    );
     assert!(
-        model.notice.as_deref().is_some_and(|n| n.contains(&backups[0])),
+        model
+            .notice
+            .as_deref()
+            .is_some_and(|n| n.contains(&backups[0])),
         "{:?}",
         model.notice
     );
@@ -269,8 +286,7 @@ fn a_file_from_a_newer_zeta_is_never_rewritten() {
     let (mut newer, mut autosave, store) = started_from(dir.path(), text);
     let notice = newer.notice.clone().unwrap_or_default();
     assert!(
-        notice.contains("format version 2, from a newer zeta")
-            && notice.contains("is not saved"),
+        notice.contains("format version 2, from a newer zeta") && notice.contains("is not saved"),
         "{notice:?}"
     );
     newer.open(lesson_index(&newer, "overdamped"), 1);
@@ -288,7 +304,10 @@ fn a_file_from_a_newer_zeta_is_never_rewritten() {
     autosave.after_update(&mut fresh);
     assert_eq!(fs::read(store.path()).ok(), Some(text.to_vec()));
     assert!(
-        fresh.notice.as_deref().is_some_and(|n| n.contains("newer zeta")),
+        fresh
+            .notice
+            .as_deref()
+            .is_some_and(|n| n.contains("newer zeta")),
         "{:?}",
         fresh.notice
     );

@@ -403,7 +403,10 @@ fn stuck_zeta(state: &Path) -> Pty {
     use zeta::app::test_hook::{SLOW_COMMIT_MARK_VAR, SLOW_COMMIT_VAR};
     let mark = state.join("stuck");
     let mark_text = mark.to_string_lossy();
-    let slow = [(SLOW_COMMIT_VAR, "600"), (SLOW_COMMIT_MARK_VAR, &*mark_text)];
+    let slow = [
+        (SLOW_COMMIT_VAR, "600"),
+        (SLOW_COMMIT_MARK_VAR, &*mark_text),
+    ];
     let mut zeta = Pty::spawn_with(BIN, &[], state, &slow);
     zeta.wait_for("step 1 of");
     zeta.assert_in_workbook_modes();
@@ -416,44 +419,34 @@ fn stuck_zeta(state: &Path) -> Pty {
     zeta
 }
 
-#[test]
-fn q_ends_zeta_and_restores_the_terminal_while_a_computation_is_stuck() {
+/// Stuck zeta ends with `status` and restores the terminal after `stop`.
+fn assert_stuck_zeta_ends(stop: impl FnOnce(&mut Pty), status: u32) {
     let state = tempfile::tempdir().expect("a temporary directory");
     let mut zeta = stuck_zeta(state.path());
-    zeta.send("q");
-    assert_eq!(zeta.exit_code(), 0, "zeta quits");
+    stop(&mut zeta);
+    assert_eq!(zeta.exit_code(), status);
     zeta.drain();
     zeta.assert_restored();
+}
+
+#[test]
+fn q_ends_zeta_and_restores_the_terminal_while_a_computation_is_stuck() {
+    assert_stuck_zeta_ends(|zeta| zeta.send("q"), 0);
 }
 
 #[test]
 fn ctrl_c_ends_zeta_while_a_computation_is_stuck() {
-    let state = tempfile::tempdir().expect("a temporary directory");
-    let mut zeta = stuck_zeta(state.path());
-    zeta.send(CTRL_C);
-    assert_eq!(zeta.exit_code(), 0, "zeta quits");
-    zeta.drain();
-    zeta.assert_restored();
+    assert_stuck_zeta_ends(|zeta| zeta.send(CTRL_C), 0);
 }
 
 #[test]
 fn sigterm_ends_zeta_and_restores_the_terminal_while_a_computation_is_stuck() {
-    let state = tempfile::tempdir().expect("a temporary directory");
-    let mut zeta = stuck_zeta(state.path());
-    kill("-TERM", zeta.pid());
-    assert_eq!(zeta.exit_code(), 128 + 15);
-    zeta.drain();
-    zeta.assert_restored();
+    assert_stuck_zeta_ends(|zeta| kill("-TERM", zeta.pid()), 128 + 15);
 }
 
 #[test]
 fn sighup_ends_zeta_while_a_computation_is_stuck() {
-    let state = tempfile::tempdir().expect("a temporary directory");
-    let mut zeta = stuck_zeta(state.path());
-    kill("-HUP", zeta.pid());
-    assert_eq!(zeta.exit_code(), 128 + 1);
-    zeta.drain();
-    zeta.assert_restored();
+    assert_stuck_zeta_ends(|zeta| kill("-HUP", zeta.pid()), 128 + 1);
 }
 
 #[test]

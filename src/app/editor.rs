@@ -94,7 +94,9 @@ impl LineEditor {
     }
 
     fn insert_text(&mut self, text: &str) {
-        text.chars().filter_map(pastable).for_each(|c| self.insert(c));
+        text.chars()
+            .filter_map(pastable)
+            .for_each(|c| self.insert(c));
     }
 }
 
@@ -156,11 +158,18 @@ mod tests {
         let long = "1".repeat(MAX_CHARS - 1);
         assert_eq!(
             editor.apply(&Paste(long.clone())),
-            Err(format!("too long to paste: {} > {MAX_CHARS} chars", MAX_CHARS + 1))
+            Err(format!(
+                "too long to paste: {} > {MAX_CHARS} chars",
+                MAX_CHARS + 1
+            ))
         );
         assert_eq!(editor.text(), "2*", "the text is as it was");
         assert_eq!(editor.apply(&Paste(long[1..].to_string())), Ok(()));
-        assert_eq!(editor.text().chars().count(), MAX_CHARS, "a paste that fits, whole");
+        assert_eq!(
+            editor.text().chars().count(),
+            MAX_CHARS,
+            "a paste that fits, whole"
+        );
         assert_eq!(
             editor.apply(&Insert('1')),
             Err(format!("at most {MAX_CHARS} characters"))

@@ -40,7 +40,14 @@ mod tests {
     fn only_a_positive_number_of_seconds_slows_a_commit() {
         assert_eq!(delay(Some("2.5")), Some(Duration::from_millis(2500)));
         assert_eq!(delay(Some("1e9")), Some(Duration::from_secs(3600)));
-        for value in [None, Some(""), Some("0"), Some("-1"), Some("NaN"), Some("x")] {
+        for value in [
+            None,
+            Some(""),
+            Some("0"),
+            Some("-1"),
+            Some("NaN"),
+            Some("x"),
+        ] {
             assert_eq!(delay(value), None, "{value:?}");
         }
     }

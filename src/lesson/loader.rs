@@ -40,14 +40,21 @@ pub fn read_dir(dir: &Path) -> Result<Vec<Source>, Vec<Problem>> {
         message,
     };
     let folder = dir.display().to_string();
-    let entries = fs::read_dir(dir)
-        .map_err(|e| vec![whole(folder.clone(), format!("cannot read the folder: {e}"))])?;
+    let entries = fs::read_dir(dir).map_err(|e| {
+        vec![whole(
+            folder.clone(),
+            format!("cannot read the folder: {e}"),
+        )]
+    })?;
     let mut problems = Vec::new();
     let mut paths = Vec::new();
     for entry in entries {
         match entry {
             Ok(entry) => paths.push(entry.path()),
-            Err(e) => problems.push(whole(folder.clone(), format!("cannot read the folder: {e}"))),
+            Err(e) => problems.push(whole(
+                folder.clone(),
+                format!("cannot read the folder: {e}"),
+            )),
         }
     }
     paths.retain(|path| path.extension().is_some_and(|ext| ext == "toml"));
@@ -105,7 +112,9 @@ fn read_file(path: &Path) -> Result<Source, Problem> {
 fn unfollowable(path: &Path, error: &io::Error) -> String {
     let is_link = fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
     match (is_link, error.kind()) {
-        (true, io::ErrorKind::NotFound) => "is a symbolic link to nothing: its target does not exist".into(),
+        (true, io::ErrorKind::NotFound) => {
+            "is a symbolic link to nothing: its target does not exist".into()
+        }
         (true, _) => format!("is a symbolic link that cannot be followed (a loop?): {error}"),
         (false, _) => format!("cannot read the file: {error}"),
     }

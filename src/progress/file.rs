@@ -182,9 +182,18 @@ mod tests {
     fn a_bad_position_loses_only_the_position() {
         let cases = [
             (r#""lesson": "x", "step": 0"#, "step 0 does not exist"),
-            (r#""lesson": "x", "step": -1"#, "step -1 is not a step number"),
-            (r#""lesson": "x", "step": 1.5"#, "step 1.5 is not a step number"),
-            (r#""lesson": "x", "step": "2""#, r#"step "2" is not a step number"#),
+            (
+                r#""lesson": "x", "step": -1"#,
+                "step -1 is not a step number",
+            ),
+            (
+                r#""lesson": "x", "step": 1.5"#,
+                "step 1.5 is not a step number",
+            ),
+            (
+                r#""lesson": "x", "step": "2""#,
+                r#"step "2" is not a step number"#,
+            ),
             (r#""lesson": "x""#, "no step is given"),
             (r#""lesson": 5, "step": 1"#, "lesson 5 is not a lesson id"),
             (r#""step": 1"#, "no lesson is named"),
@@ -199,7 +208,8 @@ mod tests {
 
     #[test]
     fn solved_entries_that_are_not_keys_are_counted() {
-        let text = r#"{"format_version": 1, "lesson": "x", "step": 1, "solved": ["a", 3, null, "b"]}"#;
+        let text =
+            r#"{"format_version": 1, "lesson": "x", "step": 1, "solved": ["a", 3, null, "b"]}"#;
         let saved = parse(text.as_bytes()).expect("it parses");
         assert_eq!(saved.solved, ["a".to_string(), "b".to_string()].into());
         assert_eq!(saved.dropped, 2);
@@ -212,12 +222,24 @@ mod tests {
         let cases: [(&[u8], &str, bool); 8] = [
             (b"", "the file is empty", true),
             (b"  \n", "the file is empty", true),
-            (b"{\"format_version\": 1, \"lesson\": \"roots\"", "EOF", true),
+            (
+                b"{\"format_version\": 1, \"lesson\": \"roots\"",
+                "EOF",
+                true,
+            ),
             (b"not json", "expected", true),
             (b"\xff\x00", "not UTF-8", true),
             (b"[1, 2]", "not a JSON object", true),
-            (b"{\"lesson\": \"x\", \"step\": 1}", "no format_version", true),
-            (b"{\"format_version\": 2}", "format version 2, from a newer zeta", false),
+            (
+                b"{\"lesson\": \"x\", \"step\": 1}",
+                "no format_version",
+                true,
+            ),
+            (
+                b"{\"format_version\": 2}",
+                "format version 2, from a newer zeta",
+                false,
+            ),
         ];
         for (bytes, reason, damaged) in cases {
             match parse(bytes) {

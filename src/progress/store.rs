@@ -67,7 +67,10 @@ impl std::fmt::Display for Refusal {
             Refusal::Unreadable(error) => write!(f, "it cannot be read: {error}"),
             Refusal::Newer(version) => write!(f, "{}", LoadError::Newer(*version)),
             Refusal::NotSetAside { why, error } => {
-                write!(f, "it is damaged ({why}) and could not be set aside: {error}")
+                write!(
+                    f,
+                    "it is damaged ({why}) and could not be set aside: {error}"
+                )
             }
             Refusal::Io(error) => write!(f, "{error}"),
         }
@@ -309,7 +312,10 @@ fn refusal(error: LoadError) -> Refusal {
 /// Whether process `pid` is running (a process of another user counts).
 #[cfg(unix)]
 fn process_runs(pid: u32) -> bool {
-    let Some(pid) = i32::try_from(pid).ok().and_then(rustix::process::Pid::from_raw) else {
+    let Some(pid) = i32::try_from(pid)
+        .ok()
+        .and_then(rustix::process::Pid::from_raw)
+    else {
         return false;
     };
     !matches!(

@@ -150,8 +150,8 @@ fn verdict(shared: &Shared, hung_up: fn() -> bool) -> Option<Exit> {
     if !stuck {
         return None;
     }
-    let waiting = shared.stop_keys_sent.load(Ordering::SeqCst)
-        > shared.stop_keys_read.load(Ordering::SeqCst);
+    let waiting =
+        shared.stop_keys_sent.load(Ordering::SeqCst) > shared.stop_keys_read.load(Ordering::SeqCst);
     if waiting {
         Some(Exit::Quit)
     } else if hung_up() {

@@ -157,7 +157,10 @@ mod tests {
         let colour = Theme::new(true, false);
         for columns in [60u16, 80, 100, 120, 130] {
             let header = header_at(&model, &colour, columns);
-            assert!(header.starts_with("zeta · 1 Listed first"), "{columns}: {header:?}");
+            assert!(
+                header.starts_with("zeta · 1 Listed first"),
+                "{columns}: {header:?}"
+            );
             assert!(header.ends_with(" step 2/100"), "{columns}: {header:?}");
             assert_eq!(header.chars().count(), usize::from(columns), "{header:?}");
         }

@@ -251,7 +251,11 @@ impl Checker<'_> {
             .map(|step| self.step(step, inputs, evaluated_at.as_ref()))
             .collect();
         // An exercise with a problem of its own is still an exercise.
-        let exercises = file.steps.get_ref().iter().filter(|s| s.get_ref().exercise.is_some());
+        let exercises = file
+            .steps
+            .get_ref()
+            .iter()
+            .filter(|s| s.get_ref().exercise.is_some());
         if !steps.is_empty() && exercises.count() == 0 {
             self.at(
                 id_at,
