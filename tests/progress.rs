@@ -336,6 +336,23 @@ fn an_unreadable_file_is_not_clobbered() {
 }
 
 #[test]
+fn a_damaged_file_that_cannot_be_set_aside_is_not_replaced() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    // A folder where the lock file belongs: the store cannot be locked, so
+    // the damaged file cannot be moved aside safely.
+    fs::create_dir(dir.path().join(".progress.json.lock")).expect("a folder");
+    let (mut model, mut autosave, store) = started_from(dir.path(), b"{ damaged");
+    let notice = model.notice.clone().unwrap_or_default();
+    assert!(
+        notice.contains("could not be set aside") && notice.contains("not saved"),
+        "{notice:?}"
+    );
+    model.open(1, 0);
+    autosave.after_update(&mut model);
+    assert_eq!(fs::read(store.path()).ok(), Some(b"{ damaged".to_vec()));
+}
+
+#[test]
 fn the_directory_is_created_when_missing() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let store = Store::at(dir.path().join("state/zeta/progress.json"));
