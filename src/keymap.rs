@@ -1,13 +1,15 @@
 //! The only place that knows terminal keys: each binding maps a key, in the
 //! contexts where it works, to an [`Action`]. The footer and the help
-//! overlay are generated from the same table, so they cannot drift.
+//! overlay are generated from the same table, so they cannot drift. The
+//! mouse, which does nothing a key cannot, is in [`mouse`].
 
-use ratatui::crossterm::event::{
-    Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseEvent, MouseEventKind,
-};
+use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 use crate::app::action::EditorAction;
 use crate::app::{Action, Focus, Mode, Model};
+
+pub mod mouse;
+pub use mouse::{DOUBLE_CLICK, Pointer};
 
 /// Where a binding works.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -558,6 +560,14 @@ pub static BINDINGS: &[Binding] = &[
     },
     Binding {
         context: Context::Browse,
+        keys: &[ch('z')],
+        label: "z",
+        help: "zoom: the focused panel gets the whole screen, and back",
+        footer: "zoom",
+        action: Action::ToggleZoom,
+    },
+    Binding {
+        context: Context::Browse,
         keys: &[key(KeyCode::Esc)],
         label: "Esc",
         help: "back to the lesson pane",
@@ -617,27 +627,21 @@ fn specialise(action: &Action, event: &KeyEvent) -> Action {
     }
 }
 
-/// Lines the mouse wheel scrolls the lesson pane by.
-const WHEEL_LINES: isize = 3;
-
-/// The action for any terminal event: keys, pasted text, the mouse wheel.
+/// The action for a key press or pasted text; the mouse needs a [`Pointer`].
 pub fn action_for_event(model: &Model, event: &Event) -> Option<Action> {
     match event {
         Event::Key(key) => action_for_key(model, key),
         Event::Paste(text) if model.is_editing() => {
             Some(Action::Editor(EditorAction::Paste(text.clone())))
         }
-        Event::Mouse(MouseEvent { kind, .. }) if model.mode == Mode::Browse => match kind {
-            MouseEventKind::ScrollUp => Some(Action::Scroll(-WHEEL_LINES)),
-            MouseEventKind::ScrollDown => Some(Action::Scroll(WHEEL_LINES)),
-            _ => None,
-        },
         _ => None,
     }
 }
 
-/// Footer words, most important first: when the footer is too narrow, the
-/// hints at the end of this list are left out first.
+/// Footer words, most important first. The first [`ESSENTIALS`] always
+/// come first; then the keys of the focused panel or of the open mode,
+/// then the rest, each group in this order: when the footer is too narrow,
+/// the hints that rank last are left out.
 const FOOTER_PRIORITY: &[&str] = &[
     "quit",
     "commit",
@@ -646,25 +650,30 @@ const FOOTER_PRIORITY: &[&str] = &[
     "close",
     "open",
     "help",
-    "play/pause",
     "step",
-    "edit",
-    "choose",
-    "focus",
-    "plot",
-    "nudge",
-    "clear",
-    "answer",
-    "select",
-    "preset",
-    "move",
-    "hint",
-    "reset",
     "scroll",
+    "select",
+    "edit",
+    "nudge",
+    "play/pause",
+    "choose",
+    "hint",
+    "answer",
+    "focus",
+    "zoom",
+    // The plot's tab strip shows `g:` too.
+    "plot",
+    "preset",
+    "clear",
+    "move",
+    "reset",
     "lessons",
     "frame",
     "speed",
 ];
+
+/// How many words at the head of [`FOOTER_PRIORITY`] outrank the focused panel's keys.
+const ESSENTIALS: usize = 7;
 
 /// One hint of the footer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -673,8 +682,34 @@ pub struct Hint {
     pub keys: &'static str,
     /// What they do: `step`.
     pub what: &'static str,
-    /// 0 for the most important; see [`FOOTER_PRIORITY`].
+    /// Its rank, the most important lowest: the essentials, then the keys
+    /// of the focused panel or open mode, then the rest.
     pub priority: usize,
+}
+
+/// The keys of a label as the footer writes them: without the vi letters
+/// the help lists too (`←→/hl` → `←→`), for room.
+fn footer_keys(label: &'static str) -> &'static str {
+    match label.rsplit_once('/') {
+        Some((keys, vi)) if !vi.is_empty() && vi.chars().all(|c| "hjkl".contains(c)) => keys,
+        _ => label,
+    }
+}
+
+/// A footer word's rank: the essentials, then the keys of the focused
+/// panel or of the open mode (editing, help, the list), then the rest.
+fn footer_rank(binding: &Binding) -> usize {
+    let count = FOOTER_PRIORITY.len();
+    let word = FOOTER_PRIORITY
+        .iter()
+        .position(|&w| w == binding.footer)
+        .unwrap_or(count);
+    let group = match binding.context {
+        _ if word < ESSENTIALS => 0,
+        Context::Browse | Context::Always | Context::Animation => 2,
+        _ => 1,
+    };
+    group * (count + 1) + word
 }
 
 /// The footer: the keys that work now, in table order, each word once.
@@ -687,12 +722,9 @@ pub fn footer(model: &Model) -> Vec<Hint> {
             && !hints.iter().any(|h| h.what == binding.footer);
         if shown {
             hints.push(Hint {
-                keys: binding.label,
+                keys: footer_keys(binding.label),
                 what: binding.footer,
-                priority: FOOTER_PRIORITY
-                    .iter()
-                    .position(|&w| w == binding.footer)
-                    .unwrap_or(FOOTER_PRIORITY.len()),
+                priority: footer_rank(binding),
             });
         }
     }
