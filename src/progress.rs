@@ -173,7 +173,7 @@ impl Autosave {
         }
         match store.save(&progress) {
             Ok(None) => {}
-            Ok(Some(set_aside)) => model.notice = Some(set_aside_note(&set_aside, true)),
+            Ok(Some(set_aside)) => model.notice = Some(set_aside_note(&set_aside, false)),
             Err(refusal) => {
                 model.notice = Some(format!(
                     "your progress could not be saved to {} ({refusal})",

@@ -252,6 +252,29 @@ fn a_damaged_file_is_kept_beside_the_fresh_one_and_named() {
 }
 
 #[test]
+fn a_file_damaged_while_the_workbook_runs_is_kept_before_the_next_save() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    let mut model = model();
+    let mut autosave = Autosave::start(&mut model, Some(store.clone()), Place::Resume);
+    fs::write(store.path(), "garbage").expect("damaged by something else");
+    model.open(1, 0);
+    autosave.after_update(&mut model);
+    let backups = others(dir.path());
+    assert_eq!(backups.len(), 1, "{backups:?}");
+    assert_eq!(
+        fs::read(dir.path().join(&backups[0])).ok(),
+        Some(b"garbage".to_vec())
+    );
+    let notice = model.notice.clone().unwrap_or_default();
+    assert!(
+        notice.contains(&backups[0]) && !notice.contains("starting fresh"),
+        "{notice:?}"
+    );
+    assert_eq!(loaded(&store), Some(Progress::of(&model)));
+}
+
+#[test]
 fn solved_entries_that_are_not_keys_send_the_file_to_a_backup_but_keep_the_keys() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let text = br#"{"format_version": 1, "lesson": "roots", "step": 2, "solved": ["roots/a", 7]}"#;
