@@ -128,7 +128,7 @@ impl Autosave {
             Ok(current) => current,
             Err(refusal) => {
                 model.notice = Some(format!(
-                    "your saved progress in {} is left as it is ({refusal}); this session's progress is not saved",
+                    "this session is not saved: {} is left as it is ({refusal})",
                     store.path().display()
                 ));
                 return Autosave {
@@ -144,7 +144,7 @@ impl Autosave {
         let resumed = match current.saved {
             Some(saved) => restore(model, saved, place).unwrap_or_else(|why| {
                 notes.push(format!(
-                    "your saved place could not be used ({why}), so the workbook opens at the first lesson; your solved exercises are kept"
+                    "your solved exercises are kept, not your place: {why}"
                 ));
                 false
             }),
@@ -209,7 +209,7 @@ fn restore(model: &mut Model, saved: Saved, place: Place) -> Result<bool, String
 fn set_aside_note(set_aside: &SetAside, fresh: bool) -> String {
     let then = if fresh { "; starting fresh" } else { "" };
     format!(
-        "your saved progress could not be read whole ({}); the old file is kept as {}{then}",
+        "your saved progress is damaged ({}); it is kept as {}{then}",
         set_aside.why,
         set_aside.backup.display()
     )
