@@ -12,9 +12,27 @@ use crate::keymap;
 use super::theme::{Role, Theme};
 use super::wrap::{truncate, width};
 
-/// The header's right part, `step 2 of 7 ■■□□□□□ ✓`, and the column in it
-/// where the step markers begin.
-fn progress(model: &Model, theme: &Theme) -> (String, usize) {
+/// The columns the title keeps before the step gauge is shortened (or
+/// all of it, when shorter).
+const TITLE_ROOM: usize = 24;
+
+/// `zeta · 7 Underdamped motion (0 < ζ < 1)`.
+fn title(model: &Model, theme: &Theme) -> String {
+    theme
+        .text(&format!(
+            "zeta{}{} {}",
+            theme.separator(),
+            model.lesson_index() + 1,
+            model.lesson().title
+        ))
+        .into_owned()
+}
+
+/// The header's right part at `columns` of width, and the column in it
+/// where the step markers begin: `step 2 of 7 ■■□□□□□ ✓`, or, when that
+/// would leave the title less than [`TITLE_ROOM`] columns (a lesson of many
+/// steps), `step 2/100 ✓` without markers.
+fn progress(model: &Model, theme: &Theme, columns: usize) -> (String, Option<usize>) {
     let steps = model.lesson().steps.len();
     let (done, todo) = if theme.ascii {
         ("#", ".")
@@ -25,17 +43,22 @@ fn progress(model: &Model, theme: &Theme) -> (String, usize) {
     let bar = format!("{}{}", done.repeat(step), todo.repeat(steps - step));
     let solved = if model.is_solved() { " ✓" } else { "" };
     let lead = theme.text(&format!("step {step} of {steps} ")).into_owned();
-    let right = format!("{lead}{}", theme.text(&format!("{bar}{solved}")));
-    (right, width(&lead))
+    let full = format!("{lead}{}", theme.text(&format!("{bar}{solved}")));
+    let wanted = width(&title(model, theme)).min(TITLE_ROOM);
+    if width(&full) + 1 + wanted <= columns {
+        (full, Some(width(&lead)))
+    } else {
+        let short = format!("step {step}/{steps}{solved}");
+        (theme.text(&short).into_owned(), None)
+    }
 }
 
 /// The step (0-based) whose marker is at column `x` of the header in `area`.
 pub fn step_at(model: &Model, theme: &Theme, area: Rect, x: u16) -> Option<usize> {
-    let (right, bar) = progress(model, theme);
-    let right_width = width(&right) as u16;
-    if right_width + 1 > area.width {
+    let (right, Some(bar)) = progress(model, theme, area.width as usize) else {
         return None;
-    }
+    };
+    let right_width = width(&right) as u16;
     let first = area.right() - right_width + bar as u16;
     let steps = model.lesson().steps.len() as u16;
     (first..first + steps)
@@ -43,27 +66,20 @@ pub fn step_at(model: &Model, theme: &Theme, area: Rect, x: u16) -> Option<usize
         .then(|| usize::from(x - first))
 }
 
-/// `zeta · 7 Underdamped motion …      step 2 of 7 ■■□□□□□`.
+/// `zeta · 7 Underdamped motion …      step 2 of 7 ■■□□□□□`; with many
+/// steps `step 2/100` (see [`progress`]), the title taking the rest.
 pub fn header(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let columns = area.width as usize;
-    let (right, _) = progress(model, theme);
-    let left = theme
-        .text(&format!(
-            "zeta{}{} {}",
-            theme.separator(),
-            model.lesson_index() + 1,
-            model.lesson().title
-        ))
-        .into_owned();
-    let room = columns.saturating_sub(width(&right) + 1);
-    let left = truncate(&left, room, theme.ascii);
-    let gap = columns.saturating_sub(width(&left) + width(&right));
+    let (right, _) = progress(model, theme, columns);
+    let left = title(model, theme);
     let line = if width(&right) + 1 > columns {
         Line::styled(
             truncate(&left, columns, theme.ascii),
             theme.style(Role::Title),
         )
     } else {
+        let left = truncate(&left, columns - width(&right) - 1, theme.ascii);
+        let gap = columns - width(&left) - width(&right);
         Line::from(vec![
             Span::styled(left, theme.style(Role::Title)),
             Span::raw(" ".repeat(gap)),
@@ -112,4 +128,75 @@ pub fn footer(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
         spans.push(Span::styled(format!(" {what}"), theme.style(Role::Muted)));
     }
     Paragraph::new(Line::from(spans)).render(area, buf);
+}
+
+#[cfg(test)]
+mod tests {
+    use ratatui::layout::Rect;
+
+    use crate::app::Model;
+    use crate::lesson::{Source, loader};
+    use crate::ui::render;
+    use crate::ui::theme::Theme;
+
+    /// A lesson of `steps` steps (the good fixture's step, repeated).
+    fn model_of(steps: usize) -> Model {
+        let text = include_str!("../../tests/fixtures/lessons/good/a-first.toml");
+        let at = text.find("[[steps]]").expect("a step");
+        let source = Source {
+            name: "many.toml".into(),
+            text: text[..at].to_string() + &text[at..].repeat(steps),
+        };
+        let lessons = loader::load_checked(&[source], crate::lesson::validate::Depth::AtStart)
+            .unwrap_or_else(|problems| panic!("{problems:?}"));
+        Model::new(lessons).expect("a lesson")
+    }
+
+    fn header_at(model: &Model, theme: &Theme, columns: u16) -> String {
+        let (buf, _) = render::frame(model, theme, columns, 24);
+        let text = render::text(&buf);
+        text.lines().next().unwrap_or_default().to_string()
+    }
+
+    #[test]
+    fn many_steps_shorten_the_gauge_and_keep_the_title() {
+        let mut model = model_of(100);
+        model.open(0, 1);
+        let colour = Theme::new(true, false);
+        for columns in [60u16, 80, 100, 120, 130] {
+            let header = header_at(&model, &colour, columns);
+            assert!(
+                header.starts_with("zeta · 1 Listed first"),
+                "{columns}: {header:?}"
+            );
+            assert!(header.ends_with(" step 2/100"), "{columns}: {header:?}");
+            assert_eq!(header.chars().count(), usize::from(columns), "{header:?}");
+        }
+        let wide = header_at(&model, &colour, 200);
+        assert!(wide.contains("step 2 of 100 ■■□□"), "{wide:?}");
+        // Only a drawn marker is a step to click.
+        let header = |columns| Rect::new(0, 0, columns, 1);
+        assert!((0..100).all(|x| super::step_at(&model, &colour, header(100), x).is_none()));
+        let first_marker = 200 - 100; // the 100 markers end the line
+        assert_eq!(
+            super::step_at(&model, &colour, header(200), first_marker),
+            Some(0)
+        );
+        assert_eq!(super::step_at(&model, &colour, header(200), 199), Some(99));
+        model.restore_solved([model.exercise_key()]);
+        let solved = header_at(&model, &colour, 100);
+        assert!(solved.ends_with(" step 2/100 ✓"), "{solved:?}");
+        let ascii = header_at(&model, &Theme::new(false, true), 100);
+        assert!(ascii.starts_with("zeta | 1 Listed first"), "{ascii:?}");
+        assert!(ascii.ends_with(" step 2/100 ok"), "{ascii:?}");
+    }
+
+    #[test]
+    fn a_few_steps_keep_the_whole_gauge_at_the_narrowest_width() {
+        let mut model = model_of(7);
+        model.open(0, 1);
+        let header = header_at(&model, &Theme::new(true, false), 60);
+        assert!(header.starts_with("zeta · 1 Listed first"), "{header:?}");
+        assert!(header.ends_with(" step 2 of 7 ■■□□□□□"), "{header:?}");
+    }
 }
