@@ -11,7 +11,9 @@ use zeta::lesson::pretty::{self, Style};
 use zeta::lesson::scope::{
     BICYCLE_SIMULATION, Binding, EQUIVALENT, FUNCTIONS, NameInfo, PENDULUM_SIMULATION, VARIABLES,
 };
-use zeta::lesson::{GoalError, Lesson, ModelKind, PhysicsScope, PlotKind, Problem, Source, loader};
+use zeta::lesson::{
+    Exercise, GoalError, Grade, Lesson, ModelKind, PhysicsScope, PlotKind, Problem, Source, loader,
+};
 use zeta::physics::Params;
 use zeta::physics::examples::design::{self, EnvelopeGoal};
 use zeta::physics::examples::{Bicycle, DEFAULT_TOLERANCES, Model, Simulation, SpringPendulum};
@@ -519,6 +521,10 @@ fn every_broken_fixture_is_reported_at_its_place() {
         "bad-toml.toml:3:27: invalid basic string, expected `\"`",
         "duplicate-id-b.toml:2:6: duplicate id 'twin': duplicate-id-a.toml:2:6 uses it too",
         "equivalent-not-a-system.toml:46:5: k_eq = k*(l/2)^2 + m*g*l must be greater than 0, got −2.69",
+        "exercise-ids.toml:20:6: duplicate exercise id 'natural-frequency': 10:6 uses it too",
+        "exercise-ids.toml:29:6: exercise id 'Third Exercise' must be lowercase letters, digits and '-'",
+        "formula-not-given.toml:12:10: a formula exercise's answer may use only the names the question gives (m, c, k, x0, v0): 'omega_n' is not one; add it to `given` or write it out",
+        "formula-not-given.toml:16:10: a formula exercise's mistake may use only the names the question gives (m, c, k, x0, v0): 'omega_n' is not one; add it to `given` or write it out",
         "goal-bracket.toml:54:11: the bracket must be [low, high] with low < high, got [70, 1]",
         "goal-bracket.toml:61:11: the bracket's ends must be finite numbers, got [1, inf]",
         "goal-bracket.toml:68:11: the bracket needs two numbers [low, high], got 1",
@@ -707,4 +713,66 @@ fn opening_checks_the_start_and_check_lessons_checks_every_preset() {
         listed(&full)
     );
     assert!(loader::load_checked(&[source], Depth::AtStart).is_ok());
+}
+
+#[test]
+fn every_built_in_exercise_has_an_id_names_a_likely_mistake_and_four_ask_for_a_formula() {
+    let lessons = loader::load_embedded().unwrap();
+    let exercises: Vec<(&Lesson, &Exercise)> = lessons
+        .iter()
+        .flat_map(|l| l.steps.iter().filter_map(move |s| Some((l, s.exercise.as_ref()?))))
+        .collect();
+    assert!(exercises.len() >= 22);
+    for (lesson, exercise) in &exercises {
+        let name = format!("{}: {}", lesson.id, exercise.question);
+        assert!(exercise.id.is_some(), "{name} has no id");
+        assert!(!exercise.mistakes.is_empty(), "{name} names no mistake");
+    }
+    let formulas = exercises.iter().filter(|(_, e)| e.formula).count();
+    assert!(formulas >= 4, "{formulas} formula exercises");
+}
+
+#[test]
+fn every_built_in_exercise_is_answerable_from_what_it_gives_and_only_from_that() {
+    let lessons = loader::load_embedded().unwrap();
+    for lesson in &lessons {
+        for step in lesson.steps.iter() {
+            let Some(exercise) = &step.exercise else {
+                continue;
+            };
+            let scope = step.scope(&lesson.start);
+            let expected = exercise.expected(&scope).unwrap();
+            let name = format!("{}/{}", lesson.id, exercise.id.as_deref().unwrap());
+            let uses_only_given = exercise
+                .answer
+                .variables()
+                .iter()
+                .all(|v| exercise.given.contains(v));
+            let typed = exercise.answer.source();
+            if exercise.formula || uses_only_given {
+                assert_eq!(exercise.grade(typed, &scope), Grade::Right, "{name}: {typed}");
+            } else {
+                let grade = exercise.grade(typed, &scope);
+                assert!(
+                    matches!(&grade, Grade::Invalid(why) if why.contains("work it out from")),
+                    "{name}: {typed} gives {grade:?}"
+                );
+            }
+            if !exercise.formula {
+                let number = format!("{expected:e}");
+                assert_eq!(exercise.grade(&number, &scope), Grade::Right, "{name}");
+            }
+            for mistake in &exercise.mistakes {
+                let Grade::Wrong(why) = exercise.grade(mistake.answer.source(), &scope) else {
+                    continue;
+                };
+                assert!(why.ends_with(&mistake.say) || !uses_names_given(&mistake.answer, exercise), "{name}: {why}");
+            }
+        }
+    }
+}
+
+/// Whether `expr` uses only the names `exercise` gives.
+fn uses_names_given(expr: &Expr, exercise: &Exercise) -> bool {
+    expr.variables().iter().all(|v| exercise.given.contains(v))
 }

@@ -46,9 +46,30 @@ fn default_selection(lesson: &Lesson) -> usize {
         .unwrap_or(0)
 }
 
-/// `lesson-id/step title`: the key of a step's exercise in the progress.
+/// `lesson-id/exercise-id`: the key of a step's exercise in the progress,
+/// so retitling or moving the step keeps it; `lesson-id/step title` for an
+/// exercise without an id (and for every exercise in older progress files).
 fn exercise_key(lesson: &Lesson, step: &Step) -> String {
+    match step.exercise.as_ref().and_then(|e| e.id.as_ref()) {
+        Some(id) => format!("{}/{id}", lesson.id),
+        None => title_key(lesson, step),
+    }
+}
+
+/// `lesson-id/step title`: how progress files kept exercises before ids.
+fn title_key(lesson: &Lesson, step: &Step) -> String {
     format!("{}/{}", lesson.id, step.title)
+}
+
+/// The current key of the exercise an old key (`lesson-id/step title`)
+/// names in `lessons`, or the key itself when it names none (a lesson not
+/// loaded now keeps its marks).
+fn current_key(lessons: &[Lesson], key: String) -> String {
+    lessons
+        .iter()
+        .flat_map(|lesson| lesson.steps.iter().map(move |step| (lesson, step)))
+        .find(|(lesson, step)| step.exercise.is_some() && title_key(lesson, step) == key)
+        .map_or(key, |(lesson, step)| exercise_key(lesson, step))
 }
 
 /// What is being typed into.
@@ -262,8 +283,8 @@ impl Model {
         self.animation.time
     }
 
-    /// The key progress keeps an exercise by: lesson id and step title, so
-    /// reordering steps or lessons never mixes them up.
+    /// The key progress keeps an exercise by: lesson id and exercise id,
+    /// so reordering or retitling steps never mixes them up.
     pub fn exercise_key(&self) -> String {
         exercise_key(self.lesson(), self.step())
     }
@@ -306,8 +327,13 @@ impl Model {
             .count()
     }
 
-    /// Exercises solved before this session (restored from progress).
+    /// Exercises solved before this session (restored from progress);
+    /// old keys by step title are mapped to the exercise's id.
     pub fn restore_solved(&mut self, keys: impl IntoIterator<Item = String>) {
+        let keys: Vec<String> = keys
+            .into_iter()
+            .map(|key| current_key(&self.lessons, key))
+            .collect();
         self.solved.extend(keys);
     }
 
@@ -342,5 +368,46 @@ impl Model {
     /// Whether a text field has focus (then `q` types a q).
     pub fn is_editing(&self) -> bool {
         matches!(self.mode, Mode::Editing(_))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lesson::loader;
+
+    fn underdamped() -> Model {
+        let mut model = Model::new(loader::load_embedded().unwrap()).unwrap();
+        let index = model
+            .lessons()
+            .iter()
+            .position(|l| l.id == "underdamped")
+            .unwrap();
+        model.open(index, 1);
+        model
+    }
+
+    #[test]
+    fn exercises_are_kept_by_their_id_so_a_retitled_step_keeps_its_mark() {
+        let mut model = underdamped();
+        assert_eq!(model.exercise_key(), "underdamped/caption-zeta");
+        model.mark_solved();
+        let mut lessons = model.lessons().to_vec();
+        let lesson = lessons.iter_mut().find(|l| l.id == "underdamped").unwrap();
+        lesson.steps[1].title = "A new title".to_string();
+        let mut retitled = Model::new(lessons).unwrap();
+        retitled.restore_solved(model.solved().iter().cloned());
+        retitled.open(model.lesson_index(), 1);
+        assert!(retitled.is_solved());
+    }
+
+    #[test]
+    fn old_keys_by_step_title_map_to_the_exercise_and_unknown_keys_are_kept() {
+        let mut model = underdamped();
+        let old = format!("underdamped/{}", model.step().title);
+        model.restore_solved([old, "elsewhere/some step".to_string()]);
+        assert!(model.is_solved());
+        let keys: Vec<&str> = model.solved().iter().map(String::as_str).collect();
+        assert_eq!(keys, ["elsewhere/some step", "underdamped/caption-zeta"]);
     }
 }

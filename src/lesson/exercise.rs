@@ -1,21 +1,36 @@
-//! Exercises: a question whose answer is a number or an expression, graded
-//! against the lesson's answer expression at the current parameters, with
-//! up to two hints revealed in turn.
+//! Exercises: a question whose answer is a number or an expression over
+//! what the question gives, graded against the lesson's answer, with up to
+//! two hints revealed in turn and feedback on a wrong answer.
 //!
-//! A student's answer is right when |answer − expected| ≤ tolerance·|expected|
-//! (≤ tolerance itself when the expected value is 0). It may be an expression
-//! over the same names as the formulas (`2*sqrt(k*m)`, `c_cr`), and may end
-//! with the exercise's unit (`4 N·s/m`).
+//! - A student's answer may use only the given names ([`Exercise::given`]:
+//!   the lesson's parameters and those the exercise adds), numbers,
+//!   constants and built-in functions. Any other name (ζ, c_cr, a goal…) is
+//!   refused with the reason ([`given::refusal`]).
+//! - A value is right when |answer − expected| ≤ tolerance·|expected|
+//!   (≤ tolerance itself when the expected value is 0); it may end with the
+//!   exercise's unit (`4 N·s/m`).
+//! - A formula ([`Exercise::formula`]) is right when it is right at every
+//!   point of [`sample::points`]: `2*sqrt(k*m)`, `sqrt(4*k*m)` and
+//!   `2*m*sqrt(k/m)` are, `2*sqrt(k)*m` is not.
+//! - A wrong answer is told its value, how far off it is and the
+//!   tolerance, and which mistake it looks like: one the lesson names
+//!   ([`Mistake`]) or a usual slip ([`slips`]).
 
-use crate::expr::Expr;
+use crate::expr::{Expr, Token};
 use crate::format;
 
+use super::given;
 use super::pretty;
-use super::scope::{EvalError, StepScope};
+use super::sample;
+use super::scope::{Cause, EvalError, StepScope};
+use super::slips::{self, close};
+use super::source::Location;
 
 /// One exercise of a step.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Exercise {
+    /// Stable and unique in the lesson; progress keeps the exercise by it.
+    pub id: Option<String>,
     pub question: String,
     /// Evaluated in the step's scope (after its formulas).
     pub answer: Expr,
@@ -27,14 +42,31 @@ pub struct Exercise {
     pub hints: Vec<String>,
     /// Shown once the answer is right or revealed.
     pub explanation: String,
+    /// The names a student's answer may use: the lesson's parameters, then
+    /// the exercise's own `given`.
+    pub given: Vec<String>,
+    /// Whether the answer is a formula, compared at several points.
+    pub formula: bool,
+    /// Wrong answers the lesson expects, tried in order.
+    pub mistakes: Vec<Mistake>,
+    /// Where the answer was written in the lesson file.
+    pub at: Location,
+}
+
+/// A wrong answer the lesson names, and what to say to it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mistake {
+    pub answer: Expr,
+    pub say: String,
 }
 
 /// The verdict on one answer.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Grade {
     Right,
-    Wrong,
-    /// The answer has no value; the message says why (with its column).
+    /// Not right; the feedback says its value, how far off, and why if known.
+    Wrong(String),
+    /// The answer is not graded; the message says why (with its column).
     Invalid(String),
 }
 
@@ -47,15 +79,15 @@ impl Exercise {
     /// The expected value with its unit (`4.000 N·s/m`), or why there is none.
     pub fn expected_text(&self, scope: &StepScope) -> Result<String, String> {
         self.expected(scope)
-            .map(|value| format::with_unit(pretty::value(value), &self.unit))
+            .map(|value| self.shown(value))
             .map_err(|e| e.message().to_string())
     }
 
     /// Grades the student's `input`.
     pub fn grade(&self, input: &str, scope: &StepScope) -> Grade {
-        let given = match scope.evaluate_str(self.without_unit(input)) {
-            Ok(value) => value,
-            Err(error) => return Grade::Invalid(error.to_string()),
+        let typed = match Expr::parse(self.without_unit(input)) {
+            Ok(typed) => typed,
+            Err(error) => return Grade::Invalid(EvalError::from(error).to_string()),
         };
         let expected = match self.expected(scope) {
             Ok(value) => value,
@@ -66,16 +98,152 @@ impl Exercise {
                 ));
             }
         };
-        let allowed = if expected == 0.0 {
-            self.tolerance
-        } else {
-            self.tolerance * expected.abs()
+        let value = match scope.evaluate(&typed) {
+            Err(error) if error.cause() == Cause::Expression => {
+                return Grade::Invalid(error.to_string());
+            }
+            result => result,
         };
-        if (given - expected).abs() <= allowed {
+        if let Some(why) = self.refusal(&typed, expected, scope) {
+            return Grade::Invalid(why);
+        }
+        let value = match value {
+            Ok(value) => value,
+            Err(error) => return Grade::Invalid(error.to_string()),
+        };
+        if self.formula {
+            self.grade_formula(&typed, scope)
+        } else if close(value, expected, self.tolerance) {
             Grade::Right
         } else {
-            Grade::Wrong
+            let mut parts = Vec::new();
+            if !is_number(&typed) {
+                parts.push(format!("= {}", self.shown(value)));
+            }
+            parts.push(self.off(value, expected));
+            let mistake = self.mistakes.iter().find(|mistake| {
+                scope
+                    .evaluate(&mistake.answer)
+                    .is_ok_and(|wrong| close(value, wrong, self.tolerance))
+            });
+            let why = match mistake {
+                Some(mistake) => Some(mistake.say.as_str()),
+                None => slips::find(&[(value, expected)], self.tolerance),
+            };
+            parts.extend(why.map(str::to_string));
+            Grade::Wrong(parts.join(" · "))
         }
+    }
+
+    /// Why `typed` is not graded: it uses a name the question does not give.
+    fn refusal(&self, typed: &Expr, expected: f64, scope: &StepScope) -> Option<String> {
+        let name = given::not_given(typed, &self.given).into_iter().next()?;
+        let asked = self.answer.rpn() == [Token::Var(name.clone())]
+            || scope
+                .evaluate_str(&name)
+                .is_ok_and(|value| close(value, expected, self.tolerance));
+        Some(given::refusal(&name, asked, &self.works_from()))
+    }
+
+    /// The given names the answer is worked out from: those the lesson's
+    /// answer uses when it uses only given names, else all given names.
+    fn works_from(&self) -> Vec<String> {
+        let used = self.answer.variables();
+        if given::not_given(&self.answer, &self.given).is_empty() && !used.is_empty() {
+            self.given
+                .iter()
+                .filter(|name| used.contains(name))
+                .cloned()
+                .collect()
+        } else {
+            self.given.clone()
+        }
+    }
+
+    /// The current values of the given names.
+    fn given_values(&self, scope: &StepScope) -> Vec<(String, f64)> {
+        self.given
+            .iter()
+            .filter_map(|name| Some((name.clone(), scope.evaluate_str(name).ok()?)))
+            .collect()
+    }
+
+    /// A formula answer: right when it is right at every sample point
+    /// where the expected formula has a value.
+    fn grade_formula(&self, typed: &Expr, scope: &StepScope) -> Grade {
+        let points = sample::points(&self.given_values(scope));
+        let mut pairs = Vec::new();
+        let mut everywhere = true;
+        for point in &points {
+            let point = point.as_slice();
+            let Ok(expected) = self.answer.eval(&point) else {
+                continue;
+            };
+            match typed.eval(&point) {
+                Ok(value) => pairs.push((value, expected)),
+                Err(_) => everywhere = false,
+            }
+        }
+        let right_at = |&(value, expected): &(f64, f64)| close(value, expected, self.tolerance);
+        let Some(&(here, expected)) = pairs.first() else {
+            return Grade::Invalid("the expected formula has no value here".to_string());
+        };
+        if everywhere && pairs.iter().all(right_at) {
+            return Grade::Right;
+        }
+        if right_at(&(here, expected)) {
+            return Grade::Wrong(format!(
+                "right for these values only: the question asks for a formula in {}, true for any values",
+                given::listed(&self.works_from())
+            ));
+        }
+        let mut parts = vec![
+            format!("= {} here", self.shown(here)),
+            self.off(here, expected),
+        ];
+        let mistake = self.mistakes.iter().find(|mistake| {
+            points.iter().zip(&pairs).all(|(point, &(value, _))| {
+                mistake
+                    .answer
+                    .eval(&point.as_slice())
+                    .is_ok_and(|wrong| close(value, wrong, self.tolerance))
+            })
+        });
+        let why = match mistake {
+            Some(mistake) => Some(mistake.say.as_str()),
+            None => slips::find(&pairs, self.tolerance),
+        };
+        parts.extend(why.map(str::to_string));
+        Grade::Wrong(parts.join(" · "))
+    }
+
+    /// How far `value` is from `expected`, and the tolerance: "60 % too
+    /// high (right within 0.5 %)", "8.0 times the answer (…)".
+    fn off(&self, value: f64, expected: f64) -> String {
+        let how = if expected == 0.0 {
+            format!("{} from 0", self.shown(value.abs()))
+        } else {
+            let ratio = value / expected;
+            if ratio > 0.5 && ratio < 2.0 {
+                let percent = (ratio - 1.0) * 100.0;
+                let direction = if percent > 0.0 { "high" } else { "low" };
+                format!("{} % too {direction}", two_digits(percent.abs()))
+            } else if ratio > 0.0 {
+                format!("{} times the answer", two_digits(ratio))
+            } else {
+                format!(
+                    "the wrong sign, {} times the answer's size",
+                    two_digits(-ratio)
+                )
+            }
+        };
+        let tolerance = pretty::compact(self.tolerance * 100.0);
+        format!("{how} (right within {tolerance} %)")
+    }
+
+    /// A value with the exercise's unit.
+    fn shown(&self, value: f64) -> String {
+        format::with_unit(pretty::value(value), &self.unit)
     }
 
     /// `input` without a trailing copy of the unit.
@@ -86,6 +254,27 @@ impl Exercise {
             _ => trimmed,
         }
     }
+}
+
+/// Whether `expr` is a plain number (`0.2`, `-3`).
+fn is_number(expr: &Expr) -> bool {
+    matches!(
+        expr.rpn(),
+        [Token::Number(_)] | [Token::Number(_), Token::Unary(_)]
+    )
+}
+
+/// `x` (≥ 0) to two significant digits: `60`, `3.2`, `0.050`, `1.2e5`.
+fn two_digits(x: f64) -> String {
+    if x >= 1e4 || (x > 0.0 && x < 1e-4) {
+        return pretty::value(x);
+    }
+    let decimals = if x > 0.0 {
+        (1.0 - x.log10().floor()).max(0.0) as usize
+    } else {
+        0
+    };
+    format!("{x:.decimals$}")
 }
 
 /// A student's progress on one exercise: hints shown, solved or revealed.
@@ -156,6 +345,11 @@ mod tests {
             unit: "N·s/m".to_string(),
             hints: vec!["c_cr = 2√(km)".to_string(), "2·√(40·0.1)".to_string()],
             explanation: String::new(),
+            id: Some("c-cr".to_string()),
+            given: ["m", "c", "k", "x0", "v0"].map(String::from).to_vec(),
+            formula: false,
+            mistakes: Vec::new(),
+            at: Location { line: 1, column: 1 },
         }
     }
 
@@ -166,9 +360,11 @@ mod tests {
         let exercise = critical_damping();
         assert_eq!(exercise.grade("4", &scope), Grade::Right);
         assert_eq!(exercise.grade("4.039", &scope), Grade::Right);
-        assert_eq!(exercise.grade("4.05", &scope), Grade::Wrong);
+        assert_eq!(
+            exercise.grade("4.05", &scope),
+            Grade::Wrong("1.2 % too high (right within 1 %)".to_string())
+        );
         assert_eq!(exercise.grade("2·√(k·m)", &scope), Grade::Right);
-        assert_eq!(exercise.grade("c_cr", &scope), Grade::Right);
         assert_eq!(exercise.grade("4 N·s/m", &scope), Grade::Right);
         assert_eq!(
             exercise.grade("4 kk", &scope),
@@ -185,6 +381,95 @@ mod tests {
     }
 
     #[test]
+    fn names_the_question_does_not_give_are_refused_with_the_reason() {
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
+        let scope = StepScope::new(&physics);
+        let exercise = critical_damping();
+        assert_eq!(
+            exercise.grade("c_cr", &scope),
+            Grade::Invalid(
+                "c_cr is what the question asks for: work it out from m and k".to_string()
+            )
+        );
+        assert_eq!(
+            exercise.grade("2*m*omega_n", &scope),
+            Grade::Invalid("ωn is not given by the question: work it out from m and k".to_string())
+        );
+        assert_eq!(
+            exercise.grade("kk", &scope),
+            Grade::Invalid("unknown name 'kk' at column 0".to_string())
+        );
+        let widened = Exercise {
+            given: vec!["m".to_string(), "omega_n".to_string()],
+            ..critical_damping()
+        };
+        assert_eq!(widened.grade("2*m*omega_n", &scope), Grade::Right);
+    }
+
+    #[test]
+    fn a_formula_is_graded_at_several_points() {
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
+        let scope = StepScope::new(&physics);
+        let exercise = Exercise {
+            formula: true,
+            mistakes: vec![Mistake {
+                answer: Expr::parse("sqrt(k*m)").unwrap(),
+                say: "c_cr has a factor 2".to_string(),
+            }],
+            ..critical_damping()
+        };
+        for right in ["2*sqrt(k*m)", "sqrt(4*k*m)", "2*m*sqrt(k/m)"] {
+            assert_eq!(exercise.grade(right, &scope), Grade::Right, "{right}");
+        }
+        assert_eq!(
+            exercise.grade("2*sqrt(k)*m", &scope),
+            Grade::Wrong("= 1.265 N·s/m here · 0.32 times the answer (right within 1 %)".to_string())
+        );
+        // 4 and 40·m are right at k = 40, m = 0.1, but not at other points.
+        for here_only in ["4", "40*m"] {
+            assert_eq!(
+                exercise.grade(here_only, &scope),
+                Grade::Wrong(
+                    "right for these values only: the question asks for a formula in m and k, true for any values"
+                        .to_string()
+                )
+            );
+        }
+        assert_eq!(
+            exercise.grade("sqrt(k*m)", &scope),
+            Grade::Wrong(
+                "= 2.000 N·s/m here · 0.50 times the answer (right within 1 %) · c_cr has a factor 2"
+                    .to_string()
+            )
+        );
+        let Grade::Wrong(why) = exercise.grade("4*sqrt(k*m)", &scope) else {
+            panic!("graded right");
+        };
+        assert!(why.ends_with("twice the answer: a factor 2 too many (is a ½ or a 2 where it belongs?)"), "{why}");
+    }
+
+    #[test]
+    fn a_wrong_value_says_its_value_how_far_off_and_the_slip() {
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
+        let scope = StepScope::new(&physics);
+        let exercise = critical_damping();
+        assert_eq!(
+            exercise.grade("4*1000", &scope),
+            Grade::Wrong(
+                "= 4000.000 N·s/m · 1000 times the answer (right within 1 %) · 1000 times the answer: a unit prefix off (ms for s, mm for m)"
+                    .to_string()
+            )
+        );
+        assert_eq!(
+            exercise.grade("-4", &scope),
+            Grade::Wrong(
+                "the wrong sign, 1.0 times the answer's size (right within 1 %) · the right size with the wrong sign: check the sign of each term"
+                    .to_string()
+            )
+        );
+    }
+
+    #[test]
     fn a_zero_answer_is_graded_with_an_absolute_tolerance() {
         let physics = Setting::theory(&Params::REFERENCE).unwrap();
         let scope = StepScope::new(&physics);
@@ -193,7 +478,10 @@ mod tests {
             ..critical_damping()
         };
         assert_eq!(exercise.grade("0.005", &scope), Grade::Right);
-        assert_eq!(exercise.grade("0.02", &scope), Grade::Wrong);
+        assert_eq!(
+            exercise.grade("0.02", &scope),
+            Grade::Wrong("0.020 N·s/m from 0 (right within 1 %)".to_string())
+        );
     }
 
     #[test]
@@ -207,7 +495,10 @@ mod tests {
         assert_eq!(attempt.hints(&exercise).len(), 1);
         assert_eq!(attempt.next_hint(&exercise), Some("2·√(40·0.1)"));
         assert_eq!(attempt.next_hint(&exercise), None);
-        assert_eq!(attempt.submit(&exercise, "5", &scope), Grade::Wrong);
+        assert!(matches!(
+            attempt.submit(&exercise, "5", &scope),
+            Grade::Wrong(_)
+        ));
         assert!(!attempt.answer_shown());
         assert_eq!(attempt.submit(&exercise, "4", &scope), Grade::Right);
         assert_eq!(

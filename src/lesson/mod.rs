@@ -16,7 +16,8 @@
 //! - [`scope`]: the names an expression can use ([`scope::VARIABLES`],
 //!   [`scope::FUNCTIONS`], [`scope::EQUIVALENT`]), computed by the physics layer.
 //! - [`formula`]: one formula shown three ways (symbolic, substituted, value).
-//! - [`checks`], [`target`], [`time_plot`], [`exercise`], [`preset`]: the rest of a step.
+//! - [`checks`], [`target`], [`time_plot`], [`exercise`], [`preset`]: the rest of a step;
+//!   [`exercise`] grades by what the question gives, with [`slips`] for the usual mistakes.
 //!
 //! Nothing here knows about the terminal: every result is plain text.
 //!
@@ -39,23 +40,26 @@
 pub mod checks;
 pub mod exercise;
 pub mod formula;
+mod given;
 pub mod goal;
 pub mod loader;
 mod names;
 pub mod parameters;
 pub mod preset;
 pub mod pretty;
+mod sample;
 pub mod schema;
 pub mod scope;
 pub mod setting;
 pub mod simulation;
+pub mod slips;
 pub mod source;
 pub mod target;
 pub mod time_plot;
 pub mod validate;
 
 pub use checks::CheckResult;
-pub use exercise::{Attempt, Exercise, Grade};
+pub use exercise::{Attempt, Exercise, Grade, Mistake};
 pub use formula::{Formula, RenderedFormula};
 pub use goal::{Goal, GoalError, Solved};
 pub use names::display_name;

@@ -432,6 +432,10 @@ impl<'de> Deserialize<'de> for Preset {
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Exercise {
+    /// A stable name, unique in the lesson (lowercase letters, digits and
+    /// `-`): progress keeps the exercise by `lesson-id/exercise-id`, so the
+    /// step can be retitled. Without it, by `lesson-id/step title`.
+    pub id: Option<Spanned<String>>,
     pub question: String,
     /// The expected answer, an expression over the lesson's names at the
     /// current parameters (e.g. `2*sqrt(k*m)`).
@@ -448,6 +452,30 @@ pub struct Exercise {
     /// Shown once the answer is right or revealed.
     #[serde(default)]
     pub explanation: String,
+    /// Names the question gives besides the lesson's parameters (which
+    /// are always given): a student's answer may use only these, numbers,
+    /// constants and built-in functions.
+    #[serde(default)]
+    pub given: Vec<Spanned<String>>,
+    /// Whether the question asks for a formula: the answer is then
+    /// compared with `answer` at several points of the given quantities,
+    /// and `answer` may use only given names.
+    #[serde(default)]
+    pub formula: bool,
+    /// Likely wrong answers and what to tell a student who gives one.
+    #[serde(default)]
+    pub mistakes: Vec<Mistake>,
+}
+
+/// A wrong answer the lesson expects, e.g. the tutorial's caption value.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Mistake {
+    /// The wrong answer: a value, or (in a formula exercise) a formula,
+    /// over the same names as `answer`.
+    pub answer: Spanned<Value>,
+    /// What to tell the student, in one line.
+    pub say: String,
 }
 
 /// The relative tolerance of an exercise that gives none: 1 %.

@@ -166,7 +166,10 @@ fn exercise(model: &Model, text: &mut LessonText<'_>) {
     } else if let Some(feedback) = model.feedback() {
         match feedback.grade {
             Grade::Right => text.led("✓ right: ", Role::Good, &feedback.answer, Role::Good),
-            Grade::Wrong => text.led("✗ not yet: ", Role::Bad, &feedback.answer, Role::Bad),
+            Grade::Wrong(ref why) => {
+                text.led("✗ not yet: ", Role::Bad, &feedback.answer, Role::Bad);
+                text.wrapped(why, "  ", Role::Muted);
+            }
             Grade::Invalid(ref why) => text.led("✗ ", Role::Bad, why, Role::Bad),
         }
     }

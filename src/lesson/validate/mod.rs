@@ -34,7 +34,8 @@ use crate::expr::{DefinitionErrorKind, Expr};
 use crate::inputs::{NAMES, number_text};
 use crate::physics::Params;
 
-use super::exercise::Exercise;
+use super::exercise::{Exercise, Mistake};
+use super::given::not_given;
 use super::formula::{self, Formula, Part};
 use super::goal::GoalError;
 use super::parameters::{Inputs, SettingError};
@@ -97,6 +98,7 @@ pub fn compile(source: &Source, file: &LessonFile, depth: Depth) -> Compiled {
         source,
         problems: Vec::new(),
         depth,
+        exercise_ids: Vec::new(),
     };
     let lesson = checker.lesson(file);
     let problems = checker.problems;
@@ -145,6 +147,8 @@ struct StepSpans {
     /// Of `expr` and `plus_minus`, for each formula.
     formulas: Vec<(Range<usize>, Option<Range<usize>>)>,
     answer: Option<Range<usize>>,
+    /// Of each mistake's answer (value exercises only evaluate them here).
+    mistakes: Vec<Range<usize>>,
     targets: Vec<TargetSpans>,
     options: Vec<Range<usize>>,
     checks: Vec<Range<usize>>,
@@ -170,6 +174,8 @@ struct Checker<'a> {
     source: &'a Source,
     problems: Vec<Problem>,
     depth: Depth,
+    /// The exercise ids of the lesson so far, with where each was written.
+    exercise_ids: Vec<(String, usize)>,
 }
 
 /// How much of a lesson is evaluated while it is checked.
@@ -246,7 +252,8 @@ impl Checker<'_> {
             .iter()
             .map(|step| self.step(step, inputs, evaluated_at.as_ref()))
             .collect();
-        if !steps.is_empty() && steps.iter().all(|s| s.exercise.is_none()) {
+        let written = file.steps.get_ref();
+        if !written.is_empty() && written.iter().all(|s| s.get_ref().exercise.is_none()) {
             self.at(
                 id_at,
                 format!("lesson '{id}' has no exercise: give at least one step a [steps.exercise]"),
@@ -361,6 +368,7 @@ impl Checker<'_> {
         let mut spans = StepSpans {
             formulas: Vec::new(),
             answer: None,
+            mistakes: Vec::new(),
             targets: Vec::new(),
             options: Vec::new(),
             checks: step.checks.iter().map(Spanned::span).collect(),
@@ -409,7 +417,8 @@ impl Checker<'_> {
         let presets = self.presets(step, inputs, start);
         let exercise = step.exercise.as_ref().and_then(|e| {
             spans.answer = Some(e.get_ref().answer.span());
-            let exercise = self.exercise(e);
+            spans.mistakes = e.get_ref().mistakes.iter().map(|m| m.answer.span()).collect();
+            let exercise = self.exercise(e, inputs);
             complete &= exercise.is_some();
             exercise
         });
@@ -587,11 +596,18 @@ impl Checker<'_> {
         presets
     }
 
-    fn exercise(&mut self, spanned: &Spanned<schema::Exercise>) -> Option<Exercise> {
+    fn exercise(
+        &mut self,
+        spanned: &Spanned<schema::Exercise>,
+        inputs: Option<&Inputs>,
+    ) -> Option<Exercise> {
         let exercise = spanned.get_ref();
         let header = spanned.span().start;
         if exercise.question.trim().is_empty() {
             self.at(header, "the exercise has no question");
+        }
+        if let Some(id) = &exercise.id {
+            self.exercise_id(id);
         }
         let tolerance = match &exercise.tolerance {
             Some(tolerance) => {
@@ -615,22 +631,88 @@ impl Checker<'_> {
                 ),
             );
         }
-        let text = self.value_text(&exercise.answer, "answer");
-        let answer = match Expr::parse(&text) {
-            Ok(answer) => answer,
-            Err(e) => {
-                self.in_string(&exercise.answer.span(), e.position(), e.kind().to_string());
-                return None;
+        let mut given: Vec<String> = inputs
+            .map(|i| i.names().into_iter().map(String::from).collect())
+            .unwrap_or_default();
+        given.extend(exercise.given.iter().map(|name| name.get_ref().clone()));
+        let answer = self.exercise_expr(&exercise.answer, "answer", exercise.formula, &given);
+        let mut mistakes = Vec::new();
+        for mistake in &exercise.mistakes {
+            let expr = self.exercise_expr(&mistake.answer, "mistake", exercise.formula, &given);
+            if mistake.say.trim().is_empty() {
+                self.at(mistake.answer.span().start, "the mistake has no `say`");
             }
-        };
+            mistakes.push(Mistake {
+                answer: expr?,
+                say: mistake.say.clone(),
+            });
+        }
         Some(Exercise {
+            id: exercise.id.as_ref().map(|id| id.get_ref().clone()),
             question: exercise.question.clone(),
-            answer,
+            answer: answer?,
             tolerance,
             unit: exercise.unit.clone(),
             hints: exercise.hints.iter().map(|h| h.get_ref().clone()).collect(),
             explanation: exercise.explanation.clone(),
+            given,
+            formula: exercise.formula,
+            mistakes,
+            at: self.source.location(exercise.answer.span().start),
         })
+    }
+
+    /// An exercise's id: valid, and not used by an earlier exercise of the lesson.
+    fn exercise_id(&mut self, id: &Spanned<String>) {
+        let text = id.get_ref();
+        let at = id.span().start;
+        if !is_valid_id(text) {
+            self.at(
+                at,
+                format!("exercise id '{text}' must be lowercase letters, digits and '-'"),
+            );
+        } else if let Some(first) = self.exercise_ids.iter().find(|(seen, _)| seen == text) {
+            let message = format!(
+                "duplicate exercise id '{text}': {} uses it too",
+                self.source.location(first.1)
+            );
+            self.at(at, message);
+        } else {
+            self.exercise_ids.push((text.clone(), at));
+        }
+    }
+
+    /// The answer (or a mistake) of an exercise; in a formula exercise
+    /// it may use only the given names.
+    fn exercise_expr(
+        &mut self,
+        value: &Spanned<Value>,
+        what: &str,
+        formula: bool,
+        given: &[String],
+    ) -> Option<Expr> {
+        let text = self.value_text(value, what);
+        let expr = match Expr::parse(&text) {
+            Ok(expr) => expr,
+            Err(e) => {
+                self.in_string(&value.span(), e.position(), e.kind().to_string());
+                return None;
+            }
+        };
+        if formula
+            && let Some(name) = not_given(&expr, given).first()
+        {
+            self.in_string(
+                &value.span(),
+                None,
+                format!(
+                    "a formula exercise's {what} may use only the names the question gives ({}): '{name}' is not one; add it to `given` or write it out",
+                    given.join(", ")
+                ),
+            );
+            return None;
+        }
+        Some(expr)
     }
 
     /// Evaluates the step at the starting parameters and at each preset.
@@ -689,6 +771,19 @@ impl Checker<'_> {
         }
         if let (Some(exercise), Some(span)) = (&step.exercise, &spans.answer) {
             results.push((span.clone(), exercise.expected(&scope).err()));
+            for name in &exercise.given {
+                let known = scope.evaluate_str(name);
+                if known.as_ref().is_err_and(|e| e.cause() == Cause::Expression) {
+                    results.push((span.clone(), known.err().map(|e| {
+                        EvalError::new(format!("given name '{name}': {}", e.message()), None, Cause::Expression)
+                    })));
+                }
+            }
+            if !exercise.formula {
+                for (mistake, span) in exercise.mistakes.iter().zip(&spans.mistakes) {
+                    results.push((span.clone(), scope.evaluate(&mistake.answer).err()));
+                }
+            }
         }
         for (target, at) in step.targets.iter().zip(&spans.targets) {
             results.push((at.expr.clone(), scope.evaluate(&target.expr).err()));
