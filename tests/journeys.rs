@@ -6,7 +6,7 @@ mod common;
 
 use zeta::app::model::Mode;
 use zeta::app::{Focus, Model};
-use zeta::lesson::PlotKind;
+use zeta::lesson::{Grade, PlotKind};
 
 use common::{model, model_at, play, snapshot};
 
@@ -286,4 +286,124 @@ fn the_animation_plays_pauses_steps_and_changes_speed() {
     let before = m.animation;
     play(&mut m, "<space>.f", W, H);
     assert_eq!(m.animation, before);
+}
+
+/// The lesson pane and readouts as the student scrolls through them to the end.
+fn whole_pane(m: &mut Model) -> String {
+    let mut text = play(m, "", W, H);
+    for _ in 0..m.scroll_limit + 1 {
+        text.push_str(&play(m, "j", W, H));
+    }
+    text
+}
+
+/// Why the answer being typed was refused, or the feedback on the last one.
+fn verdict(m: &Model) -> String {
+    match &m.mode {
+        Mode::Editing(editing) => editing.error.clone().unwrap_or_default(),
+        _ => match m.feedback().map(|f| &f.grade) {
+            Some(Grade::Wrong(why) | Grade::Invalid(why)) => why.clone(),
+            Some(Grade::Right) => "right".to_string(),
+            None => String::new(),
+        },
+    }
+}
+
+#[test]
+fn typing_a_derived_name_is_refused_with_the_reason() {
+    let mut m = model_at("underdamped", 2);
+    let text = play(&mut m, "azeta<enter>", W, H);
+    assert!(!m.is_solved());
+    assert_eq!(
+        verdict(&m),
+        "ζ is what the question asks for: work it out from m, c and k"
+    );
+    assert!(text.contains("✗ ζ is what the question asks for:"), "{text}");
+    play(&mut m, "<c-u>c/c_cr<enter>", W, H);
+    assert!(!m.is_solved());
+    assert_eq!(
+        verdict(&m),
+        "c_cr is not given by the question: work it out from m, c and k"
+    );
+}
+
+#[test]
+fn the_caption_number_is_named_and_the_answer_is_hidden_until_solved() {
+    let mut m = model_at("underdamped", 2);
+    let open = whole_pane(&mut m);
+    assert!(open.contains("ζ = ?"), "{open}");
+    assert!(!open.contains("0.125"), "{open}");
+    play(&mut m, "a0.2<enter>", W, H);
+    assert_eq!(
+        verdict(&m),
+        "60 % too high (right within 0.5 %) · 0.2 is the caption's number, not the curve's: compute ζ = c/(2·√(k·m)) from c, k and m"
+    );
+    play(&mut m, "a<c-u>0.5/(2*sqrt(40*0.1))<enter>", W, H);
+    assert!(m.is_solved());
+    let solved = play(&mut m, "", W, H);
+    assert!(solved.contains("ζ = 0.125"), "{solved}");
+}
+
+#[test]
+fn revealing_unmasks_the_readouts() {
+    let mut m = model_at("three-regimes", 3);
+    let open = play(&mut m, "", W, H);
+    assert!(open.contains("c_cr ?"), "{open}");
+    let revealed = play(&mut m, "R", W, H);
+    assert!(revealed.contains("c_cr 4.000 N·s/m"), "{revealed}");
+}
+
+#[test]
+fn a_formula_answer_is_graded_at_random_points() {
+    let mut m = model_at("three-regimes", 3);
+    play(&mut m, "a40*m<enter>", W, H);
+    assert!(!m.is_solved());
+    assert!(verdict(&m).starts_with("right for these values only"));
+    play(&mut m, "a<c-u>2*sqrt(k)*m<enter>", W, H);
+    assert!(!m.is_solved());
+    assert_eq!(
+        verdict(&m),
+        "= 1.265 N·s/m here · 0.32 times the answer (right within 1 %)"
+    );
+    play(&mut m, "a<c-u>2*m*sqrt(k/m)<enter>", W, H);
+    assert!(m.is_solved());
+}
+
+#[test]
+fn a_slip_and_a_lesson_named_mistake_are_recognised() {
+    let mut m = model_at("three-regimes", 3);
+    play(&mut m, "asqrt(k*m)<enter>", W, H);
+    assert!(verdict(&m).ends_with("half the answer: a factor 2 missing (c_cr = 2·√(k·m) has a 2)"));
+    play(&mut m, "a<c-u>sqrt(k/m)<enter>", W, H);
+    assert!(verdict(&m).ends_with("that is ωn, a rate in rad/s: the question asks for a coefficient in N·s/m"));
+    // Each built-in slip, on a value question: ζ = 0.125 at the tutorial's values.
+    let mut m = model_at("underdamped", 2);
+    let slips = [
+        ("-0.125", "the right size with the wrong sign"),
+        ("0.25", "twice the answer"),
+        ("0.0625", "half the answer"),
+        ("8", "the reciprocal of the answer"),
+        ("0.125*2*pi", "2π times the answer"),
+        ("0.125/(2*pi)", "the answer divided by 2π"),
+        ("7.162", "the answer in degrees"),
+        ("125", "1000 times the answer"),
+        ("0.000125", "a thousandth of the answer"),
+    ];
+    for (typed, slip) in slips {
+        play(&mut m, &format!("a<c-u>{typed}<enter>"), W, H);
+        assert!(verdict(&m).contains(slip), "{typed}: {}", verdict(&m));
+    }
+}
+
+#[test]
+fn a_goal_is_left_out_of_the_readouts_until_its_exercise_is_answered() {
+    let mut m = model_at("bicycle-suspension", 1);
+    let before = play(&mut m, "", W, H);
+    assert!(!before.contains("c1_min"), "{before}");
+    play(&mut m, "nn", W, H);
+    let open = play(&mut m, "", W, H);
+    assert!(!open.contains("547.72"), "{open}");
+    play(&mut m, "R", W, H);
+    let revealed = whole_pane(&mut m);
+    assert!(revealed.contains("547.72"), "{revealed}");
 }

@@ -611,6 +611,18 @@ fn check_lessons_passes_a_good_folder_and_the_built_in_lessons() {
 }
 
 #[test]
+fn check_lessons_refuses_a_frame_that_shows_an_open_answer() {
+    let output = zeta(&["check-lessons", &format!("{FIXTURES}/giveaway")]);
+    assert_eq!(output.status.code(), Some(2));
+    assert_eq!(text(&output.stdout), "");
+    let stderr = text(&output.stderr).replace(FIXTURES, "");
+    assert_eq!(
+        stderr,
+        "/giveaway/answer-on-screen.toml:15:10: at the starting parameters, the frame shows the answer of exercise 'sixteenth' before it is earned: │▸ c   0.25\nzeta: 1 problem in the lesson files\n"
+    );
+}
+
+#[test]
 fn check_lessons_lists_every_problem_and_exits_2() {
     let broken = format!("{FIXTURES}/broken");
     let output = zeta(&["check-lessons", &broken]);

@@ -4,6 +4,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
+use crate::lesson::giveaway::Giveaway;
 use crate::lesson::{
     Attempt, Grade, Lesson, ParameterSpec, PhysicsScope, PlotKind, Setting, SettingError, Step,
 };
@@ -300,6 +301,54 @@ impl Model {
     pub(super) fn attempt_mut(&mut self) -> &mut Attempt {
         let key = self.exercise_key();
         self.attempts.entry(key).or_default()
+    }
+
+    /// Whether `step`'s exercise is open: it has one, never answered
+    /// right and not revealed.
+    fn is_open(&self, step: &Step) -> bool {
+        let key = exercise_key(self.lesson(), step);
+        step.exercise.is_some()
+            && !self.solved.contains(&key)
+            && !self.attempts.get(&key).is_some_and(Attempt::answer_shown)
+    }
+
+    /// What the frame must not show while the current step's exercise is
+    /// open: its expected value, and the value of every goal its answer uses.
+    pub fn giveaway(&self) -> Option<Giveaway> {
+        let exercise = self.step().exercise.as_ref()?;
+        if !self.is_open(self.step()) {
+            return None;
+        }
+        let scope = self.step().scope(&self.setting);
+        let used = exercise.answer.variables();
+        let goals = self.setting.goals().iter().filter(|g| used.contains(&g.name));
+        let values = exercise
+            .expected(&scope)
+            .ok()
+            .into_iter()
+            .chain(goals.filter_map(|g| g.value.as_ref().ok().copied()))
+            .collect();
+        Some(Giveaway::new(values, exercise.tolerance))
+    }
+
+    /// The goals the readouts leave out: those the answer of an open
+    /// exercise, at this step or a later one, uses.
+    pub fn hidden_goals(&self) -> Vec<String> {
+        let ahead = &self.lesson().steps[self.step..];
+        self.setting
+            .goals()
+            .iter()
+            .map(|goal| goal.name.clone())
+            .filter(|name| {
+                ahead.iter().any(|step| {
+                    self.is_open(step)
+                        && step
+                            .exercise
+                            .as_ref()
+                            .is_some_and(|e| e.answer.variables().contains(name))
+                })
+            })
+            .collect()
     }
 
     /// Whether the current step's exercise was ever answered right.

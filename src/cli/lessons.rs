@@ -59,6 +59,10 @@ pub fn list(args: &LessonsArgs, dir: Option<&Path>) -> Result<String, CliError> 
 pub fn check(args: &CheckLessonsArgs, dir: Option<&Path>) -> Result<String, CliError> {
     let lessons = loader::load_from(args.dir.as_deref().or(dir))
         .map_err(|problems| problems_error(&problems))?;
+    let giveaways = crate::ui::giveaways::check(&lessons);
+    if !giveaways.is_empty() {
+        return Err(problems_error(&giveaways));
+    }
     let steps: usize = lessons.iter().map(|l| l.steps.len()).sum();
     Ok(format!(
         "{}, {}: no problems\n",

@@ -41,6 +41,7 @@ pub mod checks;
 pub mod exercise;
 pub mod formula;
 mod given;
+pub mod giveaway;
 pub mod goal;
 pub mod loader;
 mod names;

@@ -1,10 +1,12 @@
 //! The lesson pane: the step's prose, its formulas shown three ways, its
-//! checks, presets and exercise, wrapped to the pane and scrollable.
+//! checks, presets and exercise, wrapped to the pane and scrollable. While
+//! the exercise is open, numbers that would give its answer away show `?`.
 
 use ratatui::text::{Line, Span};
 
 use crate::app::Model;
 use crate::app::model::{EditTarget, Mode};
+use crate::lesson::giveaway::Giveaway;
 use crate::lesson::{Grade, RenderedFormula};
 
 use super::theme::{Role, Theme};
@@ -15,6 +17,8 @@ pub struct LessonText<'a> {
     theme: &'a Theme,
     columns: usize,
     lines: Vec<Line<'static>>,
+    /// Numbers that would give the open exercise's answer away become `?`.
+    giveaway: Option<Giveaway>,
 }
 
 impl<'a> LessonText<'a> {
@@ -23,6 +27,16 @@ impl<'a> LessonText<'a> {
             theme,
             columns: columns.max(1),
             lines: Vec::new(),
+            giveaway: None,
+        }
+    }
+
+    /// `text` in the theme's spelling, masked while a giveaway is set.
+    fn shown(&self, text: &str) -> String {
+        let text = self.theme.text(text);
+        match &self.giveaway {
+            Some(giveaway) => giveaway.mask(&text),
+            None => text.into_owned(),
         }
     }
 
@@ -34,7 +48,7 @@ impl<'a> LessonText<'a> {
 
     /// `text` wrapped, continuation lines indented by `indent`, in `role`.
     fn wrapped(&mut self, text: &str, indent: &str, role: Role) {
-        let text = self.theme.text(text);
+        let text = self.shown(text);
         let style = self.theme.style(role);
         for line in wrap(&text, self.columns, indent) {
             self.lines.push(Line::styled(line, style));
@@ -46,7 +60,7 @@ impl<'a> LessonText<'a> {
         let lead = self.theme.text(lead).into_owned();
         let indent = " ".repeat(width(&lead));
         let room = self.columns.saturating_sub(width(&lead)).max(1);
-        let body = wrap(&self.theme.text(text), room, "");
+        let body = wrap(&self.shown(text), room, "");
         for (i, line) in body.into_iter().enumerate() {
             let head = if i == 0 { lead.clone() } else { indent.clone() };
             self.lines.push(Line::from(vec![
@@ -100,6 +114,7 @@ impl<'a> LessonText<'a> {
 /// The lines of the current step at `columns` of width.
 pub fn lines(model: &Model, theme: &Theme, columns: usize) -> Vec<Line<'static>> {
     let mut text = LessonText::new(theme, columns);
+    text.giveaway = model.giveaway();
     let step = model.step();
     let setting = model.setting();
     text.wrapped(&step.title, "", Role::Title);
@@ -141,6 +156,8 @@ fn exercise(model: &Model, text: &mut LessonText<'_>) {
     };
     let attempt = model.attempt();
     let scope = model.step().scope(model.setting());
+    // The question, the student's own answer and the feedback are shown as written.
+    text.giveaway = None;
     text.blank();
     let title = if model.is_solved() {
         "Exercise ✓ "

@@ -15,6 +15,7 @@
 
 pub mod ascii;
 mod chrome;
+pub mod giveaways;
 mod lesson_pane;
 mod overlay;
 mod panel;

@@ -1,5 +1,6 @@
 //! The readouts: ζ first and prominent, the regime in words, ωn, ωd, c_cr
-//! and the roots, each with its unit.
+//! and the roots, each with its unit. While an exercise is open, a value
+//! that gives its answer away shows `?`, and goals it is about are left out.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -37,8 +38,13 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     block.render(area, buf);
     let d = model.physics().derived();
     let columns = inner.width as usize;
+    let giveaway = model.giveaway();
+    let masked = |text: String| match &giveaway {
+        Some(giveaway) => giveaway.mask(&text),
+        None => text,
+    };
     let row = |symbol: &str, value: String| {
-        let text = theme.text(&format!("{symbol:<5}{value}")).into_owned();
+        let text = theme.text(&format!("{symbol:<5}{}", masked(value))).into_owned();
         Line::styled(
             truncate(&text, columns, theme.ascii),
             theme.style(Role::Text),
@@ -57,7 +63,7 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
         )
     };
     let zeta = theme
-        .text(&format!("ζ = {}", damping_ratio(d.zeta)))
+        .text(&format!("ζ = {}", masked(damping_ratio(d.zeta))))
         .into_owned();
     let regime = format!("  {}", d.regime);
     let lines = vec![
@@ -76,7 +82,9 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
         critical_damping(model, d.c_cr, &row),
         row("λ1,2", root_text),
     ];
-    let goals = model.setting().goals().iter().map(|goal| {
+    let hidden = model.hidden_goals();
+    let shown_goals = model.setting().goals().iter();
+    let goals = shown_goals.filter(|g| !hidden.contains(&g.name)).map(|goal| {
         let value = match &goal.value {
             Ok(value) => quantity(*value, &goal.unit),
             Err(_) => "no solution here".to_string(),

@@ -1,0 +1,147 @@
+//! Where an open exercise's answer would be given away: numbers in a text
+//! that show one of the hidden values to the precision written.
+//!
+//! A number shows a value v when its magnitude is within the exercise's
+//! tolerance of |v|, or rounds to it (|number − |v|| ≤ half a unit of its
+//! last digit: `0.13` shows 0.125). Numbers of one significant digit
+//! (`3`, `0.5`, `1e−9`) never count: they appear everywhere (step numbers,
+//! preset keys, round parameters) and tell nothing by themselves. A digit
+//! run that continues a name (`x0`, `λ1`) is not a number.
+
+use std::ops::Range;
+
+use super::slips::close;
+
+/// The values an open exercise hides, and its tolerance.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Giveaway {
+    values: Vec<f64>,
+    tolerance: f64,
+}
+
+/// One number written in a text.
+struct Written {
+    /// Bytes of the text.
+    bytes: Range<usize>,
+    magnitude: f64,
+    /// Half a unit of its last digit.
+    half_unit: f64,
+    significant: usize,
+}
+
+impl Giveaway {
+    pub fn new(values: Vec<f64>, tolerance: f64) -> Giveaway {
+        Giveaway { values, tolerance }
+    }
+
+    /// Whether `number` shows one of the values.
+    fn shows(&self, number: &Written) -> bool {
+        number.significant >= 2
+            && self.values.iter().any(|value| {
+                let value = value.abs();
+                close(number.magnitude, value, self.tolerance)
+                    || (number.magnitude - value).abs() <= number.half_unit * (1.0 + 1e-9)
+            })
+    }
+
+    /// The character column of the first number of `text` that shows a value.
+    pub fn find(&self, text: &str) -> Option<usize> {
+        let number = numbers(text).into_iter().find(|n| self.shows(n))?;
+        Some(text[..number.bytes.start].chars().count())
+    }
+
+    /// `text` with every number that shows a value replaced by `?`.
+    pub fn mask(&self, text: &str) -> String {
+        let mut out = String::with_capacity(text.len());
+        let mut from = 0;
+        for number in numbers(text).into_iter().filter(|n| self.shows(n)) {
+            out.push_str(&text[from..number.bytes.start]);
+            out.push('?');
+            from = number.bytes.end;
+        }
+        out.push_str(&text[from..]);
+        out
+    }
+}
+
+/// The numbers of `text`: digits, an optional `.` and digits, an optional
+/// exponent (`e`, a sign `−`, `-` or `+`, digits), not continuing a name.
+fn numbers(text: &str) -> Vec<Written> {
+    let chars: Vec<(usize, char)> = text.char_indices().collect();
+    let mut found = Vec::new();
+    let mut i = 0;
+    while i < chars.len() {
+        let (start, c) = chars[i];
+        let continues_name = i > 0 && {
+            let before = chars[i - 1].1;
+            before.is_alphanumeric() || before == '_' || before == '.'
+        };
+        if !c.is_ascii_digit() || continues_name {
+            i += 1;
+            continue;
+        }
+        let digits_from = |mut j: usize| {
+            while j < chars.len() && chars[j].1.is_ascii_digit() {
+                j += 1;
+            }
+            j
+        };
+        let mut end = digits_from(i);
+        let mut decimals = 0;
+        if end + 1 < chars.len() && chars[end].1 == '.' && chars[end + 1].1.is_ascii_digit() {
+            let after = digits_from(end + 1);
+            decimals = after - end - 1;
+            end = after;
+        }
+        let mantissa: String = chars[i..end].iter().map(|&(_, c)| c).collect();
+        let mut exponent = 0i32;
+        if end < chars.len() && chars[end].1 == 'e' {
+            let mut j = end + 1;
+            let negative = j < chars.len() && matches!(chars[j].1, '−' | '-');
+            if j < chars.len() && matches!(chars[j].1, '−' | '-' | '+') {
+                j += 1;
+            }
+            let after = digits_from(j);
+            if after > j {
+                let digits: String = chars[j..after].iter().map(|&(_, c)| c).collect();
+                exponent = digits.parse::<i32>().unwrap_or(0) * if negative { -1 } else { 1 };
+                end = after;
+            }
+        }
+        let scale = 10f64.powi(exponent);
+        let significant = mantissa
+            .chars()
+            .filter(char::is_ascii_digit)
+            .skip_while(|&d| d == '0')
+            .count();
+        if let Ok(value) = mantissa.parse::<f64>() {
+            let bytes_end = chars.get(end).map_or(text.len(), |&(at, _)| at);
+            found.push(Written {
+                bytes: start..bytes_end,
+                magnitude: value * scale,
+                half_unit: 0.5 * 10f64.powi(-(decimals as i32)) * scale,
+                significant,
+            });
+        }
+        i = end;
+    }
+    found
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_that_show_the_value_to_their_precision_are_masked() {
+        let zeta = Giveaway::new(vec![0.125], 0.005);
+        assert_eq!(zeta.mask("ζ = 0.125  underdamped"), "ζ = ?  underdamped");
+        assert_eq!(zeta.mask("= 20·√(1 − 0.13²)"), "= 20·√(1 − ?²)");
+        assert_eq!(zeta.mask("−0.125 and 1.250e−1"), "−? and ?");
+        assert_eq!(zeta.mask("0.126 0.5 x0.125 λ0125"), "0.126 0.5 x0.125 λ0125");
+        assert_eq!(zeta.find("step 2 of 6 · ζ = 0.125"), Some(18));
+        assert_eq!(zeta.find("step 2 of 6"), None);
+        let c_cr = Giveaway::new(vec![4.0], 0.01);
+        assert_eq!(c_cr.mask("c_cr 4.000 N·s/m, 40, 4"), "c_cr ? N·s/m, 40, 4");
+    }
+}
