@@ -95,6 +95,10 @@ fn the_pendulum_gives_the_tutorials_numbers() {
     let c_cr = number(&derived["c_cr"]);
     assert!(close(c_cr, 75.25104651 * 0.0625, 1e-9), "{c_cr}");
     assert_eq!(derived["units"]["c_cr"], "N·m·s/rad");
+    // …and the damper's own, in the unit of c, is beside it as a number.
+    let damper = number(&derived["c_cr_damper"]);
+    assert!(close(damper, 75.25104651, 1e-9), "{damper}");
+    assert_eq!(derived["units"]["c_cr_damper"], "N·s/m");
     assert_eq!(derived["regime"], "underdamped");
     let zeta = number(&derived["zeta"]);
     assert!(close(zeta, 0.625 / c_cr, 1e-12), "{zeta}");
@@ -163,6 +167,7 @@ fn json_keys_are_descriptive_and_complete() {
         keys(&report["derived"]),
         [
             "c_cr",
+            "c_cr_damper",
             "damped_period",
             "decay_rate",
             "omega_d",
@@ -556,4 +561,18 @@ fn the_built_in_bicycle_needs_c1_of_100_sqrt_30() {
         !shown.contains("units of the model's coordinate"),
         "{shown}"
     );
+}
+
+#[test]
+fn the_pendulums_text_shows_the_dampers_critical_coefficient_beside_the_equivalent() {
+    let text = success(&["example", "spring-pendulum"]);
+    assert!(text.contains("c_cr  = 4.703 N·m·s/rad"), "{text}");
+    assert!(
+        text.contains("c_cr  = 75.251 N·s/m         the damper's c for ζ = 1"),
+        "{text}"
+    );
+    // The bicycle has no parameter c: its c_cr is already the pair's.
+    let report: Value =
+        serde_json::from_str(&success(&["example", "bicycle-suspension", "--json"])).unwrap();
+    assert!(report["derived"].get("c_cr_damper").is_none());
 }

@@ -407,3 +407,24 @@ fn a_goal_is_left_out_of_the_readouts_until_its_exercise_is_answered() {
     let revealed = whole_pane(&mut m);
     assert!(revealed.contains("547.72"), "{revealed}");
 }
+
+#[test]
+fn the_assumption_banner_appears_when_the_parameters_break_it_and_goes_with_the_preset() {
+    let mut m = model_at("critically-damped", 1);
+    let text = play(&mut m, "", W, H);
+    assert!(!text.contains("This step assumes"), "{text}");
+    let text = play(&mut m, "<tab><enter><c-u>4.4<enter><tab><tab>", W, H);
+    assert_eq!(m.params().c, 4.4);
+    assert_eq!(
+        m.step().broken_assumption(m.setting()),
+        Some(("ζ = 1 (critically damped)".to_string(), "ζ = 1.100".to_string()))
+    );
+    assert!(text.contains("This step assumes ζ = 1 (critically"), "{text}");
+    assert!(text.contains("damped); yours is ζ = 1.100 · press"), "{text}");
+    let pane = whole_pane(&mut m);
+    assert!(pane.contains("if ζ = 1 (critically damped): the"), "{pane}");
+    insta::assert_snapshot!("assumption-broken", frame(&m));
+    let text = play(&mut m, "1", W, H);
+    assert_eq!(m.params().c, 4.0);
+    assert!(!text.contains("This step assumes"), "{text}");
+}

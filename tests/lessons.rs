@@ -512,6 +512,9 @@ fn every_broken_fixture_is_reported_at_its_place() {
         .map(|p| p.to_string().replace(&prefix, ""))
         .collect();
     let expected = [
+        "assumption-broken.toml:8:11: at the starting parameters: the step assumes ζ > 1 (overdamped), but ζ = 0.125",
+        "assumption-broken.toml:8:11: with preset 'c = 2': the step assumes ζ > 1 (overdamped), but ζ = 0.500",
+        "assumption-broken.toml:21:18: unexpected character '>'",
         "bad-formula.toml:10:9: the left side of '=' must be a name, e.g. omega_d = omega_n*sqrt(1 - zeta^2)",
         "bad-formula.toml:13:36: missing 2 ')', the innermost for '('",
         "bad-id.toml:2:6: id 'Bad Id' must be lowercase letters, digits and '-'",
@@ -561,7 +564,7 @@ fn every_broken_fixture_is_reported_at_its_place() {
         "too-many-hints.toml:18:24: too many hints: at most 2, found 3",
         "undefined-at-start.toml:13:8: at the starting parameters: ωd is undefined: the motion does not oscillate (ζ ≥ 1)",
         "unknown-check.toml:8:11: unknown variant `energy_balance`, expected one of `characteristic_equation`, `equation_of_motion`, `initial_conditions`, `constants`",
-        "unknown-field.toml:8:1: unknown field `colour`, expected one of `title`, `text`, `formulas`, `after`, `checks`, `targets`, `plot`, `plot_options`, `presets`, `exercise`",
+        "unknown-field.toml:8:1: unknown field `colour`, expected one of `title`, `text`, `formulas`, `after`, `checks`, `targets`, `plot`, `plot_options`, `presets`, `exercise`, `assumes`",
         "unknown-name.toml:10:36: unknown name 'zetaa'",
         "unknown-plot.toml:8:8: unknown variant `spectrum`, expected one of `response`, `overlay`, `phase`, `roots`, `energy`, `simulation`, `animation`",
         "wrong-version.toml:1:18: format_version 2 is not supported: this zeta reads format_version 1",

@@ -260,7 +260,8 @@ impl Report<'_> {
             absent,
         };
         let no_oscillation = "none: the motion does not oscillate";
-        vec![
+        let damper = self.lesson.inputs.critical_damper(self.setting);
+        let mut rows = vec![
             row(
                 "omega_n",
                 "ωn",
@@ -283,6 +284,14 @@ impl Report<'_> {
                 Some(d.c_cr),
                 self.unit_of("c_eq").as_deref(),
                 "critical damping 2√(k_eq·m_eq), in the unit of c_eq",
+                "",
+            ),
+            row(
+                "c_cr_damper",
+                "c_cr",
+                damper.map(|(c_cr, _)| c_cr),
+                damper.map(|(_, unit)| unit),
+                "the damper's c for ζ = 1: c_cr in the unit of c",
                 "",
             ),
             row(
@@ -317,7 +326,11 @@ impl Report<'_> {
                 "2 % settling time: after it |x| stays within 2 % of its peak",
                 "never: the motion does not decay",
             ),
-        ]
+        ];
+        if damper.is_none() {
+            rows.retain(|row| row.key != "c_cr_damper");
+        }
+        rows
     }
 
     fn text(&self) -> String {

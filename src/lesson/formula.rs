@@ -189,6 +189,8 @@ impl Formula {
             || self.plus_minus.as_ref().is_some_and(pretty::has_variables);
         let substituted = if only_leaves || !has_variables {
             None
+        } else if self.cancels(value, &lookup) {
+            self.right_side(Style::InFull(&lookup))
         } else {
             self.right_side(Style::Substituted(&lookup))
         };
@@ -201,6 +203,25 @@ impl Formula {
             },
             note: self.note.clone(),
         }
+    }
+
+    /// Whether the value is below 1e-3 of the largest value substituted
+    /// into it: a cancellation, shown with the values in full.
+    fn cancels(
+        &self,
+        value: &Result<FormulaValue, FormulaError>,
+        lookup: &dyn Fn(&str) -> Option<f64>,
+    ) -> bool {
+        let Ok(value) = value else {
+            return false;
+        };
+        let largest = self
+            .expr
+            .variables()
+            .iter()
+            .filter_map(|name| lookup(name))
+            .fold(0.0, |max: f64, v| max.max(v.abs()));
+        value.plus_minus.is_none() && value.center.abs() < 1e-3 * largest
     }
 
     fn right_side(&self, style: Style) -> Option<String> {

@@ -37,6 +37,7 @@
 //! assert_eq!(setting, lesson.start);
 //! ```
 
+pub mod assumption;
 pub mod checks;
 pub mod exercise;
 pub mod formula;
@@ -59,6 +60,7 @@ pub mod target;
 pub mod time_plot;
 pub mod validate;
 
+pub use assumption::Assumption;
 pub use checks::CheckResult;
 pub use exercise::{Attempt, Exercise, Grade, Mistake};
 pub use formula::{Formula, RenderedFormula};
@@ -118,6 +120,8 @@ pub struct Step {
     pub plot_options: PlotOptions,
     pub presets: Vec<Preset>,
     pub exercise: Option<Exercise>,
+    /// What the prose assumes of the live parameters.
+    pub assumes: Option<Assumption>,
 }
 
 impl Step {
@@ -144,6 +148,15 @@ impl Step {
     pub fn targets(&self, setting: &Setting) -> Vec<TargetResult> {
         let scope = self.scope(setting);
         self.targets.iter().map(|t| t.evaluate(&scope)).collect()
+    }
+
+    /// `None` when the step's assumption holds in `setting` (or it has
+    /// none); else the assumption and the live value that breaks it:
+    /// (`ζ = 1 (critically damped)`, `ζ = 1.100`).
+    pub fn broken_assumption(&self, setting: &Setting) -> Option<(String, String)> {
+        let assumption = self.assumes.as_ref()?;
+        let yours = assumption.broken(&self.scope(setting))?;
+        Some((assumption.describe(), yours))
     }
 
     /// The step's options for its time plots, evaluated in `setting`.

@@ -203,6 +203,27 @@ impl Inputs {
         Some(&self.model.as_ref()?.equivalent)
     }
 
+    /// The critical coefficient of a model's damper `c` and its unit, when
+    /// the model has a parameter `c` to which the equivalent damping c_eq is
+    /// proportional (c_eq = s·c): c_cr,damper = c_cr/s, the damper's c that
+    /// makes ζ = 1 (the pendulum's 75.251 N·s/m, where s = (l/2)²).
+    pub fn critical_damper(&self, setting: &Setting) -> Option<(f64, &str)> {
+        let equivalent = self.equivalent()?;
+        let damper = self.parameter("c")?;
+        let c_eq = |c: f64| {
+            let values: Vec<(String, f64)> = setting
+                .values()
+                .iter()
+                .map(|(name, value)| (name.clone(), if name == "c" { c } else { *value }))
+                .collect();
+            equivalent.params(&values).ok().map(|p| p.c)
+        };
+        let scale = c_eq(1.0)?;
+        let proportional = c_eq(0.0) == Some(0.0) && c_eq(2.0) == Some(2.0 * scale);
+        (proportional && scale > 0.0)
+            .then(|| (setting.physics().derived().c_cr / scale, damper.unit.as_str()))
+    }
+
     /// The design goals, in the lesson's order.
     pub fn goals(&self) -> &[Goal] {
         self.model.as_ref().map_or(&[], |model| &model.goals)

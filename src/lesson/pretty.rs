@@ -93,6 +93,10 @@ pub enum Style<'a> {
     /// value, so there is no substituted form): `20·√(1 − 0.125²)`.
     /// Built-in constants keep their symbols.
     Substituted(&'a dyn Fn(&str) -> Option<f64>),
+    /// Like `Substituted`, but each value in full (its shortest round-trip
+    /// form, `21.082094196064535`): for a result that cancels, where three
+    /// decimals would not show where it comes from.
+    InFull(&'a dyn Fn(&str) -> Option<f64>),
 }
 
 /// `expr` written for people in `style`; `None` when a substituted
@@ -195,6 +199,9 @@ fn substituted(name: &str, style: Style) -> Option<String> {
         Style::Substituted(values) if crate::expr::builtin_constant(name).is_none() => {
             values(name).map(compact)
         }
+        Style::InFull(values) if crate::expr::builtin_constant(name).is_none() => {
+            values(name).map(literal)
+        }
         _ => None,
     }
 }
@@ -205,7 +212,9 @@ fn write_node(node: &Node, style: Style, leading: bool) -> Option<Written> {
     let written = match node {
         Node::Number(x) => Written::new(literal(*x), ATOM),
         Node::Var(name) => match style {
-            Style::Substituted(_) if crate::expr::builtin_constant(name).is_none() => {
+            Style::Substituted(_) | Style::InFull(_)
+                if crate::expr::builtin_constant(name).is_none() =>
+            {
                 let text = substituted(name, style)?;
                 let precedence = if text.starts_with(MINUS) {
                     PREFIX

@@ -257,6 +257,10 @@ pub struct Step {
     pub presets: Vec<Preset>,
     /// A question to answer (optional).
     pub exercise: Option<Spanned<Exercise>>,
+    /// The condition the prose assumes: a regime (`"critically damped"`)
+    /// or a comparison over the lesson's names (`"zeta > 1"`). When the
+    /// live parameters break it, the lesson pane says so at its top.
+    pub assumes: Option<Spanned<String>>,
 }
 
 /// A formula written once, shown three ways: symbolic, substituted, value.

@@ -117,9 +117,24 @@ pub fn lines(model: &Model, theme: &Theme, columns: usize) -> Vec<Line<'static>>
     text.giveaway = model.giveaway();
     let step = model.step();
     let setting = model.setting();
+    let broken = step.broken_assumption(setting);
+    if let Some((assumed, yours)) = &broken {
+        let restore = match step.presets.first() {
+            Some(preset) => format!("press 1 for “{}”", preset.name),
+            None => "r in Parameters resets the lesson's values".to_string(),
+        };
+        let banner = format!("This step assumes {assumed}; yours is {yours} · {restore}");
+        text.wrapped(&banner, "  ", Role::Bad);
+    }
     text.wrapped(&step.title, "", Role::Title);
     text.prose(&step.text);
-    for formula in step.render(setting) {
+    for mut formula in step.render(setting) {
+        // A note holds under the step's assumption: not stated as a fact beyond it.
+        if let Some((assumed, _)) = &broken
+            && !formula.note.is_empty()
+        {
+            formula.note = format!("if {assumed}: {}", formula.note);
+        }
         text.formula(&formula);
     }
     text.prose(&step.after);

@@ -80,8 +80,15 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
             ),
         ),
         critical_damping(model, d.c_cr, &row),
-        row("λ1,2", root_text),
     ];
+    let lines = lines.into_iter().chain(
+        model
+            .lesson()
+            .inputs
+            .critical_damper(model.setting())
+            .map(|(c_cr, unit)| row("", format!("{} (damper)", quantity(c_cr, unit)))),
+    );
+    let lines: Vec<Line> = lines.chain([row("λ1,2", root_text)]).collect();
     let hidden = model.hidden_goals();
     let shown_goals = model.setting().goals().iter();
     let goals = shown_goals.filter(|g| !hidden.contains(&g.name)).map(|goal| {

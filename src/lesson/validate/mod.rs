@@ -49,7 +49,7 @@ use super::setting::Setting;
 use super::source::{Location, Problem, Source};
 use super::target::{Bound, Target};
 use super::time_plot::{PlotOption, PlotOptions};
-use super::{Lesson, Step, checks};
+use super::{Assumption, Lesson, Step, checks};
 
 /// One file checked: the lesson if it has no problems, and its id.
 #[derive(Debug, Clone)]
@@ -152,6 +152,7 @@ struct StepSpans {
     targets: Vec<TargetSpans>,
     options: Vec<Range<usize>>,
     checks: Vec<Range<usize>>,
+    assumes: Option<Range<usize>>,
 }
 
 /// Where a target's expression and limit were written.
@@ -372,6 +373,7 @@ impl Checker<'_> {
             targets: Vec::new(),
             options: Vec::new(),
             checks: step.checks.iter().map(Spanned::span).collect(),
+            assumes: None,
         };
         let mut formulas = Vec::new();
         for f in &step.formulas {
@@ -422,6 +424,17 @@ impl Checker<'_> {
             complete &= exercise.is_some();
             exercise
         });
+        let assumes = step.assumes.as_ref().and_then(|text| {
+            spans.assumes = Some(text.span());
+            match Assumption::parse(text.get_ref()) {
+                Ok(assumption) => Some(assumption),
+                Err((message, column)) => {
+                    self.in_string(&text.span(), column, message);
+                    complete = false;
+                    None
+                }
+            }
+        });
         let compiled = Step {
             title: step.title.clone(),
             text: step.text.clone(),
@@ -433,6 +446,7 @@ impl Checker<'_> {
             plot_options: PlotOptions::new(options),
             presets,
             exercise,
+            assumes,
         };
         if complete && let (Some(inputs), Some(start)) = (inputs, start) {
             self.evaluate_everywhere(&compiled, &spans, inputs, start);
@@ -724,6 +738,7 @@ impl Checker<'_> {
         start: &Setting,
     ) {
         let failed_at_start = self.evaluate(step, spans, start, At::Start);
+        self.assumption_holds(step, spans, start, "at the starting parameters");
         for (kind, span) in step.checks.iter().zip(&spans.checks) {
             let result = checks::run(*kind, start.physics());
             if !result.passed {
@@ -749,7 +764,22 @@ impl Checker<'_> {
                     failed_at_start: &failed_at_start,
                 };
                 self.evaluate(step, spans, &setting, at);
+                let at = format!("with preset '{}'", preset.name);
+                self.assumption_holds(step, spans, &setting, &at);
             }
+        }
+    }
+
+    /// A problem when the step's assumption does not hold in `setting`.
+    fn assumption_holds(&mut self, step: &Step, spans: &StepSpans, setting: &Setting, at: &str) {
+        if let (Some((assumed, yours)), Some(span)) =
+            (step.broken_assumption(setting), &spans.assumes)
+        {
+            self.in_string(
+                span,
+                None,
+                format!("{at}: the step assumes {assumed}, but {yours}"),
+            );
         }
     }
 

@@ -1,0 +1,200 @@
+//! What a step's prose assumes: a regime (`assumes = "critically damped"`)
+//! or a comparison (`assumes = "zeta > 1"`, `"c >= 0"`, `"x0 = 0"`), and
+//! the one line the lesson pane shows when the live parameters break it.
+
+use crate::expr::Expr;
+use crate::format::{damping_ratio, number};
+use crate::physics::Regime;
+
+use super::pretty::{self, Style};
+use super::scope::StepScope;
+use super::slips::close;
+
+/// How near the two sides of `=` must be: the critical tolerance of the
+/// regimes, relative.
+const EQUAL: f64 = 1e-9;
+
+/// A condition on the live parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Assumption {
+    Regime(Regime),
+    Compare { lhs: Expr, op: Op, rhs: Expr },
+}
+
+/// A comparison operator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Op {
+    Less,
+    LessEqual,
+    Greater,
+    GreaterEqual,
+    Equal,
+}
+
+impl Op {
+    /// As written in a lesson (`<=` or `≤` …), longest first.
+    const WRITTEN: [(&'static str, Op); 7] = [
+        ("<=", Op::LessEqual),
+        (">=", Op::GreaterEqual),
+        ("≤", Op::LessEqual),
+        ("≥", Op::GreaterEqual),
+        ("<", Op::Less),
+        (">", Op::Greater),
+        ("=", Op::Equal),
+    ];
+
+    fn symbol(self) -> &'static str {
+        match self {
+            Op::Less => "<",
+            Op::LessEqual => "≤",
+            Op::Greater => ">",
+            Op::GreaterEqual => "≥",
+            Op::Equal => "=",
+        }
+    }
+
+    fn holds(self, lhs: f64, rhs: f64) -> bool {
+        match self {
+            Op::Less => lhs < rhs,
+            Op::LessEqual => lhs <= rhs,
+            Op::Greater => lhs > rhs,
+            Op::GreaterEqual => lhs >= rhs,
+            Op::Equal => close(lhs, rhs, EQUAL),
+        }
+    }
+}
+
+/// The regimes by name, with the condition on ζ each stands for.
+const REGIMES: [(Regime, &str); 5] = [
+    (Regime::Undamped, "ζ = 0"),
+    (Regime::Underdamped, "0 < ζ < 1"),
+    (Regime::CriticallyDamped, "ζ = 1"),
+    (Regime::Overdamped, "ζ > 1"),
+    (Regime::Unstable, "ζ < 0"),
+];
+
+impl Assumption {
+    /// A regime's name, or `lhs op rhs` over the lesson's names; the
+    /// error says what is wrong, with the character column when known.
+    pub fn parse(text: &str) -> Result<Assumption, (String, Option<usize>)> {
+        let trimmed = text.trim();
+        if let Some(&(regime, _)) = REGIMES.iter().find(|(r, _)| r.name() == trimmed) {
+            return Ok(Assumption::Regime(regime));
+        }
+        let Some((at, written, op)) = Op::WRITTEN
+            .iter()
+            .filter_map(|&(written, op)| Some((text.find(written)?, written, op)))
+            .min_by_key(|&(at, written, _)| (at, usize::MAX - written.len()))
+        else {
+            let regimes: Vec<&str> = REGIMES.iter().map(|(r, _)| r.name()).collect();
+            return Err((
+                format!(
+                    "an assumption is a regime ({}) or a comparison such as zeta > 1",
+                    regimes.join(", ")
+                ),
+                None,
+            ));
+        };
+        let side = |part: &str, offset: usize| {
+            Expr::parse(part).map_err(|e| (e.kind().to_string(), e.position().map(|p| p + offset)))
+        };
+        let after = at + written.len();
+        let columns = |bytes: usize| text[..bytes].chars().count();
+        Ok(Assumption::Compare {
+            lhs: side(&text[..at], 0)?,
+            op,
+            rhs: side(&text[after..], columns(after))?,
+        })
+    }
+
+    /// The condition for people: `ζ = 1 (critically damped)`, `ζ > 1`.
+    pub fn describe(&self) -> String {
+        match self {
+            Assumption::Regime(regime) => {
+                let condition = REGIMES.iter().find(|(r, _)| r == regime).map_or("", |c| c.1);
+                format!("{condition} ({})", regime.name())
+            }
+            Assumption::Compare { lhs, op, rhs } => {
+                format!("{} {} {}", symbolic(lhs), op.symbol(), symbolic(rhs))
+            }
+        }
+    }
+
+    /// `None` when the assumption holds in `scope`; else the live value it
+    /// is about, `ζ = 1.100` (or why it has none).
+    pub fn broken(&self, scope: &StepScope) -> Option<String> {
+        match self {
+            Assumption::Regime(regime) => {
+                let physics = scope.setting().physics();
+                (physics.regime() != *regime)
+                    .then(|| format!("ζ = {}", damping_ratio(physics.derived().zeta)))
+            }
+            Assumption::Compare { lhs, op, rhs } => {
+                let left = scope.evaluate(lhs);
+                let holds = match (&left, scope.evaluate(rhs)) {
+                    (Ok(l), Ok(r)) => op.holds(*l, r),
+                    _ => false,
+                };
+                (!holds).then(|| match left {
+                    Ok(value) => format!("{} = {}", symbolic(lhs), number(value)),
+                    Err(error) => error.message().to_string(),
+                })
+            }
+        }
+    }
+}
+
+/// `expr` as symbols (`ζ`, `c/c_cr`), or as written.
+fn symbolic(expr: &Expr) -> String {
+    pretty::write(expr, Style::Symbolic).unwrap_or_else(|| expr.source().trim().to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lesson::Setting;
+    use crate::physics::Params;
+
+    fn setting(c: f64) -> Setting {
+        Setting::theory(&Params {
+            c,
+            ..Params::REFERENCE
+        })
+        .unwrap()
+    }
+
+    #[test]
+    fn a_regime_holds_or_says_the_live_zeta() {
+        let critical = Assumption::parse("critically damped").unwrap();
+        assert_eq!(critical.describe(), "ζ = 1 (critically damped)");
+        assert_eq!(critical.broken(&StepScope::new(&setting(4.0))), None);
+        assert_eq!(
+            critical.broken(&StepScope::new(&setting(4.4))),
+            Some("ζ = 1.100".to_string())
+        );
+    }
+
+    #[test]
+    fn a_comparison_holds_or_says_the_value_of_its_left_side() {
+        let over = Assumption::parse("zeta >= 1").unwrap();
+        assert_eq!(over.describe(), "ζ ≥ 1");
+        assert_eq!(over.broken(&StepScope::new(&setting(8.0))), None);
+        assert_eq!(
+            over.broken(&StepScope::new(&setting(2.0))),
+            Some("ζ = 0.500".to_string())
+        );
+        assert_eq!(
+            Assumption::parse("x0 = 0.1").unwrap().broken(&StepScope::new(&setting(1.0))),
+            None
+        );
+    }
+
+    #[test]
+    fn a_bad_assumption_says_why_and_where() {
+        assert!(Assumption::parse("very damped").unwrap_err().0.contains("a regime"));
+        assert_eq!(
+            Assumption::parse("zeta > 1 +").unwrap_err().1,
+            Some(9),
+        );
+    }
+}
