@@ -791,3 +791,18 @@ fn every_built_in_exercise_is_answerable_from_what_it_gives_and_only_from_that()
 fn uses_names_given(expr: &Expr, exercise: &Exercise) -> bool {
     expr.variables().iter().all(|v| exercise.given.contains(v))
 }
+
+#[test]
+fn the_wheels_messages_name_its_coordinate_y() {
+    let lesson = built_in("bicycle-suspension");
+    let mut texts = lesson.inputs.start_texts();
+    let c1 = lesson.inputs.names().iter().position(|n| *n == "c1").unwrap();
+    texts[c1] = "800".to_string();
+    let setting = lesson.inputs.resolve(&texts).unwrap();
+    assert_eq!(
+        setting.binding("overshoot"),
+        Some(Binding::Undefined(
+            "overshoot is undefined: y never crosses 0".to_string()
+        ))
+    );
+}

@@ -10,8 +10,9 @@ use super::pretty::{self, Style};
 use super::scope::StepScope;
 use super::slips::close;
 
-/// How near the two sides of `=` must be: the critical tolerance of the
-/// regimes, relative.
+/// How near the two sides of `=` (and of `≤`, `≥` at equality) must be:
+/// the critical tolerance of the regimes, relative, so that c = 4 with
+/// m = 0.1, k = 40 counts as ζ = 1 whatever the rounding.
 const EQUAL: f64 = 1e-9;
 
 /// A condition on the live parameters.
@@ -56,9 +57,9 @@ impl Op {
     fn holds(self, lhs: f64, rhs: f64) -> bool {
         match self {
             Op::Less => lhs < rhs,
-            Op::LessEqual => lhs <= rhs,
+            Op::LessEqual => lhs <= rhs || close(lhs, rhs, EQUAL),
             Op::Greater => lhs > rhs,
-            Op::GreaterEqual => lhs >= rhs,
+            Op::GreaterEqual => lhs >= rhs || close(lhs, rhs, EQUAL),
             Op::Equal => close(lhs, rhs, EQUAL),
         }
     }

@@ -187,9 +187,13 @@ impl Setting {
                 return Some(Binding::Value(self.params().named()[index].1));
             }
         }
-        self.physics
-            .binding(name)
-            .or_else(|| self.goal_binding(name))
+        let binding = match (self.physics.binding(name), self.kind()) {
+            (Some(Binding::Undefined(why)), Some(kind)) => {
+                Some(Binding::Undefined(in_coordinate(&why, kind)))
+            }
+            (binding, _) => binding,
+        };
+        binding.or_else(|| self.goal_binding(name))
     }
 
     fn goal_binding(&self, name: &str) -> Option<Binding> {
@@ -199,6 +203,17 @@ impl Setting {
             Err(error) => Binding::Undefined(undefined(name, error)),
         })
     }
+}
+
+/// `why` with the equivalent system's x named as the mechanism's own
+/// coordinate: "y never crosses 0" for the wheel, "θ never crosses 0" for
+/// the pendulum.
+fn in_coordinate(why: &str, kind: ModelKind) -> String {
+    let coordinate = match kind {
+        ModelKind::SpringPendulum => "θ",
+        ModelKind::BicycleSuspension => "y",
+    };
+    why.replace("x never crosses", &format!("{coordinate} never crosses"))
 }
 
 /// "c_design is undefined: no c between 1 and 70 N·s/m makes …".
