@@ -100,6 +100,39 @@ fn documented_example_loads_and_renders_as_documented() {
 }
 
 #[test]
+fn documented_exercise_fields_grade_as_documented() {
+    let lesson = documented_lesson(0);
+    let (first, second) = (&lesson.steps[0], &lesson.steps[1]);
+    let scope = first.scope(&lesson.start);
+    let period = first.exercise.as_ref().unwrap();
+    assert_eq!(period.id.as_deref(), Some("damped-period"));
+    assert_eq!(period.grade("2*pi/omega_d", &scope), Grade::Right);
+    assert_eq!(period.grade("0.3166 s", &scope), Grade::Right);
+    assert_eq!(
+        period.grade("2*pi/omega_n", &scope),
+        Grade::Invalid("ωn is not given by the question: work it out from ωd".to_string())
+    );
+    let Grade::Wrong(why) = period.grade("omega_d/(2*pi)", &scope) else {
+        panic!("graded right");
+    };
+    assert!(why.ends_with("that is the frequency in Hz: the period is its reciprocal"), "{why}");
+
+    let radius = second.exercise.as_ref().unwrap();
+    let scope = second.scope(&lesson.start);
+    assert!(radius.formula);
+    assert_eq!(radius.grade("sqrt(k)/sqrt(m)", &scope), Grade::Right);
+    assert!(matches!(radius.grade("20", &scope), Grade::Wrong(why) if why.starts_with("right for these values only")));
+    assert!(matches!(radius.grade("k/m", &scope), Grade::Wrong(why) if why.ends_with("that is the radius squared")));
+
+    assert_eq!(second.broken_assumption(&lesson.start), None);
+    let critical = first.presets[1].apply(&lesson.inputs, &lesson.start).unwrap();
+    assert_eq!(
+        second.broken_assumption(&critical),
+        Some(("ζ < 1".to_string(), "ζ = 1.000".to_string()))
+    );
+}
+
+#[test]
 fn a_theory_lesson_edits_m_c_k_x0_v0_with_their_units() {
     let lesson = documented_lesson(0);
     let shown: Vec<(&str, &str, &str)> = lesson
