@@ -428,3 +428,11 @@ fn the_assumption_banner_appears_when_the_parameters_break_it_and_goes_with_the_
     assert_eq!(m.params().c, 4.0);
     assert!(!text.contains("This step assumes"), "{text}");
 }
+
+#[test]
+fn the_pendulums_readouts_show_the_dampers_critical_coefficient() {
+    let mut m = model_at("spring-pendulum", 5);
+    let text = play(&mut m, "", W, H);
+    assert!(text.contains("c_cr 4.703 N·m·s/rad (equivalent)"), "{text}");
+    assert!(text.contains("75.251 N·s/m (damper)"), "{text}");
+}
