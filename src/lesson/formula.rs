@@ -16,7 +16,7 @@
 //! assert_eq!(shown.value, Ok("19.843 rad/s".to_string()));
 //! ```
 
-use crate::expr::{Expr, builtin_constant};
+use crate::expr::{BinaryOp, Expr, builtin_constant};
 use crate::format;
 
 use super::names::display_name;
@@ -205,8 +205,9 @@ impl Formula {
         }
     }
 
-    /// Whether the value is below 1e-3 of the largest value substituted
-    /// into it: a cancellation, shown with the values in full.
+    /// Whether the formula is a sum or difference whose value is below
+    /// 1e-3 of the largest value substituted into it: a cancellation,
+    /// shown with the values in full.
     fn cancels(
         &self,
         value: &Result<FormulaValue, FormulaError>,
@@ -215,6 +216,13 @@ impl Formula {
         let Ok(value) = value else {
             return false;
         };
+        let sum = matches!(
+            self.expr.rpn().last(),
+            Some(crate::expr::Token::Binary(BinaryOp::Add | BinaryOp::Sub))
+        );
+        if !sum {
+            return false;
+        }
         let largest = self
             .expr
             .variables()
@@ -329,6 +337,17 @@ mod tests {
         assert_eq!(shown.symbolic, "ωd = ωn·√(1 − ζ²)");
         assert_eq!(shown.substituted.as_deref(), Some("20·√(1 − 0.125²)"));
         assert_eq!(shown.value, Ok("19.843 rad/s".to_string()));
+    }
+
+    #[test]
+    fn a_difference_that_cancels_substitutes_in_full_and_nothing_else_does() {
+        let shown = render(&formula("omega_d - 19.8431", "rad/s"), 0.5);
+        assert_eq!(
+            shown.substituted.as_deref(),
+            Some("19.84313483298443 − 19.8431")
+        );
+        let shown = render(&formula("1/omega_d", "s"), 0.5);
+        assert_eq!(shown.substituted.as_deref(), Some("1/19.843"));
     }
 
     #[test]
