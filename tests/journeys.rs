@@ -318,7 +318,10 @@ fn typing_a_derived_name_is_refused_with_the_reason() {
         verdict(&m),
         "ζ is what the question asks for: work it out from m, c and k"
     );
-    assert!(text.contains("✗ ζ is what the question asks for:"), "{text}");
+    assert!(
+        text.contains("✗ ζ is what the question asks for:"),
+        "{text}"
+    );
     play(&mut m, "<c-u>c/c_cr<enter>", W, H);
     assert!(!m.is_solved());
     assert_eq!(
@@ -375,7 +378,10 @@ fn a_slip_and_a_lesson_named_mistake_are_recognised() {
     play(&mut m, "asqrt(k*m)<enter>", W, H);
     assert!(verdict(&m).ends_with("half the answer: a factor 2 missing (c_cr = 2·√(k·m) has a 2)"));
     play(&mut m, "a<c-u>sqrt(k/m)<enter>", W, H);
-    assert!(verdict(&m).ends_with("that is ωn, a rate in rad/s: the question asks for a coefficient in N·s/m"));
+    assert!(
+        verdict(&m)
+            .ends_with("that is ωn, a rate in rad/s: the question asks for a coefficient in N·s/m")
+    );
     // Each built-in slip, on a value question: ζ = 0.125 at the tutorial's values.
     let mut m = model_at("underdamped", 2);
     let slips = [
@@ -417,10 +423,19 @@ fn the_assumption_banner_appears_when_the_parameters_break_it_and_goes_with_the_
     assert_eq!(m.params().c, 4.4);
     assert_eq!(
         m.step().broken_assumption(m.setting()),
-        Some(("ζ = 1 (critically damped)".to_string(), "ζ = 1.100".to_string()))
+        Some((
+            "ζ = 1 (critically damped)".to_string(),
+            "ζ = 1.100".to_string()
+        ))
     );
-    assert!(text.contains("This step assumes ζ = 1 (critically"), "{text}");
-    assert!(text.contains("damped); yours is ζ = 1.100 · press"), "{text}");
+    assert!(
+        text.contains("This step assumes ζ = 1 (critically"),
+        "{text}"
+    );
+    assert!(
+        text.contains("damped); yours is ζ = 1.100 · press"),
+        "{text}"
+    );
     let pane = whole_pane(&mut m);
     assert!(pane.contains("if ζ = 1 (critically damped): the"), "{pane}");
     insta::assert_snapshot!("assumption-broken", frame(&m));

@@ -115,17 +115,26 @@ fn documented_exercise_fields_grade_as_documented() {
     let Grade::Wrong(why) = period.grade("omega_d/(2*pi)", &scope) else {
         panic!("graded right");
     };
-    assert!(why.ends_with("that is the frequency in Hz: the period is its reciprocal"), "{why}");
+    assert!(
+        why.ends_with("that is the frequency in Hz: the period is its reciprocal"),
+        "{why}"
+    );
 
     let radius = second.exercise.as_ref().unwrap();
     let scope = second.scope(&lesson.start);
     assert!(radius.formula);
     assert_eq!(radius.grade("sqrt(k)/sqrt(m)", &scope), Grade::Right);
-    assert!(matches!(radius.grade("20", &scope), Grade::Wrong(why) if why.starts_with("right for these values only")));
-    assert!(matches!(radius.grade("k/m", &scope), Grade::Wrong(why) if why.ends_with("that is the radius squared")));
+    assert!(
+        matches!(radius.grade("20", &scope), Grade::Wrong(why) if why.starts_with("right for these values only"))
+    );
+    assert!(
+        matches!(radius.grade("k/m", &scope), Grade::Wrong(why) if why.ends_with("that is the radius squared"))
+    );
 
     assert_eq!(second.broken_assumption(&lesson.start), None);
-    let critical = first.presets[1].apply(&lesson.inputs, &lesson.start).unwrap();
+    let critical = first.presets[1]
+        .apply(&lesson.inputs, &lesson.start)
+        .unwrap();
     assert_eq!(
         second.broken_assumption(&critical),
         Some(("ζ < 1".to_string(), "ζ = 1.000".to_string()))
@@ -768,7 +777,11 @@ fn every_built_in_exercise_has_an_id_names_a_likely_mistake_and_four_ask_for_a_f
     let lessons = loader::load_embedded().unwrap();
     let exercises: Vec<(&Lesson, &Exercise)> = lessons
         .iter()
-        .flat_map(|l| l.steps.iter().filter_map(move |s| Some((l, s.exercise.as_ref()?))))
+        .flat_map(|l| {
+            l.steps
+                .iter()
+                .filter_map(move |s| Some((l, s.exercise.as_ref()?)))
+        })
         .collect();
     assert!(exercises.len() >= 22);
     for (lesson, exercise) in &exercises {
@@ -798,7 +811,11 @@ fn every_built_in_exercise_is_answerable_from_what_it_gives_and_only_from_that()
                 .all(|v| exercise.given.contains(v));
             let typed = exercise.answer.source();
             if exercise.formula || uses_only_given {
-                assert_eq!(exercise.grade(typed, &scope), Grade::Right, "{name}: {typed}");
+                assert_eq!(
+                    exercise.grade(typed, &scope),
+                    Grade::Right,
+                    "{name}: {typed}"
+                );
             } else {
                 let grade = exercise.grade(typed, &scope);
                 assert!(
@@ -814,7 +831,10 @@ fn every_built_in_exercise_is_answerable_from_what_it_gives_and_only_from_that()
                 let Grade::Wrong(why) = exercise.grade(mistake.answer.source(), &scope) else {
                     continue;
                 };
-                assert!(why.ends_with(&mistake.say) || !uses_names_given(&mistake.answer, exercise), "{name}: {why}");
+                assert!(
+                    why.ends_with(&mistake.say) || !uses_names_given(&mistake.answer, exercise),
+                    "{name}: {why}"
+                );
             }
         }
     }
@@ -829,7 +849,12 @@ fn uses_names_given(expr: &Expr, exercise: &Exercise) -> bool {
 fn the_wheels_messages_name_its_coordinate_y() {
     let lesson = built_in("bicycle-suspension");
     let mut texts = lesson.inputs.start_texts();
-    let c1 = lesson.inputs.names().iter().position(|n| *n == "c1").unwrap();
+    let c1 = lesson
+        .inputs
+        .names()
+        .iter()
+        .position(|n| *n == "c1")
+        .unwrap();
     texts[c1] = "800".to_string();
     let setting = lesson.inputs.resolve(&texts).unwrap();
     assert_eq!(

@@ -321,7 +321,11 @@ impl Model {
         }
         let scope = self.step().scope(&self.setting);
         let used = exercise.answer.variables();
-        let goals = self.setting.goals().iter().filter(|g| used.contains(&g.name));
+        let goals = self
+            .setting
+            .goals()
+            .iter()
+            .filter(|g| used.contains(&g.name));
         let values = exercise
             .expected(&scope)
             .ok()

@@ -112,7 +112,10 @@ impl Assumption {
     pub fn describe(&self) -> String {
         match self {
             Assumption::Regime(regime) => {
-                let condition = REGIMES.iter().find(|(r, _)| r == regime).map_or("", |c| c.1);
+                let condition = REGIMES
+                    .iter()
+                    .find(|(r, _)| r == regime)
+                    .map_or("", |c| c.1);
                 format!("{condition} ({})", regime.name())
             }
             Assumption::Compare { lhs, op, rhs } => {
@@ -185,17 +188,21 @@ mod tests {
             Some("ζ = 0.500".to_string())
         );
         assert_eq!(
-            Assumption::parse("x0 = 0.1").unwrap().broken(&StepScope::new(&setting(1.0))),
+            Assumption::parse("x0 = 0.1")
+                .unwrap()
+                .broken(&StepScope::new(&setting(1.0))),
             None
         );
     }
 
     #[test]
     fn a_bad_assumption_says_why_and_where() {
-        assert!(Assumption::parse("very damped").unwrap_err().0.contains("a regime"));
-        assert_eq!(
-            Assumption::parse("zeta > 1 +").unwrap_err().1,
-            Some(9),
+        assert!(
+            Assumption::parse("very damped")
+                .unwrap_err()
+                .0
+                .contains("a regime")
         );
+        assert_eq!(Assumption::parse("zeta > 1 +").unwrap_err().1, Some(9),);
     }
 }

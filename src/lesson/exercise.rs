@@ -423,7 +423,9 @@ mod tests {
         }
         assert_eq!(
             exercise.grade("2*sqrt(k)*m", &scope),
-            Grade::Wrong("= 1.265 N·s/m here · 0.32 times the answer (right within 1 %)".to_string())
+            Grade::Wrong(
+                "= 1.265 N·s/m here · 0.32 times the answer (right within 1 %)".to_string()
+            )
         );
         // 4 and 40·m are right at k = 40, m = 0.1, but not at other points.
         for here_only in ["4", "40*m"] {
@@ -445,7 +447,12 @@ mod tests {
         let Grade::Wrong(why) = exercise.grade("4*sqrt(k*m)", &scope) else {
             panic!("graded right");
         };
-        assert!(why.ends_with("twice the answer: a factor 2 too many (is a ½ or a 2 where it belongs?)"), "{why}");
+        assert!(
+            why.ends_with(
+                "twice the answer: a factor 2 too many (is a ½ or a 2 where it belongs?)"
+            ),
+            "{why}"
+        );
     }
 
     #[test]

@@ -138,7 +138,10 @@ mod tests {
         assert_eq!(zeta.mask("ζ = 0.125  underdamped"), "ζ = ?  underdamped");
         assert_eq!(zeta.mask("= 20·√(1 − 0.13²)"), "= 20·√(1 − ?²)");
         assert_eq!(zeta.mask("−0.125 and 1.250e−1"), "−? and ?");
-        assert_eq!(zeta.mask("0.126 0.5 x0.125 λ0125"), "0.126 0.5 x0.125 λ0125");
+        assert_eq!(
+            zeta.mask("0.126 0.5 x0.125 λ0125"),
+            "0.126 0.5 x0.125 λ0125"
+        );
         assert_eq!(zeta.find("step 2 of 6 · ζ = 0.125"), Some(18));
         assert_eq!(zeta.find("step 2 of 6"), None);
         let c_cr = Giveaway::new(vec![4.0], 0.01);

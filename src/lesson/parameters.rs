@@ -220,8 +220,12 @@ impl Inputs {
         };
         let scale = c_eq(1.0)?;
         let proportional = c_eq(0.0) == Some(0.0) && c_eq(2.0) == Some(2.0 * scale);
-        (proportional && scale > 0.0)
-            .then(|| (setting.physics().derived().c_cr / scale, damper.unit.as_str()))
+        (proportional && scale > 0.0).then(|| {
+            (
+                setting.physics().derived().c_cr / scale,
+                damper.unit.as_str(),
+            )
+        })
     }
 
     /// The design goals, in the lesson's order.

@@ -19,7 +19,11 @@ pub fn points(current: &[(String, f64)]) -> Vec<Vec<(String, f64)>> {
             .iter()
             .map(|(name, value)| {
                 let factor = 2f64.powf(2.0 * rng.f64() - 1.0);
-                let scaled = if *value == 0.0 { factor } else { value * factor };
+                let scaled = if *value == 0.0 {
+                    factor
+                } else {
+                    value * factor
+                };
                 (name.clone(), scaled)
             })
             .collect();

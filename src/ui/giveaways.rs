@@ -50,7 +50,11 @@ pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
                     .lines()
                     .find_map(|line| Some((line, giveaway.find(line)?)));
                 if let Some((line, column)) = shown {
-                    let excerpt: String = line.chars().skip(column.saturating_sub(12)).take(32).collect();
+                    let excerpt: String = line
+                        .chars()
+                        .skip(column.saturating_sub(12))
+                        .take(32)
+                        .collect();
                     problems.push(Problem {
                         file: lesson.file.clone(),
                         location: Some(exercise.at),

@@ -44,7 +44,9 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
         None => text,
     };
     let row = |symbol: &str, value: String| {
-        let text = theme.text(&format!("{symbol:<5}{}", masked(value))).into_owned();
+        let text = theme
+            .text(&format!("{symbol:<5}{}", masked(value)))
+            .into_owned();
         Line::styled(
             truncate(&text, columns, theme.ascii),
             theme.style(Role::Text),
@@ -91,12 +93,14 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let lines: Vec<Line> = lines.chain([row("λ1,2", root_text)]).collect();
     let hidden = model.hidden_goals();
     let shown_goals = model.setting().goals().iter();
-    let goals = shown_goals.filter(|g| !hidden.contains(&g.name)).map(|goal| {
-        let value = match &goal.value {
-            Ok(value) => quantity(*value, &goal.unit),
-            Err(_) => "no solution here".to_string(),
-        };
-        row(&display_name(&goal.name), format!(" {value}"))
-    });
+    let goals = shown_goals
+        .filter(|g| !hidden.contains(&g.name))
+        .map(|goal| {
+            let value = match &goal.value {
+                Ok(value) => quantity(*value, &goal.unit),
+                Err(_) => "no solution here".to_string(),
+            };
+            row(&display_name(&goal.name), format!(" {value}"))
+        });
     Paragraph::new(lines.into_iter().chain(goals).collect::<Vec<_>>()).render(inner, buf);
 }

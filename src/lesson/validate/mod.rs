@@ -35,8 +35,8 @@ use crate::inputs::{NAMES, number_text};
 use crate::physics::Params;
 
 use super::exercise::{Exercise, Mistake};
-use super::given::not_given;
 use super::formula::{self, Formula, Part};
+use super::given::not_given;
 use super::goal::GoalError;
 use super::parameters::{Inputs, SettingError};
 use super::preset::Preset;
@@ -419,7 +419,12 @@ impl Checker<'_> {
         let presets = self.presets(step, inputs, start);
         let exercise = step.exercise.as_ref().and_then(|e| {
             spans.answer = Some(e.get_ref().answer.span());
-            spans.mistakes = e.get_ref().mistakes.iter().map(|m| m.answer.span()).collect();
+            spans.mistakes = e
+                .get_ref()
+                .mistakes
+                .iter()
+                .map(|m| m.answer.span())
+                .collect();
             let exercise = self.exercise(e, inputs);
             complete &= exercise.is_some();
             exercise
@@ -713,9 +718,7 @@ impl Checker<'_> {
                 return None;
             }
         };
-        if formula
-            && let Some(name) = not_given(&expr, given).first()
-        {
+        if formula && let Some(name) = not_given(&expr, given).first() {
             self.in_string(
                 &value.span(),
                 None,
@@ -803,10 +806,20 @@ impl Checker<'_> {
             results.push((span.clone(), exercise.expected(&scope).err()));
             for name in &exercise.given {
                 let known = scope.evaluate_str(name);
-                if known.as_ref().is_err_and(|e| e.cause() == Cause::Expression) {
-                    results.push((span.clone(), known.err().map(|e| {
-                        EvalError::new(format!("given name '{name}': {}", e.message()), None, Cause::Expression)
-                    })));
+                if known
+                    .as_ref()
+                    .is_err_and(|e| e.cause() == Cause::Expression)
+                {
+                    results.push((
+                        span.clone(),
+                        known.err().map(|e| {
+                            EvalError::new(
+                                format!("given name '{name}': {}", e.message()),
+                                None,
+                                Cause::Expression,
+                            )
+                        }),
+                    ));
                 }
             }
             if !exercise.formula {
