@@ -126,12 +126,7 @@ impl Exercise {
                     .evaluate(&mistake.answer)
                     .is_ok_and(|wrong| close(value, wrong, self.tolerance))
             });
-            let why = match mistake {
-                Some(mistake) => Some(mistake.say.as_str()),
-                None => slips::find(&[(value, expected)], self.tolerance),
-            };
-            parts.extend(why.map(str::to_string));
-            Grade::Wrong(parts.join(" · "))
+            self.wrong(parts, mistake, &[(value, expected)])
         }
     }
 
@@ -197,7 +192,7 @@ impl Exercise {
                 given::listed(&self.works_from())
             ));
         }
-        let mut parts = vec![
+        let parts = vec![
             format!("= {} here", self.shown(here)),
             self.off(here, expected),
         ];
@@ -209,9 +204,20 @@ impl Exercise {
                     .is_ok_and(|wrong| close(value, wrong, self.tolerance))
             })
         });
+        self.wrong(parts, mistake, &pairs)
+    }
+
+    /// The feedback `parts`, then what the lesson says to the `mistake`
+    /// matched or, failing one, the slip the (typed, expected) `pairs` show.
+    fn wrong(
+        &self,
+        mut parts: Vec<String>,
+        mistake: Option<&Mistake>,
+        pairs: &[(f64, f64)],
+    ) -> Grade {
         let why = match mistake {
             Some(mistake) => Some(mistake.say.as_str()),
-            None => slips::find(&pairs, self.tolerance),
+            None => slips::find(pairs, self.tolerance),
         };
         parts.extend(why.map(str::to_string));
         Grade::Wrong(parts.join(" · "))
