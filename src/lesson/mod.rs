@@ -16,7 +16,8 @@
 //! - [`scope`]: the names an expression can use ([`scope::VARIABLES`],
 //!   [`scope::FUNCTIONS`], [`scope::EQUIVALENT`]), computed by the physics layer.
 //! - [`formula`]: one formula shown three ways (symbolic, substituted, value).
-//! - [`checks`], [`target`], [`time_plot`], [`exercise`], [`preset`]: the rest of a step.
+//! - [`checks`], [`target`], [`time_plot`], [`exercise`], [`preset`]: the rest of a step;
+//!   [`exercise`] grades by what the question gives, with [`slips`] for the usual mistakes.
 //!
 //! Nothing here knows about the terminal: every result is plain text.
 //!
@@ -36,26 +37,32 @@
 //! assert_eq!(setting, lesson.start);
 //! ```
 
+pub mod assumption;
 pub mod checks;
 pub mod exercise;
 pub mod formula;
+pub mod giveaway;
+mod given;
 pub mod goal;
 pub mod loader;
 mod names;
 pub mod parameters;
 pub mod preset;
 pub mod pretty;
+mod sample;
 pub mod schema;
 pub mod scope;
 pub mod setting;
 pub mod simulation;
+pub mod slips;
 pub mod source;
 pub mod target;
 pub mod time_plot;
 pub mod validate;
 
+pub use assumption::Assumption;
 pub use checks::CheckResult;
-pub use exercise::{Attempt, Exercise, Grade};
+pub use exercise::{Attempt, Exercise, Grade, Mistake};
 pub use formula::{Formula, RenderedFormula};
 pub use goal::{Goal, GoalError, Solved};
 pub use names::display_name;
@@ -113,6 +120,8 @@ pub struct Step {
     pub plot_options: PlotOptions,
     pub presets: Vec<Preset>,
     pub exercise: Option<Exercise>,
+    /// What the prose assumes of the live parameters.
+    pub assumes: Option<Assumption>,
 }
 
 impl Step {
@@ -139,6 +148,15 @@ impl Step {
     pub fn targets(&self, setting: &Setting) -> Vec<TargetResult> {
         let scope = self.scope(setting);
         self.targets.iter().map(|t| t.evaluate(&scope)).collect()
+    }
+
+    /// `None` when the step's assumption holds in `setting` (or it has
+    /// none); else the assumption and the live value that breaks it:
+    /// (`ζ = 1 (critically damped)`, `ζ = 1.100`).
+    pub fn broken_assumption(&self, setting: &Setting) -> Option<(String, String)> {
+        let assumption = self.assumes.as_ref()?;
+        let yours = assumption.broken(&self.scope(setting))?;
+        Some((assumption.describe(), yours))
     }
 
     /// The step's options for its time plots, evaluated in `setting`.

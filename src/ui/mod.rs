@@ -15,6 +15,7 @@
 
 pub mod ascii;
 mod chrome;
+pub mod giveaways;
 pub mod hit;
 pub mod layout;
 mod lesson_pane;

@@ -34,8 +34,9 @@ use crate::expr::{DefinitionErrorKind, Expr};
 use crate::inputs::{NAMES, number_text};
 use crate::physics::Params;
 
-use super::exercise::Exercise;
+use super::exercise::{Exercise, Mistake};
 use super::formula::{self, Formula, Part};
+use super::given::not_given;
 use super::goal::GoalError;
 use super::parameters::{Inputs, SettingError};
 use super::preset::Preset;
@@ -48,7 +49,7 @@ use super::setting::Setting;
 use super::source::{Location, Problem, Source};
 use super::target::{Bound, Target};
 use super::time_plot::{PlotOption, PlotOptions};
-use super::{Lesson, Step, checks};
+use super::{Assumption, Lesson, Step, checks};
 
 /// One file checked: the lesson if it has no problems, and its id.
 #[derive(Debug, Clone)]
@@ -98,6 +99,7 @@ pub fn compile(source: &Source, file: &LessonFile, depth: Depth) -> Compiled {
         problems: Vec::new(),
         depth,
         not_finite: Vec::new(),
+        exercise_ids: Vec::new(),
     };
     let lesson = checker.lesson(file);
     let problems = checker.problems;
@@ -146,9 +148,12 @@ struct StepSpans {
     /// Of `expr` and `plus_minus`, for each formula.
     formulas: Vec<(Range<usize>, Option<Range<usize>>)>,
     answer: Option<Range<usize>>,
+    /// Of each mistake's answer (value exercises only evaluate them here).
+    mistakes: Vec<Range<usize>>,
     targets: Vec<TargetSpans>,
     options: Vec<Range<usize>>,
     checks: Vec<Range<usize>>,
+    assumes: Option<Range<usize>>,
 }
 
 /// Where a target's expression and limit were written.
@@ -174,6 +179,8 @@ struct Checker<'a> {
     /// Where values that are not finite numbers start: reported once as
     /// such, not again when they fail to resolve.
     not_finite: Vec<usize>,
+    /// The exercise ids of the lesson so far, with where each was written.
+    exercise_ids: Vec<(String, usize)>,
 }
 
 /// How much of a lesson is evaluated while it is checked.
@@ -250,13 +257,8 @@ impl Checker<'_> {
             .iter()
             .map(|step| self.step(step, inputs, evaluated_at.as_ref()))
             .collect();
-        // An exercise with a problem of its own is still an exercise.
-        let exercises = file
-            .steps
-            .get_ref()
-            .iter()
-            .filter(|s| s.get_ref().exercise.is_some());
-        if !steps.is_empty() && exercises.count() == 0 {
+        let written = file.steps.get_ref();
+        if !written.is_empty() && written.iter().all(|s| s.get_ref().exercise.is_none()) {
             self.at(
                 id_at,
                 format!("lesson '{id}' has no exercise: give at least one step a [steps.exercise]"),
@@ -373,9 +375,11 @@ impl Checker<'_> {
         let mut spans = StepSpans {
             formulas: Vec::new(),
             answer: None,
+            mistakes: Vec::new(),
             targets: Vec::new(),
             options: Vec::new(),
             checks: step.checks.iter().map(Spanned::span).collect(),
+            assumes: None,
         };
         let mut formulas = Vec::new();
         for f in &step.formulas {
@@ -421,9 +425,26 @@ impl Checker<'_> {
         let presets = self.presets(step, inputs, start);
         let exercise = step.exercise.as_ref().and_then(|e| {
             spans.answer = Some(e.get_ref().answer.span());
-            let exercise = self.exercise(e);
+            spans.mistakes = e
+                .get_ref()
+                .mistakes
+                .iter()
+                .map(|m| m.answer.span())
+                .collect();
+            let exercise = self.exercise(e, inputs);
             complete &= exercise.is_some();
             exercise
+        });
+        let assumes = step.assumes.as_ref().and_then(|text| {
+            spans.assumes = Some(text.span());
+            match Assumption::parse(text.get_ref()) {
+                Ok(assumption) => Some(assumption),
+                Err((message, column)) => {
+                    self.in_string(&text.span(), column, message);
+                    complete = false;
+                    None
+                }
+            }
         });
         let compiled = Step {
             title: step.title.clone(),
@@ -436,6 +457,7 @@ impl Checker<'_> {
             plot_options: PlotOptions::new(options),
             presets,
             exercise,
+            assumes,
         };
         if complete && let (Some(inputs), Some(start)) = (inputs, start) {
             self.evaluate_everywhere(&compiled, &spans, inputs, start);
@@ -599,11 +621,18 @@ impl Checker<'_> {
         presets
     }
 
-    fn exercise(&mut self, spanned: &Spanned<schema::Exercise>) -> Option<Exercise> {
+    fn exercise(
+        &mut self,
+        spanned: &Spanned<schema::Exercise>,
+        inputs: Option<&Inputs>,
+    ) -> Option<Exercise> {
         let exercise = spanned.get_ref();
         let header = spanned.span().start;
         if exercise.question.trim().is_empty() {
             self.at(header, "the exercise has no question");
+        }
+        if let Some(id) = &exercise.id {
+            self.exercise_id(id);
         }
         let tolerance = match &exercise.tolerance {
             Some(tolerance) => {
@@ -627,22 +656,86 @@ impl Checker<'_> {
                 ),
             );
         }
-        let text = self.value_text(&exercise.answer, "answer");
-        let answer = match Expr::parse(&text) {
-            Ok(answer) => answer,
-            Err(e) => {
-                self.in_string(&exercise.answer.span(), e.position(), e.kind().to_string());
-                return None;
+        let mut given: Vec<String> = inputs
+            .map(|i| i.names().into_iter().map(String::from).collect())
+            .unwrap_or_default();
+        given.extend(exercise.given.iter().map(|name| name.get_ref().clone()));
+        let answer = self.exercise_expr(&exercise.answer, "answer", exercise.formula, &given);
+        let mut mistakes = Vec::new();
+        for mistake in &exercise.mistakes {
+            let expr = self.exercise_expr(&mistake.answer, "mistake", exercise.formula, &given);
+            if mistake.say.trim().is_empty() {
+                self.at(mistake.answer.span().start, "the mistake has no `say`");
             }
-        };
+            mistakes.push(Mistake {
+                answer: expr?,
+                say: mistake.say.clone(),
+            });
+        }
         Some(Exercise {
+            id: exercise.id.as_ref().map(|id| id.get_ref().clone()),
             question: exercise.question.clone(),
-            answer,
+            answer: answer?,
             tolerance,
             unit: exercise.unit.clone(),
             hints: exercise.hints.iter().map(|h| h.get_ref().clone()).collect(),
             explanation: exercise.explanation.clone(),
+            given,
+            formula: exercise.formula,
+            mistakes,
+            at: self.source.location(exercise.answer.span().start),
         })
+    }
+
+    /// An exercise's id: valid, and not used by an earlier exercise of the lesson.
+    fn exercise_id(&mut self, id: &Spanned<String>) {
+        let text = id.get_ref();
+        let at = id.span().start;
+        if !is_valid_id(text) {
+            self.at(
+                at,
+                format!("exercise id '{text}' must be lowercase letters, digits and '-'"),
+            );
+        } else if let Some(first) = self.exercise_ids.iter().find(|(seen, _)| seen == text) {
+            let message = format!(
+                "duplicate exercise id '{text}': {} uses it too",
+                self.source.location(first.1)
+            );
+            self.at(at, message);
+        } else {
+            self.exercise_ids.push((text.clone(), at));
+        }
+    }
+
+    /// The answer (or a mistake) of an exercise; in a formula exercise
+    /// it may use only the given names.
+    fn exercise_expr(
+        &mut self,
+        value: &Spanned<Value>,
+        what: &str,
+        formula: bool,
+        given: &[String],
+    ) -> Option<Expr> {
+        let text = self.value_text(value, what);
+        let expr = match Expr::parse(&text) {
+            Ok(expr) => expr,
+            Err(e) => {
+                self.in_string(&value.span(), e.position(), e.kind().to_string());
+                return None;
+            }
+        };
+        if formula && let Some(name) = not_given(&expr, given).first() {
+            self.in_string(
+                &value.span(),
+                None,
+                format!(
+                    "a formula exercise's {what} may use only the names the question gives ({}): '{name}' is not one; add it to `given` or write it out",
+                    given.join(", ")
+                ),
+            );
+            return None;
+        }
+        Some(expr)
     }
 
     /// Evaluates the step at the starting parameters and at each preset.
@@ -654,6 +747,7 @@ impl Checker<'_> {
         start: &Setting,
     ) {
         let failed_at_start = self.evaluate(step, spans, start, At::Start);
+        self.assumption_holds(step, spans, start, "at the starting parameters");
         for (kind, span) in step.checks.iter().zip(&spans.checks) {
             let result = checks::run(*kind, start.physics());
             if !result.passed {
@@ -679,7 +773,22 @@ impl Checker<'_> {
                     failed_at_start: &failed_at_start,
                 };
                 self.evaluate(step, spans, &setting, at);
+                let at = format!("with preset '{}'", preset.name);
+                self.assumption_holds(step, spans, &setting, &at);
             }
+        }
+    }
+
+    /// A problem when the step's assumption does not hold in `setting`.
+    fn assumption_holds(&mut self, step: &Step, spans: &StepSpans, setting: &Setting, at: &str) {
+        if let (Some((assumed, yours)), Some(span)) =
+            (step.broken_assumption(setting), &spans.assumes)
+        {
+            self.in_string(
+                span,
+                None,
+                format!("{at}: the step assumes {assumed}, but {yours}"),
+            );
         }
     }
 
@@ -701,6 +810,29 @@ impl Checker<'_> {
         }
         if let (Some(exercise), Some(span)) = (&step.exercise, &spans.answer) {
             results.push((span.clone(), exercise.expected(&scope).err()));
+            for name in &exercise.given {
+                let known = scope.evaluate_str(name);
+                if known
+                    .as_ref()
+                    .is_err_and(|e| e.cause() == Cause::Expression)
+                {
+                    results.push((
+                        span.clone(),
+                        known.err().map(|e| {
+                            EvalError::new(
+                                format!("given name '{name}': {}", e.message()),
+                                None,
+                                Cause::Expression,
+                            )
+                        }),
+                    ));
+                }
+            }
+            if !exercise.formula {
+                for (mistake, span) in exercise.mistakes.iter().zip(&spans.mistakes) {
+                    results.push((span.clone(), scope.evaluate(&mistake.answer).err()));
+                }
+            }
         }
         for (target, at) in step.targets.iter().zip(&spans.targets) {
             results.push((at.expr.clone(), scope.evaluate(&target.expr).err()));
