@@ -7,8 +7,8 @@ use crate::format::{damping_ratio, number};
 use crate::physics::Regime;
 
 use super::pretty::{self, Style};
-use super::scope::StepScope;
 use super::slips::close;
+use super::step_scope::StepScope;
 
 /// How near the two sides of `=` (and of `≤`, `≥` at equality) must be:
 /// the critical tolerance of the regimes, relative, so that c = 4 with

@@ -9,9 +9,9 @@ use nalgebra::Complex;
 
 use crate::physics::closed_form::ClosedForm;
 
+use super::physics_scope::PhysicsScope;
 use super::pretty;
 use super::schema::CheckKind;
-use super::scope::PhysicsScope;
 
 /// The largest relative residual that passes: 1e-9, far above rounding
 /// (~1e-15) and far below any mistake in the algebra.

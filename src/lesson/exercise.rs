@@ -19,12 +19,13 @@
 use crate::expr::{Expr, Token};
 use crate::format;
 
+use super::eval_error::{Cause, EvalError};
 use super::given;
 use super::pretty;
 use super::sample;
-use super::scope::{Cause, EvalError, StepScope};
 use super::slips::{self, close};
 use super::source::Location;
+use super::step_scope::StepScope;
 
 /// One exercise of a step.
 #[derive(Debug, Clone, PartialEq)]

@@ -19,10 +19,12 @@
 use crate::expr::{BinaryOp, Expr, builtin_constant};
 use crate::format;
 
+use super::eval_error::{Cause, EvalError};
 use super::names::display_name;
 use super::pretty::{self, Style};
-use super::scope::{Binding, Cause, EvalError, StepScope};
+use super::scope::Binding;
 use super::setting::Setting;
+use super::step_scope::StepScope;
 
 /// One live formula of a step.
 #[derive(Debug, Clone, PartialEq)]

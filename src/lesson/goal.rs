@@ -8,16 +8,15 @@
 //! opposite signs; the root is located to a relative tolerance of
 //! [`TOLERANCE`].
 
-use std::fmt;
-
 use crate::expr::Expr;
 use crate::format;
 use crate::physics::roots::{self, DEFAULT_MAX_ITERATIONS, RootError, Tolerance};
 
-use super::parameters::SettingError;
+use super::eval_error::{Cause, EvalError};
 use super::pretty;
-use super::scope::{Cause, EvalError, StepScope};
-use super::setting::Setting;
+use super::setting::{Setting, SettingError};
+use super::solved::GoalError;
+use super::step_scope::StepScope;
 
 /// The relative tolerance a goal is solved to.
 pub const TOLERANCE: f64 = 1e-12;
@@ -41,36 +40,6 @@ pub struct Goal {
     pub unit: String,
     pub description: String,
 }
-
-/// A goal solved at one setting.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Solved {
-    pub name: String,
-    pub unit: String,
-    pub description: String,
-    pub value: Result<f64, GoalError>,
-}
-
-/// Why a goal has no solution at the current parameters.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum GoalError {
-    /// The two sides differ with the same sign at both ends of the bracket:
-    /// "no c between 1 and 70 N·s/m makes env(3) = 0.0035: …".
-    NoSignChange(String),
-    /// The equation has no value somewhere in the bracket, or the solver
-    /// did not converge.
-    Failed(String),
-}
-
-impl fmt::Display for GoalError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            GoalError::NoSignChange(message) | GoalError::Failed(message) => f.write_str(message),
-        }
-    }
-}
-
-impl std::error::Error for GoalError {}
 
 /// The two sides of `lhs = rhs` and the column where the right one starts.
 pub fn split_equation(equation: &str) -> Result<(Expr, Expr, usize), EvalError> {

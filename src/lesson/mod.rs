@@ -14,7 +14,17 @@
 //! - [`simulation`]: the worked examples' simulations as lesson functions
 //!   (`theta_nl(t)`, `y_sim(t)`, …), known only in a lesson of their kind.
 //! - [`scope`]: the names an expression can use ([`scope::VARIABLES`],
-//!   [`scope::FUNCTIONS`], [`scope::EQUIVALENT`]), computed by the physics layer.
+//!   [`scope::FUNCTIONS`], [`scope::EQUIVALENT`]); [`physics_scope`] gives
+//!   the physics names their values, [`step_scope`] adds a step's formulas;
+//!   [`eval_error`] says why an expression has none.
+//! - [`solved`]: a goal's value at one setting, or why it has none.
+//!
+//! The files import each other in one direction only (a test in
+//! `tests/lesson_layers.rs` keeps it so): scope and eval_error →
+//! physics_scope → simulation → setting (with solved) → step_scope → goal
+//! → parameters → preset; the step's parts (formula, checks, target,
+//! time_plot, exercise, assumption) use the scopes; validate and loader
+//! build a [`Lesson`] from all of them.
 //! - [`formula`]: one formula shown three ways (symbolic, substituted, value).
 //! - [`checks`], [`target`], [`time_plot`], [`exercise`], [`preset`]: the rest of a step;
 //!   [`exercise`] grades by what the question gives, with [`slips`] for the usual mistakes.
@@ -39,6 +49,7 @@
 
 pub mod assumption;
 pub mod checks;
+pub mod eval_error;
 pub mod exercise;
 pub mod formula;
 pub mod giveaway;
@@ -47,6 +58,7 @@ pub mod goal;
 pub mod loader;
 mod names;
 pub mod parameters;
+pub mod physics_scope;
 pub mod preset;
 pub mod pretty;
 mod sample;
@@ -55,23 +67,28 @@ pub mod scope;
 pub mod setting;
 pub mod simulation;
 pub mod slips;
+pub mod solved;
 pub mod source;
+pub mod step_scope;
 pub mod target;
 pub mod time_plot;
 pub mod validate;
 
 pub use assumption::Assumption;
 pub use checks::CheckResult;
+pub use eval_error::EvalError;
 pub use exercise::{Attempt, Exercise, Grade, Mistake};
 pub use formula::{Formula, RenderedFormula};
-pub use goal::{Goal, GoalError, Solved};
+pub use goal::Goal;
 pub use names::display_name;
-pub use parameters::{Equivalent, Inputs, ParameterSpec, SettingError};
+pub use parameters::{Equivalent, Inputs, ParameterSpec};
+pub use physics_scope::PhysicsScope;
 pub use preset::Preset;
 pub use schema::{CheckKind, ModelKind, PlotKind};
-pub use scope::{EvalError, PhysicsScope, StepScope};
-pub use setting::Setting;
+pub use setting::{Setting, SettingError};
+pub use solved::{GoalError, Solved};
 pub use source::{Location, Problem, Source};
+pub use step_scope::StepScope;
 pub use target::{Bound, Target, TargetResult};
 pub use time_plot::{PlotOption, PlotOptions, TimePlot};
 

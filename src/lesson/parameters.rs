@@ -15,17 +15,16 @@
 //! assert_eq!(error.name(), "k");
 //! ```
 
-use std::fmt;
-
-use crate::expr::{self, DefinitionError, Expr, ExprError};
+use crate::expr::{self, Expr};
 use crate::inputs::NAMES;
 use crate::physics::{ParamError, Params};
 
-use super::goal::{Goal, Solved};
+use super::goal::Goal;
 use super::pretty;
 use super::schema::{ModelKind, PlotKind};
 use super::scope::{EQUIVALENT, VARIABLES};
-use super::setting::Setting;
+use super::setting::{Setting, SettingError};
+use super::solved::Solved;
 
 /// One parameter as the panel shows it.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -359,76 +358,6 @@ impl Inputs {
         self.setting(values)
     }
 }
-
-/// Why a lesson's parameter texts give no setting; [`SettingError::name`]
-/// names the parameter (or equivalent quantity) at fault.
-#[derive(Debug, Clone, PartialEq)]
-pub enum SettingError {
-    /// A text does not parse or evaluate, or the texts refer to each other in a circle.
-    Expression(DefinitionError),
-    /// A theory lesson's values describe no system (m ≤ 0, k ≤ 0, …).
-    Physics(ParamError),
-    /// An example lesson's equivalent quantity (`m_eq`, …) has no value,
-    /// or none that makes a system (m_eq ≤ 0, k_eq ≤ 0, …).
-    Equivalent {
-        quantity: &'static str,
-        /// One line, e.g. `k_eq: unknown name 'gg'`.
-        message: String,
-        /// The 0-based column in the quantity's expression, when known.
-        position: Option<usize>,
-    },
-    /// A preset's value for parameter `name` uses a name that has no value
-    /// at the current parameters; `message` says why.
-    Undefined { name: String, message: String },
-    /// There is not one text per parameter.
-    Count { expected: usize, found: usize },
-}
-
-impl SettingError {
-    fn expression(quantity: &'static str, error: &ExprError) -> SettingError {
-        SettingError::Equivalent {
-            quantity,
-            message: format!("{quantity}: {}", error.kind()),
-            position: error.position(),
-        }
-    }
-
-    /// The parameter at fault (`m_eq` … for the equivalent system; empty
-    /// for a wrong count).
-    pub fn name(&self) -> &str {
-        match self {
-            SettingError::Expression(error) => error.name(),
-            SettingError::Physics(error) => error.name(),
-            SettingError::Equivalent { quantity, .. } => quantity,
-            SettingError::Undefined { name, .. } => name,
-            SettingError::Count { .. } => "",
-        }
-    }
-}
-
-impl fmt::Display for SettingError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            SettingError::Expression(error) => write!(f, "{error}"),
-            SettingError::Physics(error) => write!(f, "{error}"),
-            SettingError::Equivalent {
-                message, position, ..
-            } => {
-                f.write_str(message)?;
-                match position {
-                    Some(column) => write!(f, " at column {column}"),
-                    None => Ok(()),
-                }
-            }
-            SettingError::Undefined { name, message } => write!(f, "{name}: {message}"),
-            SettingError::Count { expected, found } => {
-                write!(f, "expected {expected} parameter texts, got {found}")
-            }
-        }
-    }
-}
-
-impl std::error::Error for SettingError {}
 
 #[cfg(test)]
 mod tests {

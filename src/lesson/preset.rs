@@ -5,9 +5,10 @@
 use crate::expr::{self, Expr};
 use crate::inputs::number_text;
 
-use super::parameters::{Inputs, SettingError};
-use super::scope::{Binding, StepScope};
-use super::setting::Setting;
+use super::parameters::Inputs;
+use super::scope::Binding;
+use super::setting::{Setting, SettingError};
+use super::step_scope::StepScope;
 
 /// A named parameter set, e.g. `c = 4`.
 #[derive(Debug, Clone, PartialEq, Eq)]

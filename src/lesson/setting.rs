@@ -19,15 +19,19 @@
 //! In a theory lesson the parameters are the system's own m, c, k, x0, v0,
 //! so only 3 applies (a theory lesson has no goals).
 
-use crate::expr::CallError;
+use std::fmt;
+
+use crate::expr::{CallError, DefinitionError, ExprError};
 use crate::inputs::number_text;
 use crate::physics::{ParamError, Params};
 
-use super::goal::{GoalError, Solved};
+use super::eval_error::Cause;
 use super::names::display_name;
+use super::physics_scope::PhysicsScope;
 use super::schema::ModelKind;
-use super::scope::{Binding, Cause, EQUIVALENT, PhysicsScope};
+use super::scope::{Binding, EQUIVALENT};
 use super::simulation::{self, Simulated};
+use super::solved::{GoalError, Solved};
 
 /// A lesson's parameters at one set of values, resolved.
 #[derive(Debug, Clone, PartialEq)]
@@ -220,3 +224,73 @@ fn in_coordinate(why: &str, kind: ModelKind) -> String {
 fn undefined(name: &str, error: &GoalError) -> String {
     format!("{} is undefined: {error}", display_name(name))
 }
+
+/// Why a lesson's parameter texts give no setting; [`SettingError::name`]
+/// names the parameter (or equivalent quantity) at fault.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SettingError {
+    /// A text does not parse or evaluate, or the texts refer to each other in a circle.
+    Expression(DefinitionError),
+    /// A theory lesson's values describe no system (m ≤ 0, k ≤ 0, …).
+    Physics(ParamError),
+    /// An example lesson's equivalent quantity (`m_eq`, …) has no value,
+    /// or none that makes a system (m_eq ≤ 0, k_eq ≤ 0, …).
+    Equivalent {
+        quantity: &'static str,
+        /// One line, e.g. `k_eq: unknown name 'gg'`.
+        message: String,
+        /// The 0-based column in the quantity's expression, when known.
+        position: Option<usize>,
+    },
+    /// A preset's value for parameter `name` uses a name that has no value
+    /// at the current parameters; `message` says why.
+    Undefined { name: String, message: String },
+    /// There is not one text per parameter.
+    Count { expected: usize, found: usize },
+}
+
+impl SettingError {
+    pub(super) fn expression(quantity: &'static str, error: &ExprError) -> SettingError {
+        SettingError::Equivalent {
+            quantity,
+            message: format!("{quantity}: {}", error.kind()),
+            position: error.position(),
+        }
+    }
+
+    /// The parameter at fault (`m_eq` … for the equivalent system; empty
+    /// for a wrong count).
+    pub fn name(&self) -> &str {
+        match self {
+            SettingError::Expression(error) => error.name(),
+            SettingError::Physics(error) => error.name(),
+            SettingError::Equivalent { quantity, .. } => quantity,
+            SettingError::Undefined { name, .. } => name,
+            SettingError::Count { .. } => "",
+        }
+    }
+}
+
+impl fmt::Display for SettingError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SettingError::Expression(error) => write!(f, "{error}"),
+            SettingError::Physics(error) => write!(f, "{error}"),
+            SettingError::Equivalent {
+                message, position, ..
+            } => {
+                f.write_str(message)?;
+                match position {
+                    Some(column) => write!(f, " at column {column}"),
+                    None => Ok(()),
+                }
+            }
+            SettingError::Undefined { name, message } => write!(f, "{name}: {message}"),
+            SettingError::Count { expected, found } => {
+                write!(f, "expected {expected} parameter texts, got {found}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for SettingError {}

@@ -200,8 +200,9 @@ pub fn elsewhere(name: &str, kind: Option<ModelKind>) -> Option<String> {
 mod tests {
     use super::*;
     use crate::expr::Expr;
+    use crate::lesson::eval_error::Cause;
     use crate::lesson::parameters::{Equivalent, Inputs, ParameterSpec};
-    use crate::lesson::scope::{BICYCLE_SIMULATION, Cause, PENDULUM_SIMULATION};
+    use crate::lesson::scope::{BICYCLE_SIMULATION, PENDULUM_SIMULATION};
     use crate::lesson::{Goal, Setting, StepScope};
     use crate::physics::examples::design::{EnvelopeGoal, nonlinear_envelope_damping};
     use crate::physics::examples::{DEFAULT_TOLERANCES, Example};

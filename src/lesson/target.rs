@@ -9,7 +9,7 @@ use crate::expr::Expr;
 use crate::format;
 
 use super::pretty;
-use super::scope::StepScope;
+use super::step_scope::StepScope;
 
 /// How far past its limit, relative to the limit, a value still meets it.
 pub const SLACK: f64 = 1e-9;

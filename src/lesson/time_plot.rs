@@ -3,8 +3,9 @@
 
 use crate::expr::Expr;
 
+use super::eval_error::{Cause, EvalError};
 use super::pretty;
-use super::scope::{Cause, EvalError, StepScope};
+use super::step_scope::StepScope;
 
 /// One option of the time plots.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -1,0 +1,266 @@
+//! The files of `src/lesson/` import each other in one direction only.
+//!
+//! Every path a file writes from `super::` or `crate::lesson::` (in `use`
+//! lines and in code, outside comments and its tests) is an edge from its
+//! module to the module that path names; a `mod.rs` also depends on the
+//! children it names (`formula::render_all`, `pub use goal::Goal`), and a
+//! name it re-exports stands for the child it comes from. The graph must
+//! have no cycle.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::fs;
+use std::path::Path;
+
+const LESSON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/lesson");
+
+/// A module by its path: `lesson::validate::model`.
+type Module = String;
+
+/// Every module of `src/lesson/` with its code (comments and the tests
+/// module left out).
+fn modules() -> BTreeMap<Module, String> {
+    let mut found = BTreeMap::new();
+    read_dir(Path::new(LESSON), "lesson", &mut found);
+    found
+}
+
+fn read_dir(dir: &Path, module: &str, found: &mut BTreeMap<Module, String>) {
+    for entry in fs::read_dir(dir).expect("src/lesson is readable") {
+        let path = entry.expect("a directory entry").path();
+        let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+        if path.is_dir() {
+            read_dir(&path, &format!("{module}::{stem}"), found);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            let name = match stem {
+                "mod" => module.to_string(),
+                _ => format!("{module}::{stem}"),
+            };
+            let text = fs::read_to_string(&path).expect("a readable source file");
+            found.insert(name, code(&text));
+        }
+    }
+}
+
+/// `text` without comment lines and without its `#[cfg(test)] mod tests`.
+fn code(text: &str) -> String {
+    let body = text.split("#[cfg(test)]\nmod tests").next().unwrap_or("");
+    body.lines()
+        .filter(|line| !line.trim_start().starts_with("//"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+fn is_ident(c: char) -> bool {
+    c.is_alphanumeric() || c == '_'
+}
+
+/// The paths of a use tree written at `at`: `super::scope::{Binding,
+/// EQUIVALENT}` gives `super::scope::Binding` and `super::scope::EQUIVALENT`.
+/// Returns them and where the tree ends.
+fn use_tree(chars: &[char], mut at: usize, prefix: &[String]) -> (Vec<Vec<String>>, usize) {
+    let mut path = prefix.to_vec();
+    loop {
+        let start = at;
+        while at < chars.len() && is_ident(chars[at]) {
+            at += 1;
+        }
+        if at > start {
+            let segment: String = chars[start..at].iter().collect();
+            if segment != "self" {
+                path.push(segment);
+            }
+        }
+        if chars.get(at..at + 2) != Some(&[':', ':']) {
+            return (vec![path], at);
+        }
+        at += 2;
+        if chars.get(at) == Some(&'{') {
+            let mut paths = Vec::new();
+            at += 1;
+            loop {
+                while chars
+                    .get(at)
+                    .is_some_and(|c| c.is_whitespace() || *c == ',')
+                {
+                    at += 1;
+                }
+                if at >= chars.len() || chars[at] == '}' {
+                    return (paths, at + 1);
+                }
+                let (inner, end) = use_tree(chars, at, &path);
+                paths.extend(inner);
+                at = end;
+            }
+        }
+    }
+}
+
+/// Every path in `code` that starts at one of `roots` (`super`,
+/// `crate::lesson`, or a child module's name), not in the middle of
+/// another path.
+fn paths_from(code: &str, roots: &[String]) -> Vec<Vec<String>> {
+    let chars: Vec<char> = code.chars().collect();
+    let mut paths = Vec::new();
+    for at in 0..chars.len() {
+        let before = at.checked_sub(1).map(|i| chars[i]);
+        if before.is_some_and(|c| is_ident(c) || c == ':') {
+            continue;
+        }
+        let rest: String = chars[at..chars.len().min(at + 64)].iter().collect();
+        if roots
+            .iter()
+            .any(|root| rest.starts_with(&format!("{root}::")))
+        {
+            paths.extend(use_tree(&chars, at, &[]).0);
+        }
+    }
+    paths
+}
+
+/// The import graph: each module with the modules it uses.
+fn graph(modules: &BTreeMap<Module, String>) -> BTreeMap<Module, BTreeSet<Module>> {
+    let children = |parent: &str| -> Vec<String> {
+        let prefix = format!("{parent}::");
+        modules
+            .keys()
+            .filter_map(|m| m.strip_prefix(&prefix))
+            .filter(|rest| !rest.contains("::"))
+            .map(String::from)
+            .collect()
+    };
+    // What each `mod.rs` re-exports: `Goal` → `lesson::goal`.
+    let mut exported: BTreeMap<(Module, String), Module> = BTreeMap::new();
+    for (module, code) in modules {
+        for line in code.lines().filter(|l| l.starts_with("pub use ")) {
+            for path in use_tree(&line.chars().collect::<Vec<_>>(), 8, &[]).0 {
+                let (Some(child), Some(name)) = (path.first(), path.last()) else {
+                    continue;
+                };
+                exported.insert((module.clone(), name.clone()), format!("{module}::{child}"));
+            }
+        }
+    }
+    let resolve = |from: &str, path: &[String]| -> Module {
+        let mut segments = path.iter().peekable();
+        let mut current: Vec<&str> = from.split("::").collect();
+        if segments.peek().is_some_and(|s| *s == "crate") {
+            segments.next();
+            segments.next();
+            current = vec!["lesson"];
+        }
+        for segment in segments {
+            let here = current.join("::");
+            if segment == "super" {
+                current.pop();
+            } else if modules.contains_key(&format!("{here}::{segment}")) {
+                current.push(segment);
+            } else {
+                return match exported.get(&(here.clone(), segment.clone())) {
+                    Some(child) => child.clone(),
+                    None => here,
+                };
+            }
+        }
+        current.join("::")
+    };
+    let mut edges = BTreeMap::new();
+    for (module, code) in modules {
+        let mut roots = vec!["super".to_string(), "crate::lesson".to_string()];
+        roots.extend(children(module));
+        let declarations: String = code
+            .lines()
+            .filter(|l| !l.trim_start().starts_with("mod ") && !l.starts_with("pub mod "))
+            .collect::<Vec<_>>()
+            .join("\n");
+        let mut uses = BTreeSet::new();
+        for path in paths_from(&declarations, &roots) {
+            let mut absolute = path.clone();
+            if !matches!(path[0].as_str(), "super" | "crate") {
+                absolute.insert(0, "self".into());
+            }
+            let target = match absolute[0].as_str() {
+                "self" => resolve(module, &absolute[1..]),
+                _ => resolve(module, &absolute),
+            };
+            if &target != module {
+                uses.insert(target);
+            }
+        }
+        edges.insert(module.clone(), uses);
+    }
+    edges
+}
+
+/// A cycle of the graph, as the modules along it, if there is one.
+fn cycle(edges: &BTreeMap<Module, BTreeSet<Module>>) -> Option<Vec<Module>> {
+    fn visit(
+        module: &Module,
+        edges: &BTreeMap<Module, BTreeSet<Module>>,
+        path: &mut Vec<Module>,
+        done: &mut BTreeSet<Module>,
+    ) -> Option<Vec<Module>> {
+        if let Some(start) = path.iter().position(|m| m == module) {
+            let mut found = path[start..].to_vec();
+            found.push(module.clone());
+            return Some(found);
+        }
+        if done.contains(module) {
+            return None;
+        }
+        path.push(module.clone());
+        for next in edges.get(module).into_iter().flatten() {
+            if let Some(found) = visit(next, edges, path, done) {
+                return Some(found);
+            }
+        }
+        path.pop();
+        done.insert(module.clone());
+        None
+    }
+    let mut done = BTreeSet::new();
+    edges
+        .keys()
+        .find_map(|module| visit(module, edges, &mut Vec::new(), &mut done))
+}
+
+fn uses(edges: &BTreeMap<Module, BTreeSet<Module>>, from: &str, to: &str) -> bool {
+    edges.get(from).is_some_and(|targets| targets.contains(to))
+}
+
+#[test]
+fn the_lesson_files_import_each_other_in_one_direction() {
+    let edges = graph(&modules());
+    assert_eq!(cycle(&edges), None, "an import cycle in src/lesson/");
+}
+
+#[test]
+fn the_graph_sees_use_lines_inline_paths_and_re_exports() {
+    let edges = graph(&modules());
+    for (from, to) in [
+        ("lesson::setting", "lesson::physics_scope"),
+        ("lesson::goal", "lesson::step_scope"),
+        ("lesson::parameters", "lesson::setting"),
+        ("lesson::validate::model", "lesson::validate"),
+        ("lesson::validate::build", "lesson::assumption"),
+        ("lesson::validate::build", "lesson"),
+        ("lesson", "lesson::formula"),
+        ("lesson", "lesson::goal"),
+    ] {
+        assert!(uses(&edges, from, to), "{from} should use {to}: {edges:#?}");
+    }
+}
+
+#[test]
+fn a_cycle_is_found_when_one_is_written() {
+    let mut modules = modules();
+    modules
+        .get_mut("lesson::scope")
+        .expect("lesson::scope exists")
+        .push_str("\nuse super::parameters::Inputs;\n");
+    let found = cycle(&graph(&modules)).expect("scope → parameters → scope is a cycle");
+    assert!(found.contains(&"lesson::scope".to_string()), "{found:?}");
+    assert!(
+        found.contains(&"lesson::parameters".to_string()),
+        "{found:?}"
+    );
+}
