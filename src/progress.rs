@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 pub use file::{FORMAT_VERSION, LoadError, Saved, parse, to_text};
 pub use store::{Current, Refusal, STALE_AFTER, SetAside, Store};
 
-use crate::app::Model;
+use crate::app::{Action, Model, update};
 
 /// The environment variable naming the state directory outright (tests use it).
 pub const STATE_DIR_VAR: &str = "ZETA_STATE_DIR";
@@ -127,10 +127,11 @@ impl Autosave {
         let current = match store.open() {
             Ok(current) => current,
             Err(refusal) => {
-                model.notice = Some(format!(
+                let message = format!(
                     "this session is not saved: {} is left as it is ({refusal})",
                     store.path().display()
-                ));
+                );
+                update(model, Action::Notice(message));
                 return Autosave {
                     store: None,
                     last: None,
@@ -151,7 +152,7 @@ impl Autosave {
             None => false,
         };
         if !notes.is_empty() {
-            model.notice = Some(notes.join("; "));
+            update(model, Action::Notice(notes.join("; ")));
         }
         let last = (resumed && current.set_aside.is_none()).then(|| Progress::of(model));
         Autosave {
@@ -171,15 +172,16 @@ impl Autosave {
         if self.last.as_ref() == Some(&progress) {
             return;
         }
-        match store.save(&progress) {
-            Ok(None) => {}
-            Ok(Some(set_aside)) => model.notice = Some(set_aside_note(&set_aside, false)),
-            Err(refusal) => {
-                model.notice = Some(format!(
-                    "your progress could not be saved to {} ({refusal})",
-                    store.path().display()
-                ));
-            }
+        let notice = match store.save(&progress) {
+            Ok(None) => None,
+            Ok(Some(set_aside)) => Some(set_aside_note(&set_aside, false)),
+            Err(refusal) => Some(format!(
+                "your progress could not be saved to {} ({refusal})",
+                store.path().display()
+            )),
+        };
+        if let Some(message) = notice {
+            update(model, Action::Notice(message));
         }
         self.last = Some(progress);
     }
@@ -190,7 +192,10 @@ impl Autosave {
 /// lessons may shrink). `Ok(true)` when the saved place was opened, `Err`
 /// saying why it could not be.
 fn restore(model: &mut Model, saved: Saved, place: Place) -> Result<bool, String> {
-    model.restore_solved(saved.solved);
+    update(
+        model,
+        Action::RestoreSolved(saved.solved.into_iter().collect()),
+    );
     if place == Place::Keep {
         return Ok(false);
     }
@@ -200,7 +205,13 @@ fn restore(model: &mut Model, saved: Saved, place: Place) -> Result<bool, String
         .iter()
         .position(|l| l.id == lesson)
         .ok_or_else(|| format!("there is no lesson '{lesson}' here"))?;
-    model.open(index, step - 1);
+    update(
+        model,
+        Action::OpenAt {
+            lesson: index,
+            step: step - 1,
+        },
+    );
     Ok(true)
 }
 

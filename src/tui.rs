@@ -82,7 +82,8 @@ pub fn has_terminal() -> bool {
 
 /// Runs the workbook on the terminal until the student quits or the
 /// terminal goes away. `after_update` runs after every update (the caller
-/// saves progress there); it may set `model.notice`.
+/// saves progress there); it changes the model only through
+/// [`update`](crate::app::update), e.g. with a notice.
 ///
 /// Call only when [`has_terminal`] holds. An error means the terminal could
 /// not be set up; it is restored before this returns.

@@ -72,4 +72,21 @@ pub enum Action {
     Speed(f64),
     /// Real seconds have passed while the animation plays.
     Tick(f64),
+    /// Go to step `step` (0-based) of lesson `lesson`, both clamped, with
+    /// the lesson's own parameters: a place restored from progress or asked
+    /// for on the command line.
+    OpenAt {
+        lesson: usize,
+        step: usize,
+    },
+    /// Replace the parameter texts (one per parameter, in the panel's
+    /// order); texts that give no system change nothing, and the notice
+    /// says why.
+    SetTexts(Vec<String>),
+    /// Count these exercises solved (keys restored from the progress file).
+    RestoreSolved(Vec<String>),
+    /// Say this on the notice line (what the progress file's autosave found).
+    Notice(String),
+    /// Write exports into this folder from now on (`--export-dir`).
+    ExportTo(std::path::PathBuf),
 }

@@ -161,6 +161,18 @@ pub fn update(model: &mut Model, action: Action) {
                 model.animation.time += seconds * model.animation.speed;
             }
         }
+        Action::OpenAt { lesson, step } => {
+            model.open(lesson, step);
+            model.reset_params();
+        }
+        Action::SetTexts(texts) => {
+            if let Err(error) = model.set_texts(texts) {
+                model.notice = Some(format!("cannot set the parameters: {error}"));
+            }
+        }
+        Action::RestoreSolved(keys) => model.restore_solved(keys),
+        Action::Notice(message) => model.notice = Some(message),
+        Action::ExportTo(dir) => model.export_dir = dir,
     }
 }
 
@@ -368,5 +380,57 @@ mod tests {
         assert_eq!(model.notice.as_deref(), Some("saved"));
         update(&mut model, Action::Scroll(1));
         assert_eq!(model.notice, None);
+    }
+
+    #[test]
+    fn setup_goes_through_actions_and_bad_texts_keep_the_last_good_ones() {
+        let lessons = loader::load_embedded().unwrap_or_default();
+        let Some(mut model) = Model::new(lessons) else {
+            panic!("the built-in lessons load");
+        };
+        let last = model.lessons().len() - 1;
+        update(
+            &mut model,
+            Action::OpenAt {
+                lesson: last,
+                step: 1,
+            },
+        );
+        assert_eq!((model.lesson_index(), model.step_index()), (last, 1));
+        let start = model.texts().to_vec();
+        let mut nudged = start.clone();
+        nudged[0] = format!("2*({})", start[0]);
+        update(&mut model, Action::SetTexts(nudged.clone()));
+        assert_eq!(model.texts(), nudged.as_slice());
+        let mut broken = start.clone();
+        broken[0] = "1/0".to_string();
+        update(&mut model, Action::SetTexts(broken));
+        assert_eq!(model.texts(), nudged.as_slice(), "the last good texts stay");
+        let notice = model.notice.clone().unwrap_or_default();
+        assert!(
+            notice.starts_with("cannot set the parameters: "),
+            "{notice}"
+        );
+        update(
+            &mut model,
+            Action::OpenAt {
+                lesson: last,
+                step: 99,
+            },
+        );
+        let steps = model.lesson().steps.len();
+        assert_eq!(model.step_index(), steps - 1, "the step is clamped");
+        assert_eq!(
+            model.texts(),
+            start.as_slice(),
+            "opened with the lesson's own"
+        );
+        let key = model.exercise_key();
+        update(&mut model, Action::RestoreSolved(vec![key.clone()]));
+        assert!(model.solved().contains(&key));
+        update(&mut model, Action::Notice("saved".to_string()));
+        assert_eq!(model.notice.as_deref(), Some("saved"));
+        update(&mut model, Action::ExportTo("/tmp/report".into()));
+        assert_eq!(model.export_dir, Path::new("/tmp/report"));
     }
 }

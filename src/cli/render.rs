@@ -9,7 +9,7 @@ use clap::Args;
 use super::CliError;
 use super::params::{ParamArgs, SetArgs};
 use super::workbook;
-use crate::app::Model;
+use crate::app::{Action, Model, update};
 use crate::ui::render;
 use crate::ui::theme::Theme;
 
@@ -73,15 +73,25 @@ pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, Cli
         ));
     }
     let mut model = Model::new(lessons).ok_or_else(|| CliError::input("there are no lessons"))?;
-    model.open(index, args.step as usize - 1);
+    let step = args.step as usize - 1;
+    update(
+        &mut model,
+        Action::OpenAt {
+            lesson: index,
+            step,
+        },
+    );
     let inputs = model.lesson().inputs.clone();
     let names = inputs.names();
     let texts = args
         .set
         .over(&names, &args.params.given_over(&names, model.texts())?)?;
-    model.set_texts(texts).map_err(|error| {
-        let name = error.name().to_owned();
-        CliError::option(&name, error)
-    })?;
+    inputs
+        .resolve_after(&texts, Some(model.setting()))
+        .map_err(|error| {
+            let name = error.name().to_owned();
+            CliError::option(&name, error)
+        })?;
+    update(&mut model, Action::SetTexts(texts));
     Ok(model)
 }

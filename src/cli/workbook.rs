@@ -6,7 +6,7 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use super::CliError;
-use crate::app::Model;
+use crate::app::{Action, Model, update};
 use crate::lesson::{Lesson, loader};
 use crate::progress::{Autosave, Place, Store};
 use crate::tui;
@@ -39,11 +39,17 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
     }
     let mut model = Model::new(lessons).ok_or_else(|| CliError::input("there are no lessons"))?;
     if let Some(dir) = args.export_dir {
-        model.export_dir = dir.to_path_buf();
+        update(&mut model, Action::ExportTo(dir.to_path_buf()));
     }
     let place = match index {
         Some(index) => {
-            model.open(index, 0);
+            update(
+                &mut model,
+                Action::OpenAt {
+                    lesson: index,
+                    step: 0,
+                },
+            );
             Place::Keep
         }
         None => Place::Resume,

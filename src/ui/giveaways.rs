@@ -30,8 +30,7 @@ pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
             };
             let settings = std::iter::once(None).chain((0..step.presets.len()).map(Some));
             for preset in settings {
-                model.open(l, s);
-                model.reset_params();
+                update(&mut model, Action::OpenAt { lesson: l, step: s });
                 let at = match preset {
                     None => "at the starting parameters".to_string(),
                     Some(index) => {

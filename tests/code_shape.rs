@@ -1,16 +1,21 @@
-//! The files of `src/lesson/` import each other in one direction only.
+//! The shape of the code, checked on its source.
 //!
-//! Every path a file writes from `super::` or `crate::lesson::` (in `use`
-//! lines and in code, outside comments and its tests) is an edge from its
-//! module to the module that path names; a `mod.rs` also depends on the
-//! children it names (`formula::render_all`, `pub use goal::Goal`), and a
-//! name it re-exports stands for the child it comes from. The graph must
-//! have no cycle.
+//! - The files of `src/lesson/` import each other in one direction only.
+//!   Every path a file writes from `super::` or `crate::lesson::` (in `use`
+//!   lines and in code, outside comments and its tests) is an edge from its
+//!   module to the module that path names; a `mod.rs` also depends on the
+//!   children it names (`formula::render_all`, `pub use goal::Goal`), and a
+//!   name it re-exports stands for the child it comes from. The graph must
+//!   have no cycle.
+//! - Outside `src/app/`, no code changes the model but through `update`:
+//!   none calls a `&mut self` method of `Model` or assigns to one of its
+//!   fields on a value named `model` (the name every function gives it).
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
 use std::path::Path;
 
+const SRC: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src");
 const LESSON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/lesson");
 
 /// A module by its path: `lesson::validate::model`.
@@ -262,5 +267,114 @@ fn a_cycle_is_found_when_one_is_written() {
     assert!(
         found.contains(&"lesson::parameters".to_string()),
         "{found:?}"
+    );
+}
+
+/// The `&mut self` methods and the fields of `Model`, from `src/app/model.rs`.
+fn model_mutators() -> (Vec<String>, Vec<String>) {
+    let text = fs::read_to_string(format!("{SRC}/app/model.rs")).expect("src/app/model.rs");
+    let code = code(&text);
+    let methods = code
+        .split("fn ")
+        .skip(1)
+        .filter_map(|rest| {
+            let (name, after) = rest.split_once('(')?;
+            let first = after.split([',', ')']).next()?.trim();
+            (first == "&mut self").then(|| name.trim().to_string())
+        })
+        .collect();
+    let body = code
+        .split("pub struct Model {")
+        .nth(1)
+        .and_then(|rest| rest.split("\n}").next())
+        .unwrap_or("");
+    let fields = body
+        .lines()
+        .filter_map(|line| line.trim().strip_prefix("pub "))
+        .filter_map(|rest| rest.split_once(':'))
+        .map(|(name, _)| name.trim().to_string())
+        .collect();
+    (methods, fields)
+}
+
+/// The places in `code` where `model` is changed by `methods` or by an
+/// assignment to one of `fields` (or a part of one).
+fn mutations(code: &str, methods: &[String], fields: &[String]) -> Vec<String> {
+    let mut found = Vec::new();
+    let mut rest = code;
+    while let Some(at) = rest.find("model.") {
+        let before = rest[..at].chars().next_back();
+        let after = &rest[at + "model.".len()..];
+        rest = after;
+        if before.is_some_and(|c| is_ident(c) || c == '.') {
+            continue;
+        }
+        let name: String = after.chars().take_while(|&c| is_ident(c)).collect();
+        let tail = &after[name.len()..];
+        if methods.contains(&name) && tail.starts_with('(') {
+            found.push(format!("model.{name}(…)"));
+        } else if fields.contains(&name) {
+            let chain_end = tail
+                .find(|c: char| !(is_ident(c) || c == '.'))
+                .unwrap_or(tail.len());
+            let next = tail[chain_end..].trim_start();
+            let assigns = ["=", "+=", "-=", "*=", "/="]
+                .iter()
+                .any(|op| next.starts_with(op) && !next.starts_with("=="));
+            if assigns {
+                found.push(format!("model.{name}{} = …", &tail[..chain_end]));
+            }
+        }
+    }
+    found
+}
+
+fn rust_files(dir: &Path, found: &mut Vec<std::path::PathBuf>) {
+    for entry in fs::read_dir(dir).expect("a readable source folder") {
+        let path = entry.expect("a directory entry").path();
+        if path.is_dir() {
+            rust_files(&path, found);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            found.push(path);
+        }
+    }
+}
+
+#[test]
+fn outside_the_app_only_update_changes_the_model() {
+    let (methods, fields) = model_mutators();
+    assert!(
+        methods.contains(&"open".to_string()) && fields.contains(&"notice".to_string()),
+        "the model's mutators are read: {methods:?} {fields:?}"
+    );
+    let mut files = Vec::new();
+    rust_files(Path::new(SRC), &mut files);
+    let app = Path::new(SRC).join("app");
+    let mut changes = Vec::new();
+    for file in files.iter().filter(|f| !f.starts_with(&app)) {
+        let text = fs::read_to_string(file).expect("a readable source file");
+        for change in mutations(&code(&text), &methods, &fields) {
+            changes.push(format!("{}: {change}", file.display()));
+        }
+    }
+    assert!(
+        changes.is_empty(),
+        "send an Action to update instead:\n{}",
+        changes.join("\n")
+    );
+}
+
+#[test]
+fn a_direct_change_of_the_model_is_seen() {
+    let (methods, fields) = model_mutators();
+    let code = "model.open(1, 0);\nif model.notice == None {}\nmodel.notice = Some(x);\n\
+                model.animation.playing = true;\nstore.open();\nupdate(model, Action::Quit);";
+    assert_eq!(
+        mutations(code, &methods, &fields),
+        [
+            "model.open(…)",
+            "model.notice = …",
+            "model.animation.playing = …"
+        ]
     );
 }
