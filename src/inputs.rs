@@ -6,10 +6,7 @@ use std::fmt;
 use crate::expr::{self, DefinitionError};
 use crate::physics::{ParamError, Params};
 
-/// The parameter names, in the order they are shown.
-pub const NAMES: [&str; 5] = ["m", "c", "k", "x0", "v0"];
-
-/// The unit of each parameter, in the order of [`NAMES`].
+/// The unit of each parameter, in the order of [`Params::NAMES`].
 pub const UNITS: [&str; 5] = ["kg", "N·s/m", "N/m", "m", "m/s"];
 
 /// The texts of m, c, k, x0 and v0, e.g. `c = "2*sqrt(k*m)"`.
@@ -27,15 +24,15 @@ impl ParamTexts {
         }
     }
 
-    /// The text of parameter `name` (one of [`NAMES`]).
+    /// The text of parameter `name` (one of [`Params::NAMES`]).
     pub fn get(&self, name: &str) -> Option<&str> {
-        let index = NAMES.iter().position(|&n| n == name)?;
+        let index = Params::NAMES.iter().position(|&n| n == name)?;
         Some(&self.texts[index])
     }
 
     /// Replaces the text of parameter `name`; `false` if there is no such parameter.
     pub fn set(&mut self, name: &str, text: impl Into<String>) -> bool {
-        match NAMES.iter().position(|&n| n == name) {
+        match Params::NAMES.iter().position(|&n| n == name) {
             Some(index) => {
                 self.texts[index] = text.into();
                 true
@@ -46,7 +43,7 @@ impl ParamTexts {
 
     /// Evaluates the texts in dependency order and validates the result.
     pub fn resolve(&self) -> Result<Params, InputError> {
-        let definitions: Vec<(&str, &str)> = NAMES
+        let definitions: Vec<(&str, &str)> = Params::NAMES
             .iter()
             .zip(&self.texts)
             .map(|(&name, text)| (name, text.as_str()))

@@ -16,7 +16,7 @@
 //! ```
 
 use crate::expr::{self, Expr};
-use crate::inputs::NAMES;
+use crate::inputs::ParamTexts;
 use crate::physics::{ParamError, Params};
 
 use super::goal::Goal;
@@ -91,7 +91,10 @@ impl Equivalent {
 
     /// The error of an equivalent system that is none, in `_eq` names.
     fn system_error(&self, error: &ParamError) -> SettingError {
-        let index = NAMES.iter().position(|&n| n == error.name()).unwrap_or(0);
+        let index = Params::NAMES
+            .iter()
+            .position(|&n| n == error.name())
+            .unwrap_or(0);
         let quantity = EQUIVALENT[index].name;
         let source = self.exprs[index].source().trim();
         let message = match error {
@@ -130,7 +133,7 @@ impl Inputs {
     /// A theory lesson's parameters m, c, k, x0, v0 with the starting texts
     /// `starts`, in that order.
     pub fn theory(starts: [String; 5]) -> Inputs {
-        let parameters = NAMES
+        let parameters = Params::NAMES
             .iter()
             .zip(starts)
             .map(|(&name, start)| {
@@ -265,6 +268,9 @@ impl Inputs {
                 found: texts.len(),
             });
         }
+        let Some(model) = &self.model else {
+            return theory_setting(texts);
+        };
         let definitions: Vec<(&str, &str)> = self
             .parameters
             .iter()
@@ -272,9 +278,9 @@ impl Inputs {
             .map(|(p, text)| (p.name.as_str(), text.as_str()))
             .collect();
         let values = expr::resolve(&definitions, &()).map_err(SettingError::Expression)?;
-        let setting = self.setting(values)?;
-        let goals = self
-            .goals()
+        let setting = model_setting(model, values)?;
+        let goals = model
+            .goals
             .iter()
             .map(|goal| {
                 if let Some(solved) = previous.and_then(|p| self.unchanged(goal, texts, p)) {
@@ -283,7 +289,7 @@ impl Inputs {
                 let unit = self
                     .parameter(&goal.unknown)
                     .map_or("", |p| p.unit.as_str());
-                let at = |u| self.setting_at(&definitions, &goal.unknown, u);
+                let at = |u| setting_at(model, &definitions, &goal.unknown, u);
                 Solved {
                     name: goal.name.clone(),
                     unit: goal.unit.clone(),
@@ -314,54 +320,80 @@ impl Inputs {
             .find(|s| s.name == goal.name)
             .cloned()
     }
+}
 
-    /// The setting of `values` (in the panel's order), without goals.
-    fn setting(&self, values: Vec<(String, f64)>) -> Result<Setting, SettingError> {
-        match &self.model {
-            None => {
-                let value = |i: usize| values.get(i).map_or(f64::NAN, |&(_, v)| v);
-                let params = Params::from_array(std::array::from_fn(value));
-                Setting::theory(&params).map_err(SettingError::Physics)
-            }
-            Some(model) => {
-                let params = model.equivalent.params(&values)?;
-                Setting::model(values, &params, model.kind)
-                    .map_err(|e| model.equivalent.system_error(&e))
-            }
-        }
-    }
+/// A theory lesson's setting of the texts of m, c, k, x0, v0, resolved as
+/// the command line's are ([`ParamTexts::resolve`]).
+fn theory_setting(texts: &[String]) -> Result<Setting, SettingError> {
+    let five = std::array::from_fn(|i| texts.get(i).cloned().unwrap_or_default());
+    let params = ParamTexts { texts: five }.resolve()?;
+    let setting = Setting::theory(&params).map_err(SettingError::Physics)?;
+    Ok(setting.with_goals(Vec::new(), texts.to_vec()))
+}
 
-    /// The setting of `definitions` with parameter `unknown` set to `u`
-    /// and the others recomputed from their texts, without goals.
-    fn setting_at(
-        &self,
-        definitions: &[(&str, &str)],
-        unknown: &str,
-        u: f64,
-    ) -> Result<Setting, SettingError> {
-        let others: Vec<(&str, &str)> = definitions
-            .iter()
-            .filter(|(name, _)| *name != unknown)
-            .copied()
-            .collect();
-        let resolved = expr::resolve(&others, &[(unknown, u)]).map_err(SettingError::Expression)?;
-        let values = definitions
-            .iter()
-            .map(|&(name, _)| {
-                let value = resolved
-                    .iter()
-                    .find(|(n, _)| n == name)
-                    .map_or(u, |&(_, v)| v);
-                (name.to_string(), value)
-            })
-            .collect();
-        self.setting(values)
-    }
+/// A model's setting of `values` (in the panel's order), without goals.
+fn model_setting(model: &Model, values: Vec<(String, f64)>) -> Result<Setting, SettingError> {
+    let params = model.equivalent.params(&values)?;
+    Setting::model(values, &params, model.kind).map_err(|e| model.equivalent.system_error(&e))
+}
+
+/// A model's setting of `definitions` with parameter `unknown` set to `u`
+/// and the others recomputed from their texts, without goals.
+fn setting_at(
+    model: &Model,
+    definitions: &[(&str, &str)],
+    unknown: &str,
+    u: f64,
+) -> Result<Setting, SettingError> {
+    let others: Vec<(&str, &str)> = definitions
+        .iter()
+        .filter(|(name, _)| *name != unknown)
+        .copied()
+        .collect();
+    let resolved = expr::resolve(&others, &[(unknown, u)]).map_err(SettingError::Expression)?;
+    let values = definitions
+        .iter()
+        .map(|&(name, _)| {
+            let value = resolved
+                .iter()
+                .find(|(n, _)| n == name)
+                .map_or(u, |&(_, v)| v);
+            (name.to_string(), value)
+        })
+        .collect();
+    model_setting(model, values)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_theory_lesson_resolves_its_texts_as_the_command_line_does() {
+        let texts = ["0.1", "2*sqrt(k*m)", "40", "x0", "10"].map(String::from);
+        let inputs = Inputs::theory(texts.clone());
+        let cli = ParamTexts {
+            texts: texts.clone(),
+        };
+        let circular = inputs.resolve(&texts).unwrap_err();
+        assert_eq!(circular, SettingError::from(cli.resolve().unwrap_err()));
+        let mut texts = texts;
+        texts[3] = "v0/100".to_string();
+        let cli = ParamTexts {
+            texts: texts.clone(),
+        };
+        let setting = inputs.resolve(&texts).unwrap();
+        assert_eq!(Ok(*setting.params()), cli.resolve());
+        assert_eq!(setting.source_texts(), texts.as_slice());
+        texts[1] = "0.5".to_string();
+        texts[2] = "-40".to_string();
+        let cli = ParamTexts {
+            texts: texts.clone(),
+        };
+        let error = inputs.resolve(&texts).unwrap_err();
+        assert_eq!(error, SettingError::from(cli.resolve().unwrap_err()));
+        assert_eq!(error.name(), "k");
+    }
     use crate::lesson::GoalError;
 
     fn spec(name: &str, start: &str) -> ParameterSpec {

@@ -262,3 +262,21 @@ pub enum Binding {
     /// message is that formula's error.
     Failed(String),
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::Params;
+
+    #[test]
+    fn the_table_starts_with_the_systems_own_names_in_their_order() {
+        let first: Vec<&str> = VARIABLES.iter().take(5).map(|info| info.name).collect();
+        assert_eq!(first, Params::NAMES);
+        let equivalent: Vec<String> = EQUIVALENT
+            .iter()
+            .map(|info| info.name.to_string())
+            .collect();
+        let expected: Vec<String> = Params::NAMES.iter().map(|n| format!("{n}_eq")).collect();
+        assert_eq!(equivalent, expected);
+    }
+}

@@ -22,7 +22,7 @@
 use std::fmt;
 
 use crate::expr::{CallError, DefinitionError, ExprError};
-use crate::inputs::number_text;
+use crate::inputs::{InputError, number_text};
 use crate::physics::{ParamError, Params};
 
 use super::eval_error::Cause;
@@ -294,3 +294,12 @@ impl fmt::Display for SettingError {
 }
 
 impl std::error::Error for SettingError {}
+
+impl From<InputError> for SettingError {
+    fn from(error: InputError) -> SettingError {
+        match error {
+            InputError::Expression(error) => SettingError::Expression(error),
+            InputError::Physics(error) => SettingError::Physics(error),
+        }
+    }
+}

@@ -26,6 +26,10 @@ impl Params {
         v0: 10.0,
     };
 
+    /// The names of the parameters, in the order of [`Params::named`]: the
+    /// one list of them (the panel, the CLI texts and the lessons' names use it).
+    pub const NAMES: [&'static str; 5] = ["m", "c", "k", "x0", "v0"];
+
     /// The largest magnitude accepted for any parameter (and the inverse of
     /// the smallest m and k): it keeps every product the response forms, such
     /// as ωn²·v0·σ, inside the range of an f64.
@@ -69,13 +73,8 @@ impl Params {
 
     /// The parameters with their names, in the order m, c, k, x0, v0.
     pub fn named(&self) -> [(&'static str, f64); 5] {
-        [
-            ("m", self.m),
-            ("c", self.c),
-            ("k", self.k),
-            ("x0", self.x0),
-            ("v0", self.v0),
-        ]
+        let values = [self.m, self.c, self.k, self.x0, self.v0];
+        std::array::from_fn(|i| (Params::NAMES[i], values[i]))
     }
 }
 

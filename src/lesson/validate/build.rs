@@ -5,7 +5,7 @@
 use toml::Spanned;
 
 use crate::expr::{DefinitionErrorKind, Expr};
-use crate::inputs::{NAMES, number_text};
+use crate::inputs::number_text;
 use crate::physics::Params;
 
 use super::super::exercise::{Exercise, Mistake};
@@ -93,7 +93,7 @@ impl Checker<'_> {
     /// reference values for the rest.
     fn theory(&mut self, params: Option<&Spanned<ParamValues>>, fallback: usize) -> CheckedInputs {
         let given = params.map(|p| p.get_ref().given()).unwrap_or_default();
-        let starts = NAMES.map(|name| match given.iter().find(|(n, _)| *n == name) {
+        let starts = Params::NAMES.map(|name| match given.iter().find(|(n, _)| *n == name) {
             Some((_, value)) => self.value_text(value, name),
             None => Params::REFERENCE
                 .named()

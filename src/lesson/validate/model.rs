@@ -11,6 +11,7 @@ use std::ops::Range;
 use toml::Spanned;
 
 use crate::expr::{Expr, Token, builtin_constant, is_builtin_function, is_valid_name};
+use crate::physics::Params;
 
 use super::super::goal::{Goal, split_equation};
 use super::super::parameters::{Equivalent, Inputs, ParameterSpec};
@@ -22,11 +23,10 @@ use super::{CheckedInputs, Checker, GoalSpans, ValueSpans};
 /// The names every lesson gets from the physics layer for the equivalent
 /// system, which a model parameter cannot take: all but m, c, k, x0, v0.
 fn is_computed(name: &str) -> bool {
-    let base = ["m", "c", "k", "x0", "v0"];
     EQUIVALENT.iter().any(|info| info.name == name)
         || VARIABLES
             .iter()
-            .any(|info| info.name == name && !base.contains(&name))
+            .any(|info| info.name == name && !Params::NAMES.contains(&name))
 }
 
 /// Whether `name(t)` is one of the lesson functions every lesson has (`x`, `env`, …).

@@ -94,7 +94,7 @@ pub(crate) fn check_equivalent(
     names: [&'static str; 5],
 ) -> Result<(), ModelError> {
     params.validate().map_err(|error| {
-        let index = ["m", "c", "k", "x0", "v0"]
+        let index = Params::NAMES
             .iter()
             .position(|&n| n == error.name())
             .unwrap_or(0);
