@@ -1,8 +1,15 @@
-//! How zeta writes numbers for people: fixed precision, so that the same
-//! value always looks the same (and snapshots are stable), with the unit.
+//! How zeta writes numbers for people, the one home of number → text:
+//! fixed precision, so that the same value always looks the same (and
+//! snapshots are stable), with the unit ([`number`], [`compact`],
+//! [`quantity`]); in lesson text with a true minus sign ([`typeset_number`],
+//! [`typeset_compact`], [`typeset_literal`]); a parameter's text that reads
+//! back exactly ([`number_text`]); the roots of the characteristic equation
+//! ([`complex`], [`root_pair`]).
 //!
 //! Machine-readable output (CSV, JSON) does not use this module: it prints
 //! Rust's shortest round-trip form.
+
+use nalgebra::Complex;
 
 /// Decimals shown for values of ordinary size.
 pub const DECIMALS: usize = 3;
@@ -87,6 +94,69 @@ pub fn damping_ratio(zeta: f64) -> String {
     fixed(zeta, decimals.clamp(DECIMALS, 15))
 }
 
+/// `value` as it reads back exactly: plainly (`40`, `50000`, `0.1`), or in
+/// exponent form when the plain form would be long and that is shorter
+/// (`1e-12`, `5e-324`). The text a parameter field starts from.
+pub fn number_text(value: f64) -> String {
+    const LONG: usize = 10;
+    let plain = value.to_string();
+    let exponent = format!("{value:e}");
+    if plain.len() > LONG && exponent.len() < plain.len() {
+        exponent
+    } else {
+        plain
+    }
+}
+
+/// The minus sign shown to the student in lesson text (U+2212), never a hyphen.
+pub const MINUS: char = '−';
+
+/// A computed value in lesson text: [`number`] with the minus sign
+/// [`MINUS`] (`−2.500`, `1.250e−4`).
+pub fn typeset_number(value: f64) -> String {
+    typeset(number(value))
+}
+
+/// A substituted value in lesson text: [`compact`] with the minus sign [`MINUS`].
+pub fn typeset_compact(value: f64) -> String {
+    typeset(compact(value))
+}
+
+/// A number as a lesson wrote it, in full: `2`, `0.5`, `1e−7`.
+pub fn typeset_literal(value: f64) -> String {
+    let magnitude = value.abs();
+    if magnitude == 0.0 || (1e-4..1e15).contains(&magnitude) {
+        typeset(format!("{value}"))
+    } else {
+        typeset(format!("{value:e}"))
+    }
+}
+
+fn typeset(text: String) -> String {
+    text.replace('-', &MINUS.to_string())
+}
+
+/// One root of the characteristic equation: `-0.625 + 4.661j`, or its real
+/// part alone when it is real.
+pub fn complex(z: Complex<f64>) -> String {
+    if z.im == 0.0 {
+        number(z.re)
+    } else {
+        let sign = if z.im < 0.0 { '-' } else { '+' };
+        format!("{} {sign} {}j", number(z.re), number(z.im.abs()))
+    }
+}
+
+/// The two roots of the characteristic equation: `-0.625 ± 4.661j` for a
+/// complex pair, `-1.000, -4.000` for real roots.
+pub fn root_pair([first, second]: [Complex<f64>; 2]) -> String {
+    if first.im == 0.0 {
+        format!("{}, {}", number(first.re), number(second.re))
+    } else {
+        format!("{} ± {}j", number(first.re), number(first.im.abs()))
+    }
+}
+
 /// Rust's `{:e}` form: `1.250e-4`, `3.000e6`.
 fn scientific(value: f64, decimals: usize) -> String {
     format!("{value:.decimals$e}")
@@ -161,6 +231,39 @@ mod tests {
         assert_eq!(quantity(19.843, "rad/s"), "19.843 rad/s");
         assert_eq!(quantity(0.125, ""), "0.125");
         assert_eq!(quantity(f64::NAN, "m"), "undefined m");
+    }
+
+    #[test]
+    fn number_texts_are_short_and_exact() {
+        assert_eq!(number_text(40.0), "40");
+        assert_eq!(number_text(0.1), "0.1");
+        assert_eq!(number_text(1e-12), "1e-12");
+        assert_eq!(number_text(50000.0), "50000");
+        assert_eq!(number_text(5e-324), "5e-324");
+        assert_eq!(number_text(-2.5e20), "-2.5e20");
+        for value in [5e-324, 1e-50, 0.1, 1e50, -3.0e-9] {
+            assert_eq!(crate::expr::eval_str(&number_text(value), &()), Ok(value));
+        }
+    }
+
+    #[test]
+    fn lesson_text_has_true_minus_signs() {
+        assert_eq!(typeset_number(-2.5), "−2.500");
+        assert_eq!(typeset_number(-0.000125), "−1.250e−4");
+        assert_eq!(typeset_compact(-0.5), "−0.5");
+        assert_eq!(typeset_literal(-1e-7), "−1e−7");
+        assert_eq!(typeset_literal(0.5), "0.5");
+    }
+
+    #[test]
+    fn roots_one_at_a_time_and_as_a_pair() {
+        let pair = [Complex::new(-0.625, 4.661), Complex::new(-0.625, -4.661)];
+        assert_eq!(complex(pair[0]), "-0.625 + 4.661j");
+        assert_eq!(complex(pair[1]), "-0.625 - 4.661j");
+        assert_eq!(root_pair(pair), "-0.625 ± 4.661j");
+        let real = [Complex::new(-1.0, 0.0), Complex::new(-4.0, 0.0)];
+        assert_eq!(complex(real[0]), "-1.000");
+        assert_eq!(root_pair(real), "-1.000, -4.000");
     }
 
     #[test]

@@ -4,6 +4,7 @@
 use std::fmt;
 
 use crate::expr::{self, DefinitionError};
+use crate::format::number_text;
 use crate::physics::{ParamError, Params};
 
 /// The unit of each parameter, in the order of [`Params::NAMES`].
@@ -55,20 +56,6 @@ impl ParamTexts {
     }
 }
 
-/// `value` as it reads back exactly: plainly (`40`, `50000`, `0.1`), or in
-/// exponent form when the plain form would be long and that is shorter
-/// (`1e-12`, `5e-324`).
-pub fn number_text(value: f64) -> String {
-    const LONG: usize = 10;
-    let plain = value.to_string();
-    let exponent = format!("{value:e}");
-    if plain.len() > LONG && exponent.len() < plain.len() {
-        exponent
-    } else {
-        plain
-    }
-}
-
 impl Default for ParamTexts {
     fn default() -> Self {
         ParamTexts::from_params(&Params::REFERENCE)
@@ -112,19 +99,6 @@ mod tests {
     #[test]
     fn defaults_are_the_reference_system() {
         assert_eq!(ParamTexts::default().resolve(), Ok(Params::REFERENCE));
-    }
-
-    #[test]
-    fn number_texts_are_short_and_exact() {
-        assert_eq!(number_text(40.0), "40");
-        assert_eq!(number_text(0.1), "0.1");
-        assert_eq!(number_text(1e-12), "1e-12");
-        assert_eq!(number_text(50000.0), "50000");
-        assert_eq!(number_text(5e-324), "5e-324");
-        assert_eq!(number_text(-2.5e20), "-2.5e20");
-        for value in [5e-324, 1e-50, 0.1, 1e50, -3.0e-9] {
-            assert_eq!(crate::expr::eval_str(&number_text(value), &()), Ok(value));
-        }
     }
 
     #[test]

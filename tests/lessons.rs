@@ -262,7 +262,7 @@ fn the_pendulums_target_and_time_plot_follow_the_preset_of_the_design() {
     );
     assert_eq!(
         design.texts()[4],
-        zeta::inputs::number_text(design.value("c").unwrap())
+        zeta::format::number_text(design.value("c").unwrap())
     );
 }
 

@@ -1,6 +1,6 @@
 //! `update(&mut Model, Action)`: the only place the workbook's state changes.
 
-use crate::inputs::number_text;
+use crate::format::number_text;
 use crate::lesson::Grade;
 use crate::physics::Params;
 

@@ -16,7 +16,7 @@ use super::CliError;
 use super::params::SetArgs;
 use super::solve::regime_meaning;
 use super::workbook;
-use crate::format::{damping_ratio, number, quantity};
+use crate::format::{damping_ratio, quantity, root_pair};
 use crate::lesson::goal::split_equation;
 use crate::lesson::pretty::{self, Style};
 use crate::lesson::scope::EQUIVALENT;
@@ -418,7 +418,7 @@ impl Report<'_> {
         let roots = physics.derived().roots;
         rows.push([
             "λ1,2".to_string(),
-            format!("= {} 1/s", roots_text(roots)),
+            format!("= {} 1/s", root_pair(roots)),
             "roots of m_eq·λ² + c_eq·λ + k_eq = 0".to_string(),
         ]);
         table(out, &rows);
@@ -547,16 +547,6 @@ fn symbolic_equation(equation: &str) -> String {
         Some(format!("{} = {}", side(&lhs)?, side(&rhs)?))
     });
     shown.unwrap_or_else(|| equation.trim().to_string())
-}
-
-/// `-0.625 ± 4.661j` for a complex pair, `-1.000, -4.000` for real roots.
-fn roots_text(roots: [nalgebra::Complex<f64>; 2]) -> String {
-    let [first, second] = roots;
-    if first.im == 0.0 {
-        format!("{}, {}", number(first.re), number(second.re))
-    } else {
-        format!("{} ± {}j", number(first.re), number(first.im.abs()))
-    }
 }
 
 /// Rows of three columns, the first two padded to their widest cell.

@@ -10,7 +10,7 @@ use super::CliError;
 use super::output::{Format, Row, stream, write_csv, write_json};
 use super::params::positive_time;
 use crate::expr::{self, DefinitionError, DefinitionErrorKind};
-use crate::inputs::number_text;
+use crate::format::number_text;
 use crate::physics::examples::{Bicycle, Example, Model, ModelError, Simulation, SpringPendulum};
 use crate::physics::ode::OdeError;
 

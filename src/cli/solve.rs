@@ -4,13 +4,12 @@
 use std::fmt::Write as _;
 
 use clap::{Args, ValueEnum};
-use nalgebra::Complex;
 use serde_json::{Value, json};
 
 use super::CliError;
 use super::markdown;
 use super::params::ParamArgs;
-use crate::format::{compact, damping_ratio, number, quantity, with_unit};
+use crate::format::{compact, complex, damping_ratio, number, quantity, with_unit};
 use crate::physics::figures::{Extremum, TimeConstants};
 use crate::physics::{Analysis, ClosedForm, Derived, Figures, Params, Regime};
 
@@ -66,15 +65,6 @@ pub fn regime_meaning(regime: Regime) -> &'static str {
         Regime::CriticallyDamped => "ζ = 1: the fastest return to rest without oscillating",
         Regime::Overdamped => "ζ > 1: a slow return to rest without oscillating",
         Regime::Unstable => "c < 0: negative damping feeds energy in and the motion grows",
-    }
-}
-
-fn complex(z: Complex<f64>) -> String {
-    if z.im == 0.0 {
-        number(z.re)
-    } else {
-        let sign = if z.im < 0.0 { '-' } else { '+' };
-        format!("{} {sign} {}j", number(z.re), number(z.im.abs()))
     }
 }
 

@@ -7,10 +7,10 @@
 
 use nalgebra::Complex;
 
+use crate::format;
 use crate::physics::closed_form::ClosedForm;
 
 use super::physics_scope::PhysicsScope;
-use super::pretty;
 use super::schema::CheckKind;
 
 /// The largest relative residual that passes: 1e-9, far above rounding
@@ -54,7 +54,7 @@ impl CheckResult {
             "{} {} (residual {})",
             self.mark(),
             self.label,
-            pretty::value(self.residual)
+            format::typeset_number(self.residual)
         )
     }
 }

@@ -21,7 +21,6 @@ use crate::format;
 
 use super::eval_error::{Cause, EvalError};
 use super::given;
-use super::pretty;
 use super::sample;
 use super::slips::{self, close};
 use super::source::Location;
@@ -244,13 +243,13 @@ impl Exercise {
                 )
             }
         };
-        let tolerance = pretty::compact(self.tolerance * 100.0);
+        let tolerance = format::typeset_compact(self.tolerance * 100.0);
         format!("{how} (right within {tolerance} %)")
     }
 
     /// A value with the exercise's unit.
     fn shown(&self, value: f64) -> String {
-        format::with_unit(pretty::value(value), &self.unit)
+        format::with_unit(format::typeset_number(value), &self.unit)
     }
 
     /// `input` without a trailing copy of the unit.
@@ -274,7 +273,7 @@ fn is_number(expr: &Expr) -> bool {
 /// `x` (≥ 0) to two significant digits: `60`, `3.2`, `0.050`, `1.2e5`.
 fn two_digits(x: f64) -> String {
     if x >= 1e4 || (x > 0.0 && x < 1e-4) {
-        return pretty::value(x);
+        return format::typeset_number(x);
     }
     let decimals = if x > 0.0 {
         (1.0 - x.log10().floor()).max(0.0) as usize

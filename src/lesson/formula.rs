@@ -243,11 +243,11 @@ impl Formula {
 
     /// `19.843 rad/s`, `−2.500 ± j19.843 1/s`.
     fn value_text(&self, value: &FormulaValue) -> String {
-        let center = pretty::value(value.center);
+        let center = format::typeset_number(value.center);
         let text = match value.plus_minus {
             Some(term) => {
                 let j = if self.imaginary { "j" } else { "" };
-                format!("{center} ± {j}{}", pretty::value(term.abs()))
+                format!("{center} ± {j}{}", format::typeset_number(term.abs()))
             }
             None => center,
         };

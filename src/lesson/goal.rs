@@ -13,7 +13,6 @@ use crate::format;
 use crate::physics::roots::{self, DEFAULT_MAX_ITERATIONS, RootError, Tolerance};
 
 use super::eval_error::{Cause, EvalError};
-use super::pretty;
 use super::setting::{Setting, SettingError};
 use super::solved::GoalError;
 use super::step_scope::StepScope;
@@ -116,7 +115,11 @@ impl Goal {
                 .and_then(|setting| self.residual(&setting).map_err(|e| e.message().to_string()));
             residual.unwrap_or_else(|reason| {
                 failure.get_or_insert_with(|| {
-                    format!("at {} = {}, {reason}", self.unknown, pretty::compact(u))
+                    format!(
+                        "at {} = {}, {reason}",
+                        self.unknown,
+                        format::typeset_compact(u)
+                    )
                 });
                 f64::NAN
             })
@@ -125,8 +128,8 @@ impl Goal {
         let range = format!(
             "{} between {} and {}",
             self.unknown,
-            pretty::compact(low),
-            format::with_unit(pretty::compact(high), unit)
+            format::typeset_compact(low),
+            format::with_unit(format::typeset_compact(high), unit)
         );
         let equation = self.equation.trim();
         match roots::brent(
@@ -139,12 +142,12 @@ impl Goal {
             Ok(root) => Ok(root.x),
             Err(RootError::NoBracket { fa, fb, .. }) => Err(GoalError::NoSignChange(format!(
                 "no {range} makes {equation}: lhs − rhs is {} at {} = {} and {} at {} = {}, the same sign",
-                pretty::value(fa),
+                format::typeset_number(fa),
                 self.unknown,
-                pretty::compact(low),
-                pretty::value(fb),
+                format::typeset_compact(low),
+                format::typeset_number(fb),
                 self.unknown,
-                pretty::compact(high),
+                format::typeset_compact(high),
             ))),
             Err(RootError::NotFinite { .. }) => Err(GoalError::Failed(format!(
                 "cannot solve {equation} for {range}: {}",

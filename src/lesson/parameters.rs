@@ -16,11 +16,11 @@
 //! ```
 
 use crate::expr::{self, Expr};
+use crate::format;
 use crate::inputs::ParamTexts;
 use crate::physics::{ParamError, Params};
 
 use super::goal::Goal;
-use super::pretty;
 use super::schema::{ModelKind, PlotKind};
 use super::scope::{EQUIVALENT, VARIABLES};
 use super::setting::{Setting, SettingError};
@@ -100,7 +100,7 @@ impl Equivalent {
         let message = match error {
             ParamError::NotPositive { value, .. } => format!(
                 "{quantity} = {source} must be greater than 0, got {}",
-                pretty::compact(*value)
+                format::typeset_compact(*value)
             ),
             ParamError::NotFinite { value, .. } | ParamError::OutOfRange { value, .. } => format!(
                 "{quantity} = {source} is {value:e}, outside the range zeta computes with (|value| ≤ 1e50; m and k ≥ 1e-50)"

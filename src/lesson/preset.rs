@@ -3,7 +3,7 @@
 //! parameters a preset leaves out keep their current values.
 
 use crate::expr::{self, Expr};
-use crate::inputs::number_text;
+use crate::format::number_text;
 
 use super::parameters::Inputs;
 use super::scope::Binding;

@@ -17,12 +17,9 @@
 //! operands when negative.
 
 use crate::expr::{BinaryOp, Expr, Token, UnaryOp};
-use crate::format;
+use crate::format::{self, MINUS};
 
 use super::names::display_name;
-
-/// The minus sign shown to the student (U+2212), never a hyphen.
-pub const MINUS: char = '−';
 
 /// How tightly a piece of text binds: an atom (a number, a name, a call or
 /// a parenthesised group) binds tightest.
@@ -128,31 +125,6 @@ pub fn has_variables(expr: &Expr) -> bool {
     Node::from_expr(expr).is_some_and(|node| node.has_variables())
 }
 
-/// A computed value for people: [`format::number`] with the minus sign
-/// [`MINUS`] (`−2.500`, `1.250e−4`).
-pub fn value(x: f64) -> String {
-    signs(format::number(x))
-}
-
-/// A substituted value: [`format::compact`] with the minus sign [`MINUS`].
-pub fn compact(x: f64) -> String {
-    signs(format::compact(x))
-}
-
-fn signs(text: String) -> String {
-    text.replace('-', &MINUS.to_string())
-}
-
-/// A number as the lesson wrote it: `2`, `0.5`, `1e−7`.
-fn literal(x: f64) -> String {
-    let magnitude = x.abs();
-    if magnitude == 0.0 || (1e-4..1e15).contains(&magnitude) {
-        signs(format!("{x}"))
-    } else {
-        signs(format!("{x:e}"))
-    }
-}
-
 /// Text and how tightly it binds as an operand.
 struct Written {
     text: String,
@@ -197,10 +169,10 @@ fn operand(node: &Node, style: Style, needed: u8, strict: bool) -> Option<String
 fn substituted(name: &str, style: Style) -> Option<String> {
     match style {
         Style::Substituted(values) if crate::expr::builtin_constant(name).is_none() => {
-            values(name).map(compact)
+            values(name).map(format::typeset_compact)
         }
         Style::InFull(values) if crate::expr::builtin_constant(name).is_none() => {
-            values(name).map(literal)
+            values(name).map(format::typeset_literal)
         }
         _ => None,
     }
@@ -210,7 +182,7 @@ fn substituted(name: &str, style: Style) -> Option<String> {
 /// expression or a bracketed group (a sign there needs no brackets).
 fn write_node(node: &Node, style: Style, leading: bool) -> Option<Written> {
     let written = match node {
-        Node::Number(x) => Written::new(literal(*x), ATOM),
+        Node::Number(x) => Written::new(format::typeset_literal(*x), ATOM),
         Node::Var(name) => match style {
             Style::Substituted(_) | Style::InFull(_)
                 if crate::expr::builtin_constant(name).is_none() =>
@@ -398,11 +370,8 @@ mod tests {
     }
 
     #[test]
-    fn numbers_as_written_and_values_with_true_minus_signs() {
+    fn numbers_as_written() {
         assert_eq!(symbolic("1e-7 + 0.5 + 40"), "1e−7 + 0.5 + 40");
-        assert_eq!(value(-2.5), "−2.500");
-        assert_eq!(value(-0.000125), "−1.250e−4");
-        assert_eq!(compact(-0.5), "−0.5");
     }
 
     #[test]

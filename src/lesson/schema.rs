@@ -16,7 +16,7 @@ use serde::Deserialize;
 use serde::de::{self, Deserializer, MapAccess, Visitor};
 use toml::Spanned;
 
-use crate::inputs::number_text;
+use crate::format::number_text;
 
 /// The format this version of zeta reads.
 pub const FORMAT_VERSION: u32 = 1;

@@ -22,7 +22,8 @@
 use std::fmt;
 
 use crate::expr::{CallError, DefinitionError, ExprError};
-use crate::inputs::{InputError, number_text};
+use crate::format::number_text;
+use crate::inputs::InputError;
 use crate::physics::{ParamError, Params};
 
 use super::eval_error::Cause;

@@ -14,9 +14,9 @@
 //! [`design::nonlinear_envelope`] defines it.
 
 use crate::expr::{Arity, CallError};
+use crate::format;
 use crate::physics::examples::{Bicycle, Model, Simulation, SpringPendulum, design};
 
-use super::pretty;
 use super::schema::ModelKind;
 use super::scope::{NameInfo, simulation_functions};
 
@@ -129,7 +129,7 @@ impl Simulated {
         if !(t.is_finite() && t >= 0.0) {
             return Err(format!(
                 "the simulation runs from t = 0: t must be at least 0 s, got {}",
-                pretty::compact(t)
+                format::typeset_compact(t)
             ));
         }
         let mechanism = self.mechanism.as_ref().map_err(Clone::clone)?;

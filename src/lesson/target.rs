@@ -8,7 +8,6 @@
 use crate::expr::Expr;
 use crate::format;
 
-use super::pretty;
 use super::step_scope::StepScope;
 
 /// How far past its limit, relative to the limit, a value still meets it.
@@ -107,9 +106,9 @@ impl TargetResult {
         let detail = match &self.measured {
             Ok(m) => format!(
                 "{} {} {}",
-                format::with_unit(pretty::value(m.value), &self.unit),
+                format::with_unit(format::typeset_number(m.value), &self.unit),
                 self.bound.relation(self.met()),
-                format::with_unit(pretty::value(m.limit), &self.unit)
+                format::with_unit(format::typeset_number(m.limit), &self.unit)
             ),
             Err(reason) => reason.clone(),
         };
@@ -142,7 +141,10 @@ mod tests {
         assert!(met.met());
         assert_eq!(
             met.summary(),
-            format!("✓ envelope at 0.5 s: {} m ≤ 0.200 m", pretty::value(env))
+            format!(
+                "✓ envelope at 0.5 s: {} m ≤ 0.200 m",
+                format::typeset_number(env)
+            )
         );
         let missed = target("env(0.5)", Bound::AtLeast, "0.2").evaluate(&scope);
         assert!(!missed.met());

@@ -2,9 +2,9 @@
 //! ± guide lines at a band, a marker at an instant, and the time span.
 
 use crate::expr::Expr;
+use crate::format;
 
 use super::eval_error::{Cause, EvalError};
-use super::pretty;
 use super::step_scope::StepScope;
 
 /// One option of the time plots.
@@ -46,7 +46,7 @@ impl PlotOption {
             format!(
                 "{} must be {bound}, got {}",
                 self.name(),
-                pretty::compact(value)
+                format::typeset_compact(value)
             ),
             None,
             Cause::Expression,

@@ -8,7 +8,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
 
 use crate::app::Model;
-use crate::format::{damping_ratio, number, quantity};
+use crate::format::{damping_ratio, number, quantity, root_pair};
 use crate::lesson::display_name;
 use crate::physics::Regime;
 
@@ -52,17 +52,10 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
             theme.style(Role::Text),
         )
     };
-    let roots = &d.roots;
     let root_text = if d.regime == Regime::CriticallyDamped {
         format!("{} (double) 1/s", number(-d.decay_rate))
-    } else if roots[0].im == 0.0 {
-        format!("{}, {} 1/s", number(roots[0].re), number(roots[1].re))
     } else {
-        format!(
-            "{} ± {}j 1/s",
-            number(roots[0].re),
-            number(roots[1].im.abs())
-        )
+        format!("{} 1/s", root_pair(d.roots))
     };
     let zeta = theme
         .text(&format!("ζ = {}", masked(damping_ratio(d.zeta))))

@@ -5,7 +5,7 @@
 use toml::Spanned;
 
 use crate::expr::{DefinitionErrorKind, Expr};
-use crate::inputs::number_text;
+use crate::format::number_text;
 use crate::physics::Params;
 
 use super::super::exercise::{Exercise, Mistake};

@@ -1,7 +1,7 @@
 //! What the plots over t share: the name of the coordinate they show, the
 //! span, the step's guides (± a band, an instant), and the figure itself.
 
-use crate::inputs::number_text;
+use crate::format::number_text;
 use crate::lesson::{ModelKind, TimePlot};
 use crate::ui::plot::figure::{Axis, Bounds, Curve, Figure, Guide};
 
