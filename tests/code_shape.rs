@@ -59,8 +59,8 @@ fn is_ident(c: char) -> bool {
     c.is_alphanumeric() || c == '_'
 }
 
-/// The paths of a use tree written at `at`: `super::scope::{Binding,
-/// EQUIVALENT}` gives `super::scope::Binding` and `super::scope::EQUIVALENT`.
+/// The paths of a use tree written at `at`: `super::scope::{Lookup,
+/// EQUIVALENT}` gives `super::scope::Lookup` and `super::scope::EQUIVALENT`.
 /// Returns them and where the tree ends.
 fn use_tree(chars: &[char], mut at: usize, prefix: &[String]) -> (Vec<Vec<String>>, usize) {
     let mut path = prefix.to_vec();
@@ -377,4 +377,99 @@ fn a_direct_change_of_the_model_is_seen() {
             "model.animation.playing = …"
         ]
     );
+}
+
+/// Every source file of the crate with its code (comments and tests left out).
+fn crate_sources() -> Vec<(std::path::PathBuf, String)> {
+    let mut files = Vec::new();
+    rust_files(Path::new(SRC), &mut files);
+    files
+        .into_iter()
+        .map(|file| {
+            let text = fs::read_to_string(&file).expect("a readable source file");
+            (file, code(&text))
+        })
+        .collect()
+}
+
+/// The files that declare `keyword name` at the start of a line (after
+/// `pub`, `pub(crate)` or `pub(super)`).
+fn declarations(
+    sources: &[(std::path::PathBuf, String)],
+    keyword: &str,
+    name: &str,
+) -> Vec<String> {
+    let mut found = Vec::new();
+    for (file, code) in sources {
+        for line in code.lines() {
+            let line = line.trim_start();
+            let line = ["pub ", "pub(crate) ", "pub(super) "]
+                .iter()
+                .find_map(|p| line.strip_prefix(p))
+                .unwrap_or(line);
+            let Some(rest) = line.strip_prefix(keyword).and_then(|r| r.strip_prefix(' ')) else {
+                continue;
+            };
+            let declared: String = rest.chars().take_while(|&c| is_ident(c)).collect();
+            if declared == name {
+                found.push(file.display().to_string());
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn names_that_collided_mean_one_thing() {
+    let sources = crate_sources();
+    let types = ["struct", "enum", "trait", "type"];
+    for name in ["Model", "Binding", "Equivalent"] {
+        let found: Vec<String> = types
+            .iter()
+            .flat_map(|keyword| declarations(&sources, keyword, name))
+            .collect();
+        assert_eq!(found.len(), 1, "{name} is declared in {found:?}");
+    }
+    assert_eq!(declarations(&sources, "fn", "wrap").len(), 1, "fn wrap");
+    for (file, code) in &sources {
+        let aliases: Vec<&str> = code
+            .lines()
+            .filter(|l| l.trim_start().starts_with("pub use ") && l.contains(" as "))
+            .collect();
+        assert!(
+            aliases.is_empty(),
+            "{}: a second name {aliases:?}",
+            file.display()
+        );
+    }
+}
+
+#[test]
+fn no_function_shadows_a_module_of_its_file() {
+    for (file, code) in crate_sources() {
+        let modules: Vec<String> = code
+            .lines()
+            .filter_map(|l| {
+                let l = l.trim_start();
+                l.strip_prefix("pub mod ")
+                    .or_else(|| l.strip_prefix("mod "))
+            })
+            .filter_map(|rest| rest.strip_suffix(';'))
+            .map(String::from)
+            .collect();
+        // Free functions only: a method named like a module shadows nothing.
+        let top_level: Vec<&str> = code
+            .lines()
+            .filter(|l| !l.starts_with(char::is_whitespace))
+            .collect();
+        let sources = [(file.clone(), top_level.join("\n"))];
+        for module in &modules {
+            let shadows = declarations(&sources, "fn", module);
+            assert!(
+                shadows.is_empty(),
+                "{}: fn {module} and mod {module}",
+                file.display()
+            );
+        }
+    }
 }

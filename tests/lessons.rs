@@ -9,14 +9,16 @@ use zeta::format;
 use zeta::lesson::Setting;
 use zeta::lesson::pretty::{self, Style};
 use zeta::lesson::scope::{
-    BICYCLE_SIMULATION, Binding, EQUIVALENT, FUNCTIONS, NameInfo, PENDULUM_SIMULATION, VARIABLES,
+    BICYCLE_SIMULATION, EQUIVALENT, FUNCTIONS, Lookup, NameInfo, PENDULUM_SIMULATION, VARIABLES,
 };
 use zeta::lesson::{
-    Exercise, GoalError, Grade, Lesson, ModelKind, PhysicsScope, PlotKind, Problem, Source, loader,
+    Exercise, GoalError, Grade, Lesson, PhysicsScope, PlotKind, Problem, Source, loader,
 };
 use zeta::physics::Params;
 use zeta::physics::examples::design::{self, EnvelopeGoal};
-use zeta::physics::examples::{Bicycle, DEFAULT_TOLERANCES, Model, Simulation, SpringPendulum};
+use zeta::physics::examples::{
+    Bicycle, DEFAULT_TOLERANCES, Dynamics, Example, Simulation, SpringPendulum,
+};
 
 const DOC: &str = include_str!("../docs/lesson-format.md");
 const FIXTURES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/lessons");
@@ -161,7 +163,7 @@ fn a_theory_lesson_edits_m_c_k_x0_v0_with_their_units() {
         ]
     );
     assert_eq!(*lesson.start.params(), Params::REFERENCE);
-    assert_eq!(lesson.start.binding("m_eq"), None);
+    assert_eq!(lesson.start.lookup("m_eq"), None);
     assert!(lesson.inputs.goals().is_empty() && lesson.inputs.kind().is_none());
 }
 
@@ -171,7 +173,7 @@ fn the_pendulum_maps_to_its_equivalent_system_and_solves_its_goal() {
     let start = &lesson.start;
     let names = lesson.inputs.names();
     assert_eq!(names, ["m", "l", "k", "g", "c", "theta0", "theta_dot0"]);
-    assert_eq!(lesson.inputs.kind(), Some(ModelKind::SpringPendulum));
+    assert_eq!(lesson.inputs.kind(), Some(Example::SpringPendulum));
     let equivalent = start.params();
     assert_eq!((equivalent.m, equivalent.c), (0.5, 10.0 * 0.0625));
     assert!(close(equivalent.k, 20.0 * 0.0625 + 2.0 * 9.81 * 0.5, 1e-15));
@@ -204,7 +206,7 @@ fn the_pendulum_maps_to_its_equivalent_system_and_solves_its_goal() {
     let c_design = goal.value.clone().unwrap();
     assert!(close(c_design, 21.0820942, 1e-9), "{c_design}");
     assert!(close(c_design, 21.082_094_196_067_315, 1e-11), "{c_design}");
-    assert_eq!(start.binding("c_design"), Some(Binding::Value(c_design)));
+    assert_eq!(start.lookup("c_design"), Some(Lookup::Value(c_design)));
     // The numbers the documentation quotes are the ones shown.
     for formula in lesson.steps[0].render(start) {
         let value = formula.value.unwrap();
@@ -315,7 +317,7 @@ fn an_example_lessons_errors_name_the_parameter_or_the_equivalent_quantity() {
 fn the_bicycle_suspension_needs_c1_of_100_sqrt_30_not_to_oscillate() {
     let lessons = load_fixtures("good").unwrap();
     let bicycle = &lessons[2];
-    assert_eq!(bicycle.inputs.kind(), Some(ModelKind::BicycleSuspension));
+    assert_eq!(bicycle.inputs.kind(), Some(Example::BicycleSuspension));
     let c1_min = bicycle.start.goals()[0].value.clone().unwrap();
     assert!(close(c1_min, 547.7225575, 1e-9), "{c1_min}");
     assert!(close(c1_min, 100.0 * 30f64.sqrt(), 1e-12), "{c1_min}");
@@ -500,8 +502,8 @@ fn documented_rendering_rules_hold() {
         .skip_while(|l| !l.starts_with("| `"))
         .take_while(|l| l.starts_with('|'));
     let physics = PhysicsScope::new(&Params::REFERENCE).unwrap();
-    let values = |name: &str| match physics.binding(name) {
-        Some(Binding::Value(value)) => Some(value),
+    let values = |name: &str| match physics.lookup(name) {
+        Some(Lookup::Value(value)) => Some(value),
         _ => None,
     };
     let mut checked = 0;
@@ -963,8 +965,8 @@ fn the_wheels_messages_name_its_coordinate_y() {
     texts[c1] = "800".to_string();
     let setting = lesson.inputs.resolve(&texts).unwrap();
     assert_eq!(
-        setting.binding("overshoot"),
-        Some(Binding::Undefined(
+        setting.lookup("overshoot"),
+        Some(Lookup::Undefined(
             "overshoot is undefined: y never crosses 0".to_string()
         ))
     );

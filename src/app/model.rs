@@ -28,12 +28,12 @@ impl Focus {
     /// The next (`+1`) or previous (`-1`) panel, wrapping around.
     pub fn cycle(self, by: isize) -> Focus {
         let index = Focus::ALL.iter().position(|&f| f == self).unwrap_or(0);
-        Focus::ALL[wrap(index, by, Focus::ALL.len())]
+        Focus::ALL[cycled(index, by, Focus::ALL.len())]
     }
 }
 
 /// `index + by`, wrapped into `0..len` (`len > 0`).
-pub fn wrap(index: usize, by: isize, len: usize) -> usize {
+pub fn cycled(index: usize, by: isize, len: usize) -> usize {
     let len = len as isize;
     ((index as isize + by) % len + len) as usize % len as usize
 }

@@ -6,7 +6,7 @@ use crate::physics::Params;
 
 use super::action::Action;
 use super::editor::LineEditor;
-use super::model::{Animation, AnswerFeedback, EditTarget, Editing, Focus, Mode, Model, wrap};
+use super::model::{Animation, AnswerFeedback, EditTarget, Editing, Focus, Mode, Model, cycled};
 
 /// Significant digits kept when a nudge rewrites a value, so that 0.5
 /// nudged by 1 % reads 0.505, not 0.50500000000000001.
@@ -70,7 +70,7 @@ pub fn update(model: &mut Model, action: Action) {
         Action::CyclePlot(by) => {
             let plots = model.plots();
             let index = plots.iter().position(|&p| p == model.plot).unwrap_or(0);
-            model.plot = plots[wrap(index, by, plots.len())];
+            model.plot = plots[cycled(index, by, plots.len())];
         }
         Action::Export => export(model),
         Action::ToggleHelp => {
@@ -86,7 +86,7 @@ pub fn update(model: &mut Model, action: Action) {
         },
         Action::Quit | Action::ForceQuit => model.quit = true,
         Action::SelectParam(by) => {
-            model.selected = wrap(model.selected, by, model.parameters().len());
+            model.selected = cycled(model.selected, by, model.parameters().len());
         }
         Action::Scroll(by) if model.mode == Mode::Help => {
             model.help_scroll = scrolled(model.help_scroll, by, model.help_scroll_limit);

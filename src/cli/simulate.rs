@@ -11,7 +11,9 @@ use super::output::{Format, Row, stream, write_csv, write_json};
 use super::params::positive_time;
 use crate::expr::{self, DefinitionError, DefinitionErrorKind};
 use crate::format::number_text;
-use crate::physics::examples::{Bicycle, Example, Model, ModelError, Simulation, SpringPendulum};
+use crate::physics::examples::{
+    Bicycle, Dynamics, Example, ModelError, Simulation, SpringPendulum,
+};
 use crate::physics::ode::OdeError;
 
 /// A worked example simulated over time.
@@ -292,7 +294,7 @@ struct Output<'a> {
     columns: [&'static str; 3],
 }
 
-fn simulate<M: Model>(
+fn simulate<M: Dynamics>(
     model: M,
     output: &Output<'_>,
     args: &SimulateArgs,

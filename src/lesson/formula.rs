@@ -22,7 +22,7 @@ use crate::format;
 use super::eval_error::{Cause, EvalError};
 use super::names::display_name;
 use super::pretty::{self, Style};
-use super::scope::Binding;
+use super::scope::Lookup;
 use super::setting::Setting;
 use super::step_scope::StepScope;
 
@@ -139,10 +139,10 @@ impl Formula {
     /// says the motion does not oscillate, not that it is 0 or that √(−3)
     /// is not a number).
     pub fn evaluate(&self, scope: &StepScope) -> Result<FormulaValue, FormulaError> {
-        if let Some(Binding::Undefined(reason)) = self
+        if let Some(Lookup::Undefined(reason)) = self
             .name
             .as_deref()
-            .and_then(|name| scope.setting().binding(name))
+            .and_then(|name| scope.setting().lookup(name))
         {
             return Err(FormulaError {
                 part: Part::Expr,
@@ -181,8 +181,8 @@ impl Formula {
             Some(name) => format!("{} = {right}", display_name(name)),
             None => right,
         };
-        let lookup = |name: &str| match scope.binding(name) {
-            Some(Binding::Value(value)) => Some(value),
+        let lookup = |name: &str| match scope.lookup(name) {
+            Some(Lookup::Value(value)) => Some(value),
             _ => None,
         };
         let only_leaves =

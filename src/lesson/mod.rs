@@ -84,7 +84,7 @@ pub use names::display_name;
 pub use parameters::{Equivalent, Inputs, ParameterSpec};
 pub use physics_scope::PhysicsScope;
 pub use preset::Preset;
-pub use schema::{CheckKind, ModelKind, PlotKind};
+pub use schema::{CheckKind, PlotKind};
 pub use setting::{Setting, SettingError};
 pub use solved::{GoalError, Solved};
 pub use source::{Location, Problem, Source};

@@ -18,10 +18,11 @@
 use crate::expr::{self, Expr};
 use crate::format;
 use crate::inputs::ParamTexts;
+use crate::physics::examples::Example;
 use crate::physics::{ParamError, Params};
 
 use super::goal::Goal;
-use super::schema::{ModelKind, PlotKind};
+use super::schema::PlotKind;
 use super::scope::{EQUIVALENT, VARIABLES};
 use super::setting::{Setting, SettingError};
 use super::solved::Solved;
@@ -116,8 +117,8 @@ impl Equivalent {
 
 /// An example lesson's model: the mapping, its kind and its goals.
 #[derive(Debug, Clone, PartialEq)]
-struct Model {
-    kind: Option<ModelKind>,
+struct ExampleModel {
+    kind: Option<Example>,
     equivalent: Equivalent,
     goals: Vec<Goal>,
 }
@@ -126,7 +127,7 @@ struct Model {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Inputs {
     parameters: Vec<ParameterSpec>,
-    model: Option<Model>,
+    model: Option<ExampleModel>,
 }
 
 impl Inputs {
@@ -156,12 +157,12 @@ impl Inputs {
     pub fn model(
         parameters: Vec<ParameterSpec>,
         equivalent: Equivalent,
-        kind: Option<ModelKind>,
+        kind: Option<Example>,
         goals: Vec<Goal>,
     ) -> Inputs {
         Inputs {
             parameters,
-            model: Some(Model {
+            model: Some(ExampleModel {
                 kind,
                 equivalent,
                 goals,
@@ -195,7 +196,7 @@ impl Inputs {
     }
 
     /// The mechanism the model simulates and animates, if it names one.
-    pub fn kind(&self) -> Option<ModelKind> {
+    pub fn kind(&self) -> Option<Example> {
         self.model.as_ref()?.kind
     }
 
@@ -332,7 +333,10 @@ fn theory_setting(texts: &[String]) -> Result<Setting, SettingError> {
 }
 
 /// A model's setting of `values` (in the panel's order), without goals.
-fn model_setting(model: &Model, values: Vec<(String, f64)>) -> Result<Setting, SettingError> {
+fn model_setting(
+    model: &ExampleModel,
+    values: Vec<(String, f64)>,
+) -> Result<Setting, SettingError> {
     let params = model.equivalent.params(&values)?;
     Setting::model(values, &params, model.kind).map_err(|e| model.equivalent.system_error(&e))
 }
@@ -340,7 +344,7 @@ fn model_setting(model: &Model, values: Vec<(String, f64)>) -> Result<Setting, S
 /// A model's setting of `definitions` with parameter `unknown` set to `u`
 /// and the others recomputed from their texts, without goals.
 fn setting_at(
-    model: &Model,
+    model: &ExampleModel,
     definitions: &[(&str, &str)],
     unknown: &str,
     u: f64,

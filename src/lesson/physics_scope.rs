@@ -10,7 +10,7 @@ use crate::physics::response::{Kernel, discriminant};
 use crate::physics::{Analysis, Derived, Figures, ParamError, Params, Regime, Response};
 
 use super::names::display_name;
-use super::scope::Binding;
+use super::scope::Lookup;
 
 /// Everything the physics layer says about one set of parameters, by name.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,9 +55,9 @@ impl PhysicsScope {
         self.derived().regime
     }
 
-    /// The binding of variable `name` (one of [`VARIABLES`](super::scope::VARIABLES)); `None` for a
-    /// name the lessons do not know.
-    pub fn binding(&self, name: &str) -> Option<Binding> {
+    /// What variable `name` (one of [`VARIABLES`](super::scope::VARIABLES))
+    /// stands for here; `None` for a name the lessons do not know.
+    pub fn lookup(&self, name: &str) -> Option<Lookup> {
         let p = self.params();
         let d = self.derived();
         let f = self.figures();
@@ -115,9 +115,9 @@ impl PhysicsScope {
             _ => return None,
         };
         Some(match value {
-            Ok(value) => Binding::Value(value),
+            Ok(value) => Lookup::Value(value),
             Err(reason) => {
-                Binding::Undefined(format!("{} is undefined: {reason}", display_name(name)))
+                Lookup::Undefined(format!("{} is undefined: {reason}", display_name(name)))
             }
         })
     }
@@ -225,9 +225,9 @@ fn energy(p: &Params, x: f64, v: f64) -> f64 {
 
 impl Scope for PhysicsScope {
     fn var(&self, name: &str) -> Option<f64> {
-        match self.binding(name)? {
-            Binding::Value(value) => Some(value),
-            Binding::Undefined(_) | Binding::Failed(_) => None,
+        match self.lookup(name)? {
+            Lookup::Value(value) => Some(value),
+            Lookup::Undefined(_) | Lookup::Failed(_) => None,
         }
     }
 

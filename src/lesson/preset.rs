@@ -6,7 +6,7 @@ use crate::expr::{self, Expr};
 use crate::format::number_text;
 
 use super::parameters::Inputs;
-use super::scope::Binding;
+use super::scope::Lookup;
 use super::setting::{Setting, SettingError};
 use super::step_scope::StepScope;
 
@@ -62,7 +62,7 @@ impl Preset {
                 if self.values.iter().any(|(n, _)| *n == name) {
                     continue;
                 }
-                if let Some(Binding::Undefined(message)) = current.binding(&name) {
+                if let Some(Lookup::Undefined(message)) = current.lookup(&name) {
                     return Err(SettingError::Undefined {
                         name: parameter.clone(),
                         message,

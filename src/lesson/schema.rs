@@ -17,6 +17,7 @@ use serde::de::{self, Deserializer, MapAccess, Visitor};
 use toml::Spanned;
 
 use crate::format::number_text;
+use crate::physics::examples::Example;
 
 /// The format this version of zeta reads.
 pub const FORMAT_VERSION: u32 = 1;
@@ -41,7 +42,7 @@ pub struct LessonFile {
     /// defaults m = 0.1, c = 0.5, k = 40, x0 = 0.1, v0 = 10. Not with `model`.
     pub params: Option<Spanned<ParamValues>>,
     /// An example lesson's physical model. Not with `params`.
-    pub model: Option<Spanned<Model>>,
+    pub model: Option<Spanned<ModelTable>>,
     /// The steps, in order (at least one); each spanned by its `[[steps]]` header.
     pub steps: Spanned<Vec<Spanned<Step>>>,
 }
@@ -126,24 +127,21 @@ impl<'de> Deserialize<'de> for Value {
 /// single-degree-of-freedom system they give, and design goals solved for.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Model {
-    /// Names the nonlinear simulation and animation of the mechanism; the
-    /// `simulation` and `animation` plots need it.
-    pub kind: Option<Spanned<ModelKind>>,
+pub struct ModelTable {
+    /// Names the nonlinear simulation and animation of the mechanism (one
+    /// of the physics layer's worked examples, `spring-pendulum` or
+    /// `bicycle-suspension`); the `simulation` and `animation` plots need it.
+    pub kind: Option<Spanned<Example>>,
     /// The model's parameters, in the order the parameter panel shows them
     /// (at least one).
     pub params: Vec<ModelParam>,
     /// The equivalent m·ẍ + c·ẋ + k·x = 0, x(0) = x0, ẋ(0) = v0, as
     /// expressions over the model's parameters.
-    pub equivalent: Equivalent,
+    pub equivalent: EquivalentTable,
     /// Values of one parameter that meet an equation, solved numerically.
     #[serde(default)]
     pub goals: Vec<Spanned<Goal>>,
 }
-
-/// The mechanisms zeta can simulate and animate: the physics layer's worked
-/// examples, named in a lesson file as `spring-pendulum` or `bicycle-suspension`.
-pub use crate::physics::examples::Example as ModelKind;
 
 /// One parameter of a model, e.g. the length `l` of a pendulum.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -166,7 +164,7 @@ pub struct ModelParam {
 /// model's parameters, e.g. `m = "m*l^2"` for a pendulum.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Equivalent {
+pub struct EquivalentTable {
     pub m: Spanned<Value>,
     pub c: Spanned<Value>,
     pub k: Spanned<Value>,
@@ -178,7 +176,7 @@ pub struct Equivalent {
     pub units: EquivalentUnits,
 }
 
-impl Equivalent {
+impl EquivalentTable {
     /// The expressions in the order m, c, k, x0, v0 (m_eq … v0_eq).
     pub fn quantities(&self) -> [&Spanned<Value>; 5] {
         [&self.m, &self.c, &self.k, &self.x0, &self.v0]

@@ -10,7 +10,7 @@
 //! physics names their values; a [`Setting`](super::Setting) adds a
 //! model's parameters and its goals in front of and behind them.
 
-use super::schema::ModelKind;
+use crate::physics::examples::Example;
 
 /// One name of the lesson scope, as the documentation lists it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -244,16 +244,16 @@ pub const BICYCLE_SIMULATION: &[NameInfo] = &[
 ];
 
 /// The simulation functions of a lesson whose model is of `kind`.
-pub fn simulation_functions(kind: ModelKind) -> &'static [NameInfo] {
+pub fn simulation_functions(kind: Example) -> &'static [NameInfo] {
     match kind {
-        ModelKind::SpringPendulum => PENDULUM_SIMULATION,
-        ModelKind::BicycleSuspension => BICYCLE_SIMULATION,
+        Example::SpringPendulum => PENDULUM_SIMULATION,
+        Example::BicycleSuspension => BICYCLE_SIMULATION,
     }
 }
 
-/// What a name stands for at the current parameters.
+/// What looking a name up at the current parameters gives: what it stands for.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Binding {
+pub enum Lookup {
     Value(f64),
     /// The quantity does not exist here; the message says why
     /// ("ωd is undefined: the motion does not oscillate (ζ ≥ 1)").

@@ -24,13 +24,13 @@ use std::fmt;
 use crate::expr::{CallError, DefinitionError, ExprError};
 use crate::format::number_text;
 use crate::inputs::InputError;
+use crate::physics::examples::Example;
 use crate::physics::{ParamError, Params};
 
 use super::eval_error::Cause;
 use super::names::display_name;
 use super::physics_scope::PhysicsScope;
-use super::schema::ModelKind;
-use super::scope::{Binding, EQUIVALENT};
+use super::scope::{EQUIVALENT, Lookup};
 use super::simulation::{self, Simulated};
 use super::solved::{GoalError, Solved};
 
@@ -75,7 +75,7 @@ impl Setting {
     pub(super) fn model(
         values: Vec<(String, f64)>,
         params: &Params,
-        kind: Option<ModelKind>,
+        kind: Option<Example>,
     ) -> Result<Setting, ParamError> {
         let physics = PhysicsScope::new(params)?;
         let simulated = kind.map(|kind| {
@@ -151,7 +151,7 @@ impl Setting {
 
     /// The mechanism the lesson's model names, if any: its simulation
     /// functions are known here.
-    pub fn kind(&self) -> Option<ModelKind> {
+    pub fn kind(&self) -> Option<Example> {
         self.simulated.as_ref().map(Simulated::kind)
     }
 
@@ -183,29 +183,29 @@ impl Setting {
 
     /// What `name` stands for here (see the [module documentation](self)
     /// for the order); `None` for a name the lesson does not know.
-    pub fn binding(&self, name: &str) -> Option<Binding> {
+    pub fn lookup(&self, name: &str) -> Option<Lookup> {
         if self.model {
             if let Some(value) = self.value(name) {
-                return Some(Binding::Value(value));
+                return Some(Lookup::Value(value));
             }
             if let Some(index) = EQUIVALENT.iter().position(|info| info.name == name) {
-                return Some(Binding::Value(self.params().named()[index].1));
+                return Some(Lookup::Value(self.params().named()[index].1));
             }
         }
-        let binding = match (self.physics.binding(name), self.kind()) {
-            (Some(Binding::Undefined(why)), Some(kind)) => {
-                Some(Binding::Undefined(in_coordinate(&why, kind)))
+        let lookup = match (self.physics.lookup(name), self.kind()) {
+            (Some(Lookup::Undefined(why)), Some(kind)) => {
+                Some(Lookup::Undefined(in_coordinate(&why, kind)))
             }
-            (binding, _) => binding,
+            (lookup, _) => lookup,
         };
-        binding.or_else(|| self.goal_binding(name))
+        lookup.or_else(|| self.goal_lookup(name))
     }
 
-    fn goal_binding(&self, name: &str) -> Option<Binding> {
+    fn goal_lookup(&self, name: &str) -> Option<Lookup> {
         let goal = self.goals.iter().find(|goal| goal.name == name)?;
         Some(match &goal.value {
-            Ok(value) => Binding::Value(*value),
-            Err(error) => Binding::Undefined(undefined(name, error)),
+            Ok(value) => Lookup::Value(*value),
+            Err(error) => Lookup::Undefined(undefined(name, error)),
         })
     }
 }
@@ -213,10 +213,10 @@ impl Setting {
 /// `why` with the equivalent system's x named as the mechanism's own
 /// coordinate: "y never crosses 0" for the wheel, "θ never crosses 0" for
 /// the pendulum.
-fn in_coordinate(why: &str, kind: ModelKind) -> String {
+fn in_coordinate(why: &str, kind: Example) -> String {
     let coordinate = match kind {
-        ModelKind::SpringPendulum => "θ",
-        ModelKind::BicycleSuspension => "y",
+        Example::SpringPendulum => "θ",
+        Example::BicycleSuspension => "y",
     };
     why.replace("x never crosses", &format!("{coordinate} never crosses"))
 }

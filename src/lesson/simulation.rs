@@ -15,9 +15,9 @@
 
 use crate::expr::{Arity, CallError};
 use crate::format;
-use crate::physics::examples::{Bicycle, Model, Simulation, SpringPendulum, design};
+use crate::physics::examples::Example;
+use crate::physics::examples::{Bicycle, Dynamics, Simulation, SpringPendulum, design};
 
-use super::schema::ModelKind;
 use super::scope::{NameInfo, simulation_functions};
 
 /// Step attempts one call may take: the tutorial's pendulum needs a few
@@ -60,7 +60,7 @@ enum Mechanism {
 /// The simulated model of an example lesson's setting.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Simulated {
-    kind: ModelKind,
+    kind: Example,
     /// The model at the setting's values, validated, or why there is none
     /// ("c must be at least 0 N·s/m (a damper only dissipates), got -1").
     mechanism: Result<Mechanism, String>,
@@ -68,7 +68,7 @@ pub struct Simulated {
 
 impl Simulated {
     /// The model of `kind` at the values `value` gives by name.
-    pub fn new(kind: ModelKind, value: impl Fn(&str) -> Option<f64>) -> Simulated {
+    pub fn new(kind: Example, value: impl Fn(&str) -> Option<f64>) -> Simulated {
         let missing = |names: &[&str]| {
             let name = names.iter().find(|n| value(n).is_none());
             format!(
@@ -77,17 +77,17 @@ impl Simulated {
             )
         };
         let mechanism = match kind {
-            ModelKind::SpringPendulum => SpringPendulum::from_values(&value)
+            Example::SpringPendulum => SpringPendulum::from_values(&value)
                 .ok_or_else(|| missing(&SpringPendulum::NAMES))
                 .and_then(|p| p.validate().map(|()| Mechanism::Pendulum(p)).map_err(text)),
-            ModelKind::BicycleSuspension => Bicycle::from_values(&value)
+            Example::BicycleSuspension => Bicycle::from_values(&value)
                 .ok_or_else(|| missing(&Bicycle::NAMES))
                 .and_then(|b| b.validate().map(|()| Mechanism::Wheel(b)).map_err(text)),
         };
         Simulated { kind, mechanism }
     }
 
-    pub fn kind(&self) -> ModelKind {
+    pub fn kind(&self) -> Example {
         self.kind
     }
 
@@ -151,7 +151,7 @@ impl Simulated {
 }
 
 /// q, q̇ or q̈ of `model` at `state`.
-fn kinematic(model: &impl Model, quantity: Kinematic, state: [f64; 2]) -> f64 {
+fn kinematic(model: &impl Dynamics, quantity: Kinematic, state: [f64; 2]) -> f64 {
     match quantity {
         Kinematic::Coordinate => state[0],
         Kinematic::Rate => state[1],
@@ -160,7 +160,7 @@ fn kinematic(model: &impl Model, quantity: Kinematic, state: [f64; 2]) -> f64 {
 }
 
 /// [q, q̇] of `model` at t, within [`MAX_STEPS`].
-fn state_at<M: Model>(model: M, t: f64) -> Result<[f64; 2], String> {
+fn state_at<M: Dynamics>(model: M, t: f64) -> Result<[f64; 2], String> {
     Simulation::new(model)
         .with_max_steps(MAX_STEPS)
         .state_at(t)
@@ -177,8 +177,8 @@ fn bare(info: &NameInfo) -> &'static str {
 }
 
 /// The kind whose simulation function is `name`, if any.
-pub fn kind_of(name: &str) -> Option<ModelKind> {
-    ModelKind::ALL.into_iter().find(|&kind| {
+pub fn kind_of(name: &str) -> Option<Example> {
+    Example::ALL.into_iter().find(|&kind| {
         simulation_functions(kind)
             .iter()
             .any(|info| bare(info) == name)
@@ -187,7 +187,7 @@ pub fn kind_of(name: &str) -> Option<ModelKind> {
 
 /// "theta_nl(t) exists only in a spring-pendulum lesson" when `name` is a
 /// simulation function of another kind than `kind` (or `kind` is none).
-pub fn elsewhere(name: &str, kind: Option<ModelKind>) -> Option<String> {
+pub fn elsewhere(name: &str, kind: Option<Example>) -> Option<String> {
     let owner = kind_of(name).filter(|&owner| Some(owner) != kind)?;
     Some(format!(
         "{name}(t) exists only in a {} lesson (model.kind = \"{}\")",
@@ -236,7 +236,7 @@ mod tests {
 
     #[test]
     fn every_table_entry_has_a_probe_and_one_kind() {
-        for kind in ModelKind::ALL {
+        for kind in Example::ALL {
             let functions = simulation_functions(kind);
             assert!(functions.len() <= PROBES.len());
             for info in functions {

@@ -3,7 +3,7 @@
 use crate::expr::{CallError, Expr, Scope, Token, builtin_constant, is_builtin_function};
 
 use super::eval_error::{Cause, EvalError};
-use super::scope::Binding;
+use super::scope::Lookup;
 use super::setting::Setting;
 
 /// The names of one step: those of a [`Setting`], and in front of them the
@@ -12,7 +12,7 @@ use super::setting::Setting;
 #[derive(Debug, Clone)]
 pub struct StepScope<'a> {
     setting: &'a Setting,
-    locals: Vec<(String, Binding)>,
+    locals: Vec<(String, Lookup)>,
 }
 
 impl<'a> StepScope<'a> {
@@ -30,18 +30,18 @@ impl<'a> StepScope<'a> {
 
     /// Defines `name` as the result of its formula.
     pub fn define(&mut self, name: &str, result: &Result<f64, EvalError>) {
-        let binding = match result {
-            Ok(value) => Binding::Value(*value),
-            Err(error) => Binding::Failed(error.message().to_string()),
+        let lookup = match result {
+            Ok(value) => Lookup::Value(*value),
+            Err(error) => Lookup::Failed(error.message().to_string()),
         };
-        self.locals.push((name.to_string(), binding));
+        self.locals.push((name.to_string(), lookup));
     }
 
     /// What `name` stands for: the latest local definition, else the setting's name.
-    pub fn binding(&self, name: &str) -> Option<Binding> {
+    pub fn lookup(&self, name: &str) -> Option<Lookup> {
         match self.locals.iter().rev().find(|(n, _)| n == name) {
-            Some((_, binding)) => Some(binding.clone()),
-            None => self.setting.binding(name),
+            Some((_, lookup)) => Some(lookup.clone()),
+            None => self.setting.lookup(name),
         }
     }
 
@@ -53,9 +53,9 @@ impl<'a> StepScope<'a> {
         for (index, token) in expr.rpn().iter().enumerate() {
             let position = expr.span(index).map(|span| span.start);
             let problem = match token {
-                Token::Var(name) if builtin_constant(name).is_none() => match self.binding(name) {
-                    Some(Binding::Undefined(message)) => Some((message, Cause::UndefinedHere)),
-                    Some(Binding::Failed(message)) => Some((message, Cause::EarlierFormula)),
+                Token::Var(name) if builtin_constant(name).is_none() => match self.lookup(name) {
+                    Some(Lookup::Undefined(message)) => Some((message, Cause::UndefinedHere)),
+                    Some(Lookup::Failed(message)) => Some((message, Cause::EarlierFormula)),
                     _ => None,
                 },
                 Token::Func(name, _) if !is_builtin_function(name) => {
@@ -83,9 +83,9 @@ impl<'a> StepScope<'a> {
 
 impl Scope for StepScope<'_> {
     fn var(&self, name: &str) -> Option<f64> {
-        match self.binding(name)? {
-            Binding::Value(value) => Some(value),
-            Binding::Undefined(_) | Binding::Failed(_) => None,
+        match self.lookup(name)? {
+            Lookup::Value(value) => Some(value),
+            Lookup::Undefined(_) | Lookup::Failed(_) => None,
         }
     }
 
@@ -137,7 +137,7 @@ mod tests {
         for c in [0.0, 0.5, 4.0, 8.0, -0.5, -8.0] {
             let s = scope_with_c(c);
             for info in VARIABLES {
-                assert!(s.binding(info.name).is_some(), "{} at c = {c}", info.name);
+                assert!(s.lookup(info.name).is_some(), "{} at c = {c}", info.name);
             }
             for info in FUNCTIONS {
                 let call = info.name.replace("(t)", "(0.1)");

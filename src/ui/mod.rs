@@ -80,7 +80,7 @@ pub fn draw(
         ViewInfo {
             scroll_limit: model.scroll_limit,
         },
-        |lesson| lesson_pane(model, theme, lesson, buf),
+        |lesson| draw_lesson_pane(model, theme, lesson, buf),
     );
     let cursor = panes
         .params
@@ -104,7 +104,7 @@ pub fn draw(
     (info, cursor)
 }
 
-fn lesson_pane(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) -> ViewInfo {
+fn draw_lesson_pane(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) -> ViewInfo {
     let focused = model.focus == Focus::Lesson && model.mode == Mode::Browse;
     let block = panel::block(theme, "Lesson", focused);
     let inner = block.inner(area);

@@ -7,6 +7,7 @@ use toml::Spanned;
 use crate::expr::{DefinitionErrorKind, Expr};
 use crate::format::number_text;
 use crate::physics::Params;
+use crate::physics::examples::Example;
 
 use super::super::exercise::{Exercise, Mistake};
 use super::super::formula::{Formula, Part};
@@ -14,7 +15,7 @@ use super::super::given::not_given;
 use super::super::parameters::Inputs;
 use super::super::preset::Preset;
 use super::super::schema::{
-    self, DEFAULT_TOLERANCE, LessonFile, MAX_HINTS, ModelKind, ParamValues, PlotKind, Value,
+    self, DEFAULT_TOLERANCE, LessonFile, MAX_HINTS, ParamValues, PlotKind, Value,
 };
 use super::super::setting::{Setting, SettingError};
 use super::super::solved::GoalError;
@@ -364,7 +365,7 @@ impl Checker<'_> {
         };
         let kind = *plot.get_ref();
         if kind.needs_model_kind() && inputs.is_some_and(|i| i.kind().is_none()) {
-            let kinds: Vec<String> = ModelKind::ALL
+            let kinds: Vec<String> = Example::ALL
                 .iter()
                 .map(|kind| format!("\"{}\"", kind.name()))
                 .collect();

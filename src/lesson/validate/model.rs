@@ -83,7 +83,7 @@ fn first_unknown(
 
 impl Checker<'_> {
     /// The inputs of an example lesson, or `None` after reporting why not.
-    pub(super) fn model(&mut self, spanned: &Spanned<schema::Model>) -> Option<CheckedInputs> {
+    pub(super) fn model(&mut self, spanned: &Spanned<schema::ModelTable>) -> Option<CheckedInputs> {
         let model = spanned.get_ref();
         let header = spanned.span().start;
         let problems_before = self.problems.len();
@@ -163,7 +163,7 @@ impl Checker<'_> {
     /// the expressions' spans to `named` (as m_eq, …).
     fn equivalent(
         &mut self,
-        equivalent: &schema::Equivalent,
+        equivalent: &schema::EquivalentTable,
         names: &[&str],
         named: &mut Vec<(String, Range<usize>)>,
     ) -> Option<Equivalent> {
@@ -226,7 +226,7 @@ impl Checker<'_> {
         spanned: &Spanned<schema::Goal>,
         names: &[&str],
         earlier: &[Goal],
-        model: &schema::Model,
+        model: &schema::ModelTable,
     ) -> Option<Goal> {
         let goal = spanned.get_ref();
         let name = goal.name.get_ref();

@@ -13,7 +13,7 @@ use crate::physics::figures::Overshoot;
 use crate::physics::ode::OdeSystem;
 use crate::physics::{Figures, Params, Response};
 
-use super::simulation::Model;
+use super::simulation::Dynamics;
 use super::validation::{ModelError, Rule, check, check_equivalent};
 
 /// The parameters of the wheel assembly, in SI units (kg, N/m, N·s/m, m, m/s).
@@ -169,7 +169,7 @@ impl OdeSystem<2> for Bicycle {
     }
 }
 
-impl Model for Bicycle {
+impl Dynamics for Bicycle {
     fn initial_state(&self) -> [f64; 2] {
         [self.y0, self.v0]
     }

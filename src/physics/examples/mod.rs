@@ -27,7 +27,7 @@ mod validation;
 
 pub use bicycle::{Bicycle, BicycleGeometry};
 pub use design::{DesignError, EnvelopeGoal};
-pub use simulation::{DEFAULT_TOLERANCES, Model, Sample, Simulation, SimulationSamples};
+pub use simulation::{DEFAULT_TOLERANCES, Dynamics, Sample, Simulation, SimulationSamples};
 pub use spring_pendulum::{PendulumGeometry, SpringPendulum};
 pub use validation::ModelError;
 

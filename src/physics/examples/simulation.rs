@@ -3,10 +3,11 @@
 
 use crate::physics::ode::{self, Dopri5, OdeError, OdeSystem, Tolerances};
 
-/// A model with one coordinate q, written as y = (q, q̇) for the integrator.
+/// The dynamics of a worked example: one coordinate q, written as
+/// y = (q, q̇) for the integrator.
 ///
 /// The models are autonomous: f does not depend on t.
-pub trait Model: OdeSystem<2> {
+pub trait Dynamics: OdeSystem<2> {
     /// (q(0), q̇(0)).
     fn initial_state(&self) -> [f64; 2];
 
@@ -38,7 +39,7 @@ pub struct Simulation<M> {
     integrator: Dopri5<M>,
 }
 
-impl<M: Model> Simulation<M> {
+impl<M: Dynamics> Simulation<M> {
     /// A simulation at [`DEFAULT_TOLERANCES`].
     pub fn new(model: M) -> Self {
         Simulation::with_tolerances(model, DEFAULT_TOLERANCES)
@@ -97,7 +98,7 @@ pub struct SimulationSamples<'a, M> {
     stream: ode::Samples<'a, M, 2>,
 }
 
-impl<M: Model> Iterator for SimulationSamples<'_, M> {
+impl<M: Dynamics> Iterator for SimulationSamples<'_, M> {
     type Item = Result<Sample, OdeError>;
 
     fn next(&mut self) -> Option<Self::Item> {
@@ -113,7 +114,7 @@ impl<M: Model> Iterator for SimulationSamples<'_, M> {
     }
 }
 
-impl<M: Model> std::iter::FusedIterator for SimulationSamples<'_, M> {}
+impl<M: Dynamics> std::iter::FusedIterator for SimulationSamples<'_, M> {}
 
 #[cfg(test)]
 mod tests {

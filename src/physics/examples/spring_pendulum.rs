@@ -20,7 +20,7 @@
 use crate::physics::Params;
 use crate::physics::ode::OdeSystem;
 
-use super::simulation::Model;
+use super::simulation::Dynamics;
 use super::validation::{ModelError, Rule, check, check_equivalent};
 
 /// The parameters of the spring-pendulum, in SI units (kg, m, N/m, m/s²,
@@ -291,7 +291,7 @@ impl OdeSystem<2> for SpringPendulum {
     }
 }
 
-impl Model for SpringPendulum {
+impl Dynamics for SpringPendulum {
     fn initial_state(&self) -> [f64; 2] {
         [self.theta0, self.theta_dot0]
     }

@@ -20,7 +20,8 @@ use ratatui::widgets::Widget;
 pub use figure::Figure;
 pub use kinds::PlotInput;
 
-use crate::lesson::{ModelKind, PlotKind, Setting, TimePlot};
+use crate::lesson::{PlotKind, Setting, TimePlot};
+use crate::physics::examples::Example;
 use crate::ui::theme::Theme;
 
 /// The order in which `g` cycles through the plots.
@@ -52,7 +53,7 @@ pub struct PlotView<'a> {
     pub options: TimePlot,
     /// Which mechanism, for the simulation and the animation; it also names
     /// the coordinate of the theory plots (θ [rad], y [m]).
-    pub model: Option<ModelKind>,
+    pub model: Option<Example>,
     /// The animation's clock, s (0 when not animating); it loops over the span.
     pub time: f64,
     pub theme: &'a Theme,

@@ -1,9 +1,9 @@
 //! The worked example's mechanism, built from the lesson's values, and its
 //! simulation within the view's budget of work.
 
-use crate::lesson::ModelKind;
 use crate::physics::Params;
-use crate::physics::examples::{Bicycle, Model, Simulation, SpringPendulum};
+use crate::physics::examples::Example;
+use crate::physics::examples::{Bicycle, Dynamics, Simulation, SpringPendulum};
 use crate::physics::ode::OdeError;
 
 use super::PlotInput;
@@ -33,19 +33,19 @@ pub struct Trajectory {
 impl Mechanism {
     /// The mechanism of `model` from the values of `input`; the error says
     /// which value is missing or out of range.
-    pub fn new(model: ModelKind, input: &PlotInput) -> Result<Mechanism, String> {
+    pub fn new(model: Example, input: &PlotInput) -> Result<Mechanism, String> {
         let missing = |names: &[&str]| {
             let name = names.iter().find(|n| input.value(n).is_none());
             format!("no value for {}", name.copied().unwrap_or("a parameter"))
         };
         let lookup = |name: &str| input.value(name);
         let mechanism = match model {
-            ModelKind::SpringPendulum => {
+            Example::SpringPendulum => {
                 let pendulum = SpringPendulum::from_values(lookup)
                     .ok_or_else(|| missing(&SpringPendulum::NAMES))?;
                 pendulum.validate().map(|()| Mechanism::Pendulum(pendulum))
             }
-            ModelKind::BicycleSuspension => {
+            Example::BicycleSuspension => {
                 let bicycle =
                     Bicycle::from_values(lookup).ok_or_else(|| missing(&Bicycle::NAMES))?;
                 bicycle.validate().map(|()| Mechanism::Wheel(bicycle))
@@ -80,11 +80,11 @@ impl Mechanism {
     }
 }
 
-fn simulation<M: Model>(model: M) -> Simulation<M> {
+fn simulation<M: Dynamics>(model: M) -> Simulation<M> {
     Simulation::new(model).with_max_steps(MAX_STEPS)
 }
 
-fn trajectory<M: Model>(model: M, span: f64, samples: usize) -> Trajectory {
+fn trajectory<M: Dynamics>(model: M, span: f64, samples: usize) -> Trajectory {
     let simulation = simulation(model);
     let mut points = Vec::with_capacity(samples);
     let stream = match simulation.samples(span, samples) {
@@ -129,12 +129,12 @@ mod tests {
     fn the_tutorial_models_are_built_from_their_values() {
         let pendulum = lesson_values(&SpringPendulum::TUTORIAL.named());
         assert_eq!(
-            Mechanism::new(ModelKind::SpringPendulum, &input(&pendulum)),
+            Mechanism::new(Example::SpringPendulum, &input(&pendulum)),
             Ok(Mechanism::Pendulum(SpringPendulum::TUTORIAL))
         );
         let bicycle = lesson_values(&Bicycle::TUTORIAL.named());
         assert_eq!(
-            Mechanism::new(ModelKind::BicycleSuspension, &input(&bicycle)),
+            Mechanism::new(Example::BicycleSuspension, &input(&bicycle)),
             Ok(Mechanism::Wheel(Bicycle::TUTORIAL))
         );
     }
@@ -142,12 +142,12 @@ mod tests {
     #[test]
     fn missing_or_invalid_values_are_named() {
         let theory = lesson_values(&Params::REFERENCE.named());
-        let error = Mechanism::new(ModelKind::SpringPendulum, &input(&theory)).unwrap_err();
+        let error = Mechanism::new(Example::SpringPendulum, &input(&theory)).unwrap_err();
         assert_eq!(error, "no value for l");
         let mut bad = SpringPendulum::TUTORIAL.named();
         bad[0].1 = -2.0;
         let error =
-            Mechanism::new(ModelKind::SpringPendulum, &input(&lesson_values(&bad))).unwrap_err();
+            Mechanism::new(Example::SpringPendulum, &input(&lesson_values(&bad))).unwrap_err();
         assert!(error.starts_with("m must be greater than 0 kg"), "{error}");
     }
 

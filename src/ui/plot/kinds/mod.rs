@@ -13,8 +13,9 @@ mod simulation;
 
 pub use over_time::Coordinate;
 
-use crate::lesson::{ModelKind, PlotKind, TimePlot};
+use crate::lesson::{PlotKind, TimePlot};
 use crate::physics::Params;
+use crate::physics::examples::Example;
 
 use super::figure::{Axis, Figure, Range};
 
@@ -35,7 +36,7 @@ pub struct PlotInput<'a> {
     pub options: TimePlot,
     /// The mechanism, for the simulation and the animation (and the name of
     /// the coordinate the theory plots show).
-    pub model: Option<ModelKind>,
+    pub model: Option<Example>,
     /// The animation's clock, s.
     pub time: f64,
 }

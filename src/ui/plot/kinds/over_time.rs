@@ -2,7 +2,8 @@
 //! span, the step's guides (± a band, an instant), and the figure itself.
 
 use crate::format::number_text;
-use crate::lesson::{ModelKind, TimePlot};
+use crate::lesson::TimePlot;
+use crate::physics::examples::Example;
 use crate::ui::plot::figure::{Axis, Bounds, Curve, Figure, Guide};
 
 /// The coordinate of the equivalent system and its rate, as the plots name
@@ -26,16 +27,16 @@ impl Coordinate {
     };
 
     /// The coordinate of `model`'s equivalent system (x without a model).
-    pub fn of(model: Option<ModelKind>) -> Coordinate {
+    pub fn of(model: Option<Example>) -> Coordinate {
         match model {
             None => Coordinate::X,
-            Some(ModelKind::SpringPendulum) => Coordinate {
+            Some(Example::SpringPendulum) => Coordinate {
                 name: "θ",
                 unit: "rad",
                 rate: "ω",
                 rate_unit: "rad/s",
             },
-            Some(ModelKind::BicycleSuspension) => Coordinate {
+            Some(Example::BicycleSuspension) => Coordinate {
                 name: "y",
                 ..Coordinate::X
             },
@@ -182,9 +183,9 @@ mod tests {
     #[test]
     fn each_example_names_its_coordinate() {
         assert_eq!(Coordinate::of(None).of_time(), "x(t)");
-        let theta = Coordinate::of(Some(ModelKind::SpringPendulum));
+        let theta = Coordinate::of(Some(Example::SpringPendulum));
         assert_eq!((theta.name, theta.unit), ("θ", "rad"));
-        let y = Coordinate::of(Some(ModelKind::BicycleSuspension));
+        let y = Coordinate::of(Some(Example::BicycleSuspension));
         assert_eq!((y.name, y.unit, y.rate_unit), ("y", "m", "m/s"));
     }
 }

@@ -78,7 +78,8 @@ fn envelope(params: &Params, span: f64, samples: usize) -> Option<Curve> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::{ModelKind, TimePlot};
+    use crate::lesson::TimePlot;
+    use crate::physics::examples::Example;
     use crate::ui::plot::figure::GuideLine;
 
     fn figure(params: &Params, samples: usize) -> Figure {
@@ -163,7 +164,7 @@ mod tests {
                 at: Some(3.0),
                 span: Some(4.0),
             },
-            model: Some(ModelKind::SpringPendulum),
+            model: Some(Example::SpringPendulum),
             ..PlotInput::theory(&params)
         };
         let figure = super::figure(&input, 200);
@@ -187,7 +188,7 @@ mod tests {
     #[test]
     fn the_wheel_is_plotted_as_y_in_metres() {
         let input = PlotInput {
-            model: Some(ModelKind::BicycleSuspension),
+            model: Some(Example::BicycleSuspension),
             ..PlotInput::theory(&Params::REFERENCE)
         };
         assert_eq!(super::figure(&input, 20).y_axis.title(), "y [m]");

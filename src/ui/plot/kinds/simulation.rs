@@ -5,8 +5,8 @@
 //! (Dormand–Prince) against the exact closed form, with the largest
 //! difference between the two curves drawn as the readout.
 
-use crate::lesson::ModelKind;
 use crate::physics::Response;
+use crate::physics::examples::Example;
 use crate::ui::plot::figure::{Curve, Figure, Stroke};
 use crate::ui::theme::Series;
 
@@ -66,10 +66,10 @@ pub fn figure(input: &PlotInput, samples: usize) -> Figure {
 }
 
 /// The legend's names of the simulated and of the reference curve.
-fn labels(model: ModelKind) -> (&'static str, &'static str) {
+fn labels(model: Example) -> (&'static str, &'static str) {
     match model {
-        ModelKind::SpringPendulum => ("nonlinear", "linear"),
-        ModelKind::BicycleSuspension => ("Runge–Kutta", "exact"),
+        Example::SpringPendulum => ("nonlinear", "linear"),
+        Example::BicycleSuspension => ("Runge–Kutta", "exact"),
     }
 }
 
@@ -119,7 +119,7 @@ mod tests {
             params: &params,
             values: &values,
             options,
-            model: Some(ModelKind::SpringPendulum),
+            model: Some(Example::SpringPendulum),
             time: 0.0,
         };
         figure(&input, 800)
@@ -142,7 +142,7 @@ mod tests {
         assert_eq!(figure.y_axis.title(), "θ [rad]");
         assert_eq!(figure.x_axis.range.high, 4.0);
         let d = difference(&figure);
-        let coordinate = Coordinate::of(Some(ModelKind::SpringPendulum));
+        let coordinate = Coordinate::of(Some(Example::SpringPendulum));
         assert_eq!(figure.caption, readout(coordinate, Some(d)));
         assert!(figure.caption.starts_with("max |Δθ| = ") && figure.caption.ends_with(" rad"));
         // Both curves start at θ0 and the linearisation is close at 10°.
@@ -223,7 +223,7 @@ mod tests {
             params: &params,
             values: &values,
             options: TimePlot::default(),
-            model: Some(ModelKind::BicycleSuspension),
+            model: Some(Example::BicycleSuspension),
             time: 0.0,
         };
         let figure = figure(&input, 400);
@@ -241,7 +241,7 @@ mod tests {
     #[test]
     fn without_a_valid_model_the_linear_curve_stays_and_the_caption_says_why() {
         let input = PlotInput {
-            model: Some(ModelKind::SpringPendulum),
+            model: Some(Example::SpringPendulum),
             ..PlotInput::theory(&Params::REFERENCE)
         };
         let figure = figure(&input, 50);
@@ -253,7 +253,7 @@ mod tests {
 
     #[test]
     fn readouts_have_two_significant_digits_and_a_unit() {
-        let theta = Coordinate::of(Some(ModelKind::SpringPendulum));
+        let theta = Coordinate::of(Some(Example::SpringPendulum));
         assert_eq!(readout(theta, Some(1.8e-4)), "max |Δθ| = 1.8e-4 rad");
         assert_eq!(readout(Coordinate::X, Some(0.0)), "max |Δx| = 0 m");
         assert_eq!(readout(Coordinate::X, None), "max |Δx|: no samples");

@@ -97,8 +97,8 @@ fn clock(time: f64, span: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::ModelKind;
     use crate::physics::Params;
+    use crate::physics::examples::Example;
     use crate::ui::plot::kinds::lesson_values;
 
     #[test]
@@ -121,7 +121,7 @@ mod tests {
         let values = lesson_values(&stiff.named());
         let input = PlotInput {
             values: &values,
-            model: Some(ModelKind::BicycleSuspension),
+            model: Some(Example::BicycleSuspension),
             time: 0.15,
             ..PlotInput::theory(&Params::REFERENCE)
         };
@@ -139,7 +139,7 @@ mod tests {
         let input = PlotInput::theory(&Params::REFERENCE);
         assert_eq!(figure(&input).caption, NO_MODEL);
         let input = PlotInput {
-            model: Some(ModelKind::BicycleSuspension),
+            model: Some(Example::BicycleSuspension),
             ..input
         };
         assert_eq!(figure(&input).caption, "cannot animate: no value for m");
