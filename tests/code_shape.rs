@@ -10,6 +10,11 @@
 //! - Outside `src/app/`, no code changes the model but through `update`:
 //!   none calls a `&mut self` method of `Model` or assigns to one of its
 //!   fields on a value named `model` (the name every function gives it).
+//! - Names that once collided mean one thing, no `pub use … as` gives a
+//!   type a second name, and no free function shares its name with a
+//!   module its file declares.
+//! - The design notes in `docs/` stand on their own: they lean on no file
+//!   outside the repository, and every path they name exists.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
@@ -470,6 +475,30 @@ fn no_function_shadows_a_module_of_its_file() {
                 "{}: fn {module} and mod {module}",
                 file.display()
             );
+        }
+    }
+}
+
+#[test]
+fn the_docs_stand_on_their_own_and_name_files_that_exist() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for doc in ["design.md", "architecture.md", "numerics.md"] {
+        let text = fs::read_to_string(root.join("docs").join(doc)).expect("a doc");
+        assert!(
+            !text.contains("../shared"),
+            "{doc} leans on a file outside the repo"
+        );
+        for quoted in text.split('`').skip(1).step_by(2) {
+            let path = quoted.trim_end_matches(['/', ',', '.']);
+            let in_repo = ["src/", "tests/", "docs/", "lessons/", "benches/"]
+                .iter()
+                .any(|dir| path.starts_with(dir));
+            if in_repo && !path.contains(['*', ' ', '<']) {
+                assert!(
+                    root.join(path).exists(),
+                    "{doc} names {path}, which is not there"
+                );
+            }
         }
     }
 }

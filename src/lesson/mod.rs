@@ -20,7 +20,7 @@
 //! - [`solved`]: a goal's value at one setting, or why it has none.
 //!
 //! The files import each other in one direction only (a test in
-//! `tests/lesson_layers.rs` keeps it so): scope and eval_error →
+//! `tests/code_shape.rs` keeps it so): scope and eval_error →
 //! physics_scope → simulation → setting (with solved) → step_scope → goal
 //! → parameters → preset; the step's parts (formula, checks, target,
 //! time_plot, exercise, assumption) use the scopes; validate and loader
