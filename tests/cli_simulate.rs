@@ -4,7 +4,7 @@
 mod common;
 
 use serde_json::Value;
-use zeta::physics::examples::{Bicycle, Model, Simulation, SpringPendulum};
+use zeta::physics::examples::{Bicycle, Dynamics, Simulation, SpringPendulum};
 
 use common::cli::{assert_bad_input_names, stderr, stdout, success, zeta};
 
@@ -14,7 +14,7 @@ fn csv(args: &[&str]) -> String {
 }
 
 /// The rows the library gives for `model`, in the CLI's number format.
-fn library_rows<M: Model>(model: M, t_end: f64, samples: usize) -> Vec<String> {
+fn library_rows<M: Dynamics>(model: M, t_end: f64, samples: usize) -> Vec<String> {
     Simulation::new(model)
         .samples(t_end, samples)
         .unwrap()
