@@ -65,16 +65,12 @@ impl ParamArgs {
 
     /// The options given, by name.
     fn given(&self) -> Vec<(&'static str, &str)> {
-        [
-            ("m", &self.m),
-            ("c", &self.c),
-            ("k", &self.k),
-            ("x0", &self.x0),
-            ("v0", &self.v0),
-        ]
-        .into_iter()
-        .filter_map(|(name, text)| text.as_deref().map(|t| (name, t)))
-        .collect()
+        let texts = [&self.m, &self.c, &self.k, &self.x0, &self.v0];
+        Params::NAMES
+            .into_iter()
+            .zip(texts)
+            .filter_map(|(name, text)| text.as_deref().map(|t| (name, t)))
+            .collect()
     }
 
     /// The validated parameters, or an error naming the option at fault.

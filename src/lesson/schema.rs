@@ -17,6 +17,7 @@ use serde::de::{self, Deserializer, MapAccess, Visitor};
 use toml::Spanned;
 
 use crate::format::number_text;
+use crate::physics::Params;
 use crate::physics::examples::Example;
 
 /// The format this version of zeta reads.
@@ -63,7 +64,7 @@ impl ParamValues {
     /// The values given, with their parameter names, in the order m, c, k, x0, v0.
     pub fn given(&self) -> Vec<(&'static str, &Spanned<Value>)> {
         let values = [&self.m, &self.c, &self.k, &self.x0, &self.v0];
-        ["m", "c", "k", "x0", "v0"]
+        Params::NAMES
             .into_iter()
             .zip(values)
             .filter_map(|(name, value)| Some((name, value.as_ref()?)))
