@@ -156,24 +156,18 @@ fn symbolic(expr: &Expr) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lesson::Setting;
-    use crate::physics::Params;
-
-    fn setting(c: f64) -> Setting {
-        Setting::theory(&Params {
-            c,
-            ..Params::REFERENCE
-        })
-        .unwrap()
-    }
+    use crate::lesson::setting::reference_with_damping;
 
     #[test]
     fn a_regime_holds_or_says_the_live_zeta() {
         let critical = Assumption::parse("critically damped").unwrap();
         assert_eq!(critical.describe(), "ζ = 1 (critically damped)");
-        assert_eq!(critical.broken(&StepScope::new(&setting(4.0))), None);
         assert_eq!(
-            critical.broken(&StepScope::new(&setting(4.4))),
+            critical.broken(&StepScope::new(&reference_with_damping(4.0))),
+            None
+        );
+        assert_eq!(
+            critical.broken(&StepScope::new(&reference_with_damping(4.4))),
             Some("ζ = 1.100".to_string())
         );
     }
@@ -182,15 +176,18 @@ mod tests {
     fn a_comparison_holds_or_says_the_value_of_its_left_side() {
         let over = Assumption::parse("zeta >= 1").unwrap();
         assert_eq!(over.describe(), "ζ ≥ 1");
-        assert_eq!(over.broken(&StepScope::new(&setting(8.0))), None);
         assert_eq!(
-            over.broken(&StepScope::new(&setting(2.0))),
+            over.broken(&StepScope::new(&reference_with_damping(8.0))),
+            None
+        );
+        assert_eq!(
+            over.broken(&StepScope::new(&reference_with_damping(2.0))),
             Some("ζ = 0.500".to_string())
         );
         assert_eq!(
             Assumption::parse("x0 = 0.1")
                 .unwrap()
-                .broken(&StepScope::new(&setting(1.0))),
+                .broken(&StepScope::new(&reference_with_damping(1.0))),
             None
         );
     }

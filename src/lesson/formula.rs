@@ -312,15 +312,7 @@ pub fn render_all(formulas: &[Formula], setting: &Setting) -> Vec<RenderedFormul
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::Params;
-
-    fn physics(c: f64) -> Setting {
-        Setting::theory(&Params {
-            c,
-            ..Params::REFERENCE
-        })
-        .unwrap()
-    }
+    use crate::lesson::setting::reference_with_damping;
 
     fn formula(text: &str, unit: &str) -> Formula {
         let mut f = Formula::parse(text, None).unwrap();
@@ -329,7 +321,7 @@ mod tests {
     }
 
     fn render(f: &Formula, c: f64) -> RenderedFormula {
-        let p = physics(c);
+        let p = reference_with_damping(c);
         f.render(&StepScope::new(&p))
     }
 
@@ -413,7 +405,7 @@ mod tests {
     #[test]
     fn later_formulas_see_earlier_definitions() {
         let formulas = [formula("w = 3", "rad/s"), formula("T = 2*pi/w", "s")];
-        let shown = render_all(&formulas, &physics(8.0));
+        let shown = render_all(&formulas, &reference_with_damping(8.0));
         assert_eq!(shown[1].substituted.as_deref(), Some("2·π/3"));
         assert_eq!(shown[1].value, Ok("2.094 s".to_string()));
     }
@@ -421,7 +413,7 @@ mod tests {
     #[test]
     fn errors_never_panic_and_keep_their_columns() {
         let error = Formula::parse("omega_d = omega_n*sqrt(1 - zetaa^2)", None).map(|f| {
-            let p = physics(0.5);
+            let p = reference_with_damping(0.5);
             f.evaluate(&StepScope::new(&p)).unwrap_err()
         });
         let error = error.unwrap();

@@ -210,6 +210,17 @@ impl Setting {
     }
 }
 
+/// The reference system with damping `c` as a theory lesson's setting:
+/// where the lesson layer's unit tests start.
+#[cfg(test)]
+pub(crate) fn reference_with_damping(c: f64) -> Setting {
+    let params = Params {
+        c,
+        ..Params::REFERENCE
+    };
+    Setting::theory(&params).expect("the reference system is valid for any finite c")
+}
+
 /// `why` with the equivalent system's x named as the mechanism's own
 /// coordinate: "y never crosses 0" for the wheel, "θ never crosses 0" for
 /// the pendulum.

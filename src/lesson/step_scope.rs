@@ -98,15 +98,7 @@ impl Scope for StepScope<'_> {
 mod tests {
     use super::*;
     use crate::lesson::scope::{FUNCTIONS, VARIABLES};
-    use crate::physics::Params;
-
-    fn scope_with_c(c: f64) -> Setting {
-        Setting::theory(&Params {
-            c,
-            ..Params::REFERENCE
-        })
-        .unwrap()
-    }
+    use crate::lesson::setting::reference_with_damping;
 
     fn eval(scope: &Setting, text: &str) -> Result<f64, EvalError> {
         StepScope::new(scope).evaluate_str(text)
@@ -114,7 +106,7 @@ mod tests {
 
     #[test]
     fn reference_values() {
-        let s = scope_with_c(0.5);
+        let s = reference_with_damping(0.5);
         assert_eq!(eval(&s, "omega_n"), Ok(20.0));
         assert_eq!(eval(&s, "c_cr"), Ok(4.0));
         assert_eq!(eval(&s, "zeta"), Ok(0.125));
@@ -135,7 +127,7 @@ mod tests {
     #[test]
     fn every_listed_variable_is_known_in_every_regime() {
         for c in [0.0, 0.5, 4.0, 8.0, -0.5, -8.0] {
-            let s = scope_with_c(c);
+            let s = reference_with_damping(c);
             for info in VARIABLES {
                 assert!(s.lookup(info.name).is_some(), "{} at c = {c}", info.name);
             }
@@ -152,7 +144,7 @@ mod tests {
 
     #[test]
     fn undefined_quantities_say_why() {
-        let over = scope_with_c(8.0);
+        let over = reference_with_damping(8.0);
         let error = eval(&over, "2*omega_d").unwrap_err();
         assert_eq!(
             error.message(),
@@ -166,20 +158,22 @@ mod tests {
             eval(&over, "env(1)").unwrap_err().message(),
             "env(t) is undefined: the motion does not oscillate (ζ ≥ 1)"
         );
-        let under = scope_with_c(0.5);
+        let under = reference_with_damping(0.5);
         assert_eq!(
             eval(&under, "a1").unwrap_err().message(),
             "a1 is undefined: the roots are complex (ζ < 1)"
         );
         assert_eq!(
-            eval(&scope_with_c(0.0), "Q").unwrap_err().message(),
+            eval(&reference_with_damping(0.0), "Q")
+                .unwrap_err()
+                .message(),
             "Q is undefined: nothing decays without damping (c ≤ 0)"
         );
     }
 
     #[test]
     fn unknown_names_keep_the_expression_error() {
-        let s = scope_with_c(0.5);
+        let s = reference_with_damping(0.5);
         let error = eval(&s, "zetaa + 1").unwrap_err();
         assert_eq!(error.to_string(), "unknown name 'zetaa' at column 0");
         assert_eq!(error.cause(), Cause::Expression);
@@ -191,21 +185,21 @@ mod tests {
 
     #[test]
     fn real_roots_and_their_constants() {
-        let s = scope_with_c(8.0);
+        let s = reference_with_damping(8.0);
         let mu = 20.0 * 3.0_f64.sqrt();
         assert!((eval(&s, "mu").unwrap() - mu).abs() < 1e-12);
         assert!((eval(&s, "lambda1").unwrap() - (-40.0 - mu)).abs() < 1e-12);
         let x0 = eval(&s, "a1 + a2").unwrap();
         assert!((x0 - 0.1).abs() < 1e-14);
         assert!(eval(&s, "tau1").unwrap() < eval(&s, "tau2").unwrap());
-        let critical = scope_with_c(4.0);
+        let critical = reference_with_damping(4.0);
         assert_eq!(eval(&critical, "mu"), Ok(0.0));
         assert_eq!(eval(&critical, "a2"), Ok(10.0 + 20.0 * 0.1));
     }
 
     #[test]
     fn local_definitions_shadow_and_failures_propagate() {
-        let s = scope_with_c(8.0);
+        let s = reference_with_damping(8.0);
         let mut step = StepScope::new(&s);
         step.define("omega_d", &Ok(3.0));
         assert_eq!(step.evaluate_str("omega_d*2"), Ok(6.0));
