@@ -233,9 +233,10 @@ pub fn figure_rows(f: &Figures) -> Vec<(&'static str, String)> {
     };
     let settling = match (f.settling_time, f.settling_rule_of_thumb) {
         (Some(ts), Some(rule)) => format!(
-            "{}   (rule of thumb 4/(ζωn) = {})",
+            "{}   (rule of thumb {} = {})",
             quantity(ts, "s"),
-            quantity(rule, "s")
+            rule.rule.formula(),
+            quantity(rule.time, "s")
         ),
         _ => "never (the motion does not decay)".to_string(),
     };
@@ -330,7 +331,8 @@ fn to_json(s: &Analysis) -> Value {
                 "fraction": o.fraction,
             })),
             "settling_time": f.settling_time,
-            "settling_rule_of_thumb": f.settling_rule_of_thumb,
+            "settling_rule_of_thumb": f.settling_rule_of_thumb.map(|rule| rule.time),
+            "settling_rule_of_thumb_formula": f.settling_rule_of_thumb.map(|rule| rule.rule.ascii()),
         },
     })
 }

@@ -103,6 +103,7 @@ impl Equivalent {
             ParamError::NotFinite { value, .. } | ParamError::OutOfRange { value, .. } => format!(
                 "{quantity} = {source} is {value:e}, outside the range zeta computes with (|value| ≤ 1e50; m and k ≥ 1e-50)"
             ),
+            ParamError::TooLightlyDamped { .. } => format!("{quantity} = {source}: {error}"),
         };
         SettingError::Equivalent {
             quantity,

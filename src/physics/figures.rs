@@ -5,6 +5,7 @@
 //! the exact times at which x or v vanish (no sampling), so they hold for any
 //! initial conditions, not only for a release from rest.
 
+use std::cell::Cell;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use super::derived::Derived;
@@ -45,6 +46,71 @@ pub struct Overshoot {
     pub fraction: f64,
 }
 
+/// The textbook estimates of the 2 % settling time, one for each kind of decay.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SettlingRule {
+    /// ζ < 1: the envelope e^(−ζωn·t) falls to 2 % at ln 50/(ζωn) ≈ 4/(ζωn).
+    Envelope,
+    /// ζ = 1: released from rest, x0·(1 + ωn·t)·e^(−ωn·t) falls to 2 % at
+    /// ωn·t = [`CRITICAL_SETTLING`] ≈ 5.83.
+    CriticalFromRest,
+    /// ζ > 1: the slow mode e^(λ2·t) falls to 2 % at ln 50/|λ2| ≈ 4/|λ2|
+    /// (4/(ζωn) would be the fast mode's, far too short: 0.100 s against
+    /// 0.775 s for the tutorial's ζ = 2).
+    SlowMode,
+}
+
+/// u with (1 + u)·e^(−u) = 0.02: the critically damped release from rest
+/// settles at ωn·t = u.
+pub const CRITICAL_SETTLING: f64 = 5.833_921_701_917_391;
+
+impl SettlingRule {
+    /// The rule of `regime`, when its motion decays.
+    pub fn of(regime: Regime) -> Option<SettlingRule> {
+        match regime {
+            Regime::Underdamped => Some(SettlingRule::Envelope),
+            Regime::CriticallyDamped => Some(SettlingRule::CriticalFromRest),
+            Regime::Overdamped => Some(SettlingRule::SlowMode),
+            Regime::Undamped | Regime::Unstable => None,
+        }
+    }
+
+    /// The formula as the lessons and reports write it.
+    pub fn formula(self) -> &'static str {
+        match self {
+            SettlingRule::Envelope => "4/(ζωn)",
+            SettlingRule::CriticalFromRest => "5.83/ωn",
+            SettlingRule::SlowMode => "4/|λ2|",
+        }
+    }
+
+    /// The formula in ASCII, for JSON.
+    pub fn ascii(self) -> &'static str {
+        match self {
+            SettlingRule::Envelope => "4/(zeta*omega_n)",
+            SettlingRule::CriticalFromRest => "5.83/omega_n",
+            SettlingRule::SlowMode => "4/|lambda2|",
+        }
+    }
+
+    /// The estimate (s) for the derived quantities `d`.
+    fn estimate(self, d: &Derived) -> f64 {
+        match self {
+            SettlingRule::Envelope => 4.0 / d.decay_rate,
+            SettlingRule::CriticalFromRest => CRITICAL_SETTLING / d.omega_n,
+            SettlingRule::SlowMode => 4.0 / d.roots[1].re.abs(),
+        }
+    }
+}
+
+/// A rule of thumb for the settling time and its value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RuleOfThumb {
+    pub rule: SettlingRule,
+    /// s
+    pub time: f64,
+}
+
 /// Every figure of merit of one free response; `None` where it does not exist.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Figures {
@@ -63,11 +129,20 @@ pub struct Figures {
     pub overshoot: Option<Overshoot>,
     /// The time after which |x| stays within 2 % of its peak (s), for c > 0.
     pub settling_time: Option<f64>,
-    /// The rule of thumb 4/(ζωn) for the 2 % settling time (s), for c > 0.
-    pub settling_rule_of_thumb: Option<f64>,
+    /// The textbook estimate of the 2 % settling time, for c > 0.
+    pub settling_rule_of_thumb: Option<RuleOfThumb>,
     /// A time span that shows the character of the motion (s): see [`natural_span`].
     pub natural_span: f64,
+    /// How many times x(t) was evaluated to find these figures: at most
+    /// [`MAX_EVALUATIONS`] for any system, since every search is bounded by a
+    /// count, never by a step that must make progress.
+    pub evaluations: usize,
 }
+
+/// The most evaluations of x(t) one [`Figures::new`] makes: a few for the
+/// peak and overshoot, one Brent search for the settling time and the
+/// doublings that bracket it (the count of swings needs none).
+pub const MAX_EVALUATIONS: usize = 16 + (DEFAULT_MAX_ITERATIONS + 2) + (MAX_DOUBLINGS + 1);
 
 impl Figures {
     /// The figures of one response.
@@ -109,11 +184,22 @@ impl Figures {
                 zeros.overshoot()
             },
             settling_time,
-            settling_rule_of_thumb: damped.then(|| 4.0 / sigma),
+            settling_rule_of_thumb: SettlingRule::of(d.regime).map(|rule| RuleOfThumb {
+                rule,
+                time: rule.estimate(&d),
+            }),
             natural_span: natural_span(&d, damped_period, settling_time),
+            evaluations: zeros.evaluations.get(),
         }
     }
 }
+
+/// How many times the closed-form count of swings before the settling time
+/// is corrected for rounding, each way (it is off by at most a few).
+const MAX_SWING_CORRECTIONS: usize = 8;
+
+/// How many times the search for a time below the band doubles its span.
+const MAX_DOUBLINGS: usize = 64;
 
 /// Periods shown at most when the motion oscillates.
 const MAX_PERIODS_SHOWN: f64 = 20.0;
@@ -165,6 +251,8 @@ struct Zeros<'a> {
     first_x_zero: Option<f64>,
     /// The first t > 0 with v = 0.
     first_v_zero: Option<f64>,
+    /// The evaluations of x(t) so far.
+    evaluations: Cell<usize>,
 }
 
 impl<'a> Zeros<'a> {
@@ -178,6 +266,7 @@ impl<'a> Zeros<'a> {
             kernel,
             first_x_zero: first_zero(kernel, p.x0, x_slope),
             first_v_zero: first_zero(kernel, p.v0, v_slope),
+            evaluations: Cell::new(0),
         }
     }
 
@@ -190,6 +279,7 @@ impl<'a> Zeros<'a> {
     }
 
     fn abs_x(&self, t: f64) -> f64 {
+        self.evaluations.set(self.evaluations.get() + 1);
         self.response.x(t).abs()
     }
 
@@ -250,12 +340,67 @@ impl<'a> Zeros<'a> {
     /// construction rules out.
     fn settling_time(&self, peak: Extremum) -> Option<f64> {
         let band = SETTLING_BAND * peak.value;
-        let start = self.last_extremum_above(band);
+        let swinging = match (self.first_v_zero, self.half_period()) {
+            (Some(first), Some(half)) if self.abs_x(first) > band => Some((first, half)),
+            _ => None,
+        };
+        if let Some((first, half)) = swinging {
+            return self.settling_of_swings(first, half, band);
+        }
+        let start = match self.first_v_zero {
+            Some(first) if self.abs_x(first) > band => first,
+            _ => 0.0,
+        };
         let end = match self.x_zero_after(start) {
             Some(zero) => zero,
             None => self.time_below(start, band),
         };
-        let above_band = |t: f64| self.abs_x(t) - band;
+        self.band_exit(start, end, 0.0, band)
+    }
+
+    /// The settling time of an oscillation whose first extremum, at `first`,
+    /// lies above `band`. Shifting by a half period h = π/ωd maps the motion
+    /// onto itself scaled: x(t + n·h) = (−ρ)^n·x(t), ρ = e^(−σh). So the last
+    /// exit is n·h + τ, where n is the last swing whose extremum ρ^n·|x(first)|
+    /// is above the band and τ ∈ [first, next zero] solves ρ^n·|x(τ)| = band:
+    /// a root in the first swing, however many swings (up to 10^17 at
+    /// ζ = 1e-18) come before it. The count starts from its closed form
+    /// n = ⌊ln(|x(first)|/band)/(σh)⌋ and is corrected a bounded number of
+    /// times for rounding; beyond n ≈ 2^52 a swing is below the resolution of
+    /// t and the answer is exact to that resolution.
+    fn settling_of_swings(&self, first: f64, half: f64, band: f64) -> Option<f64> {
+        let shrink_per_swing = self.response.sigma() * half;
+        let first_value = self.abs_x(first);
+        let above = |n: f64| first_value * (-n * shrink_per_swing).exp() > band;
+        let mut n = ((first_value / band).ln() / shrink_per_swing)
+            .floor()
+            .max(0.0);
+        for _ in 0..MAX_SWING_CORRECTIONS {
+            let next = n + 1.0;
+            if next == n || !above(next) {
+                break;
+            }
+            n = next;
+        }
+        for _ in 0..MAX_SWING_CORRECTIONS {
+            if above(n) {
+                break;
+            }
+            n = (n - 1.0).min(n * (1.0 - 4.0 * f64::EPSILON)).max(0.0);
+        }
+        if !above(n) {
+            n = 0.0;
+        }
+        let end = self.x_zero_after(first)?;
+        let tau = self.band_exit(first, end, n * shrink_per_swing, band)?;
+        Some(n * half + tau)
+    }
+
+    /// The root of |x(t)|·e^(−decay) = band between `start` (above the band)
+    /// and `end` (below it), by Brent's method.
+    fn band_exit(&self, start: f64, end: f64, decay: f64, band: f64) -> Option<f64> {
+        let scale = (-decay).exp();
+        let above_band = |t: f64| self.abs_x(t) * scale - band;
         roots::brent(
             above_band,
             start,
@@ -267,31 +412,6 @@ impl<'a> Zeros<'a> {
         .map(|root| root.x)
     }
 
-    /// The start of the last decreasing stretch of |x| that starts above `band`.
-    fn last_extremum_above(&self, band: f64) -> f64 {
-        let Some(first) = self.first_v_zero else {
-            return 0.0;
-        };
-        if self.abs_x(first) <= band {
-            return 0.0;
-        }
-        let Some(half) = self.half_period() else {
-            return first;
-        };
-        // Successive extrema shrink by ρ = e^(−σ·π/ωd): jump to the last one
-        // above the band, then settle the rounding by evaluating.
-        let shrink_per_swing = self.response.sigma() * half;
-        let swings = ((self.abs_x(first) / band).ln() / shrink_per_swing).floor();
-        let mut n = swings.max(0.0);
-        while self.abs_x(first + (n + 1.0) * half) > band {
-            n += 1.0;
-        }
-        while n > 0.0 && self.abs_x(first + n * half) <= band {
-            n -= 1.0;
-        }
-        first + n * half
-    }
-
     /// A time after `start` at which |x| is below `band`, for motion that
     /// decays to 0 without crossing it again.
     fn time_below(&self, start: f64, band: f64) -> f64 {
@@ -301,7 +421,7 @@ impl<'a> Zeros<'a> {
         };
         let mut span = slowest;
         let mut end = start + span;
-        for _ in 0..64 {
+        for _ in 0..MAX_DOUBLINGS {
             if self.abs_x(end) < band {
                 break;
             }
@@ -352,7 +472,7 @@ fn first_zero(kernel: Kernel, y0: f64, b: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::Params;
+    use crate::physics::{ClosedForm, Params};
 
     fn figures(c: f64, x0: f64, v0: f64) -> Figures {
         Figures::new(&Response::new(&Params {
@@ -377,7 +497,13 @@ mod tests {
         assert!(close(f.log_decrement.unwrap(), delta, 1e-14));
         assert!(close(f.quality_factor.unwrap(), 4.0, 1e-15));
         assert_eq!(f.time_constants, TimeConstants::Envelope { tau: 0.4 });
-        assert_eq!(f.settling_rule_of_thumb, Some(1.6));
+        assert_eq!(
+            f.settling_rule_of_thumb,
+            Some(RuleOfThumb {
+                rule: SettlingRule::Envelope,
+                time: 1.6
+            })
+        );
     }
 
     #[test]
@@ -438,7 +564,7 @@ mod tests {
             let ts = f.settling_time.unwrap();
             assert!(close(r.x(ts).abs(), band, 1e-9), "c = {c}: |x(ts)| ≠ band");
             // Never outside the band afterwards (sampled densely).
-            let horizon = 10.0 * ts.max(f.settling_rule_of_thumb.unwrap());
+            let horizon = 10.0 * ts.max(f.settling_rule_of_thumb.unwrap().time);
             for i in 1..=20_000 {
                 let t = ts + horizon * i as f64 / 20_000.0;
                 assert!(
@@ -536,6 +662,77 @@ mod tests {
             "v(t_p) = {}",
             r.state(t).v
         );
+    }
+
+    #[test]
+    fn light_damping_settles_within_a_half_period_of_the_envelope() {
+        // ζ → 0: the last exit from the band lies in the half period before
+        // the envelope A·e^(−σt) enters it, at ln(A/band)/σ ≈ ln 50/(ζωn),
+        // however many swings come first (3·10^16 at ζ = 1e-18).
+        for zeta in [1e-4, 1e-8, 1e-12, 1e-14, 2.5e-17, 1e-18] {
+            let p = Params {
+                c: zeta * 4.0,
+                ..Params::REFERENCE
+            };
+            let f = Figures::new(&Response::new(&p));
+            assert!(f.evaluations <= MAX_EVALUATIONS, "ζ = {zeta}: {}", f.evaluations);
+            let ClosedForm::ComplexPair {
+                amplitude,
+                decay_rate,
+                ..
+            } = ClosedForm::new(&p)
+            else {
+                panic!("ζ = {zeta}: expected complex roots");
+            };
+            let band = SETTLING_BAND * f.peak.unwrap().value;
+            let envelope_entry = (amplitude / band).ln() / decay_rate;
+            let half = f.damped_period.unwrap() / 2.0;
+            let ts = f.settling_time.unwrap();
+            let slack = 1e-12 * envelope_entry;
+            assert!(
+                ts <= envelope_entry + slack && ts >= envelope_entry - half - slack,
+                "ζ = {zeta}: t_s = {ts}, envelope at {envelope_entry}"
+            );
+        }
+        // Few enough swings to evaluate x(t_s) itself: it is on the band.
+        let p = Params {
+            c: 4e-4,
+            ..Params::REFERENCE
+        };
+        let f = Figures::new(&Response::new(&p));
+        let band = SETTLING_BAND * f.peak.unwrap().value;
+        let x = Response::new(&p).x(f.settling_time.unwrap()).abs();
+        assert!(close(x, band, 1e-8), "|x(t_s)| = {x}, band {band}");
+    }
+
+    #[test]
+    fn the_rule_of_thumb_follows_the_regime() {
+        // ζ = 2: the slow root λ2 = −40 + 20√3 sets the decay, not ζωn = 40.
+        let over = figures(8.0, 0.1, 10.0).settling_rule_of_thumb.unwrap();
+        assert_eq!(over.rule, SettlingRule::SlowMode);
+        assert!(close(over.time, 4.0 / (40.0 - 20.0 * 3f64.sqrt()), 1e-14));
+        let under = figures(0.5, 0.1, 10.0).settling_rule_of_thumb.unwrap();
+        assert_eq!((under.rule, under.time), (SettlingRule::Envelope, 1.6));
+        assert_eq!(figures(0.0, 0.1, 10.0).settling_rule_of_thumb, None);
+        assert_eq!(figures(-0.5, 0.1, 10.0).settling_rule_of_thumb, None);
+    }
+
+    #[test]
+    fn a_critical_release_from_rest_settles_at_the_rule_of_thumb() {
+        // Exactly critical (c² = 4km), ωn = 4 rad/s, from rest: the rule is exact.
+        let p = Params {
+            m: 0.5,
+            c: 4.0,
+            k: 8.0,
+            x0: 1.0,
+            v0: 0.0,
+        };
+        let f = Figures::new(&Response::new(&p));
+        let rule = f.settling_rule_of_thumb.unwrap();
+        assert_eq!(rule.rule, SettlingRule::CriticalFromRest);
+        assert!(close(f.settling_time.unwrap(), rule.time, 1e-12));
+        let u = CRITICAL_SETTLING;
+        assert!(((1.0 + u) * (-u).exp() - SETTLING_BAND).abs() < 1e-16);
     }
 
     #[test]

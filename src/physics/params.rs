@@ -31,6 +31,13 @@ impl Params {
     /// as ωn²·v0·σ, inside the range of an f64.
     pub const LIMIT: f64 = 1e50;
 
+    /// The lightest damping accepted: c = 0, or |ζ| ≥ 1e-100. Lighter damping
+    /// would make ζ, the decay rate ζωn and Q = 1/(2ζ) underflow or overflow
+    /// (c = 5e-324 with k = 1e-50, m = 1e50 gives ζ = 0 with c > 0); at the
+    /// bound the 2 % settling time, about ln 50/(ζωn) ≤ 4e150 s, is still a
+    /// number.
+    pub const MIN_DAMPING_RATIO: f64 = 1e-100;
+
     /// The parameters in the order m, c, k, x0, v0 (that of [`Params::named`]),
     /// unchecked.
     pub fn from_array([m, c, k, x0, v0]: [f64; 5]) -> Params {
@@ -44,9 +51,10 @@ impl Params {
         Ok(params)
     }
 
-    /// Checks every value is finite and within ±[`Params::LIMIT`], and that
-    /// `m` and `k` are positive and at least 1/[`Params::LIMIT`]; names the
-    /// first offending parameter.
+    /// Checks every value is finite and within ±[`Params::LIMIT`], that
+    /// `m` and `k` are positive and at least 1/[`Params::LIMIT`], and that
+    /// c is 0 or gives |ζ| ≥ [`Params::MIN_DAMPING_RATIO`]; names the first
+    /// offending parameter.
     pub fn validate(&self) -> Result<(), ParamError> {
         for (name, value) in self.named() {
             if !value.is_finite() {
@@ -63,6 +71,10 @@ impl Params {
             if value < 1.0 / Params::LIMIT {
                 return Err(ParamError::OutOfRange { name, value });
             }
+        }
+        let zeta = self.c / (2.0 * (self.k * self.m).sqrt());
+        if self.c != 0.0 && zeta.abs() < Params::MIN_DAMPING_RATIO {
+            return Err(ParamError::TooLightlyDamped { c: self.c, zeta });
         }
         Ok(())
     }
@@ -94,6 +106,8 @@ pub enum ParamError {
     NotPositive { name: &'static str, value: f64 },
     /// A magnitude beyond [`Params::LIMIT`], or an `m` or `k` below its inverse.
     OutOfRange { name: &'static str, value: f64 },
+    /// A `c` other than 0 with |ζ| below [`Params::MIN_DAMPING_RATIO`].
+    TooLightlyDamped { c: f64, zeta: f64 },
 }
 
 impl ParamError {
@@ -103,6 +117,7 @@ impl ParamError {
             ParamError::NotFinite { name, .. }
             | ParamError::NotPositive { name, .. }
             | ParamError::OutOfRange { name, .. } => name,
+            ParamError::TooLightlyDamped { .. } => "c",
         }
     }
 }
@@ -123,6 +138,10 @@ impl fmt::Display for ParamError {
             ParamError::OutOfRange { name, value } => write!(
                 f,
                 "{name} = {value:e} is outside the range zeta computes with (|value| ≤ 1e50; m and k ≥ 1e-50)"
+            ),
+            ParamError::TooLightlyDamped { c, zeta } => write!(
+                f,
+                "c = {c:e} gives ζ = {zeta:e}, lighter damping than zeta computes with (|ζ| ≥ 1e-100); for no damping give c = 0"
             ),
         }
     }
@@ -167,6 +186,18 @@ mod tests {
             "m"
         );
         assert!(Params::new(1e-50, 0.5, 1e50, -1e50, 1e50).is_ok());
+    }
+
+    #[test]
+    fn refuses_damping_lighter_than_the_smallest_ratio() {
+        // ζ = c/(2√(km)) = 5e-324/2 underflows to 0 although c > 0.
+        let err = Params::new(1e50, 5e-324, 1e-50, 0.1, 10.0).unwrap_err();
+        assert_eq!(err.name(), "c");
+        assert!(err.to_string().contains("ζ = 0e0"), "{err}");
+        assert!(Params::new(0.1, -3e-100, 40.0, 0.1, 10.0).is_err());
+        // ζ = 1e-100 exactly at the bound, either sign, and c = 0: accepted.
+        assert!(Params::new(0.25, 1e-100, 1.0, 0.1, 10.0).is_ok());
+        assert!(Params::new(0.25, -1e-100, 1.0, 0.1, 10.0).is_ok());
     }
 
     #[test]
