@@ -107,6 +107,9 @@ pub fn run(args: &ResponseArgs, out: &mut dyn Write) -> Result<(), CliError> {
         .map_err(|error| match error {
             SampleError::TooFewSamples { .. } => CliError::option("samples", error),
             SampleError::InvalidEndTime { .. } => CliError::option("t-end", error),
+            SampleError::Expm(_) | SampleError::TooStiffForRk45 { .. } => {
+                CliError::option("method", error)
+            }
             SampleError::Integrator(_) => CliError::failure(error.to_string()),
         })?;
     let rows = samples.map(|sample| -> Result<Row, CliError> {

@@ -46,17 +46,10 @@ impl Derived {
                 Complex::new(-sigma, -omega_d),
                 Complex::new(-sigma, omega_d),
             ],
-            Kernel::Real { mu, larger_root } => {
-                let smaller_root = if sigma > 0.0 {
-                    -(sigma + mu)
-                } else {
-                    response.omega_n_sq() / larger_root
-                };
-                [
-                    Complex::new(smaller_root, 0.0),
-                    Complex::new(larger_root, 0.0),
-                ]
-            }
+            Kernel::Real { larger_root, .. } => [
+                Complex::new(response.smaller_root(larger_root), 0.0),
+                Complex::new(larger_root, 0.0),
+            ],
         };
         let omega_d = match response.kernel() {
             Kernel::Oscillatory { omega_d } if oscillates => Some(omega_d),

@@ -113,15 +113,43 @@ impl Response {
     }
 
     /// x, v and a at time t (any real t; finite whenever the true values fit in an f64).
+    ///
+    /// With real roots a is not combined from a0 and the jerk: when the
+    /// damping is heavy a0 ≈ −2σ·v0 is huge and a(t) in the slow tail is its
+    /// difference with an equally huge term (ζ = 1.6e26 gave −4e37 for
+    /// +0.029). Instead a = λ1·p + λ2·v, where p = v − λ2·x is the fast
+    /// mode alone, p(t) = (v0 − λ2·x0)·e^(λ1·t): each term keeps its own
+    /// relative precision.
     pub fn state(&self, t: f64) -> State {
         let (f, g) = self.fundamentals(t);
         let Params { x0, v0, .. } = self.params;
         let a0 = self.acceleration_at(x0, v0);
-        let jerk0 = self.acceleration_at(v0, a0);
+        let v = combine(v0, a0, self.sigma, f, g);
+        let a = match self.kernel {
+            Kernel::Oscillatory { .. } => {
+                let jerk0 = self.acceleration_at(v0, a0);
+                combine(a0, jerk0, self.sigma, f, g)
+            }
+            Kernel::Real { larger_root, .. } => {
+                let smaller_root = self.smaller_root(larger_root);
+                let fast_mode = (v0 - larger_root * x0) * (smaller_root * t).exp();
+                smaller_root * fast_mode + larger_root * v
+            }
+        };
         State {
             x: combine(x0, v0, self.sigma, f, g),
-            v: combine(v0, a0, self.sigma, f, g),
-            a: combine(a0, jerk0, self.sigma, f, g),
+            v,
+            a,
+        }
+    }
+
+    /// λ1, the smaller real root, from the larger one λ2 = `larger_root`:
+    /// −(σ + μ) when σ > 0, else ωn²/λ2 (the product of the roots is ωn²),
+    /// both free of cancellation.
+    pub fn smaller_root(&self, larger_root: f64) -> f64 {
+        match self.kernel {
+            Kernel::Real { mu, .. } if self.sigma > 0.0 => -(self.sigma + mu),
+            _ => self.omega_n_sq / larger_root,
         }
     }
 
@@ -223,6 +251,32 @@ mod tests {
             let textbook = (0.1 + (10.0 + 20.0 * 0.1) * t) * (-20.0 * t).exp();
             assert!((r.x(t) - textbook).abs() < 1e-15, "t = {t}");
         }
+    }
+
+    #[test]
+    fn heavy_damping_keeps_the_acceleration_of_the_slow_tail() {
+        // ζ = 1.6e26: once the fast mode has gone, x = A·e^(λ2·t), v = λ2·x
+        // and a = λ2²·x; the a0/jerk combination gave −4.25e37 at t = 1.22 s.
+        // a is as precise as v, whose v0 term cancels in the tail (about 1e-14
+        // here; docs/numerics.md, "Known limit").
+        let p = Params {
+            m: 1e-3,
+            c: 1e50,
+            k: 1e50,
+            ..Params::REFERENCE
+        };
+        let r = Response::new(&p);
+        let Kernel::Real { larger_root, .. } = r.kernel() else {
+            panic!("expected real roots");
+        };
+        for t in [1e-40, 1.2225071891962955, 4.89] {
+            let s = r.state(t);
+            let a = larger_root * larger_root * s.x;
+            assert!((s.a - a).abs() <= 1e-12 * a.abs(), "t = {t}: a = {}, λ2²x = {a}", s.a);
+        }
+        // At t = 0 it is still a0 = −(c·v0 + k·x0)/m.
+        let a0 = -(p.c * p.v0 + p.k * p.x0) / p.m;
+        assert!((r.state(0.0).a - a0).abs() <= 1e-15 * a0.abs());
     }
 
     #[test]

@@ -3,9 +3,10 @@
 
 use std::fmt;
 
-use super::ode::{self, Dopri5, OdeError, Tolerances};
+use super::ode::{self, DEFAULT_MAX_STEPS, Dopri5, OdeError, Tolerances};
 use super::oscillator::Oscillator;
-use super::{Params, Response, State, StateSpace};
+use super::state_space::ExpmRangeError;
+use super::{Derived, Params, Response, State, StateSpace};
 
 /// How the response is computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -42,9 +43,21 @@ pub enum SampleError {
     TooFewSamples { samples: usize },
     /// T must be finite and > 0.
     InvalidEndTime { t_end: f64 },
+    /// The matrix exponential is not offered for this system and span.
+    Expm(ExpmRangeError),
+    /// DOPRI5, an explicit method, is stable only for steps h ≤ 3.3/|λ|: the
+    /// span needs more steps than the integrator may take.
+    TooStiffForRk45 {
+        fastest_rate: f64,
+        t_end: f64,
+        steps: f64,
+    },
     /// The integrator failed.
     Integrator(OdeError),
 }
+
+/// |h·λ| at the edge of DOPRI5's stability region on the negative real axis.
+pub const RK45_STABILITY_LIMIT: f64 = 3.3;
 
 impl fmt::Display for SampleError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -58,6 +71,16 @@ impl fmt::Display for SampleError {
                     "t-end must be a finite time greater than 0 s, got {t_end}"
                 )
             }
+            SampleError::Expm(error) => error.fmt(f),
+            SampleError::TooStiffForRk45 {
+                fastest_rate,
+                t_end,
+                steps,
+            } => write!(
+                f,
+                "rk45 is explicit: it stays stable only for steps below 3.3/|λ| = {:.3e} s, so T = {t_end:.3e} s needs at least {steps:.1e} steps, more than the {DEFAULT_MAX_STEPS} it may take; use --method exact",
+                RK45_STABILITY_LIMIT / fastest_rate
+            ),
             SampleError::Integrator(error) => write!(f, "the integrator failed: {error}"),
         }
     }
@@ -143,7 +166,9 @@ impl Sampler {
         }
     }
 
-    /// The N samples over [0, T] by `method`; checks N ≥ 2 and T > 0 first.
+    /// The N samples over [0, T] by `method`; checks N ≥ 2 and T > 0 first,
+    /// and that the method can deliver: expm within its range
+    /// ([`StateSpace::check_range`]), rk45 within its stability bound.
     pub fn samples(
         &self,
         method: Method,
@@ -156,17 +181,20 @@ impl Sampler {
         if !(t_end.is_finite() && t_end > 0.0) {
             return Err(SampleError::InvalidEndTime { t_end });
         }
+        if method == Method::Rk45 {
+            self.check_rk45_stability(t_end)?;
+        }
         Ok(match method {
             Method::Exact => Samples::Exact(ClosedFormSamples::new(
                 Response::new(&self.params),
                 samples,
                 t_end,
             )),
-            Method::Expm => Samples::Expm(ClosedFormSamples::new(
-                StateSpace::new(&self.params),
-                samples,
-                t_end,
-            )),
+            Method::Expm => {
+                let state_space = StateSpace::new(&self.params);
+                state_space.check_range(t_end).map_err(SampleError::Expm)?;
+                Samples::Expm(ClosedFormSamples::new(state_space, samples, t_end))
+            }
             Method::Rk45 => Samples::Rk45 {
                 oscillator: Oscillator::new(&self.params),
                 stream: self
@@ -175,6 +203,29 @@ impl Sampler {
                     .map_err(SampleError::Integrator)?,
             },
         })
+    }
+}
+
+impl Sampler {
+    /// Refuses a span over which every stable step of DOPRI5 (h·|λ| ≤ 3.3
+    /// for the fastest root λ) adds up to more than [`DEFAULT_MAX_STEPS`]:
+    /// a lower bound on the work, so what it refuses could never finish.
+    fn check_rk45_stability(&self, t_end: f64) -> Result<(), SampleError> {
+        let fastest_rate = Derived::new(&self.params)
+            .roots
+            .iter()
+            .map(|root| root.norm())
+            .fold(0.0, f64::max);
+        let steps = t_end * fastest_rate / RK45_STABILITY_LIMIT;
+        if steps > DEFAULT_MAX_STEPS as f64 {
+            Err(SampleError::TooStiffForRk45 {
+                fastest_rate,
+                t_end,
+                steps,
+            })
+        } else {
+            Ok(())
+        }
     }
 }
 
