@@ -54,6 +54,21 @@ pub fn stream(
     }
 }
 
+/// The row unchanged when every value is a number; else the failure naming
+/// the first that is not, so that NaN or ∞ is never written (and JSON
+/// always parses).
+fn finite(row: Row, columns: [&str; 3]) -> Result<Row, CliError> {
+    let (t, values) = row;
+    let names = std::iter::once("t").chain(columns);
+    let all = std::iter::once(t).chain(values);
+    match names.zip(all).find(|(_, value)| !value.is_finite()) {
+        None => Ok(row),
+        Some((name, value)) => Err(CliError::failure(format!(
+            "{name} at t = {t:e} came out as {value}, not a number; the output stops here"
+        ))),
+    }
+}
+
 /// `t,<columns>`, then one line a row, in Rust's shortest round-trip form.
 pub fn write_csv(
     out: &mut impl Write,
@@ -63,7 +78,7 @@ pub fn write_csv(
     let [first, second, third] = columns;
     writeln!(out, "t,{first},{second},{third}")?;
     for row in rows {
-        let (t, [a, b, c]) = row?;
+        let (t, [a, b, c]) = finite(row?, columns)?;
         writeln!(out, "{t},{a},{b},{c}")?;
     }
     Ok(())
@@ -80,7 +95,7 @@ pub fn write_json(
     write!(out, "{{{head},\"samples\":[")?;
     let [first, second, third] = columns;
     for (i, row) in rows.enumerate() {
-        let (t, [a, b, c]) = row?;
+        let (t, [a, b, c]) = finite(row?, columns)?;
         let separator = if i == 0 { "" } else { "," };
         // Rust's `Display` is the shortest round-trip form and never uses
         // exponents, so every finite value is a valid JSON number.
@@ -91,4 +106,33 @@ pub fn write_json(
     }
     out.write_all(b"\n]}\n")?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_value_that_is_not_a_number_is_never_written() {
+        for json in [false, true] {
+            let rows = vec![
+                Ok((0.0, [1.0, 2.0, 3.0])),
+                Ok((0.5, [0.1, f64::INFINITY, f64::NAN])),
+            ];
+            let mut out = Vec::new();
+            let columns = ["x", "v", "a"];
+            let result = if json {
+                write_json(&mut out, "\"m\":1", columns, rows.into_iter())
+            } else {
+                write_csv(&mut out, columns, rows.into_iter())
+            };
+            let Err(Failure::Row(error)) = result else {
+                panic!("json = {json}: the infinite v was accepted");
+            };
+            assert!(error.message.starts_with("v at t = 5e-1"), "{error}");
+            let text = String::from_utf8(out).unwrap();
+            assert!(!text.contains("inf") && !text.contains("NaN"), "{text}");
+            assert!(text.contains('1'), "the good row is written: {text}");
+        }
+    }
 }

@@ -9,7 +9,7 @@ use super::CliError;
 use super::output::{Format, Row, stream, write_csv, write_json};
 use super::params::{ParamArgs, positive_time, scope};
 use crate::physics::sampling::SampleError;
-use crate::physics::{Figures, Method, Params, Response, Sampler, State};
+use crate::physics::{Figures, Method, Params, Response, Sampler};
 
 /// The sampled response x(t), v(t), a(t).
 #[derive(Debug, Clone, Args)]
@@ -67,31 +67,18 @@ pub struct MotionArgs {
 
 impl MotionArgs {
     /// The validated parameters and T: the time given, else the natural
-    /// span of the motion; refused when the motion grows out of the range
-    /// of an f64 before T.
+    /// span of the motion; refused beyond the horizon the response is
+    /// followed to ([`Response::check_horizon`]).
     pub fn resolve(&self) -> Result<(Params, f64), CliError> {
         let params = self.params.resolve()?;
         let t_end = match &self.t_end {
             Some(text) => positive_time("t-end", text, &scope(&params))?,
             None => Figures::new(&Response::new(&params)).natural_span,
         };
-        check_representable(&params, t_end)?;
+        Response::new(&params)
+            .check_horizon(t_end)
+            .map_err(|error| CliError::option("t-end", error))?;
         Ok((params, t_end))
-    }
-}
-
-/// Growing motion can leave the range of an f64: refuse such a horizon up front.
-fn check_representable(params: &Params, t_end: f64) -> Result<(), CliError> {
-    let State { x, v, a } = Response::new(params).state(t_end);
-    if x.is_finite() && v.is_finite() && a.is_finite() {
-        Ok(())
-    } else {
-        Err(CliError::option(
-            "t-end",
-            format!(
-                "the growing motion leaves the range of numbers zeta can represent (about 1.8e308) before t = {t_end} s; choose a shorter time"
-            ),
-        ))
     }
 }
 

@@ -10,6 +10,7 @@ use super::CliError;
 use super::output::{Format, Row, stream, write_csv, write_json};
 use super::params::positive_time;
 use crate::expr::{self, DefinitionError, DefinitionErrorKind};
+use crate::format::compact;
 use crate::inputs::number_text;
 use crate::physics::examples::{Bicycle, Example, Model, ModelError, Simulation, SpringPendulum};
 use crate::physics::ode::OdeError;
@@ -314,7 +315,7 @@ fn simulate<M: Model>(
     simulation.state_at(t_end).map_err(|error| {
         CliError::option(
             "t-end",
-            format!("the simulation cannot reach {t_end} s: {error}"),
+            format!("the simulation cannot reach {} s: {error}", compact(t_end)),
         )
     })?;
     let rows = samples.map(|sample| -> Result<Row, CliError> {

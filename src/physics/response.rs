@@ -24,7 +24,41 @@
 //! cancellation, and (1 − e^(−2μt))/(2μ) as −expm1(−2μt)/(2μ), which tends
 //! smoothly to t: the critically damped case is not a special case.
 
+use std::fmt;
+
 use super::Params;
+
+/// The largest phase ωd·t (rad) at which an oscillation is followed: there
+/// the rounding of t alone (ε·ωd·t) moves the phase by 2.2e-4 rad, and
+/// beyond it the sampled x(t) would soon be noise (at 1e308 s the phase of
+/// the tutorial's system overflows to ∞).
+pub const MAX_PHASE: f64 = 1e12;
+
+/// Why the response is not followed up to a time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum HorizonError {
+    /// ωd·T > [`MAX_PHASE`].
+    TooManyPeriods { t_end: f64, longest: f64 },
+    /// The growing motion exceeds the largest f64 (about 1.8e308) before T.
+    Overflows { t_end: f64, overflow_at: f64 },
+}
+
+impl fmt::Display for HorizonError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            HorizonError::TooManyPeriods { t_end, longest } => write!(
+                f,
+                "T = {t_end:.3e} s is longer than zeta follows this oscillation, {longest:.3e} s: 1e12 rad of phase ωd·t (1.6e11 periods), beyond which the rounding of t alone blurs the phase"
+            ),
+            HorizonError::Overflows { t_end, overflow_at } => write!(
+                f,
+                "the growing motion exceeds the largest number zeta can represent (about 1.8e308) near t = {overflow_at:.3e} s, before T = {t_end:.3e} s; choose a shorter time"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for HorizonError {}
 
 /// Position, velocity and acceleration at one instant (m, m/s, m/s²).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -143,6 +177,41 @@ impl Response {
         }
     }
 
+    /// Whether x, v and a are followed over [0, `t_end`] (T > 0): at most
+    /// [`MAX_PHASE`] of an oscillation, and no growth beyond the f64 range
+    /// (then the time where it overflows is located by bisection, 64 steps).
+    pub fn check_horizon(&self, t_end: f64) -> Result<(), HorizonError> {
+        if let Kernel::Oscillatory { omega_d } = self.kernel {
+            let phase = omega_d * t_end;
+            if !(phase <= MAX_PHASE) {
+                return Err(HorizonError::TooManyPeriods {
+                    t_end,
+                    longest: MAX_PHASE / omega_d,
+                });
+            }
+        }
+        let finite = |t: f64| {
+            let State { x, v, a } = self.state(t);
+            x.is_finite() && v.is_finite() && a.is_finite()
+        };
+        if finite(t_end) {
+            return Ok(());
+        }
+        let (mut below, mut beyond) = (0.0, t_end);
+        for _ in 0..64 {
+            let middle = 0.5 * (below + beyond);
+            if finite(middle) {
+                below = middle;
+            } else {
+                beyond = middle;
+            }
+        }
+        Err(HorizonError::Overflows {
+            t_end,
+            overflow_at: beyond,
+        })
+    }
+
     /// λ1, the smaller real root, from the larger one λ2 = `larger_root`:
     /// −(σ + μ) when σ > 0, else ωn²/λ2 (the product of the roots is ωn²),
     /// both free of cancellation.
@@ -169,6 +238,9 @@ impl Response {
         match self.kernel {
             Kernel::Oscillatory { omega_d } => {
                 let decay = (-self.sigma * t).exp();
+                if decay == 0.0 {
+                    return (0.0, 0.0); // whatever the phase, even one too large to compute
+                }
                 let (sin, cos) = (omega_d * t).sin_cos();
                 (decay * cos, decay * sin / omega_d)
             }

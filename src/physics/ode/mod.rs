@@ -147,21 +147,40 @@ impl fmt::Display for OdeError {
             }
             OdeError::NonFinite { t } => write!(
                 f,
-                "the system produced a non-finite value (NaN or infinity) at t = {t}"
+                "the system produced a non-finite value (NaN or infinity) at t = {}",
+                Readable(*t)
             ),
             OdeError::StepSizeTooSmall { t, h } => write!(
                 f,
-                "the step size fell to {h} at t = {t}: the solution is probably singular there"
+                "the step size fell to {} at t = {}: the solution is probably singular there",
+                Readable(*h),
+                Readable(*t)
             ),
             OdeError::MaxSteps { t, max_steps } => write!(
                 f,
-                "gave up after {max_steps} steps at t = {t} before reaching the end"
+                "gave up after {max_steps} steps at t = {} before reaching the end",
+                Readable(*t)
             ),
         }
     }
 }
 
 impl std::error::Error for OdeError {}
+
+/// A time in a message: Rust's shortest form from 1e-4 to 1e6, with an
+/// exponent and 7 significant digits outside (never 300 digits).
+struct Readable(f64);
+
+impl fmt::Display for Readable {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let value = self.0;
+        if value == 0.0 || (1e-4..1e6).contains(&value.abs()) {
+            write!(f, "{value}")
+        } else {
+            write!(f, "{value:.6e}")
+        }
+    }
+}
 
 #[cfg(test)]
 mod tests {
@@ -212,5 +231,11 @@ mod tests {
         assert!(message.contains("t = 0.5"), "{message}");
         let message = OdeError::TooFewSamples { samples: 1 }.to_string();
         assert!(message.contains("got 1"), "{message}");
+        let message = OdeError::MaxSteps {
+            t: 3.3056759331622315e-47,
+            max_steps: 10,
+        }
+        .to_string();
+        assert!(message.contains("t = 3.305676e-47 before"), "{message}");
     }
 }
