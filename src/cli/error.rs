@@ -2,6 +2,7 @@
 //! status that goes with it.
 
 use std::fmt;
+use std::io::{self, Write};
 use std::process::ExitCode;
 
 use crate::expr::DefinitionErrorKind;
@@ -41,12 +42,20 @@ impl CliError {
         CliError::input(format!("--{name}: {detail}"))
     }
 
-    /// Prints the message on stderr (one line) and gives the exit status.
+    /// Prints the message on stderr (one line) and gives the exit status,
+    /// the same when stderr cannot be written.
     pub fn report(&self) -> ExitCode {
         let line = self.message.replace('\n', " ");
-        eprintln!("zeta: {line}");
+        to_stderr(&format!("zeta: {line}"));
         ExitCode::from(self.status)
     }
+}
+
+/// Writes `line` and a newline on stderr. A stderr that cannot be written
+/// (`2>/dev/full`, a closed pipe) has no one to tell: the write is dropped,
+/// where `eprintln!` would panic.
+pub fn to_stderr(line: &str) {
+    let _ = writeln!(io::stderr().lock(), "{line}");
 }
 
 impl fmt::Display for CliError {

@@ -100,7 +100,7 @@ fn counted(count: usize, noun: &str) -> String {
 /// ends the command with exit status 2.
 fn problems_error(problems: &[Problem]) -> CliError {
     for problem in problems {
-        eprintln!("{problem}");
+        super::error::to_stderr(&problem.to_string());
     }
     CliError::input(format!(
         "{} in the lesson files",

@@ -4,7 +4,7 @@ use clap::Args;
 
 use super::CliError;
 use crate::expr::{self, Scope};
-use crate::inputs::ParamTexts;
+use crate::inputs::{NAMES, ParamTexts};
 use crate::physics::Params;
 
 /// m, c, k, x0, v0: each a number or an expression, which may use the others
@@ -79,8 +79,29 @@ impl ParamArgs {
 
     /// The validated parameters, or an error naming the option at fault.
     pub fn resolve(&self) -> Result<Params, CliError> {
-        Ok(self.texts().resolve()?)
+        let texts = self.texts();
+        for name in NAMES {
+            if let Some(text) = texts.get(name).filter(|text| underflows(text)) {
+                return Err(CliError::option(
+                    name,
+                    format!(
+                        "{name} = {} underflows to 0: no number closer to 0 than about 4.9e-324 can be represented",
+                        text.trim()
+                    ),
+                ));
+            }
+        }
+        Ok(texts.resolve()?)
     }
+}
+
+/// Whether `text` is a number literal that is not zero but rounds to 0,
+/// such as `1e-400`.
+fn underflows(text: &str) -> bool {
+    let text = text.trim();
+    let mantissa = text.split(['e', 'E']).next().unwrap_or("");
+    let nonzero = mantissa.chars().any(|c| ('1'..='9').contains(&c));
+    nonzero && text.parse::<f64>() == Ok(0.0)
 }
 
 /// The names m, c, k, x0, v0 with their values, for expressions such as --t-end.
@@ -113,9 +134,11 @@ pub struct SetArgs {
 }
 
 impl SetArgs {
-    /// `texts` (one per name of `names`) with the `--set` values replacing theirs.
+    /// `texts` (one per name of `names`) with the `--set` values replacing
+    /// theirs. A name set twice is refused, as clap refuses `--c 1 --c 2`.
     pub fn over(&self, names: &[&str], texts: &[String]) -> Result<Vec<String>, CliError> {
         let mut texts = texts.to_vec();
+        let mut given: Vec<(&str, &str)> = Vec::new();
         for assignment in &self.set {
             let Some((name, text)) = assignment.split_once('=') else {
                 return Err(CliError::option(
@@ -133,6 +156,17 @@ impl SetArgs {
                     ),
                 ));
             };
+            if let Some((_, first)) = given.iter().find(|(n, _)| *n == name) {
+                return Err(CliError::option(
+                    "set",
+                    format!(
+                        "{name} is set twice ({}, then {}); set each parameter once",
+                        first.trim(),
+                        assignment.trim()
+                    ),
+                ));
+            }
+            given.push((name, assignment));
             texts[index] = text.trim().to_string();
         }
         Ok(texts)

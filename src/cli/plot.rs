@@ -13,11 +13,12 @@ use crate::physics::{ClosedForm, Derived, Params, Response};
 const DOTS_PER_COLUMN: u32 = 2;
 const DOTS_PER_ROW: u32 = 4;
 /// textplots panics below 32 dots wide (17 columns: it draws one column and
-/// one row more than its dots divide into) and below 3 dots high.
-const MIN_COLUMNS: u32 = 17;
-const MAX_COLUMNS: u32 = 1000;
-const MIN_ROWS: u32 = 2;
-const MAX_ROWS: u32 = 500;
+/// one row more than its dots divide into) and below 3 dots high; sizes
+/// outside these ranges are refused.
+const MIN_COLUMNS: i64 = 17;
+const MAX_COLUMNS: i64 = 1000;
+const MIN_ROWS: i64 = 2;
+const MAX_ROWS: i64 = 500;
 /// Points sampled along x(t) per dot of width.
 const SAMPLES_PER_DOT: u32 = 4;
 
@@ -34,7 +35,8 @@ pub struct PlotArgs {
         long,
         value_name = "COLUMNS",
         default_value_t = 80,
-        allow_hyphen_values = true
+        allow_hyphen_values = true,
+        value_parser = clap::value_parser!(u32).range(MIN_COLUMNS..=MAX_COLUMNS)
     )]
     pub width: u32,
     /// Height of the plot area in rows (2 to 500)
@@ -42,19 +44,18 @@ pub struct PlotArgs {
         long,
         value_name = "ROWS",
         default_value_t = 20,
-        allow_hyphen_values = true
+        allow_hyphen_values = true,
+        value_parser = clap::value_parser!(u32).range(MIN_ROWS..=MAX_ROWS)
     )]
     pub height: u32,
 }
 
 pub fn run(args: &PlotArgs) -> Result<String, CliError> {
     let (params, t_end) = args.motion.resolve()?;
-    let columns = args.width.clamp(MIN_COLUMNS, MAX_COLUMNS);
-    let rows = args.height.clamp(MIN_ROWS, MAX_ROWS);
     Ok(format!(
         "{}\n{}",
         caption(&params, t_end),
-        chart(&params, t_end, columns, rows)
+        chart(&params, t_end, args.width, args.height)
     ))
 }
 

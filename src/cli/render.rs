@@ -13,6 +13,10 @@ use crate::app::Model;
 use crate::ui::render;
 use crate::ui::theme::Theme;
 
+/// The largest width and height of a rendered frame: 10⁶ cells, some 50 MB
+/// of buffer (65535 × 65535 asked for 206 GB and aborted).
+pub const MAX_SIZE: i64 = 1000;
+
 /// One frame of a lesson step as plain text.
 #[derive(Debug, Clone, Args)]
 #[command(
@@ -25,20 +29,22 @@ pub struct RenderArgs {
     /// The step, counting from 1
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub step: i64,
-    /// Width in columns
+    /// Width in columns (1 to 1000)
     #[arg(
         long,
         value_name = "W",
         default_value_t = 120,
-        allow_hyphen_values = true
+        allow_hyphen_values = true,
+        value_parser = clap::value_parser!(u16).range(1..=MAX_SIZE)
     )]
     pub width: u16,
-    /// Height in lines
+    /// Height in lines (1 to 1000)
     #[arg(
         long,
         value_name = "H",
         default_value_t = 40,
-        allow_hyphen_values = true
+        allow_hyphen_values = true,
+        value_parser = clap::value_parser!(u16).range(1..=MAX_SIZE)
     )]
     pub height: u16,
     /// Parameters replacing the lesson's own (the lesson's values for the rest)
