@@ -237,8 +237,19 @@ fn plot_has_a_caption_and_the_requested_size() {
 }
 
 #[test]
-fn plot_sizes_are_clamped_not_fatal() {
-    for (w, h) in [("0", "0"), ("1", "1"), ("5000", "2")] {
+fn plot_sizes_outside_the_documented_range_are_refused() {
+    for (w, h, option) in [
+        ("0", "0", "--width"),
+        ("16", "20", "--width"),
+        ("5000", "2", "--width"),
+        ("17", "1", "--height"),
+        ("0", "100000", "--width"),
+        ("80", "100000", "--height"),
+    ] {
+        let line = common::cli::bad(&["plot", "--width", w, "--height", h]);
+        assert!(line.contains(option), "{w}×{h}: {line}");
+    }
+    for (w, h) in [("17", "2"), ("1000", "500")] {
         let output = zeta(&["plot", "--width", w, "--height", h]);
         assert!(output.status.success(), "{w}×{h}: {}", stderr(&output));
     }
