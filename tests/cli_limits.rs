@@ -47,7 +47,10 @@ fn zeta_within_limit(args: &[&str]) -> Output {
         std::thread::sleep(Duration::from_millis(20));
     };
     let collect = |reader: std::thread::JoinHandle<std::io::Result<Vec<u8>>>| {
-        reader.join().expect("the reader ends").expect("the pipe reads")
+        reader
+            .join()
+            .expect("the reader ends")
+            .expect("the pipe reads")
     };
     Output {
         status,
@@ -122,6 +125,32 @@ fn the_rule_of_thumb_is_that_of_the_regime() {
     );
 }
 
+/// `zeta response` of m = 1e-3 and k = c = `stiffness` over 1 s.
+fn stiff_response<'a>(
+    stiffness: &'a str,
+    samples: &'a str,
+    method: &'a str,
+    format: &'a str,
+) -> [&'a str; 15] {
+    [
+        "response",
+        "--m",
+        "1e-3",
+        "--k",
+        stiffness,
+        "--c",
+        stiffness,
+        "--t-end",
+        "1",
+        "--samples",
+        samples,
+        "--method",
+        method,
+        "--format",
+        format,
+    ]
+}
+
 /// Each stiff corner by each method and format: a clean refusal, or output
 /// that parses with every value a number.
 #[test]
@@ -129,10 +158,7 @@ fn stiff_systems_give_numbers_or_a_refusal_by_every_method() {
     for stiffness in ["1", "1e10", "1e20", "1e30", "1e40", "1e50"] {
         for method in ["exact", "expm", "rk45"] {
             for format in ["csv", "json"] {
-                let args = [
-                    "response", "--m", "1e-3", "--k", stiffness, "--c", stiffness, "--t-end", "1",
-                    "--samples", "5", "--method", method, "--format", format,
-                ];
+                let args = stiff_response(stiffness, "5", method, format);
                 let output = zeta_within_limit(&args);
                 if output.status.code() == Some(2) {
                     let line = bad(&args);
@@ -141,7 +167,10 @@ fn stiff_systems_give_numbers_or_a_refusal_by_every_method() {
                 }
                 assert_eq!(output.status.code(), Some(0), "{args:?}");
                 let text = stdout(&output);
-                assert!(!text.contains("NaN") && !text.contains("inf"), "{args:?}: {text}");
+                assert!(
+                    !text.contains("NaN") && !text.contains("inf"),
+                    "{args:?}: {text}"
+                );
                 if format == "json" {
                     let json: Value = serde_json::from_str(&text).expect("valid JSON");
                     assert_eq!(json["samples"].as_array().unwrap().len(), 5);
@@ -152,22 +181,36 @@ fn stiff_systems_give_numbers_or_a_refusal_by_every_method() {
     // The cases of the report: expm hung at 1e50, wrote NaN at 1e20 and
     // x(1) = 0.1 for 0.0368 at 1e30; now each says why it is not offered.
     for stiffness in ["1e20", "1e30", "1e50"] {
-        let line = bad(&[
-            "response", "--m", "1e-3", "--k", stiffness, "--c", stiffness, "--t-end", "1",
-            "--samples", "2", "--method", "expm",
-        ]);
-        assert!(line.contains("|ζ| ≤ 1000") && line.contains("--method exact"), "{line}");
+        let line = bad(&stiff_response(stiffness, "2", "expm", "csv"));
+        assert!(
+            line.contains("|ζ| ≤ 1000") && line.contains("--method exact"),
+            "{line}"
+        );
     }
     let line = bad(&[
         "response", "--m", "1e-3", "--k", "1e50", "--c", "1e50", "--method", "rk45",
     ]);
-    assert!(line.contains("rk45 is explicit") && line.contains("steps"), "{line}");
+    assert!(
+        line.contains("rk45 is explicit") && line.contains("steps"),
+        "{line}"
+    );
 }
 
 #[test]
 fn expm_agrees_with_exact_where_it_is_offered() {
     // ζ = 1000, at the edge of expm's range.
-    let common = ["--m", "1", "--k", "1", "--c", "2000", "--t-end", "4000", "--samples", "9"];
+    let common = [
+        "--m",
+        "1",
+        "--k",
+        "1",
+        "--c",
+        "2000",
+        "--t-end",
+        "4000",
+        "--samples",
+        "9",
+    ];
     let rows = |method: &str| -> Vec<Vec<f64>> {
         let text = success(&[&["response", "--method", method], &common[..]].concat());
         text.lines()
@@ -186,7 +229,15 @@ fn expm_agrees_with_exact_where_it_is_offered() {
 fn the_exact_acceleration_survives_heavy_damping() {
     // ζ = 1.6e26: a was −4.25e37 at the second sample, where it is +0.029.
     let text = success(&[
-        "response", "--m", "1e-3", "--k", "1e50", "--c", "1e50", "--samples", "5",
+        "response",
+        "--m",
+        "1e-3",
+        "--k",
+        "1e50",
+        "--c",
+        "1e50",
+        "--samples",
+        "5",
     ]);
     let params = Params {
         m: 1e-3,
@@ -200,7 +251,10 @@ fn the_exact_acceleration_survives_heavy_damping() {
     for line in text.lines().skip(2) {
         let row: Vec<f64> = line.split(',').map(|v| v.parse().unwrap()).collect();
         let slow_tail = larger_root * larger_root * row[1];
-        assert!((row[3] - slow_tail).abs() <= 1e-12 * slow_tail.abs(), "{line}");
+        assert!(
+            (row[3] - slow_tail).abs() <= 1e-12 * slow_tail.abs(),
+            "{line}"
+        );
     }
 }
 
@@ -222,12 +276,21 @@ fn long_horizons_are_refused_in_readable_numbers() {
     );
     assert!(!line.contains("growing"), "the motion decays: {line}");
     let line = bad(&["plot", "--c", "0", "--t-end", "1e12"]);
-    assert!(line.contains("--t-end") && line.contains("5.000e10 s"), "{line}");
+    assert!(
+        line.contains("--t-end") && line.contains("5.000e10 s"),
+        "{line}"
+    );
     let line = bad(&["response", "--c", "-5", "--t-end", "1000"]);
-    assert!(line.contains("growing motion") && line.contains("near t = "), "{line}");
+    assert!(
+        line.contains("growing motion") && line.contains("near t = "),
+        "{line}"
+    );
     assert!(readable(&line), "{line}");
     let line = bad(&["simulate", "spring-pendulum", "--t-end", "1e308"]);
-    assert!(line.contains("cannot reach 1e308 s") && readable(&line), "{line}");
+    assert!(
+        line.contains("cannot reach 1e308 s") && readable(&line),
+        "{line}"
+    );
 }
 
 #[test]
@@ -268,14 +331,7 @@ fn an_unwritable_stderr_still_exits_2() {
 fn a_parameter_given_twice_is_refused_either_way() {
     let line = bad(&["solve", "--c", "1", "--c", "2"]);
     assert!(line.contains("--c"), "{line}");
-    let line = bad(&[
-        "example",
-        "spring-pendulum",
-        "--set",
-        "c=1",
-        "--set",
-        "c=2",
-    ]);
+    let line = bad(&["example", "spring-pendulum", "--set", "c=1", "--set", "c=2"]);
     assert_eq!(
         line,
         "zeta: --set: c is set twice (c=1, then c=2); set each parameter once"
@@ -289,13 +345,24 @@ fn a_parameter_given_twice_is_refused_either_way() {
 #[test]
 fn numbers_that_underflow_or_damp_too_lightly_are_named() {
     let line = bad(&["solve", "--m", "1e-400"]);
-    assert!(line.starts_with("zeta: --m: m = 1e-400 underflows to 0"), "{line}");
+    assert!(
+        line.starts_with("zeta: --m: m = 1e-400 underflows to 0"),
+        "{line}"
+    );
     let line = bad(&["response", "--c", "-2e-400"]);
-    assert!(line.contains("--c") && line.contains("underflows"), "{line}");
+    assert!(
+        line.contains("--c") && line.contains("underflows"),
+        "{line}"
+    );
     // c > 0 whose ζ underflows to 0.
     let line = bad(&["solve", "--m", "1e50", "--k", "1e-50", "--c", "5e-324"]);
-    assert!(line.contains("--c") && line.contains("|ζ| ≥ 1e-100"), "{line}");
-    assert!(success(&["solve", "--m", "0.25", "--k", "1", "--c", "1e-100"]).contains("underdamped"));
+    assert!(
+        line.contains("--c") && line.contains("|ζ| ≥ 1e-100"),
+        "{line}"
+    );
+    assert!(
+        success(&["solve", "--m", "0.25", "--k", "1", "--c", "1e-100"]).contains("underdamped")
+    );
     // Still plain zeros and small numbers.
     assert!(success(&["solve", "--x0", "0e-5", "--m", "1e-50"]).contains("x0"));
     assert!(zeta(&["solve", "--m", "0"]).status.code() == Some(2));

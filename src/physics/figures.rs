@@ -675,7 +675,11 @@ mod tests {
                 ..Params::REFERENCE
             };
             let f = Figures::new(&Response::new(&p));
-            assert!(f.evaluations <= MAX_EVALUATIONS, "ζ = {zeta}: {}", f.evaluations);
+            assert!(
+                f.evaluations <= MAX_EVALUATIONS,
+                "ζ = {zeta}: {}",
+                f.evaluations
+            );
             let ClosedForm::ComplexPair {
                 amplitude,
                 decay_rate,
@@ -719,12 +723,12 @@ mod tests {
 
     #[test]
     fn a_critical_release_from_rest_settles_at_the_rule_of_thumb() {
-        // Exactly critical (c² = 4km), ωn = 4 rad/s, from rest: the rule is exact.
+        // Exactly critical (c² = 4km), ωn = 2 rad/s, from rest: the rule is exact.
         let p = Params {
-            m: 0.5,
+            m: 1.0,
             c: 4.0,
-            k: 8.0,
-            x0: 1.0,
+            k: 4.0,
+            x0: 0.5,
             v0: 0.0,
         };
         let f = Figures::new(&Response::new(&p));

@@ -183,7 +183,7 @@ impl Response {
     pub fn check_horizon(&self, t_end: f64) -> Result<(), HorizonError> {
         if let Kernel::Oscillatory { omega_d } = self.kernel {
             let phase = omega_d * t_end;
-            if !(phase <= MAX_PHASE) {
+            if phase > MAX_PHASE {
                 return Err(HorizonError::TooManyPeriods {
                     t_end,
                     longest: MAX_PHASE / omega_d,
@@ -344,7 +344,11 @@ mod tests {
         for t in [1e-40, 1.2225071891962955, 4.89] {
             let s = r.state(t);
             let a = larger_root * larger_root * s.x;
-            assert!((s.a - a).abs() <= 1e-12 * a.abs(), "t = {t}: a = {}, λ2²x = {a}", s.a);
+            assert!(
+                (s.a - a).abs() <= 1e-12 * a.abs(),
+                "t = {t}: a = {}, λ2²x = {a}",
+                s.a
+            );
         }
         // At t = 0 it is still a0 = −(c·v0 + k·x0)/m.
         let a0 = -(p.c * p.v0 + p.k * p.x0) / p.m;

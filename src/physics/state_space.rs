@@ -98,11 +98,11 @@ impl StateSpace {
 
     /// Whether exp(A·t) is offered over [0, `t_end`] (see the module's notes).
     pub fn check_range(&self, t_end: f64) -> Result<(), ExpmRangeError> {
-        if !(self.zeta.abs() <= MAX_DAMPING_RATIO) {
+        if self.zeta.abs() > MAX_DAMPING_RATIO {
             return Err(ExpmRangeError::Stiff { zeta: self.zeta });
         }
         let norm_time = self.shifted.abs().row_sum().max() * t_end;
-        if !(norm_time <= MAX_NORM_TIME) {
+        if norm_time.is_nan() || norm_time > MAX_NORM_TIME {
             return Err(ExpmRangeError::TooLong { norm_time, t_end });
         }
         Ok(())
