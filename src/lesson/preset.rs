@@ -115,11 +115,11 @@ mod tests {
     #[test]
     fn tiny_current_values_are_no_obstacle() {
         let now = current(Params {
-            c: 5e-324,
+            x0: 5e-324,
             ..Params::REFERENCE
         });
-        let applied = preset(&[("x0", "c*1e300")]).apply(&theory(), &now).unwrap();
-        assert_eq!(applied.params().c, 5e-324);
+        let applied = preset(&[("v0", "x0*1e300")]).apply(&theory(), &now).unwrap();
+        assert_eq!(applied.params().x0, 5e-324);
     }
 
     #[test]
