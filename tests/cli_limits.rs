@@ -340,6 +340,13 @@ fn a_parameter_given_twice_is_refused_either_way() {
         "render", "--lesson", "explorer", "--step", "1", "--set", "c=1", "--set", " c = 2",
     ]);
     assert!(line.contains("c is set twice"), "{line}");
+    let line = bad(&[
+        "render", "--lesson", "explorer", "--step", "1", "--c", "1", "--set", "c=2",
+    ]);
+    assert_eq!(
+        line,
+        "zeta: --set: c is also given as --c; give each parameter once"
+    );
 }
 
 #[test]

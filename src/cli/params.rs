@@ -63,6 +63,11 @@ impl ParamArgs {
         Ok(texts)
     }
 
+    /// Whether `--name` was given.
+    pub fn is_given(&self, name: &str) -> bool {
+        self.given().iter().any(|(given, _)| *given == name)
+    }
+
     /// The options given, by name.
     fn given(&self) -> Vec<(&'static str, &str)> {
         [
@@ -134,6 +139,22 @@ pub struct SetArgs {
 }
 
 impl SetArgs {
+    /// Refuses a `--set NAME=…` whose NAME is also given as `--NAME`: one
+    /// parameter given twice, as `--c 1 --c 2` is.
+    pub fn check_not_in(&self, params: &ParamArgs) -> Result<(), CliError> {
+        let twice = self.set.iter().find_map(|assignment| {
+            let name = assignment.split_once('=')?.0.trim();
+            params.is_given(name).then_some(name)
+        });
+        match twice {
+            Some(name) => Err(CliError::option(
+                "set",
+                format!("{name} is also given as --{name}; give each parameter once"),
+            )),
+            None => Ok(()),
+        }
+    }
+
     /// `texts` (one per name of `names`) with the `--set` values replacing
     /// theirs. A name set twice is refused, as clap refuses `--c 1 --c 2`.
     pub fn over(&self, names: &[&str], texts: &[String]) -> Result<Vec<String>, CliError> {

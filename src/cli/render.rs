@@ -80,6 +80,7 @@ pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, Cli
     }
     let mut model = Model::new(lessons).ok_or_else(|| CliError::input("there are no lessons"))?;
     model.open(index, args.step as usize - 1);
+    args.set.check_not_in(&args.params)?;
     let inputs = model.lesson().inputs.clone();
     let names = inputs.names();
     let texts = args

@@ -118,7 +118,9 @@ mod tests {
             x0: 5e-324,
             ..Params::REFERENCE
         });
-        let applied = preset(&[("v0", "x0*1e300")]).apply(&theory(), &now).unwrap();
+        let applied = preset(&[("v0", "x0*1e300")])
+            .apply(&theory(), &now)
+            .unwrap();
         assert_eq!(applied.params().x0, 5e-324);
     }
 
