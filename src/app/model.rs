@@ -3,6 +3,7 @@
 //! readout can go stale.
 
 use std::collections::{BTreeMap, BTreeSet};
+use std::path::PathBuf;
 
 use crate::lesson::{
     Attempt, Grade, Lesson, ParameterSpec, PhysicsScope, PlotKind, Setting, SettingError, Step,
@@ -100,6 +101,8 @@ pub struct Model {
     /// The selected parameter (index into the lesson's parameters).
     pub selected: usize,
     pub focus: Focus,
+    /// Whether one panel has the whole body (see [`Model::zoomed_pane`]).
+    pub zoomed: bool,
     /// What the plot pane shows.
     pub plot: PlotKind,
     /// Lines scrolled off the top of the lesson pane.
@@ -120,6 +123,8 @@ pub struct Model {
     pub notice: Option<String>,
     /// The clock of the animation plot.
     pub animation: Animation,
+    /// Where `e` writes the plot's SVG and CSV (`--export-dir`; the current folder).
+    pub export_dir: PathBuf,
     pub quit: bool,
 }
 
@@ -159,6 +164,7 @@ impl Model {
             lesson: 0,
             step: 0,
             focus: Focus::Lesson,
+            zoomed: false,
             plot,
             scroll: 0,
             scroll_limit: 0,
@@ -171,6 +177,7 @@ impl Model {
             feedback: None,
             notice: None,
             animation: Animation::START,
+            export_dir: PathBuf::from("."),
             quit: false,
         })
     }
@@ -337,6 +344,19 @@ impl Model {
     /// Whether the plot pane shows the animation (its keys work then).
     pub fn is_animating(&self) -> bool {
         self.plot == PlotKind::Animation
+    }
+
+    /// The panel that has the whole body when zoomed: the one being typed
+    /// into (an answer is typed in the lesson pane), else the focused one.
+    pub fn zoomed_pane(&self) -> Option<Focus> {
+        let pane = match &self.mode {
+            Mode::Editing(editing) => match editing.target {
+                EditTarget::Param(_) => Focus::Params,
+                EditTarget::Answer => Focus::Lesson,
+            },
+            _ => self.focus,
+        };
+        self.zoomed.then_some(pane)
     }
 
     /// Whether a text field has focus (then `q` types a q).

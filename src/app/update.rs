@@ -43,6 +43,28 @@ pub fn update(model: &mut Model, action: Action) {
                 model.open(selected, 0);
             }
         }
+        Action::OpenLesson(index) => {
+            if matches!(model.mode, Mode::LessonList { .. }) {
+                model.mode = Mode::Browse;
+                model.open(index, 0);
+            }
+        }
+        // The current step stays as it is (its scroll, its answer's verdict).
+        Action::GoToStep(step) if step != model.step_index() => {
+            model.open(model.lesson_index(), step)
+        }
+        Action::GoToStep(_) => {}
+        Action::FocusOn(focus) => model.focus = focus,
+        Action::PickParam(index) => {
+            model.focus = Focus::Params;
+            model.selected = index.min(model.parameters().len() - 1);
+        }
+        Action::ShowPlot(kind) => {
+            if model.plots().contains(&kind) {
+                model.plot = kind;
+            }
+        }
+        Action::ToggleZoom => model.zoomed = !model.zoomed,
         Action::FocusNext => model.focus = model.focus.cycle(1),
         Action::FocusPrev => model.focus = model.focus.cycle(-1),
         Action::CyclePlot(by) => {
@@ -50,6 +72,7 @@ pub fn update(model: &mut Model, action: Action) {
             let index = plots.iter().position(|&p| p == model.plot).unwrap_or(0);
             model.plot = plots[wrap(index, by, plots.len())];
         }
+        Action::Export => export(model),
         Action::ToggleHelp => {
             model.help_scroll = 0;
             model.mode = match model.mode {
@@ -113,8 +136,7 @@ pub fn update(model: &mut Model, action: Action) {
         }
         Action::Editor(edit) => {
             if let Mode::Editing(editing) = &mut model.mode {
-                editing.editor.apply(&edit);
-                editing.error = None;
+                editing.error = editing.editor.apply(&edit).err();
             }
         }
         Action::Commit => commit(model),
@@ -206,6 +228,7 @@ fn commit(model: &mut Model) {
 /// Sets parameter `index` to `text` if every parameter still resolves to a
 /// valid system; otherwise the message names what is wrong.
 fn commit_param(model: &mut Model, index: usize, text: &str) -> Result<(), String> {
+    super::test_hook::slow_commit();
     let mut texts = model.texts().to_vec();
     texts[index] = text.trim().to_string();
     model.set_texts(texts).map_err(|e| e.to_string())
@@ -288,6 +311,24 @@ fn apply_preset(model: &mut Model, index: usize) {
     }
 }
 
+/// Exports the plot; the notice names both files, or says why it failed.
+fn export(model: &mut Model) {
+    model.notice = Some(match super::export::export(model) {
+        Ok(paths) => exported(&paths),
+        Err(message) => message,
+    });
+}
+
+/// `exported a.svg and a.csv`: the paths as written, less a leading `./`
+/// (the footer is narrow).
+fn exported(paths: &[std::path::PathBuf]) -> String {
+    let names: Vec<String> = paths
+        .iter()
+        .map(|path| path.strip_prefix(".").unwrap_or(path).display().to_string())
+        .collect();
+    format!("exported {}", names.join(" and "))
+}
+
 fn hint(model: &mut Model) {
     let Some(exercise) = model.step().exercise.clone() else {
         return;
@@ -306,6 +347,15 @@ fn hint(model: &mut Model) {
 mod tests {
     use super::*;
     use crate::lesson::loader;
+    use std::path::Path;
+
+    #[test]
+    fn the_export_notice_names_both_files_without_a_leading_dot() {
+        let here = [Path::new(".").join("a.svg"), Path::new(".").join("a.csv")];
+        assert_eq!(exported(&here), "exported a.svg and a.csv");
+        let there = [Path::new("/tmp/r").join("a.svg")];
+        assert_eq!(exported(&there), "exported /tmp/r/a.svg");
+    }
 
     #[test]
     fn a_notice_outlives_the_views_scroll_report_but_not_the_next_action() {
