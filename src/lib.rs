@@ -9,6 +9,7 @@ pub mod app;
 pub mod cli;
 pub mod expr;
 pub mod format;
+pub mod identify;
 pub mod inputs;
 pub mod keymap;
 pub mod lesson;

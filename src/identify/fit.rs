@@ -1,0 +1,355 @@
+//! The least-squares fit of a damped sine,
+//! x(t) = e^(−σ·τ)·(a·cos ωd·τ + b·sin ωd·τ) + x̄ with τ = t − t0,
+//! by Levenberg–Marquardt on the five parameters (σ, ωd, a, b, x̄).
+//!
+//! Each iteration accumulates JᵀJ and Jᵀr in one pass over the samples (no
+//! N×5 matrix is stored, so a 10⁶-sample record costs 5×5 of memory), scales
+//! it to unit diagonal (Marquardt's scaling) and solves the damped normal
+//! equations by Cholesky. The covariance is s²·(JᵀJ)⁻¹ at the optimum with
+//! s² = RSS/(N − 5).
+
+use nalgebra::{Matrix5, SMatrix, Vector5};
+
+/// Parameters in the order of the covariance: σ, ωd, a, b, x̄.
+pub const PARAMETERS: usize = 5;
+/// Index of σ and of ωd in the parameter vector.
+pub const SIGMA: usize = 0;
+pub const OMEGA: usize = 1;
+
+const MAX_ITERATIONS: usize = 200;
+/// Converged when an accepted step lowers the RSS by less than this fraction.
+const RELATIVE_TOLERANCE: f64 = 1e-12;
+
+/// A damped sine about an offset, with time measured from `t0`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DampedSine {
+    pub t0: f64,
+    /// σ = ζ·ωn in 1/s.
+    pub decay_rate: f64,
+    /// ωd in rad/s.
+    pub omega_d: f64,
+    pub a: f64,
+    pub b: f64,
+    pub offset: f64,
+}
+
+impl DampedSine {
+    fn parameters(&self) -> Vector5<f64> {
+        Vector5::new(self.decay_rate, self.omega_d, self.a, self.b, self.offset)
+    }
+
+    fn with_parameters(&self, p: &Vector5<f64>) -> DampedSine {
+        DampedSine {
+            t0: self.t0,
+            decay_rate: p[0],
+            omega_d: p[1],
+            a: p[2],
+            b: p[3],
+            offset: p[4],
+        }
+    }
+
+    /// x(t).
+    pub fn value(&self, t: f64) -> f64 {
+        self.value_and_gradient(t).0
+    }
+
+    /// The envelope's half-height √(a² + b²)·e^(−σ·τ) about the offset.
+    pub fn envelope(&self, t: f64) -> f64 {
+        self.a.hypot(self.b) * (-self.decay_rate * (t - self.t0)).exp()
+    }
+
+    /// x(t) and ∂x/∂(σ, ωd, a, b, x̄).
+    pub fn value_and_gradient(&self, t: f64) -> (f64, Vector5<f64>) {
+        let tau = t - self.t0;
+        let decay = (-self.decay_rate * tau).exp();
+        let (sin, cos) = (self.omega_d * tau).sin_cos();
+        let wave = self.a * cos + self.b * sin;
+        let slope = self.b * cos - self.a * sin;
+        let gradient = Vector5::new(
+            -tau * decay * wave,
+            tau * decay * slope,
+            decay * cos,
+            decay * sin,
+            1.0,
+        );
+        (decay * wave + self.offset, gradient)
+    }
+
+    /// The model with σ and ωd as given and a, b, x̄ solved exactly by
+    /// linear least squares over the samples: a start for [`fit`].
+    pub fn linear_start(
+        time: &[f64],
+        x: &[f64],
+        t0: f64,
+        decay_rate: f64,
+        omega_d: f64,
+    ) -> DampedSine {
+        let model = DampedSine {
+            t0,
+            decay_rate,
+            omega_d,
+            a: 0.0,
+            b: 0.0,
+            offset: 0.0,
+        };
+        let mut normal = SMatrix::<f64, 3, 3>::zeros();
+        let mut right = nalgebra::Vector3::zeros();
+        for (&t, &value) in time.iter().zip(x) {
+            let g = model.value_and_gradient(t).1;
+            let basis = nalgebra::Vector3::new(g[2], g[3], g[4]);
+            normal += basis * basis.transpose();
+            right += basis * value;
+        }
+        let solution = normal.lu().solve(&right).unwrap_or_default();
+        DampedSine {
+            a: solution[0],
+            b: solution[1],
+            offset: solution[2],
+            ..model
+        }
+    }
+}
+
+/// The fitted model and what the fit knows about its uncertainty.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fit {
+    pub model: DampedSine,
+    /// Covariance of (σ, ωd, a, b, x̄).
+    pub covariance: Matrix5<f64>,
+    /// √(RSS/N).
+    pub residual_rms: f64,
+    pub samples: usize,
+    pub iterations: usize,
+}
+
+/// Why a fit has no answer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FitError {
+    /// Fewer samples than parameters, or a Jacobian without full rank.
+    Degenerate,
+    /// No step lowered the sum of squares from a non-finite start.
+    NotFinite,
+}
+
+/// Σr², JᵀJ and Jᵀr of `model` over the samples.
+struct Pass {
+    rss: f64,
+    normal: Matrix5<f64>,
+    gradient: Vector5<f64>,
+}
+
+fn pass(model: &DampedSine, time: &[f64], x: &[f64]) -> Pass {
+    let mut p = Pass {
+        rss: 0.0,
+        normal: Matrix5::zeros(),
+        gradient: Vector5::zeros(),
+    };
+    for (&t, &value) in time.iter().zip(x) {
+        let (fitted, g) = model.value_and_gradient(t);
+        let r = value - fitted;
+        p.rss += r * r;
+        p.normal.syger(1.0, &g, &g, 1.0);
+        p.gradient.axpy(r, &g, 1.0);
+    }
+    p.normal.fill_upper_triangle_with_lower_triangle();
+    p
+}
+
+/// JᵀJ scaled to unit diagonal, and the scale: (D⁻¹·JᵀJ·D⁻¹, D⁻¹) with D = √diag.
+fn scaled(normal: &Matrix5<f64>) -> Option<(Matrix5<f64>, Vector5<f64>)> {
+    let inverse_scale = normal
+        .diagonal()
+        .map(|d| if d > 0.0 { 1.0 / d.sqrt() } else { 0.0 });
+    if inverse_scale.iter().any(|&s| s == 0.0 || !s.is_finite()) {
+        return None;
+    }
+    let d = Matrix5::from_diagonal(&inverse_scale);
+    Some((d * normal * d, inverse_scale))
+}
+
+/// Fits the samples (t, x), starting from `start`.
+pub fn fit(time: &[f64], x: &[f64], start: DampedSine) -> Result<Fit, FitError> {
+    let n = time.len().min(x.len());
+    if n <= PARAMETERS {
+        return Err(FitError::Degenerate);
+    }
+    let mut model = start;
+    let mut current = pass(&model, time, x);
+    if !current.rss.is_finite() {
+        return Err(FitError::NotFinite);
+    }
+    let mut lambda = 1e-3;
+    let mut iterations = 0;
+    while iterations < MAX_ITERATIONS {
+        iterations += 1;
+        let (unit, inverse_scale) = scaled(&current.normal).ok_or(FitError::Degenerate)?;
+        let scaled_gradient = current.gradient.component_mul(&inverse_scale);
+        let mut improved = None;
+        while lambda < 1e12 {
+            let damped = unit + Matrix5::identity() * lambda;
+            if let Some(cholesky) = damped.cholesky() {
+                let step = cholesky
+                    .solve(&scaled_gradient)
+                    .component_mul(&inverse_scale);
+                let trial = model.with_parameters(&(model.parameters() + step));
+                let next = pass(&trial, time, x);
+                if next.rss.is_finite() && next.rss <= current.rss {
+                    improved = Some((trial, next));
+                    lambda = (lambda / 3.0).max(1e-12);
+                    break;
+                }
+            }
+            lambda *= 4.0;
+        }
+        let Some((trial, next)) = improved else {
+            break;
+        };
+        let gain = current.rss - next.rss;
+        model = trial;
+        current = next;
+        if gain <= RELATIVE_TOLERANCE * current.rss {
+            break;
+        }
+    }
+    let (unit, inverse_scale) = scaled(&current.normal).ok_or(FitError::Degenerate)?;
+    let inverse = unit.cholesky().ok_or(FitError::Degenerate)?.inverse();
+    let d = Matrix5::from_diagonal(&inverse_scale);
+    let variance = current.rss / (n - PARAMETERS) as f64;
+    let mut covariance = d * inverse * d * variance;
+    // (−ωd, −b) is the same curve as (ωd, b): report ωd > 0, and turn the
+    // covariances of both with the rest.
+    if model.omega_d < 0.0 {
+        model.omega_d = -model.omega_d;
+        model.b = -model.b;
+        flip_signs(&mut covariance, &[OMEGA, 3]);
+    }
+    Ok(Fit {
+        model,
+        covariance,
+        residual_rms: (current.rss / n as f64).sqrt(),
+        samples: n,
+        iterations,
+    })
+}
+
+/// The covariance of the parameters with those at `indices` negated.
+fn flip_signs(covariance: &mut Matrix5<f64>, indices: &[usize]) {
+    for &i in indices {
+        for j in 0..PARAMETERS {
+            covariance[(i, j)] = -covariance[(i, j)];
+            covariance[(j, i)] = -covariance[(j, i)];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MODEL: DampedSine = DampedSine {
+        t0: 0.5,
+        decay_rate: 0.8,
+        omega_d: 9.0,
+        a: 0.7,
+        b: -0.4,
+        offset: 0.05,
+    };
+
+    #[test]
+    fn the_gradient_matches_finite_differences() {
+        let p = MODEL.parameters();
+        for t in [0.5, 0.9, 1.7, 3.2] {
+            let (_, gradient) = MODEL.value_and_gradient(t);
+            for k in 0..PARAMETERS {
+                let h = 1e-6 * p[k].abs().max(1.0);
+                let mut up = p;
+                up[k] += h;
+                let mut down = p;
+                down[k] -= h;
+                let difference = (MODEL.with_parameters(&up).value(t)
+                    - MODEL.with_parameters(&down).value(t))
+                    / (2.0 * h);
+                assert!(
+                    (gradient[k] - difference).abs() < 1e-7,
+                    "t = {t}, parameter {k}: {} vs {difference}",
+                    gradient[k]
+                );
+            }
+        }
+    }
+
+    /// Samples of MODEL from t0 over `periods`, 50 a period, plus `noise(i)`.
+    fn samples(periods: f64, noise: impl Fn(usize) -> f64) -> (Vec<f64>, Vec<f64>) {
+        let n = (periods * 50.0) as usize;
+        let dt = 2.0 * std::f64::consts::PI / MODEL.omega_d / 50.0;
+        let time: Vec<f64> = (0..n).map(|i| MODEL.t0 + i as f64 * dt).collect();
+        let x = time
+            .iter()
+            .enumerate()
+            .map(|(i, &t)| MODEL.value(t) + noise(i))
+            .collect();
+        (time, x)
+    }
+
+    #[test]
+    fn an_exact_record_is_recovered_from_a_rough_start() {
+        let (time, x) = samples(6.0, |_| 0.0);
+        let start = DampedSine::linear_start(&time, &x, MODEL.t0, 0.5, 8.6);
+        let fit = fit(&time, &x, start).unwrap();
+        let (got, want) = (fit.model.parameters(), MODEL.parameters());
+        assert!((got - want).abs().max() < 1e-9, "{got} vs {want}");
+        assert!(fit.residual_rms < 1e-10);
+    }
+
+    #[test]
+    fn the_linear_start_is_exact_for_the_true_rates() {
+        let (time, x) = samples(3.0, |_| 0.0);
+        let start = DampedSine::linear_start(&time, &x, MODEL.t0, MODEL.decay_rate, MODEL.omega_d);
+        assert!((start.parameters() - MODEL.parameters()).abs().max() < 1e-12);
+    }
+
+    #[test]
+    fn the_covariance_scales_with_the_noise() {
+        // A deterministic ±h square pattern: RMS h, nearly orthogonal to the model.
+        let (time, x) = samples(6.0, |i| if i % 2 == 0 { 1e-3 } else { -1e-3 });
+        let small = fit(&time, &x, MODEL).unwrap();
+        let (time, x) = samples(6.0, |i| if i % 2 == 0 { 2e-3 } else { -2e-3 });
+        let large = fit(&time, &x, MODEL).unwrap();
+        let ratio = large.covariance[(SIGMA, SIGMA)] / small.covariance[(SIGMA, SIGMA)];
+        assert!((ratio - 4.0).abs() < 0.05, "{ratio}");
+        assert!(
+            (small.residual_rms - 1e-3).abs() < 1e-4,
+            "{}",
+            small.residual_rms
+        );
+        // Symmetric and positive on the diagonal.
+        assert!(
+            (small.covariance - small.covariance.transpose())
+                .abs()
+                .max()
+                < 1e-20
+        );
+        assert!(small.covariance.diagonal().iter().all(|&v| v > 0.0));
+    }
+
+    #[test]
+    fn too_few_samples_are_degenerate() {
+        let (time, x) = samples(0.1, |_| 0.0);
+        assert_eq!(fit(&time, &x, MODEL), Err(FitError::Degenerate));
+    }
+
+    #[test]
+    fn a_negative_frequency_comes_back_positive() {
+        let (time, x) = samples(4.0, |_| 0.0);
+        let mirrored = DampedSine {
+            omega_d: -MODEL.omega_d * 0.98,
+            b: -MODEL.b,
+            ..MODEL
+        };
+        let fit = fit(&time, &x, mirrored).unwrap();
+        assert!((fit.model.omega_d - MODEL.omega_d).abs() < 1e-9);
+        assert!((fit.model.b - MODEL.b).abs() < 1e-9);
+        assert!(fit.covariance[(OMEGA, OMEGA)] >= 0.0);
+    }
+}

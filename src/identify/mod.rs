@@ -1,0 +1,267 @@
+//! Identification of a measured free decay: ζ and ωn of a record of x(t)
+//! (or of an acceleration, which decays the same way).
+//!
+//! The steps, one module each: read the table ([`table`]), estimate the
+//! noise ([`noise`]), find the release and the end of the decay ([`span`]),
+//! pick peaks and take the logarithmic decrement ([`peaks`]), fit the damped
+//! sine ([`fit`]) and propagate its covariance ([`estimate`]). No UI or CLI
+//! type is used here.
+
+pub mod estimate;
+pub mod fit;
+pub mod noise;
+pub mod peaks;
+pub mod span;
+pub mod table;
+
+use std::fmt;
+
+use estimate::Modal;
+use fit::{DampedSine, Fit, FitError};
+use peaks::{Extremum, FromPeaks};
+
+/// A measured record: increasing time stamps and the signal at each.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Record {
+    pub time: Vec<f64>,
+    pub signal: Vec<f64>,
+    /// The signal's name in the header, if there was one.
+    pub signal_name: Option<String>,
+}
+
+/// The fewest samples a decay span may have.
+pub const MIN_SAMPLES: usize = 16;
+/// Excursions of y = x − x̄ count as oscillation beyond ± this many noise RMS.
+const HYSTERESIS_NOISE_FACTOR: f64 = 3.0;
+/// … and beyond this fraction of the signal's range (for noiseless records).
+const HYSTERESIS_RANGE_FRACTION: f64 = 0.01;
+/// Peaks used for the log decrement stand this many noise RMS above x̄:
+/// each ln(peak) is then good to about 20 %, or better.
+pub const PEAK_NOISE_FACTOR: f64 = 5.0;
+/// Times the fit is repeated as the end of the decay moves.
+const SPAN_ROUNDS: usize = 3;
+
+/// The part of the record identified.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Span {
+    /// Sample indices start..end.
+    pub start: usize,
+    pub end: usize,
+    pub t_start: f64,
+    pub t_end: f64,
+    /// The start was found as the release (not given by --from).
+    pub release_found: bool,
+    /// The end is where the decay sank into the noise (not the record's end or --to).
+    pub noise_floor_reached: bool,
+}
+
+/// Everything `zeta identify` reports.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Identification {
+    pub span: Span,
+    pub fit: Fit,
+    pub modal: Modal,
+    pub from_peaks: FromPeaks,
+}
+
+/// A span chosen by hand, in the record's time unit.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Options {
+    pub from: Option<f64>,
+    pub to: Option<f64>,
+}
+
+/// Why a record cannot be identified.
+#[derive(Debug, Clone, PartialEq)]
+pub enum IdentifyError {
+    TooFewSamples {
+        found: usize,
+    },
+    ConstantSignal,
+    /// `--from`/`--to` outside the record or in the wrong order: the line names the option.
+    BadSpan(String),
+    /// The signal does not swing to both sides of its rest value.
+    NoOscillation,
+    TooFewPeaks {
+        found: usize,
+        threshold: f64,
+    },
+    NotDecaying {
+        decay_rate: f64,
+    },
+    Fit(FitError),
+}
+
+impl fmt::Display for IdentifyError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            IdentifyError::TooFewSamples { found } => write!(
+                f,
+                "too few samples: {found} in the decay, at least {MIN_SAMPLES} are needed"
+            ),
+            IdentifyError::ConstantSignal => {
+                f.write_str("the signal is constant: there is no decay to identify")
+            }
+            IdentifyError::BadSpan(message) => f.write_str(message),
+            IdentifyError::NoOscillation => f.write_str(
+                "the signal does not swing to both sides of its rest value: if it is a free \
+                 decay it is critically or overdamped (ζ ≥ 1), and zeta identify fits \
+                 oscillating decays only",
+            ),
+            IdentifyError::TooFewPeaks { found, threshold } => write!(
+                f,
+                "too few peaks: {found} stand out of the noise (more than {threshold:.3e} above \
+                 the rest value); the log decrement needs two, one period apart"
+            ),
+            IdentifyError::NotDecaying { decay_rate } => write!(
+                f,
+                "the oscillation does not decay over the record (σ = {decay_rate:.3e} 1/s)"
+            ),
+            IdentifyError::Fit(FitError::Degenerate) => {
+                f.write_str("the fit is degenerate: the record does not determine the damped sine")
+            }
+            IdentifyError::Fit(FitError::NotFinite) => {
+                f.write_str("the fit diverged: no finite damped sine matches the record")
+            }
+        }
+    }
+}
+
+impl From<FitError> for IdentifyError {
+    fn from(error: FitError) -> IdentifyError {
+        IdentifyError::Fit(error)
+    }
+}
+
+/// Identifies the free decay in `record`.
+pub fn identify(record: &Record, options: &Options) -> Result<Identification, IdentifyError> {
+    let (time, signal) = (&record.time[..], &record.signal[..]);
+    if time.len() < MIN_SAMPLES {
+        return Err(IdentifyError::TooFewSamples { found: time.len() });
+    }
+    if signal.iter().all(|&x| x == signal[0]) {
+        return Err(IdentifyError::ConstantSignal);
+    }
+    let chosen = chosen_span(time, options)?;
+    let noise = noise::rms(signal);
+    let start = chosen.start.unwrap_or_else(|| span::release(signal, noise));
+    let mut end = chosen.end.unwrap_or(time.len());
+    if end - start < MIN_SAMPLES {
+        return Err(IdentifyError::TooFewSamples { found: end - start });
+    }
+    let first_guess = start_model(&time[start..end], &signal[start..end], noise)?;
+    let mut fit = fit::fit(&time[start..end], &signal[start..end], first_guess)?;
+    let mut noise_floor_reached = false;
+    for _ in 0..SPAN_ROUNDS {
+        if chosen.end.is_some() {
+            break;
+        }
+        let new_end = start + span::decay_end(&fit.model, fit.residual_rms, &time[start..]);
+        let new_end = new_end.max(start + MIN_SAMPLES).min(time.len());
+        if new_end == end {
+            break;
+        }
+        end = new_end;
+        noise_floor_reached = end < time.len();
+        fit = fit::fit(&time[start..end], &signal[start..end], fit.model)?;
+    }
+    if fit.model.decay_rate <= 0.0 {
+        return Err(IdentifyError::NotDecaying {
+            decay_rate: fit.model.decay_rate,
+        });
+    }
+    let from_peaks = peaks_above_noise(&time[start..end], &signal[start..end], &fit)?;
+    Ok(Identification {
+        span: Span {
+            start,
+            end,
+            t_start: time[start],
+            t_end: time[end - 1],
+            release_found: chosen.start.is_none(),
+            noise_floor_reached,
+        },
+        modal: Modal::new(&fit),
+        fit,
+        from_peaks,
+    })
+}
+
+/// Sample indices from `--from`/`--to`, where given.
+struct Chosen {
+    start: Option<usize>,
+    end: Option<usize>,
+}
+
+fn chosen_span(time: &[f64], options: &Options) -> Result<Chosen, IdentifyError> {
+    let (first, last) = (time[0], time[time.len() - 1]);
+    let bad = |message| Err(IdentifyError::BadSpan(message));
+    for (option, value) in [("from", options.from), ("to", options.to)] {
+        match value {
+            Some(t) if !t.is_finite() => return bad(format!("--{option}: {t} is not a time")),
+            Some(t) if t < first || t > last => {
+                return bad(format!(
+                    "--{option}: {t} lies outside the record, which runs from {first} to {last}"
+                ));
+            }
+            _ => {}
+        }
+    }
+    if let (Some(from), Some(to)) = (options.from, options.to)
+        && from >= to
+    {
+        return bad(format!("--to: {to} must come after --from {from}"));
+    }
+    Ok(Chosen {
+        start: options.from.map(|t| time.partition_point(|&s| s < t)),
+        end: options.to.map(|t| time.partition_point(|&s| s <= t)),
+    })
+}
+
+/// The fit's starting point: ωd from the spacing of the turning points about
+/// the median (half a period apart), σ from the line through their ln|y|,
+/// and a, b, x̄ solved for those.
+fn start_model(time: &[f64], x: &[f64], noise: f64) -> Result<DampedSine, IdentifyError> {
+    let offset = noise::median(&mut x.to_vec());
+    let range =
+        x.iter().fold(f64::MIN, |m, &v| m.max(v)) - x.iter().fold(f64::MAX, |m, &v| m.min(v));
+    let threshold = (HYSTERESIS_NOISE_FACTOR * noise).max(HYSTERESIS_RANGE_FRACTION * range);
+    let y: Vec<f64> = x.iter().map(|v| v - offset).collect();
+    let turning = peaks::extrema(time, &y, threshold);
+    let (Some(first), Some(last)) = (turning.first(), turning.last()) else {
+        return Err(IdentifyError::NoOscillation);
+    };
+    if turning.len() < 2 {
+        return Err(IdentifyError::NoOscillation);
+    }
+    let omega_d = std::f64::consts::PI * (turning.len() - 1) as f64 / (last.time - first.time);
+    let decay_rate = (-peaks::log_slope(&turning)).max(0.0);
+    Ok(DampedSine::linear_start(
+        time, x, time[0], decay_rate, omega_d,
+    ))
+}
+
+/// The textbook estimate from the maxima of x − x̄ (x̄ fitted), from the
+/// first until one no longer stands [`PEAK_NOISE_FACTOR`] × the residual RMS
+/// above x̄.
+fn peaks_above_noise(time: &[f64], x: &[f64], fit: &Fit) -> Result<FromPeaks, IdentifyError> {
+    let offset = fit.model.offset;
+    let y: Vec<f64> = x.iter().map(|v| v - offset).collect();
+    let range = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let threshold =
+        (HYSTERESIS_NOISE_FACTOR * fit.residual_rms).max(HYSTERESIS_RANGE_FRACTION * range);
+    let turning = peaks::extrema(time, &y, threshold);
+    if turning.len() < 2 {
+        return Err(IdentifyError::NoOscillation);
+    }
+    let floor = PEAK_NOISE_FACTOR * fit.residual_rms;
+    let maxima: Vec<Extremum> = turning
+        .into_iter()
+        .filter(|e| e.value > 0.0)
+        .take_while(|e| e.value > floor)
+        .collect();
+    let found = maxima.len();
+    FromPeaks::new(maxima).ok_or(IdentifyError::TooFewPeaks {
+        found,
+        threshold: floor,
+    })
+}

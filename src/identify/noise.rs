@@ -1,0 +1,109 @@
+//! How large the measurement noise is, before anything is fitted.
+//!
+//! The second difference x_(i+1) − 2x_i + x_(i−1) of white noise of RMS s
+//! has RMS √6·s, while that of a signal sampled 16 or more times a period is
+//! small wherever the signal is (before the release, in the noise tail). The
+//! estimate is the median absolute deviation of the second differences in
+//! each of up to 32 windows, scaled to an RMS, and the 10th percentile of
+//! those: the quietest windows tell the noise. It is a rough figure for
+//! thresholds (choosing the quietest windows makes it some 10–20 % low, and
+//! it errs high when the whole record is coarsely sampled signal); the fit's
+//! residual gives the noise for everything after the fit.
+
+/// MAD of a normal variable × this = its standard deviation.
+const MAD_TO_RMS: f64 = 1.482_602_218_505_602;
+const MAX_WINDOWS: usize = 32;
+const MIN_WINDOW: usize = 64;
+const QUANTILE: f64 = 0.1;
+
+/// The estimated RMS of the noise on `signal` (0 for a noiseless record).
+pub fn rms(signal: &[f64]) -> f64 {
+    let second: Vec<f64> = signal
+        .windows(3)
+        .map(|w| w[2] - 2.0 * w[1] + w[0])
+        .collect();
+    if second.is_empty() {
+        return 0.0;
+    }
+    let windows = (second.len() / MIN_WINDOW).clamp(1, MAX_WINDOWS);
+    let size = second.len().div_ceil(windows);
+    let mut scales: Vec<f64> = second
+        .chunks(size)
+        .map(|chunk| {
+            let mut values = chunk.to_vec();
+            let centre = median(&mut values);
+            let mut deviations: Vec<f64> = chunk.iter().map(|v| (v - centre).abs()).collect();
+            median(&mut deviations) * MAD_TO_RMS / 6f64.sqrt()
+        })
+        .collect();
+    scales.sort_by(f64::total_cmp);
+    scales[((scales.len() - 1) as f64 * QUANTILE).round() as usize]
+}
+
+/// The median of `values` (reordered); 0 for none.
+pub fn median(values: &mut [f64]) -> f64 {
+    if values.is_empty() {
+        return 0.0;
+    }
+    let middle = values.len() / 2;
+    let (_, &mut upper, _) = values.select_nth_unstable_by(middle, f64::total_cmp);
+    if values.len() % 2 == 1 {
+        upper
+    } else {
+        let lower = values[..middle].iter().copied().fold(f64::MIN, f64::max);
+        (lower + upper) / 2.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn medians() {
+        assert_eq!(median(&mut [3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(&mut [4.0, 1.0, 3.0, 2.0]), 2.5);
+        assert_eq!(median(&mut []), 0.0);
+    }
+
+    #[test]
+    fn a_smooth_signal_has_no_noise() {
+        let signal: Vec<f64> = (0..2000).map(|i| (f64::from(i) * 0.01).sin()).collect();
+        assert!(rms(&signal) < 1e-4);
+        assert_eq!(rms(&[1.0, 2.0]), 0.0);
+    }
+
+    /// Nearly normal noise of RMS `rms`: the sum of 12 uniform numbers
+    /// from a linear congruential generator, less 6.
+    fn noise(count: usize, rms: f64) -> Vec<f64> {
+        let mut state: u64 = 12345;
+        let mut uniform = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        (0..count)
+            .map(|_| rms * ((0..12).map(|_| uniform()).sum::<f64>() - 6.0))
+            .collect()
+    }
+
+    #[test]
+    fn the_quiet_stretch_tells_the_noise() {
+        let rms_true = 0.01;
+        // Quiet for the first half, then a strong, coarsely sampled sine.
+        let signal: Vec<f64> = noise(4000, rms_true)
+            .into_iter()
+            .enumerate()
+            .map(|(i, e)| {
+                e + if i >= 2000 {
+                    (i as f64 * 0.4).sin()
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let estimate = rms(&signal);
+        assert!((0.75..1.05).contains(&(estimate / rms_true)), "{estimate}");
+    }
+}

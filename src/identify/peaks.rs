@@ -1,0 +1,238 @@
+//! Peaks of a decaying oscillation, and the textbook estimate from them: the
+//! logarithmic decrement δ = ln(x_k / x_(k+1)) between peaks one period
+//! apart, ζ = δ/√(4π² + δ²), ωd = 2π/Td.
+
+use std::f64::consts::PI;
+
+use nalgebra::{Matrix3, Vector3};
+
+/// A turning point of y = signal − offset, refined to sub-sample accuracy.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extremum {
+    pub time: f64,
+    /// y at the turning point: positive for a maximum, negative for a minimum.
+    pub value: f64,
+}
+
+/// The turning points of `y` over `time`, one per excursion beyond ±`threshold`
+/// (a hysteresis: noise smaller than the threshold makes no extra peak),
+/// alternating in sign. An excursion whose largest sample is the first or
+/// the last one is left out: its turning point may lie outside the record.
+pub fn extrema(time: &[f64], y: &[f64], threshold: f64) -> Vec<Extremum> {
+    let mut found = Vec::new();
+    // The current excursion: its sign, first sample and largest sample.
+    let mut current: Option<(bool, usize, usize)> = None;
+    for (i, &value) in y.iter().enumerate() {
+        if value.abs() <= threshold {
+            continue;
+        }
+        let above = value > 0.0;
+        match current {
+            Some((sign, first, best)) if sign == above => {
+                if value.abs() > y[best].abs() {
+                    current = Some((sign, first, i));
+                }
+            }
+            previous => {
+                if let Some((_, first, best)) = previous {
+                    found.extend(refine(time, y, first, i, best));
+                }
+                current = Some((above, i, i));
+            }
+        }
+    }
+    if let Some((_, first, best)) = current {
+        let returned = y[best + 1..].iter().any(|v| v.abs() <= threshold);
+        if returned {
+            found.extend(refine(time, y, first, y.len(), best));
+        }
+    }
+    found
+}
+
+/// The turning point near sample `best` of the excursion `first..end`: the
+/// vertex of the least-squares parabola through the samples within an
+/// eighth of the excursion's length on either side (at least one).
+fn refine(time: &[f64], y: &[f64], first: usize, end: usize, best: usize) -> Option<Extremum> {
+    if best == 0 || best + 1 >= y.len() {
+        return None;
+    }
+    let reach = ((end - first) / 8).max(1);
+    let window = best.saturating_sub(reach)..(best + reach + 1).min(y.len());
+    let t0 = time[best];
+    let scale = (time[window.end - 1] - time[window.start]).max(f64::MIN_POSITIVE);
+    let (mut normal, mut right) = (Matrix3::zeros(), Vector3::zeros());
+    for i in window {
+        let u = (time[i] - t0) / scale;
+        let basis = Vector3::new(1.0, u, u * u);
+        normal += basis * basis.transpose();
+        right += basis * y[i];
+    }
+    let sample = Extremum {
+        time: t0,
+        value: y[best],
+    };
+    let Some([c0, c1, c2]) = normal.lu().solve(&right).map(|c| [c[0], c[1], c[2]]) else {
+        return Some(sample);
+    };
+    let vertex = -c1 / (2.0 * c2);
+    let curved_right_way = c2 * y[best] < 0.0;
+    Some(if curved_right_way && vertex.abs() <= 0.5 {
+        Extremum {
+            time: t0 + vertex * scale,
+            value: c0 - c1 * c1 / (4.0 * c2),
+        }
+    } else {
+        sample
+    })
+}
+
+/// ζ from the logarithmic decrement: δ/√(4π² + δ²).
+pub fn zeta_from_decrement(delta: f64) -> f64 {
+    delta / (4.0 * PI * PI + delta * delta).sqrt()
+}
+
+/// The textbook estimate from successive peaks (maxima) one period apart.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FromPeaks {
+    /// The peaks used, in time order.
+    pub peaks: Vec<Extremum>,
+    /// δ = ln(x_1 / x_(n+1)) / n over the n periods between first and last.
+    pub decrement_first_last: f64,
+    /// δ = σ·Td from the least-squares line ln x_k = α − σ·t_k.
+    pub decrement_fitted: f64,
+    /// ζ from the fitted δ.
+    pub zeta: f64,
+    /// ωd = 2π·n / (t_(n+1) − t_1).
+    pub omega_d: f64,
+}
+
+impl FromPeaks {
+    /// The estimate from `peaks` (positive heights above the rest value,
+    /// in time order); `None` with fewer than two.
+    pub fn new(peaks: Vec<Extremum>) -> Option<FromPeaks> {
+        let (first, last) = (*peaks.first()?, *peaks.last()?);
+        let periods = (peaks.len() - 1) as f64;
+        if periods < 1.0 || peaks.iter().any(|p| p.value <= 0.0) {
+            return None;
+        }
+        let period = (last.time - first.time) / periods;
+        let decrement_first_last = (first.value / last.value).ln() / periods;
+        let decrement_fitted = -log_slope(&peaks) * period;
+        Some(FromPeaks {
+            decrement_first_last,
+            decrement_fitted,
+            zeta: zeta_from_decrement(decrement_fitted),
+            omega_d: 2.0 * PI / period,
+            peaks,
+        })
+    }
+
+    /// The number of periods between the first and the last peak.
+    pub fn periods(&self) -> usize {
+        self.peaks.len() - 1
+    }
+}
+
+/// The least-squares slope of ln|value| against time.
+pub fn log_slope(points: &[Extremum]) -> f64 {
+    let n = points.len() as f64;
+    let mean_t = points.iter().map(|p| p.time).sum::<f64>() / n;
+    let mean_l = points.iter().map(|p| p.value.abs().ln()).sum::<f64>() / n;
+    let (mut covariance, mut variance) = (0.0, 0.0);
+    for p in points {
+        let dt = p.time - mean_t;
+        covariance += dt * (p.value.abs().ln() - mean_l);
+        variance += dt * dt;
+    }
+    covariance / variance
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// y = e^(−σt)·cos(ωt) at `per_period` samples a period, starting at a
+    /// phase so that no peak falls on a sample.
+    fn decay(sigma: f64, omega: f64, per_period: usize, periods: usize) -> (Vec<f64>, Vec<f64>) {
+        let dt = 2.0 * PI / omega / per_period as f64;
+        let time: Vec<f64> = (0..per_period * periods)
+            .map(|i| 0.3 * dt + i as f64 * dt)
+            .collect();
+        let y = time
+            .iter()
+            .map(|t| (-sigma * t).exp() * (omega * t).cos())
+            .collect();
+        (time, y)
+    }
+
+    #[test]
+    fn turning_points_are_refined_between_samples() {
+        let (sigma, omega) = (0.0, 2.0 * PI);
+        let (time, y) = decay(sigma, omega, 16, 4);
+        let found = extrema(&time, &y, 0.1);
+        // Maxima at t = 1, 2, 3 (t = 0 and 4 lie outside), minima at 0.5 … 3.5.
+        let expected = [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5];
+        assert_eq!(found.len(), expected.len(), "{found:?}");
+        for (e, t) in found.iter().zip(expected) {
+            assert!((e.time - t).abs() < 2e-3, "{e:?} vs {t}");
+            let sign = if (t * 2.0) as usize % 2 == 0 {
+                1.0
+            } else {
+                -1.0
+            };
+            assert!((e.value - sign).abs() < 1e-3, "{e:?}");
+        }
+    }
+
+    #[test]
+    fn noise_below_the_threshold_makes_no_peak() {
+        let time: Vec<f64> = (0..200).map(f64::from).collect();
+        let y: Vec<f64> = (0..200)
+            .map(|i| if i % 2 == 0 { 0.05 } else { -0.05 })
+            .collect();
+        assert!(extrema(&time, &y, 0.1).is_empty());
+    }
+
+    #[test]
+    fn decrement_of_an_exact_decay() {
+        let (sigma, omega) = (0.3, 2.0 * PI);
+        let (time, y) = decay(sigma, omega, 400, 6);
+        let maxima: Vec<Extremum> = extrema(&time, &y, 1e-3)
+            .into_iter()
+            .filter(|e| e.value > 0.0)
+            .collect();
+        let estimate = FromPeaks::new(maxima).unwrap();
+        assert_eq!(estimate.periods(), 4);
+        // One period of e^(−σt) cos(ωt): δ = σ·2π/ω exactly.
+        let delta = sigma * 2.0 * PI / omega;
+        assert!(
+            (estimate.decrement_first_last - delta).abs() < 1e-6,
+            "{estimate:?}"
+        );
+        assert!(
+            (estimate.decrement_fitted - delta).abs() < 1e-6,
+            "{estimate:?}"
+        );
+        assert!((estimate.omega_d - omega).abs() < 1e-6, "{estimate:?}");
+        assert!((estimate.zeta - sigma / sigma.hypot(omega)).abs() < 1e-6);
+    }
+
+    #[test]
+    fn zeta_from_decrement_inverts_the_definition() {
+        for zeta in [0.001, 0.05, 0.5, 0.9] {
+            let delta = 2.0 * PI * zeta / (1.0f64 - zeta * zeta).sqrt();
+            assert!((zeta_from_decrement(delta) - zeta).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn one_peak_is_no_estimate() {
+        let peak = Extremum {
+            time: 1.0,
+            value: 1.0,
+        };
+        assert!(FromPeaks::new(vec![peak]).is_none());
+        assert!(FromPeaks::new(vec![]).is_none());
+    }
+}
