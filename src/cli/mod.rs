@@ -7,6 +7,7 @@
 
 mod error;
 pub mod example;
+pub mod identify;
 pub mod lessons;
 pub mod output;
 pub mod params;
@@ -68,6 +69,8 @@ pub enum Command {
     Example(example::ExampleArgs),
     /// One frame of the workbook as plain text
     Render(render::RenderArgs),
+    /// ζ and ωn of a measured free decay (a table of t and x): fit and log decrement
+    Identify(identify::IdentifyArgs),
     /// The lessons: id, number of steps, title
     Lessons(lessons::LessonsArgs),
     /// Validate lesson files (exit 2 listing every problem as file:line:column)
@@ -104,6 +107,7 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         Command::Simulate(args) => simulate::run(args, &mut stdout.lock()),
         Command::Example(args) => example::run(args, cli.lessons.as_deref()).and_then(print),
         Command::Render(args) => render::run(args, cli.lessons.as_deref()).and_then(print),
+        Command::Identify(args) => identify::run(args, &mut io::stdin().lock()).and_then(print),
         Command::Lessons(args) => lessons::list(args, cli.lessons.as_deref()).and_then(print),
         Command::CheckLessons(args) => lessons::check(args, cli.lessons.as_deref()).and_then(print),
     };

@@ -51,13 +51,16 @@ pub fn extrema(time: &[f64], y: &[f64], threshold: f64) -> Vec<Extremum> {
 }
 
 /// The turning point near sample `best` of the excursion `first..end`: the
-/// vertex of the least-squares parabola through the samples within an
-/// eighth of the excursion's length on either side (at least one).
+/// vertex of the least-squares parabola through the samples within a
+/// quarter of the excursion's length (about an eighth of a period) on
+/// either side, at least one. A window that wide averages the noise out of
+/// the height; its small bias (the x⁴ term of the cosine) is the same
+/// fraction for every peak, so it cancels in their ratios.
 fn refine(time: &[f64], y: &[f64], first: usize, end: usize, best: usize) -> Option<Extremum> {
     if best == 0 || best + 1 >= y.len() {
         return None;
     }
-    let reach = ((end - first) / 8).max(1);
+    let reach = ((end - first) / 4).max(1);
     let window = best.saturating_sub(reach)..(best + reach + 1).min(y.len());
     let t0 = time[best];
     let scale = (time[window.end - 1] - time[window.start]).max(f64::MIN_POSITIVE);
@@ -99,7 +102,8 @@ pub struct FromPeaks {
     pub peaks: Vec<Extremum>,
     /// δ = ln(x_1 / x_(n+1)) / n over the n periods between first and last.
     pub decrement_first_last: f64,
-    /// δ = σ·Td from the least-squares line ln x_k = α − σ·t_k.
+    /// δ = σ·Td from the least-squares line ln x_k = α − σ·t_k (weighted
+    /// by x_k², as the noise on ln x_k is about noise/x_k).
     pub decrement_fitted: f64,
     /// ζ from the fitted δ.
     pub zeta: f64,
@@ -134,16 +138,22 @@ impl FromPeaks {
     }
 }
 
-/// The least-squares slope of ln|value| against time.
+/// The slope of ln|value| against time by least squares weighted with
+/// value² (the variance of ln|value| is about (noise/value)²).
 pub fn log_slope(points: &[Extremum]) -> f64 {
-    let n = points.len() as f64;
-    let mean_t = points.iter().map(|p| p.time).sum::<f64>() / n;
-    let mean_l = points.iter().map(|p| p.value.abs().ln()).sum::<f64>() / n;
+    let weight = |p: &Extremum| p.value * p.value;
+    let total: f64 = points.iter().map(weight).sum();
+    let mean_t = points.iter().map(|p| weight(p) * p.time).sum::<f64>() / total;
+    let mean_l = points
+        .iter()
+        .map(|p| weight(p) * p.value.abs().ln())
+        .sum::<f64>()
+        / total;
     let (mut covariance, mut variance) = (0.0, 0.0);
     for p in points {
         let dt = p.time - mean_t;
-        covariance += dt * (p.value.abs().ln() - mean_l);
-        variance += dt * dt;
+        covariance += weight(p) * dt * (p.value.abs().ln() - mean_l);
+        variance += weight(p) * dt * dt;
     }
     covariance / variance
 }
@@ -181,7 +191,8 @@ mod tests {
             } else {
                 -1.0
             };
-            assert!((e.value - sign).abs() < 1e-3, "{e:?}");
+            // The parabola over ±π/4 sits 0.3 % below a cosine's top.
+            assert!((e.value / sign - 0.997).abs() < 1e-3, "{e:?}");
         }
     }
 

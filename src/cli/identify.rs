@@ -1,0 +1,397 @@
+//! `zeta identify FILE`: ζ and ωn of a measured free decay, by the fit of a
+//! damped sine and by the logarithmic decrement, as a report, a chart or JSON.
+
+use std::fmt::Write as _;
+use std::io::Read;
+use std::path::PathBuf;
+
+use clap::Args;
+use serde_json::{Map, Value, json};
+use textplots::{Chart, LabelBuilder, LabelFormat, Plot, Shape};
+
+use super::CliError;
+use crate::format::{compact, number, with_unit};
+use crate::identify::estimate::{Estimate, Known, Physical};
+use crate::identify::table::{self, Column, Layout};
+use crate::identify::{self, Identification, IdentifyError, Options, Record};
+
+/// Chart size in textplots dots (2 a column, 4 a row): 80 columns, 20 rows.
+const CHART_WIDTH: u32 = 158;
+const CHART_HEIGHT: u32 = 76;
+/// Points drawn along the fitted curve.
+const CURVE_POINTS: usize = 1000;
+
+/// ζ and ωn of a measured free decay.
+#[derive(Debug, Clone, Args)]
+#[command(
+    after_help = "FILE is a text table, one sample a row: comma, semicolon, tab or space \
+separated, an optional header row, # comments; time in seconds.\n\n\
+Examples:\n  zeta identify decay.csv\n  zeta identify phone.csv --time \"Time (s)\" --signal 3 --m 0.25\n  \
+zeta identify samples.txt --rate 500 --plot\n  zeta identify - --json < decay.csv"
+)]
+pub struct IdentifyArgs {
+    /// The record ('-' reads stdin)
+    pub file: PathBuf,
+    /// The time column, by name or number from 1 [default: 1]
+    #[arg(long, value_name = "COLUMN", conflicts_with = "rate")]
+    pub time: Option<String>,
+    /// The signal column, by name or number from 1 [default: 2, or 1 with --rate]
+    #[arg(long, value_name = "COLUMN")]
+    pub signal: Option<String>,
+    /// Sample rate in Hz, for a record without a time column
+    #[arg(long, value_name = "HZ", allow_hyphen_values = true)]
+    pub rate: Option<f64>,
+    /// Start of the decay, in s (default: the release, found in the record)
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    pub from: Option<f64>,
+    /// End of the decay, in s (default: where it sinks into the noise)
+    #[arg(long, value_name = "T", allow_hyphen_values = true)]
+    pub to: Option<f64>,
+    /// The mass in kg: gives k, c and c_cr
+    #[arg(
+        long,
+        value_name = "KG",
+        conflicts_with = "k",
+        allow_hyphen_values = true
+    )]
+    pub m: Option<f64>,
+    /// The stiffness in N/m: gives m, c and c_cr
+    #[arg(long, value_name = "N/M", allow_hyphen_values = true)]
+    pub k: Option<f64>,
+    /// Print one JSON object instead of the report
+    #[arg(long, conflicts_with = "plot")]
+    pub json: bool,
+    /// Add a chart of the record with the fitted curve and its envelope
+    #[arg(long)]
+    pub plot: bool,
+}
+
+/// Runs the command on the file named, or on `stdin` for `-`.
+pub fn run(args: &IdentifyArgs, stdin: &mut dyn Read) -> Result<String, CliError> {
+    let known = known(args)?;
+    let (text, source) = read_text(&args.file, stdin)?;
+    let layout = Layout {
+        time: args.time.as_deref().map(Column::parse),
+        signal: args.signal.as_deref().map(Column::parse),
+        rate: args.rate,
+    };
+    let record =
+        table::read(&text, &source, &layout).map_err(|e| CliError::input(e.to_string()))?;
+    let options = Options {
+        from: args.from,
+        to: args.to,
+    };
+    let found = identify::identify(&record, &options).map_err(|error| match error {
+        IdentifyError::BadSpan(_) => CliError::input(error.to_string()),
+        _ => CliError::input(format!("{source}: {error}")),
+    })?;
+    let physical = known.map(|known| Physical::new(&found.fit, known));
+    if args.json {
+        let mut text = serde_json::to_string_pretty(&to_json(&found, physical.as_ref()))
+            .map_err(|error| CliError::failure(error.to_string()))?;
+        text.push('\n');
+        return Ok(text);
+    }
+    let mut out = report(&found, physical.as_ref(), &source, &record);
+    if args.plot {
+        out.push('\n');
+        out.push_str(&chart(&record, &found));
+    }
+    Ok(out)
+}
+
+/// `--m` or `--k`, which must be positive numbers.
+fn known(args: &IdentifyArgs) -> Result<Option<Known>, CliError> {
+    let positive = |name: &str, what: &str, unit: &str, value: f64| {
+        if value.is_finite() && value > 0.0 {
+            Ok(value)
+        } else {
+            Err(CliError::option(
+                name,
+                format!("the {what} must be a positive number of {unit}, not {value}"),
+            ))
+        }
+    };
+    Ok(match (args.m, args.k) {
+        (Some(m), _) => Some(Known::Mass(positive("m", "mass", "kg", m)?)),
+        (None, Some(k)) => Some(Known::Stiffness(positive("k", "stiffness", "N/m", k)?)),
+        (None, None) => None,
+    })
+}
+
+/// The text of the record and its name for messages.
+fn read_text(path: &PathBuf, stdin: &mut dyn Read) -> Result<(String, String), CliError> {
+    let from_stdin = path.as_os_str() == "-";
+    let source = if from_stdin {
+        "stdin".to_string()
+    } else {
+        path.display().to_string()
+    };
+    let mut bytes = Vec::new();
+    let read = if from_stdin {
+        stdin.read_to_end(&mut bytes).map(drop)
+    } else {
+        std::fs::read(path).map(|b| bytes = b)
+    };
+    read.map_err(|error| CliError::input(format!("{source}: cannot read it: {error}")))?;
+    let text = String::from_utf8(bytes).map_err(|error| {
+        CliError::input(format!(
+            "{source}: not a text file (invalid UTF-8 at byte {})",
+            error.utf8_error().valid_up_to()
+        ))
+    })?;
+    Ok((text, source))
+}
+
+/// `0.05000 ± 0.00031`: the value to the decimal of the half-width's second
+/// significant digit.
+fn plus_minus(estimate: &Estimate, unit: &str) -> String {
+    let Estimate { value, half_width } = *estimate;
+    if !(half_width > 0.0 && half_width.is_finite()) {
+        return with_unit(number(value), unit);
+    }
+    let decimals = (1.0 - half_width.log10().floor()).clamp(0.0, 12.0) as usize;
+    if value.abs() >= 1e6 || value.abs() < 1e-4 {
+        return with_unit(format!("{value:.2e} ± {half_width:.1e}"), unit);
+    }
+    with_unit(
+        format!("{value:.decimals$} ± {half_width:.decimals$}"),
+        unit,
+    )
+}
+
+/// A row of the report: symbol, value with unit, meaning.
+fn row(out: &mut String, symbol: &str, value: &str, meaning: &str) {
+    let _ = writeln!(out, "  {symbol:<5} = {value:<26} {meaning}");
+}
+
+fn report(
+    found: &Identification,
+    physical: Option<&Physical>,
+    source: &str,
+    record: &Record,
+) -> String {
+    let (span, fit, modal, peaks) = (&found.span, &found.fit, &found.modal, &found.from_peaks);
+    let signal = record.signal_name.as_deref().unwrap_or("the signal");
+    let mut out = format!("free decay of {signal} in {source}\n");
+    let begins = if span.release_found {
+        "from the release"
+    } else {
+        "from --from"
+    };
+    let ends = if span.noise_floor_reached {
+        "to where the decay sinks into the noise"
+    } else if span.end == record.time.len() {
+        "to the end of the record"
+    } else {
+        "to --to"
+    };
+    let _ = writeln!(
+        out,
+        "  span  t = {} … {} s, {} samples ({begins} {ends})",
+        compact(span.t_start),
+        compact(span.t_end),
+        fit.samples,
+    );
+    let _ = writeln!(
+        out,
+        "\nfit of x(t) = e^(−σ·τ)·(a·cos ωd·τ + b·sin ωd·τ) + x̄, τ = t − {} s (± 95 % interval)",
+        compact(span.t_start)
+    );
+    row(
+        &mut out,
+        "ζ",
+        &plus_minus(&modal.zeta, ""),
+        "damping ratio σ/ωn",
+    );
+    row(
+        &mut out,
+        "ωn",
+        &plus_minus(&modal.omega_n, "rad/s"),
+        "natural frequency √(σ² + ωd²)",
+    );
+    row(
+        &mut out,
+        "ωd",
+        &plus_minus(&modal.omega_d, "rad/s"),
+        "damped natural frequency",
+    );
+    row(
+        &mut out,
+        "σ",
+        &plus_minus(&modal.decay_rate, "1/s"),
+        "decay rate ζ·ωn",
+    );
+    row(
+        &mut out,
+        "δ",
+        &plus_minus(&modal.log_decrement, ""),
+        "logarithmic decrement 2π·σ/ωd",
+    );
+    row(
+        &mut out,
+        "x̄",
+        &number(fit.model.offset),
+        "offset: the rest value of the signal",
+    );
+    row(
+        &mut out,
+        "rms",
+        &number(fit.residual_rms),
+        "residual RMS (the noise)",
+    );
+    let n = peaks.periods();
+    let _ = writeln!(
+        out,
+        "\nlog decrement from {} peaks over {n} periods (the textbook way)",
+        peaks.peaks.len()
+    );
+    let last = n + 1;
+    row(
+        &mut out,
+        "δ",
+        &number(peaks.decrement_first_last),
+        &format!("ln(x1/x{last})/{n}: first and last peak"),
+    );
+    row(
+        &mut out,
+        "δ",
+        &number(peaks.decrement_fitted),
+        "slope of the line through ln x_k, per period",
+    );
+    row(&mut out, "ζ", &number(peaks.zeta), "δ/√(4π² + δ²)");
+    row(
+        &mut out,
+        "ωd",
+        &with_unit(number(peaks.omega_d), "rad/s"),
+        &format!("2π·{n}/(t{last} − t1)"),
+    );
+    if let Some(p) = physical {
+        out.push_str("\nwith the mass or the stiffness given\n");
+        row(&mut out, "m", &plus_minus(&p.m, "kg"), "mass k/ωn²");
+        row(&mut out, "k", &plus_minus(&p.k, "N/m"), "stiffness m·ωn²");
+        row(
+            &mut out,
+            "c",
+            &plus_minus(&p.c, "N·s/m"),
+            "damping coefficient 2m·σ",
+        );
+        row(
+            &mut out,
+            "c_cr",
+            &plus_minus(&p.c_cr, "N·s/m"),
+            "critical damping 2m·ωn",
+        );
+    }
+    out
+}
+
+/// The record (the lowest and highest sample under each dot column), the
+/// fitted curve and its envelope x̄ ± √(a² + b²)·e^(−σ·τ) over the span.
+fn chart(record: &Record, found: &Identification) -> String {
+    let (time, signal) = (&record.time, &record.signal);
+    let (t_first, t_last) = (time[0], time[time.len() - 1]);
+    let columns = CHART_WIDTH as usize;
+    let mut lowest = vec![f64::INFINITY; columns];
+    let mut highest = vec![f64::NEG_INFINITY; columns];
+    let mut dots: Vec<(f32, f32)> = Vec::new();
+    for (&t, &x) in time.iter().zip(signal) {
+        let column = (((t - t_first) / (t_last - t_first)) * (columns - 1) as f64) as usize;
+        lowest[column] = lowest[column].min(x);
+        highest[column] = highest[column].max(x);
+    }
+    for column in 0..columns {
+        let t = t_first + (t_last - t_first) * column as f64 / (columns - 1) as f64;
+        for x in [lowest[column], highest[column]] {
+            if x.is_finite() {
+                dots.push((t as f32, x as f32));
+            }
+        }
+    }
+    let model = &found.fit.model;
+    let (t_start, t_end) = (found.span.t_start, found.span.t_end);
+    let along = |f: &dyn Fn(f64) -> f64| -> Vec<(f32, f32)> {
+        (0..=CURVE_POINTS)
+            .map(|i| {
+                let t = t_start + (t_end - t_start) * i as f64 / CURVE_POINTS as f64;
+                (t as f32, f(t) as f32)
+            })
+            .collect()
+    };
+    let curve = along(&|t| model.value(t));
+    let upper = along(&|t| model.offset + model.envelope(t));
+    let lower = along(&|t| model.offset - model.envelope(t));
+    let low = signal.iter().copied().fold(f64::INFINITY, f64::min) as f32;
+    let high = signal.iter().copied().fold(f64::NEG_INFINITY, f64::max) as f32;
+    let margin = 0.05 * (high - low);
+    let seconds = |v: f32| format!("{} s", compact(f64::from(v)));
+    let values = |v: f32| compact(f64::from(v));
+    let mut chart = Chart::new_with_y_range(
+        CHART_WIDTH,
+        CHART_HEIGHT,
+        t_first as f32,
+        t_last as f32,
+        low - margin,
+        high + margin,
+    );
+    let (data, fitted) = (Shape::Points(&dots), Shape::Lines(&curve));
+    let (up, down) = (Shape::Lines(&upper), Shape::Lines(&lower));
+    let chart = chart
+        .x_label_format(LabelFormat::Custom(Box::new(seconds)))
+        .y_label_format(LabelFormat::Custom(Box::new(values)))
+        .lineplot(&data)
+        .lineplot(&fitted)
+        .lineplot(&up)
+        .lineplot(&down);
+    chart.axis();
+    chart.figures();
+    format!(
+        "the record (dots), the fit over t = {} … {} s and its envelope x̄ ± √(a² + b²)·e^(−σ·τ)\n{chart}",
+        compact(t_start),
+        compact(t_end)
+    )
+}
+
+fn estimate_pair(json: &mut Map<String, Value>, name: &str, estimate: &Estimate) {
+    json.insert(name.into(), json!(estimate.value));
+    json.insert(format!("{name}_ci95"), json!(estimate.interval()));
+}
+
+fn to_json(found: &Identification, physical: Option<&Physical>) -> Value {
+    let (span, fit, modal, peaks) = (&found.span, &found.fit, &found.modal, &found.from_peaks);
+    let mut json = Map::new();
+    estimate_pair(&mut json, "zeta", &modal.zeta);
+    estimate_pair(&mut json, "omega_n", &modal.omega_n);
+    estimate_pair(&mut json, "omega_d", &modal.omega_d);
+    estimate_pair(&mut json, "decay_rate", &modal.decay_rate);
+    estimate_pair(&mut json, "log_decrement", &modal.log_decrement);
+    let model = &fit.model;
+    json.extend([
+        ("offset".into(), json!(model.offset)),
+        ("amplitude".into(), json!(model.envelope(model.t0))),
+        ("t_start".into(), json!(span.t_start)),
+        ("t_end".into(), json!(span.t_end)),
+        ("release_found".into(), json!(span.release_found)),
+        ("noise_floor_reached".into(), json!(span.noise_floor_reached)),
+        ("samples_used".into(), json!(fit.samples)),
+        ("residual_rms".into(), json!(fit.residual_rms)),
+        (
+            "from_peaks".into(),
+            json!({
+                "log_decrement": peaks.decrement_fitted,
+                "log_decrement_first_last": peaks.decrement_first_last,
+                "zeta": peaks.zeta,
+                "omega_d": peaks.omega_d,
+                "periods": peaks.periods(),
+                "peaks": peaks.peaks.iter().map(|p| json!({"t": p.time, "height": p.value})).collect::<Vec<_>>(),
+            }),
+        ),
+    ]);
+    if let Some(p) = physical {
+        estimate_pair(&mut json, "m", &p.m);
+        estimate_pair(&mut json, "k", &p.k);
+        estimate_pair(&mut json, "c", &p.c);
+        estimate_pair(&mut json, "c_cr", &p.c_cr);
+    }
+    Value::Object(json)
+}
