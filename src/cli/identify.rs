@@ -240,31 +240,31 @@ fn report(
         &number(fit.residual_rms),
         "residual RMS (the noise)",
     );
-    let n = peaks.periods();
+    let count = peaks.peaks.len();
     let _ = writeln!(
         out,
-        "\nlog decrement from {} peaks over {n} periods (the textbook way)",
-        peaks.peaks.len()
+        "\nlog decrement from {count} peaks and troughs over {} periods (the textbook way)",
+        compact(peaks.periods())
     );
-    let last = n + 1;
+    let halves = count - 1;
     row(
         &mut out,
         "δ",
         &number(peaks.decrement_first_last),
-        &format!("ln(x1/x{last})/{n}: first and last peak"),
+        &format!("2·ln(|x1|/|x{count}|)/{halves}: first and last"),
     );
     row(
         &mut out,
         "δ",
         &number(peaks.decrement_fitted),
-        "slope of the line through ln x_k, per period",
+        "from the line through ln|x_k| (weighted by x_k²)",
     );
     row(&mut out, "ζ", &number(peaks.zeta), "δ/√(4π² + δ²)");
     row(
         &mut out,
         "ωd",
         &with_unit(number(peaks.omega_d), "rad/s"),
-        &format!("2π·{n}/(t{last} − t1)"),
+        &format!("π·{halves}/(t{count} − t1)"),
     );
     if let Some(p) = physical {
         out.push_str("\nwith the mass or the stiffness given\n");

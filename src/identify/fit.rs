@@ -60,19 +60,19 @@ impl DampedSine {
     }
 
     /// x(t) and ∂x/∂(σ, ωd, a, b, x̄).
-    pub fn value_and_gradient(&self, t: f64) -> (f64, Vector5<f64>) {
+    pub fn value_and_gradient(&self, t: f64) -> (f64, [f64; PARAMETERS]) {
         let tau = t - self.t0;
         let decay = (-self.decay_rate * tau).exp();
         let (sin, cos) = (self.omega_d * tau).sin_cos();
         let wave = self.a * cos + self.b * sin;
         let slope = self.b * cos - self.a * sin;
-        let gradient = Vector5::new(
+        let gradient = [
             -tau * decay * wave,
             tau * decay * slope,
             decay * cos,
             decay * sin,
             1.0,
-        );
+        ];
         (decay * wave + self.offset, gradient)
     }
 
@@ -139,21 +139,27 @@ struct Pass {
     gradient: Vector5<f64>,
 }
 
+/// Plain arrays in the loop over the samples: it is the whole cost of a fit.
 fn pass(model: &DampedSine, time: &[f64], x: &[f64]) -> Pass {
-    let mut p = Pass {
-        rss: 0.0,
-        normal: Matrix5::zeros(),
-        gradient: Vector5::zeros(),
-    };
+    let mut rss = 0.0;
+    let mut normal = [[0.0; PARAMETERS]; PARAMETERS];
+    let mut gradient = [0.0; PARAMETERS];
     for (&t, &value) in time.iter().zip(x) {
         let (fitted, g) = model.value_and_gradient(t);
         let r = value - fitted;
-        p.rss += r * r;
-        p.normal.syger(1.0, &g, &g, 1.0);
-        p.gradient.axpy(r, &g, 1.0);
+        rss += r * r;
+        for i in 0..PARAMETERS {
+            gradient[i] += r * g[i];
+            for j in 0..=i {
+                normal[i][j] += g[i] * g[j];
+            }
+        }
     }
-    p.normal.fill_upper_triangle_with_lower_triangle();
-    p
+    Pass {
+        rss,
+        normal: Matrix5::from_fn(|i, j| normal[i.max(j)][i.min(j)]),
+        gradient: Vector5::from(gradient),
+    }
 }
 
 /// JᵀJ scaled to unit diagonal, and the scale: (D⁻¹·JᵀJ·D⁻¹, D⁻¹) with D = √diag.

@@ -110,8 +110,8 @@ impl fmt::Display for IdentifyError {
             ),
             IdentifyError::TooFewPeaks { found, threshold } => write!(
                 f,
-                "too few peaks: {found} stand out of the noise (more than {threshold:.3e} above \
-                 the rest value); the log decrement needs two, one period apart"
+                "too few peaks: {found} stand out of the noise (more than {threshold:.3e} from \
+                 the rest value); the log decrement needs a peak and a trough at least"
             ),
             IdentifyError::NotDecaying { decay_rate } => write!(
                 f,
@@ -240,27 +240,22 @@ fn start_model(time: &[f64], x: &[f64], noise: f64) -> Result<DampedSine, Identi
     ))
 }
 
-/// The textbook estimate from the maxima of x − x̄ (x̄ fitted), from the
-/// first until one no longer stands [`PEAK_NOISE_FACTOR`] × the residual RMS
-/// above x̄.
+/// The textbook estimate from the turning points of x − x̄ (x̄ fitted), from
+/// the first until one no longer stands [`PEAK_NOISE_FACTOR`] × the residual
+/// RMS away from x̄.
 fn peaks_above_noise(time: &[f64], x: &[f64], fit: &Fit) -> Result<FromPeaks, IdentifyError> {
     let offset = fit.model.offset;
     let y: Vec<f64> = x.iter().map(|v| v - offset).collect();
     let range = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let threshold =
         (HYSTERESIS_NOISE_FACTOR * fit.residual_rms).max(HYSTERESIS_RANGE_FRACTION * range);
-    let turning = peaks::extrema(time, &y, threshold);
-    if turning.len() < 2 {
-        return Err(IdentifyError::NoOscillation);
-    }
     let floor = PEAK_NOISE_FACTOR * fit.residual_rms;
-    let maxima: Vec<Extremum> = turning
+    let peaks: Vec<Extremum> = peaks::extrema(time, &y, threshold)
         .into_iter()
-        .filter(|e| e.value > 0.0)
-        .take_while(|e| e.value > floor)
+        .take_while(|e| e.value.abs() > floor)
         .collect();
-    let found = maxima.len();
-    FromPeaks::new(maxima).ok_or(IdentifyError::TooFewPeaks {
+    let found = peaks.len();
+    FromPeaks::new(peaks).ok_or(IdentifyError::TooFewPeaks {
         found,
         threshold: floor,
     })

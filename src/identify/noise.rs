@@ -3,15 +3,15 @@
 //! The second difference x_(i+1) − 2x_i + x_(i−1) of white noise of RMS s
 //! has RMS √6·s, while that of a signal sampled 16 or more times a period is
 //! small wherever the signal is (before the release, in the noise tail). The
-//! estimate is the median absolute deviation of the second differences in
-//! each of up to 32 windows, scaled to an RMS, and the 10th percentile of
-//! those: the quietest windows tell the noise. It is a rough figure for
+//! estimate is the RMS of the second differences in each of up to 32
+//! windows, divided by √6, and the 10th percentile of those: the quietest
+//! windows tell the noise. (An RMS rather than a median absolute deviation:
+//! quantised records have second differences of a few discrete values, whose
+//! median deviation can be far off.) It is a rough figure for
 //! thresholds (choosing the quietest windows makes it some 10–20 % low, and
 //! it errs high when the whole record is coarsely sampled signal); the fit's
 //! residual gives the noise for everything after the fit.
 
-/// MAD of a normal variable × this = its standard deviation.
-const MAD_TO_RMS: f64 = 1.482_602_218_505_602;
 const MAX_WINDOWS: usize = 32;
 const MIN_WINDOW: usize = 64;
 const QUANTILE: f64 = 0.1;
@@ -29,12 +29,7 @@ pub fn rms(signal: &[f64]) -> f64 {
     let size = second.len().div_ceil(windows);
     let mut scales: Vec<f64> = second
         .chunks(size)
-        .map(|chunk| {
-            let mut values = chunk.to_vec();
-            let centre = median(&mut values);
-            let mut deviations: Vec<f64> = chunk.iter().map(|v| (v - centre).abs()).collect();
-            median(&mut deviations) * MAD_TO_RMS / 6f64.sqrt()
-        })
+        .map(|chunk| (chunk.iter().map(|d| d * d).sum::<f64>() / chunk.len() as f64 / 6.0).sqrt())
         .collect();
     scales.sort_by(f64::total_cmp);
     scales[((scales.len() - 1) as f64 * QUANTILE).round() as usize]

@@ -95,46 +95,46 @@ pub fn zeta_from_decrement(delta: f64) -> f64 {
     delta / (4.0 * PI * PI + delta * delta).sqrt()
 }
 
-/// The textbook estimate from successive peaks (maxima) one period apart.
+/// The textbook estimate from successive turning points (peaks and
+/// troughs alike, measured from the rest value, half a period apart): with
+/// N of them over (N − 1)/2 periods.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FromPeaks {
-    /// The peaks used, in time order.
+    /// The turning points used, in time order, alternating in sign.
     pub peaks: Vec<Extremum>,
-    /// δ = ln(x_1 / x_(n+1)) / n over the n periods between first and last.
+    /// δ = 2·ln(|x_1| / |x_N|) / (N − 1), from the first and the last.
     pub decrement_first_last: f64,
-    /// δ = σ·Td from the least-squares line ln x_k = α − σ·t_k (weighted
-    /// by x_k², as the noise on ln x_k is about noise/x_k).
+    /// δ = σ·Td from the least-squares line ln|x_k| = α − σ·t_k (weighted
+    /// by x_k², as the noise on ln|x_k| is about noise/|x_k|).
     pub decrement_fitted: f64,
     /// ζ from the fitted δ.
     pub zeta: f64,
-    /// ωd = 2π·n / (t_(n+1) − t_1).
+    /// ωd = π·(N − 1) / (t_N − t_1).
     pub omega_d: f64,
 }
 
 impl FromPeaks {
-    /// The estimate from `peaks` (positive heights above the rest value,
-    /// in time order); `None` with fewer than two.
+    /// The estimate from `peaks` (alternating turning points in time
+    /// order); `None` with fewer than two.
     pub fn new(peaks: Vec<Extremum>) -> Option<FromPeaks> {
         let (first, last) = (*peaks.first()?, *peaks.last()?);
-        let periods = (peaks.len() - 1) as f64;
-        if periods < 1.0 || peaks.iter().any(|p| p.value <= 0.0) {
+        let halves = (peaks.len() - 1) as f64;
+        if halves < 1.0 || peaks.iter().any(|p| p.value == 0.0) {
             return None;
         }
-        let period = (last.time - first.time) / periods;
-        let decrement_first_last = (first.value / last.value).ln() / periods;
-        let decrement_fitted = -log_slope(&peaks) * period;
+        let period = 2.0 * (last.time - first.time) / halves;
         Some(FromPeaks {
-            decrement_first_last,
-            decrement_fitted,
-            zeta: zeta_from_decrement(decrement_fitted),
+            decrement_first_last: 2.0 * (first.value / last.value).abs().ln() / halves,
+            decrement_fitted: -log_slope(&peaks) * period,
+            zeta: zeta_from_decrement(-log_slope(&peaks) * period),
             omega_d: 2.0 * PI / period,
             peaks,
         })
     }
 
-    /// The number of periods between the first and the last peak.
-    pub fn periods(&self) -> usize {
-        self.peaks.len() - 1
+    /// The number of periods between the first and the last turning point.
+    pub fn periods(&self) -> f64 {
+        (self.peaks.len() - 1) as f64 / 2.0
     }
 }
 
@@ -209,13 +209,10 @@ mod tests {
     fn decrement_of_an_exact_decay() {
         let (sigma, omega) = (0.3, 2.0 * PI);
         let (time, y) = decay(sigma, omega, 400, 6);
-        let maxima: Vec<Extremum> = extrema(&time, &y, 1e-3)
-            .into_iter()
-            .filter(|e| e.value > 0.0)
-            .collect();
-        let estimate = FromPeaks::new(maxima).unwrap();
-        assert_eq!(estimate.periods(), 4);
-        // One period of e^(−σt) cos(ωt): δ = σ·2π/ω exactly.
+        let estimate = FromPeaks::new(extrema(&time, &y, 1e-3)).unwrap();
+        // Turning points at 0.5, 1, …, 5.5 periods (the last is cut short).
+        assert_eq!(estimate.periods(), 5.0);
+        // Turning points of e^(−σt) cos(ωt) lie π/ω apart: δ = σ·2π/ω exactly.
         let delta = sigma * 2.0 * PI / omega;
         assert!(
             (estimate.decrement_first_last - delta).abs() < 1e-6,

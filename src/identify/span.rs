@@ -5,7 +5,10 @@
 use super::fit::DampedSine;
 
 /// Samples at the start whose median is the level the system is held at.
-const HELD_SAMPLES: usize = 8;
+const HELD_SAMPLES: usize = 16;
+/// Consecutive samples that must all depart from it: a release moves the
+/// signal away for a quarter period or more, a noise spike does not.
+const RELEASE_RUN: usize = 3;
 /// The release is the first sample that leaves the held level by more than
 /// this many noise RMS …
 const RELEASE_NOISE_FACTOR: f64 = 6.0;
@@ -16,8 +19,9 @@ const RELEASE_RANGE_FRACTION: f64 = 0.02;
 /// record tells about the decay rate (its information ∝ τ²·e^(−2στ)).
 pub const NOISE_FLOOR_FRACTION: f64 = 0.25;
 
-/// The index of the first sample after the release: the first that departs
-/// from the starting level by more than the noise could explain. Samples
+/// The index of the first sample after the release: the first of
+/// [`RELEASE_RUN`] in a row that depart from the starting level by more than
+/// the noise could explain. Samples
 /// before it are the system held still (or at rest); starting the fit a
 /// little after the true release loses a fraction of a period, starting
 /// before it would fit a model the held samples do not follow.
@@ -26,9 +30,10 @@ pub fn release(signal: &[f64], noise_rms: f64) -> usize {
     let held = super::noise::median(&mut head);
     let largest = signal.iter().map(|x| (x - held).abs()).fold(0.0, f64::max);
     let threshold = (RELEASE_NOISE_FACTOR * noise_rms).max(RELEASE_RANGE_FRACTION * largest);
+    let departs = |x: &f64| (x - held).abs() > threshold;
     signal
-        .iter()
-        .position(|x| (x - held).abs() > threshold)
+        .windows(RELEASE_RUN)
+        .position(|run| run.iter().all(departs))
         .unwrap_or(0)
 }
 

@@ -1,0 +1,261 @@
+//! How well `identify` recovers ζ and ωn from realistic synthetic records
+//! (seeded, so every run sees the same records): ζ from 0.002 to 0.5, 0.5 to
+//! 200 Hz, 16 to 400 samples a period, SNR 20–60 dB, held-still starts,
+//! offsets, quantisation, jittered clocks. The yardstick is the oracle: the
+//! same least-squares fit started at the true parameters on exactly the
+//! samples after the true release. zeta must land within 3 of the oracle's
+//! standard errors of it, and its 95 % intervals must cover the true ζ about
+//! 95 % of the time.
+
+mod identify_records;
+
+use std::f64::consts::PI;
+
+use proptest::prelude::RngExt;
+use proptest::test_runner::{RngAlgorithm, TestRng};
+use zeta::identify::estimate::{Modal, Z95};
+use zeta::identify::fit::{self, DampedSine};
+use zeta::identify::{Identification, Options, Record, identify};
+
+use identify_records::Decay;
+
+/// Samples a record may have here, to keep the suite quick in debug builds.
+const MAX_SAMPLES: f64 = 5_000.0;
+
+fn record_of(decay: &Decay) -> Record {
+    let (time, signal) = decay.record();
+    Record {
+        time,
+        signal,
+        signal_name: None,
+    }
+}
+
+/// The optimal fit that knew the release: started at the truth, on the
+/// samples after the release only.
+fn oracle(decay: &Decay, record: &Record) -> Modal {
+    let wn = decay.omega_n();
+    let sigma = decay.zeta * wn;
+    let wd = wn * (1.0 - decay.zeta * decay.zeta).sqrt();
+    let (a, b) = if decay.tap {
+        (0.0, decay.amplitude)
+    } else {
+        (decay.amplitude, decay.amplitude * sigma / wd)
+    };
+    let truth = DampedSine {
+        t0: decay.held,
+        decay_rate: sigma,
+        omega_d: wd,
+        a,
+        b,
+        offset: decay.offset,
+    };
+    let first = record.time.partition_point(|&t| t < decay.held);
+    let fit =
+        fit::fit(&record.time[first..], &record.signal[first..], truth).expect("the oracle fits");
+    Modal::new(&fit)
+}
+
+/// zeta's answer, which must agree with the oracle's within 3 standard errors.
+fn assert_near_oracle(decay: &Decay) -> Identification {
+    let record = record_of(decay);
+    let found = identify(&record, &Options::default()).unwrap_or_else(|e| panic!("{decay:?}: {e}"));
+    let best = oracle(decay, &record);
+    for (name, ours, theirs) in [
+        ("ζ", found.modal.zeta, best.zeta),
+        ("ωn", found.modal.omega_n, best.omega_n),
+    ] {
+        let standard_error = theirs.half_width / Z95;
+        assert!(
+            (ours.value - theirs.value).abs() <= 3.0 * standard_error,
+            "{name}: {} vs the oracle's {} ± {standard_error} (1 SE), {decay:?}",
+            ours.value,
+            theirs.value
+        );
+    }
+    found
+}
+
+/// A random record within the ranges above; the SNR is raised where needed
+/// so that the second peak stands 10 noise RMS out of the noise (below that
+/// the log decrement has one peak only and identify rightly refuses).
+fn random_decay(rng: &mut TestRng, seed: u64) -> Decay {
+    let log_uniform = |rng: &mut TestRng, low: f64, high: f64| {
+        (low.ln() + rng.random::<f64>() * (high / low).ln()).exp()
+    };
+    let zeta = log_uniform(rng, 0.002, 0.5);
+    let hz = log_uniform(rng, 0.5, 200.0);
+    let samples_per_period = log_uniform(rng, 16.0, 400.0);
+    let period_ratio = (-2.0 * PI * zeta / (1.0 - zeta * zeta).sqrt()).exp();
+    let needed_db = 20.0 * (10.0 / 2f64.sqrt() / period_ratio).log10();
+    let snr_db = (20.0 + 40.0 * rng.random::<f64>()).max(needed_db);
+    let time_constant = 1.0 / (zeta * 2.0 * PI * hz);
+    let dt = 1.0 / (hz * samples_per_period);
+    let held = if rng.random::<f64>() < 0.7 {
+        rng.random::<f64>() * 3.0 / hz
+    } else {
+        0.0
+    };
+    // Up to 8 time constants, within MAX_SAMPLES, and at least 3 periods.
+    let after = (8.0 * time_constant)
+        .min(MAX_SAMPLES * dt - held)
+        .max(3.0 / hz);
+    let amplitude = log_uniform(rng, 1e-3, 10.0);
+    let noise = amplitude / 2f64.sqrt() / 10f64.powf(snr_db / 20.0);
+    Decay {
+        zeta,
+        hz,
+        samples_per_period,
+        held,
+        after,
+        amplitude,
+        offset: amplitude * (4.0 * rng.random::<f64>() - 2.0),
+        snr_db,
+        // An ADC step of about the noise, half of the time.
+        quantum: if rng.random::<f64>() < 0.5 {
+            noise
+        } else {
+            0.0
+        },
+        jitter: 0.3 * rng.random::<f64>(),
+        tap: rng.random::<f64>() < 0.3,
+        seed,
+    }
+}
+
+fn rng() -> TestRng {
+    TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32])
+}
+
+#[test]
+fn random_records_agree_with_the_oracle() {
+    let mut rng = rng();
+    for seed in 0..40 {
+        let decay = random_decay(&mut rng, seed);
+        assert_near_oracle(&decay);
+    }
+}
+
+#[test]
+fn the_intervals_cover_the_true_zeta_about_95_percent_of_the_time() {
+    let mut rng = rng();
+    let trials = 200;
+    let mut covered = 0;
+    for seed in 0..trials {
+        let mut decay = random_decay(&mut rng, 1000 + seed);
+        // Short records keep the batch quick: at most 1500 samples.
+        let dt = 1.0 / (decay.hz * decay.samples_per_period);
+        decay.after = decay
+            .after
+            .min(3000.0 * dt - decay.held)
+            .max(3.0 / decay.hz);
+        let found = identify(&record_of(&decay), &Options::default())
+            .unwrap_or_else(|e| panic!("{decay:?}: {e}"));
+        let [low, high] = found.modal.zeta.interval();
+        if (low..=high).contains(&decay.zeta) {
+            covered += 1;
+        }
+    }
+    let coverage = f64::from(covered) / f64::from(trials as u32);
+    // Binomial spread over 200 trials at p = 0.95: ±1.5 % a standard deviation.
+    assert!((0.91..=0.99).contains(&coverage), "coverage {coverage}");
+}
+
+#[test]
+fn heavy_damping_with_few_useful_periods() {
+    let decay = Decay {
+        zeta: 0.5,
+        hz: 2.0,
+        samples_per_period: 100.0,
+        snr_db: 60.0,
+        after: 3.0,
+        ..Decay::PLAIN
+    };
+    let found = assert_near_oracle(&decay);
+    assert!(
+        (found.modal.zeta.value - 0.5).abs() < 0.01,
+        "{:?}",
+        found.modal.zeta
+    );
+    assert!(found.from_peaks.peaks.len() >= 2);
+}
+
+#[test]
+fn very_light_damping_over_many_periods() {
+    let decay = Decay {
+        zeta: 0.002,
+        hz: 50.0,
+        samples_per_period: 20.0,
+        after: 6.0,
+        snr_db: 30.0,
+        ..Decay::PLAIN
+    };
+    let found = assert_near_oracle(&decay);
+    // The peaks stand 5 noise RMS (0.11 of the release) out until στ = ln 9: 175 periods.
+    let periods = found.from_peaks.periods();
+    assert!(periods > 150.0, "{periods}");
+    assert!(
+        (found.from_peaks.zeta / 0.002 - 1.0).abs() < 0.1,
+        "{}",
+        found.from_peaks.zeta
+    );
+}
+
+#[test]
+fn a_long_noise_tail_is_cut_where_the_decay_sinks_into_it() {
+    let decay = Decay {
+        zeta: 0.05,
+        after: 20.0,
+        snr_db: 40.0,
+        ..Decay::PLAIN
+    };
+    let found = assert_near_oracle(&decay);
+    assert!(found.span.noise_floor_reached);
+    // The envelope A·e^(−σt) meets a quarter of the noise RMS at t = ln(A/(noise/4))/σ.
+    let sigma = decay.zeta * decay.omega_n();
+    let expected = decay.held + (decay.amplitude / (0.25 * decay.noise_rms())).ln() / sigma;
+    assert!(
+        (found.span.t_end - expected).abs() < 0.1 * (expected - decay.held),
+        "{} vs {expected}",
+        found.span.t_end
+    );
+    // The peaks stop before the noise.
+    let last = found.from_peaks.peaks.last().unwrap();
+    assert!(last.value > 5.0 * found.fit.residual_rms);
+}
+
+#[test]
+fn a_release_in_the_middle_of_the_record() {
+    let decay = Decay {
+        held: 4.0,
+        after: 4.0,
+        snr_db: 30.0,
+        ..Decay::PLAIN
+    };
+    let found = assert_near_oracle(&decay);
+    assert!(found.span.release_found);
+    // Found a little after the release (within a tenth of a period), never before it.
+    assert!(
+        (4.0..4.02).contains(&found.span.t_start),
+        "{}",
+        found.span.t_start
+    );
+}
+
+#[test]
+fn a_tap_from_rest_on_a_jittered_quantised_clock() {
+    let decay = Decay {
+        tap: true,
+        held: 2.0,
+        jitter: 0.5,
+        quantum: 2e-4,
+        snr_db: 35.0,
+        ..Decay::PLAIN
+    };
+    let found = assert_near_oracle(&decay);
+    assert!(
+        (found.span.t_start - 2.0).abs() < 0.01,
+        "{}",
+        found.span.t_start
+    );
+}
