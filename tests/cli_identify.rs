@@ -386,3 +386,36 @@ fn mass_and_stiffness_must_be_positive_and_not_both() {
     assert!(bad(&["identify", &path, "--m", "heavy"]).contains("--m"));
     assert!(bad(&["identify"]).contains("required"));
 }
+
+/// tests/fixtures/decay.csv, made by tools/gen_decay.py: ζ = 0.02,
+/// fn = 3.2 Hz, rest at 12.5 mm, released at 1.2 s.
+const FIXTURE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/decay.csv");
+
+#[test]
+fn the_example_record_gives_back_its_hidden_parameters() {
+    let json = json(&[FIXTURE, "--k", "200"]);
+    let interval = |key: &str| [0, 1].map(|i| json[key][i].as_f64().unwrap());
+    let [low, high] = interval("zeta_ci95");
+    assert!(low < 0.02 && 0.02 < high, "{low} … {high}");
+    let [low, high] = interval("omega_n_ci95");
+    let omega_n = 2.0 * std::f64::consts::PI * 3.2;
+    assert!(low < omega_n && omega_n < high, "{low} … {high}");
+    assert!((number(&json, "offset") - 12.5).abs() < 1e-3);
+    assert!((1.2..1.25).contains(&number(&json, "t_start")));
+    assert!((number(&json, "m") - 200.0 / (omega_n * omega_n)).abs() < 1e-3);
+    let text = success(&["identify", FIXTURE, "--k", "200"]);
+    assert!(
+        text.starts_with("free decay of Displacement (mm) in "),
+        "{text}"
+    );
+    assert!(
+        text.contains("stiffness (given)") && text.contains("mass k/ωn²"),
+        "{text}"
+    );
+    // The textbook estimate to four digits, next to the fit's.
+    let row = text.lines().find(|l| l.contains("δ/√(4π² + δ²)")).unwrap();
+    assert!(
+        row.contains("= 0.0200") || row.contains("= 0.0199") || row.contains("= 0.0201"),
+        "{row}"
+    );
+}

@@ -8,6 +8,7 @@ use std::path::PathBuf;
 use clap::Args;
 use serde_json::{Map, Value, json};
 use textplots::{Chart, LabelBuilder, LabelFormat, Plot, Shape};
+use unicode_width::UnicodeWidthStr;
 
 use super::CliError;
 use crate::format::{compact, number, with_unit};
@@ -85,9 +86,10 @@ pub fn run(args: &IdentifyArgs, stdin: &mut dyn Read) -> Result<String, CliError
         IdentifyError::BadSpan(_) => CliError::input(error.to_string()),
         _ => CliError::input(format!("{source}: {error}")),
     })?;
-    let physical = known.map(|known| Physical::new(&found.fit, known));
+    let physical = known.map(|known| (known, Physical::new(&found.fit, known)));
     if args.json {
-        let mut text = serde_json::to_string_pretty(&to_json(&found, physical.as_ref()))
+        let given = physical.as_ref().map(|(_, p)| p);
+        let mut text = serde_json::to_string_pretty(&to_json(&found, given))
             .map_err(|error| CliError::failure(error.to_string()))?;
         text.push('\n');
         return Ok(text);
@@ -160,14 +162,25 @@ fn plus_minus(estimate: &Estimate, unit: &str) -> String {
     )
 }
 
-/// A row of the report: symbol, value with unit, meaning.
+/// `value` to four significant digits: `0.1226`, `0.02004`, `20.12`.
+fn four_digits(value: f64) -> String {
+    if value == 0.0 || !value.is_finite() {
+        return number(value);
+    }
+    let decimals = (3.0 - value.abs().log10().floor()).clamp(0.0, 12.0) as usize;
+    format!("{value:.decimals$}")
+}
+
+/// A row of the report: symbol, value with unit, meaning (padded by
+/// display width: `x̄` is two characters in one column).
 fn row(out: &mut String, symbol: &str, value: &str, meaning: &str) {
-    let _ = writeln!(out, "  {symbol:<5} = {value:<26} {meaning}");
+    let pad = " ".repeat(5usize.saturating_sub(symbol.width()));
+    let _ = writeln!(out, "  {symbol}{pad} = {value:<26} {meaning}");
 }
 
 fn report(
     found: &Identification,
-    physical: Option<&Physical>,
+    physical: Option<&(Known, Physical)>,
     source: &str,
     record: &Record,
 ) -> String {
@@ -250,26 +263,30 @@ fn report(
     row(
         &mut out,
         "δ",
-        &number(peaks.decrement_first_last),
+        &four_digits(peaks.decrement_first_last),
         &format!("2·ln(|x1|/|x{count}|)/{halves}: first and last"),
     );
     row(
         &mut out,
         "δ",
-        &number(peaks.decrement_fitted),
+        &four_digits(peaks.decrement_fitted),
         "from the line through ln|x_k| (weighted by x_k²)",
     );
-    row(&mut out, "ζ", &number(peaks.zeta), "δ/√(4π² + δ²)");
+    row(&mut out, "ζ", &four_digits(peaks.zeta), "δ/√(4π² + δ²)");
     row(
         &mut out,
         "ωd",
-        &with_unit(number(peaks.omega_d), "rad/s"),
+        &with_unit(four_digits(peaks.omega_d), "rad/s"),
         &format!("π·{halves}/(t{count} − t1)"),
     );
-    if let Some(p) = physical {
+    if let Some((known, p)) = physical {
+        let (m, k) = match known {
+            Known::Mass(_) => ("mass (given)", "stiffness m·ωn²"),
+            Known::Stiffness(_) => ("mass k/ωn²", "stiffness (given)"),
+        };
         out.push_str("\nwith the mass or the stiffness given\n");
-        row(&mut out, "m", &plus_minus(&p.m, "kg"), "mass k/ωn²");
-        row(&mut out, "k", &plus_minus(&p.k, "N/m"), "stiffness m·ωn²");
+        row(&mut out, "m", &plus_minus(&p.m, "kg"), m);
+        row(&mut out, "k", &plus_minus(&p.k, "N/m"), k);
         row(
             &mut out,
             "c",
