@@ -259,3 +259,52 @@ fn a_tap_from_rest_on_a_jittered_quantised_clock() {
         found.span.t_start
     );
 }
+
+/// x(t) of m = 1, k = 400 (ωn = 20 rad/s) with damping ratio `zeta`, from
+/// (x0, v0) at t = 0.5 s (held before), with noise of RMS `noise` and an
+/// offset of 1.
+fn non_oscillating(zeta: f64, x0: f64, v0: f64, noise: f64, seed: u8) -> Record {
+    use zeta::physics::{Params, Response};
+    let params = Params {
+        m: 1.0,
+        c: zeta * 40.0,
+        k: 400.0,
+        x0,
+        v0,
+    };
+    let response = Response::new(&params);
+    let mut rng = TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]);
+    let time: Vec<f64> = (0..2000).map(|i| f64::from(i) * 2e-3).collect();
+    let signal = time
+        .iter()
+        .map(|&t| {
+            1.0 + response.x((t - 0.5).max(0.0)) + noise * identify_records::gaussian(&mut rng)
+        })
+        .collect();
+    Record {
+        time,
+        signal,
+        signal_name: None,
+    }
+}
+
+#[test]
+fn a_record_that_does_not_oscillate_never_gets_a_zeta_below_one() {
+    for (zeta, x0, v0) in [
+        (1.0, 0.1, 0.0),
+        (2.0, 0.1, 0.0),
+        (1.0, 0.0, 5.0),
+        (3.0, 0.0, 5.0),
+        (1.5, 0.1, -4.0),
+    ] {
+        for (seed, noise) in [(1, 0.0), (2, 1e-4), (3, 1e-3), (4, 5e-3)] {
+            let record = non_oscillating(zeta, x0, v0, noise, seed);
+            let result = identify(&record, &Options::default());
+            assert!(
+                result.is_err(),
+                "ζ = {zeta}, x0 = {x0}, v0 = {v0}, noise {noise}: {:?}",
+                result.map(|f| f.modal.zeta)
+            );
+        }
+    }
+}

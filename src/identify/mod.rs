@@ -111,7 +111,8 @@ impl fmt::Display for IdentifyError {
             IdentifyError::TooFewPeaks { found, threshold } => write!(
                 f,
                 "too few peaks: {found} stand out of the noise (more than {threshold:.3e} from \
-                 the rest value); the log decrement needs a peak and a trough at least"
+                 the rest value); the log decrement needs a peak and a trough at least (a record that \
+                 hardly oscillates may be critically or overdamped, ζ ≥ 1)"
             ),
             IdentifyError::NotDecaying { decay_rate } => write!(
                 f,
