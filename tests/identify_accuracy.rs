@@ -221,7 +221,7 @@ fn a_long_noise_tail_is_cut_where_the_decay_sinks_into_it() {
     );
     // The peaks stop before the noise.
     let last = found.from_peaks.peaks.last().unwrap();
-    assert!(last.value > 5.0 * found.fit.residual_rms);
+    assert!(last.value.abs() > 5.0 * found.fit.residual_rms);
 }
 
 #[test]

@@ -171,11 +171,13 @@ fn four_digits(value: f64) -> String {
     format!("{value:.decimals$}")
 }
 
-/// A row of the report: symbol, value with unit, meaning (padded by
-/// display width: `x̄` is two characters in one column).
-fn row(out: &mut String, symbol: &str, value: &str, meaning: &str) {
-    let pad = " ".repeat(5usize.saturating_sub(symbol.width()));
-    let _ = writeln!(out, "  {symbol}{pad} = {value:<26} {meaning}");
+/// Rows of the report: symbol, value with unit, meaning (the symbol padded
+/// by display width: `x̄` is two characters in one column).
+fn rows(out: &mut String, rows: &[(&str, String, String)]) {
+    for (symbol, value, meaning) in rows {
+        let pad = " ".repeat(5usize.saturating_sub(symbol.width()));
+        let _ = writeln!(out, "  {symbol}{pad} = {value:<26} {meaning}");
+    }
 }
 
 fn report(
@@ -211,47 +213,45 @@ fn report(
         "\nfit of x(t) = e^(−σ·τ)·(a·cos ωd·τ + b·sin ωd·τ) + x̄, τ = t − {} s (± 95 % interval)",
         compact(span.t_start)
     );
-    row(
+    rows(
         &mut out,
-        "ζ",
-        &plus_minus(&modal.zeta, ""),
-        "damping ratio σ/ωn",
-    );
-    row(
-        &mut out,
-        "ωn",
-        &plus_minus(&modal.omega_n, "rad/s"),
-        "natural frequency √(σ² + ωd²)",
-    );
-    row(
-        &mut out,
-        "ωd",
-        &plus_minus(&modal.omega_d, "rad/s"),
-        "damped natural frequency",
-    );
-    row(
-        &mut out,
-        "σ",
-        &plus_minus(&modal.decay_rate, "1/s"),
-        "decay rate ζ·ωn",
-    );
-    row(
-        &mut out,
-        "δ",
-        &plus_minus(&modal.log_decrement, ""),
-        "logarithmic decrement 2π·σ/ωd",
-    );
-    row(
-        &mut out,
-        "x̄",
-        &number(fit.model.offset),
-        "offset: the rest value of the signal",
-    );
-    row(
-        &mut out,
-        "rms",
-        &number(fit.residual_rms),
-        "residual RMS (the noise)",
+        &[
+            (
+                "ζ",
+                plus_minus(&modal.zeta, ""),
+                "damping ratio σ/ωn".into(),
+            ),
+            (
+                "ωn",
+                plus_minus(&modal.omega_n, "rad/s"),
+                "natural frequency √(σ² + ωd²)".into(),
+            ),
+            (
+                "ωd",
+                plus_minus(&modal.omega_d, "rad/s"),
+                "damped natural frequency".into(),
+            ),
+            (
+                "σ",
+                plus_minus(&modal.decay_rate, "1/s"),
+                "decay rate ζ·ωn".into(),
+            ),
+            (
+                "δ",
+                plus_minus(&modal.log_decrement, ""),
+                "logarithmic decrement 2π·σ/ωd".into(),
+            ),
+            (
+                "x̄",
+                number(fit.model.offset),
+                "offset: the rest value of the signal".into(),
+            ),
+            (
+                "rms",
+                number(fit.residual_rms),
+                "residual RMS (the noise)".into(),
+            ),
+        ],
     );
     let count = peaks.peaks.len();
     let _ = writeln!(
@@ -260,24 +260,26 @@ fn report(
         compact(peaks.periods())
     );
     let halves = count - 1;
-    row(
+    rows(
         &mut out,
-        "δ",
-        &four_digits(peaks.decrement_first_last),
-        &format!("2·ln(|x1|/|x{count}|)/{halves}: first and last"),
-    );
-    row(
-        &mut out,
-        "δ",
-        &four_digits(peaks.decrement_fitted),
-        "from the line through ln|x_k| (weighted by x_k²)",
-    );
-    row(&mut out, "ζ", &four_digits(peaks.zeta), "δ/√(4π² + δ²)");
-    row(
-        &mut out,
-        "ωd",
-        &with_unit(four_digits(peaks.omega_d), "rad/s"),
-        &format!("π·{halves}/(t{count} − t1)"),
+        &[
+            (
+                "δ",
+                four_digits(peaks.decrement_first_last),
+                format!("2·ln(|x1|/|x{count}|)/{halves}: first and last"),
+            ),
+            (
+                "δ",
+                four_digits(peaks.decrement_fitted),
+                "from the line through ln|x_k| (weighted by x_k²)".into(),
+            ),
+            ("ζ", four_digits(peaks.zeta), "δ/√(4π² + δ²)".into()),
+            (
+                "ωd",
+                with_unit(four_digits(peaks.omega_d), "rad/s"),
+                format!("π·{halves}/(t{count} − t1)"),
+            ),
+        ],
     );
     if let Some((known, p)) = physical {
         let (m, k) = match known {
@@ -285,19 +287,22 @@ fn report(
             Known::Stiffness(_) => ("mass k/ωn²", "stiffness (given)"),
         };
         out.push_str("\nwith the mass or the stiffness given\n");
-        row(&mut out, "m", &plus_minus(&p.m, "kg"), m);
-        row(&mut out, "k", &plus_minus(&p.k, "N/m"), k);
-        row(
+        rows(
             &mut out,
-            "c",
-            &plus_minus(&p.c, "N·s/m"),
-            "damping coefficient 2m·σ",
-        );
-        row(
-            &mut out,
-            "c_cr",
-            &plus_minus(&p.c_cr, "N·s/m"),
-            "critical damping 2m·ωn",
+            &[
+                ("m", plus_minus(&p.m, "kg"), m.into()),
+                ("k", plus_minus(&p.k, "N/m"), k.into()),
+                (
+                    "c",
+                    plus_minus(&p.c, "N·s/m"),
+                    "damping coefficient 2m·σ".into(),
+                ),
+                (
+                    "c_cr",
+                    plus_minus(&p.c_cr, "N·s/m"),
+                    "critical damping 2m·ωn".into(),
+                ),
+            ],
         );
     }
     out

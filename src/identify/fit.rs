@@ -17,6 +17,11 @@ pub const SIGMA: usize = 0;
 pub const OMEGA: usize = 1;
 
 const MAX_ITERATIONS: usize = 200;
+/// Records longer than this are first fitted on every k-th sample (at most
+/// this many), then polished on all: the thinned fit converges in the same
+/// number of steps at a fraction of the cost, and the full one then needs
+/// one or two.
+const THINNED_SAMPLES: usize = 20_000;
 /// Converged when an accepted step lowers the RSS by less than this fraction.
 const RELATIVE_TOLERANCE: f64 = 1e-12;
 
@@ -180,7 +185,13 @@ pub fn fit(time: &[f64], x: &[f64], start: DampedSine) -> Result<Fit, FitError> 
     if n <= PARAMETERS {
         return Err(FitError::Degenerate);
     }
-    let mut model = start;
+    let mut model = if n > 2 * THINNED_SAMPLES {
+        let stride = n / THINNED_SAMPLES;
+        let thin = |v: &[f64]| v.iter().step_by(stride).copied().collect::<Vec<f64>>();
+        fit(&thin(time), &thin(x), start).map_or(start, |f| f.model)
+    } else {
+        start
+    };
     let mut current = pass(&model, time, x);
     if !current.rss.is_finite() {
         return Err(FitError::NotFinite);

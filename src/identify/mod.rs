@@ -31,13 +31,14 @@ pub struct Record {
 
 /// The fewest samples a decay span may have.
 pub const MIN_SAMPLES: usize = 16;
-/// Excursions of y = x − x̄ count as oscillation beyond ± this many noise RMS.
-const HYSTERESIS_NOISE_FACTOR: f64 = 3.0;
+/// Excursions of y = x − x̄ count as swings beyond ± this many noise RMS
+/// (Gaussian noise passes 5 RMS once in 1.7 million samples) …
+const HYSTERESIS_NOISE_FACTOR: f64 = 5.0;
 /// … and beyond this fraction of the signal's range (for noiseless records).
 const HYSTERESIS_RANGE_FRACTION: f64 = 0.01;
-/// Peaks used for the log decrement stand this many noise RMS above x̄:
-/// each ln(peak) is then good to about 20 %, or better.
-pub const PEAK_NOISE_FACTOR: f64 = 5.0;
+/// Turning points used for the log decrement follow each other half a
+/// period apart, within this fraction of the median spacing.
+const SPACING_TOLERANCE: f64 = 0.5;
 /// Times the fit is repeated as the end of the decay moves.
 const SPAN_ROUNDS: usize = 3;
 
@@ -218,46 +219,51 @@ fn chosen_span(time: &[f64], options: &Options) -> Result<Chosen, IdentifyError>
     })
 }
 
-/// The fit's starting point: ωd from the spacing of the turning points about
-/// the median (half a period apart), σ from the line through their ln|y|,
-/// and a, b, x̄ solved for those.
+/// The fit's starting point: ωd from the median spacing of the turning
+/// points about the median (half a period apart; a stray pair from noise
+/// does not move it), σ from the weighted line through their ln|y|, and a,
+/// b, x̄ solved for those.
 fn start_model(time: &[f64], x: &[f64], noise: f64) -> Result<DampedSine, IdentifyError> {
     let offset = noise::median(&mut x.to_vec());
-    let range =
-        x.iter().fold(f64::MIN, |m, &v| m.max(v)) - x.iter().fold(f64::MAX, |m, &v| m.min(v));
-    let threshold = (HYSTERESIS_NOISE_FACTOR * noise).max(HYSTERESIS_RANGE_FRACTION * range);
     let y: Vec<f64> = x.iter().map(|v| v - offset).collect();
-    let turning = peaks::extrema(time, &y, threshold);
-    let (Some(first), Some(last)) = (turning.first(), turning.last()) else {
-        return Err(IdentifyError::NoOscillation);
-    };
+    let turning = peaks::extrema(time, &y, swing_threshold(noise, &y));
     if turning.len() < 2 {
         return Err(IdentifyError::NoOscillation);
     }
-    let omega_d = std::f64::consts::PI * (turning.len() - 1) as f64 / (last.time - first.time);
+    let omega_d = std::f64::consts::PI / median_spacing(&turning);
     let decay_rate = (-peaks::log_slope(&turning)).max(0.0);
     Ok(DampedSine::linear_start(
         time, x, time[0], decay_rate, omega_d,
     ))
 }
 
-/// The textbook estimate from the turning points of x − x̄ (x̄ fitted), from
-/// the first until one no longer stands [`PEAK_NOISE_FACTOR`] × the residual
-/// RMS away from x̄.
+/// How far y must swing from 0 to count: [`HYSTERESIS_NOISE_FACTOR`] ×
+/// the noise, and [`HYSTERESIS_RANGE_FRACTION`] of the largest |y|.
+fn swing_threshold(noise: f64, y: &[f64]) -> f64 {
+    let largest = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    (HYSTERESIS_NOISE_FACTOR * noise).max(HYSTERESIS_RANGE_FRACTION * largest)
+}
+
+/// The median time between successive turning points.
+fn median_spacing(turning: &[Extremum]) -> f64 {
+    let mut spacings: Vec<f64> = turning.windows(2).map(|w| w[1].time - w[0].time).collect();
+    noise::median(&mut spacings)
+}
+
+/// The textbook estimate from the turning points of x − x̄ (x̄ fitted) that
+/// stand [`HYSTERESIS_NOISE_FACTOR`] × the residual RMS away from x̄, from
+/// the first for as long as they follow each other half a period apart (a
+/// noise spike after the decay has sunk would not).
 fn peaks_above_noise(time: &[f64], x: &[f64], fit: &Fit) -> Result<FromPeaks, IdentifyError> {
     let offset = fit.model.offset;
     let y: Vec<f64> = x.iter().map(|v| v - offset).collect();
-    let range = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let threshold =
-        (HYSTERESIS_NOISE_FACTOR * fit.residual_rms).max(HYSTERESIS_RANGE_FRACTION * range);
-    let floor = PEAK_NOISE_FACTOR * fit.residual_rms;
-    let peaks: Vec<Extremum> = peaks::extrema(time, &y, threshold)
-        .into_iter()
-        .take_while(|e| e.value.abs() > floor)
-        .collect();
+    let threshold = swing_threshold(fit.residual_rms, &y);
+    let turning = peaks::extrema(time, &y, threshold);
+    let half_period = std::f64::consts::PI / fit.model.omega_d;
+    let regular =
+        |w: &[Extremum]| ((w[1].time - w[0].time) / half_period - 1.0).abs() <= SPACING_TOLERANCE;
+    let used = 1 + turning.windows(2).take_while(|w| regular(w)).count();
+    let peaks: Vec<Extremum> = turning.into_iter().take(used).collect();
     let found = peaks.len();
-    FromPeaks::new(peaks).ok_or(IdentifyError::TooFewPeaks {
-        found,
-        threshold: floor,
-    })
+    FromPeaks::new(peaks).ok_or(IdentifyError::TooFewPeaks { found, threshold })
 }

@@ -1,16 +1,17 @@
 //! How large the measurement noise is, before anything is fitted.
 //!
-//! The second difference x_(i+1) − 2x_i + x_(i−1) of white noise of RMS s
-//! has RMS √6·s, while that of a signal sampled 16 or more times a period is
-//! small wherever the signal is (before the release, in the noise tail). The
-//! estimate is the RMS of the second differences in each of up to 32
-//! windows, divided by √6, and the 10th percentile of those: the quietest
-//! windows tell the noise. (An RMS rather than a median absolute deviation:
-//! quantised records have second differences of a few discrete values, whose
-//! median deviation can be far off.) It is a rough figure for
+//! The fourth difference Δ⁴x_i = x_i − 4x_(i+1) + 6x_(i+2) − 4x_(i+3) + x_(i+4)
+//! of white noise of RMS s has RMS √70·s, while a sine sampled n times a
+//! period is scaled by (2·sin(π/n))⁴: 0.023 at 16 samples a period, so that
+//! even coarsely sampled signal adds little. The estimate is the RMS of the
+//! fourth differences in each of up to 32 windows, divided by √70, and the
+//! 10th percentile of those: the quietest windows (before the release, in
+//! the noise tail) tell the noise. (An RMS rather than a median absolute
+//! deviation: quantised records have differences of a few discrete values,
+//! whose median deviation can be far off.) It is a rough figure for
 //! thresholds (choosing the quietest windows makes it some 10–20 % low, and
-//! it errs high when the whole record is coarsely sampled signal); the fit's
-//! residual gives the noise for everything after the fit.
+//! it errs high for a record of nearly noiseless, coarsely sampled signal);
+//! the fit's residual gives the noise for everything after the fit.
 
 const MAX_WINDOWS: usize = 32;
 const MIN_WINDOW: usize = 64;
@@ -18,18 +19,18 @@ const QUANTILE: f64 = 0.1;
 
 /// The estimated RMS of the noise on `signal` (0 for a noiseless record).
 pub fn rms(signal: &[f64]) -> f64 {
-    let second: Vec<f64> = signal
-        .windows(3)
-        .map(|w| w[2] - 2.0 * w[1] + w[0])
+    let fourth: Vec<f64> = signal
+        .windows(5)
+        .map(|w| w[0] - 4.0 * w[1] + 6.0 * w[2] - 4.0 * w[3] + w[4])
         .collect();
-    if second.is_empty() {
+    if fourth.is_empty() {
         return 0.0;
     }
-    let windows = (second.len() / MIN_WINDOW).clamp(1, MAX_WINDOWS);
-    let size = second.len().div_ceil(windows);
-    let mut scales: Vec<f64> = second
+    let windows = (fourth.len() / MIN_WINDOW).clamp(1, MAX_WINDOWS);
+    let size = fourth.len().div_ceil(windows);
+    let mut scales: Vec<f64> = fourth
         .chunks(size)
-        .map(|chunk| (chunk.iter().map(|d| d * d).sum::<f64>() / chunk.len() as f64 / 6.0).sqrt())
+        .map(|chunk| (chunk.iter().map(|d| d * d).sum::<f64>() / chunk.len() as f64 / 70.0).sqrt())
         .collect();
     scales.sort_by(f64::total_cmp);
     scales[((scales.len() - 1) as f64 * QUANTILE).round() as usize]

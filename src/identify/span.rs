@@ -5,7 +5,7 @@
 use super::fit::DampedSine;
 
 /// Samples at the start whose median is the level the system is held at.
-const HELD_SAMPLES: usize = 16;
+const HELD_SAMPLES: usize = 5;
 /// Consecutive samples that must all depart from it: a release moves the
 /// signal away for a quarter period or more, a noise spike does not.
 const RELEASE_RUN: usize = 3;
@@ -68,8 +68,10 @@ mod tests {
         let start = release(&signal, 0.0);
         // cos(0.2·j) first falls 0.04 below 1 at j = 2 (1 − cos 0.4 = 0.079).
         assert_eq!(start, 102);
-        // A record that starts moving starts at once.
-        assert!(release(&signal[100..], 0.0) <= 2);
+        // A record that starts moving starts within a few samples: the held
+        // level is then cos(0.4), the median of the first five, and j = 2
+        // sits on it; j = 3, 4, 5 are the first three in a row away from it.
+        assert_eq!(release(&signal[100..], 0.0), 3);
     }
 
     #[test]
