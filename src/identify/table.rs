@@ -61,7 +61,9 @@ impl fmt::Display for TableError {
 /// How the cells of a row are separated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Separator {
-    Char(char),
+    /// An ASCII character.
+    Char(u8),
+    /// Runs of ASCII blanks.
     Whitespace,
 }
 
@@ -69,16 +71,16 @@ impl Separator {
     /// Tab, then semicolon, then comma, whichever the row has first in that
     /// order; otherwise whitespace.
     fn of(row: &str) -> Separator {
-        ['\t', ';', ',']
+        [b'\t', b';', b',']
             .into_iter()
-            .find(|&c| row.contains(c))
+            .find(|&c| row.as_bytes().contains(&c))
             .map_or(Separator::Whitespace, Separator::Char)
     }
 
-    fn is(self, c: char) -> bool {
+    fn is(self, byte: u8) -> bool {
         match self {
-            Separator::Char(separator) => c == separator,
-            Separator::Whitespace => c.is_whitespace(),
+            Separator::Char(separator) => byte == separator,
+            Separator::Whitespace => byte.is_ascii_whitespace(),
         }
     }
 }
@@ -87,14 +89,16 @@ impl Separator {
 /// without surrounding blanks and quotes); separators inside quotes do not
 /// split a cell.
 fn cells(row: &str, separator: Separator) -> Vec<(usize, &str)> {
-    let mut raw = Vec::new();
+    // Separators and quotes are ASCII, which never occurs inside a UTF-8
+    // sequence: scanning bytes finds them and slicing there is safe.
+    let mut raw = Vec::with_capacity(4);
     let (mut start, mut quoted) = (0, false);
-    for (i, c) in row.char_indices() {
-        if c == '"' {
+    for (i, &byte) in row.as_bytes().iter().enumerate() {
+        if byte == b'"' {
             quoted = !quoted;
-        } else if !quoted && separator.is(c) {
+        } else if !quoted && separator.is(byte) {
             raw.push((start, &row[start..i]));
-            start = i + c.len_utf8();
+            start = i + 1;
         }
     }
     raw.push((start, &row[start..]));
@@ -119,7 +123,7 @@ fn cells(row: &str, separator: Separator) -> Vec<(usize, &str)> {
 /// separate cells (`9,81` in a semicolon-separated export).
 fn number(cell: &str, separator: Separator) -> Option<f64> {
     cell.parse().ok().or_else(|| {
-        let comma_decimal = separator != Separator::Char(',') && !cell.contains('.');
+        let comma_decimal = separator != Separator::Char(b',') && !cell.contains('.');
         comma_decimal
             .then(|| cell.replacen(',', ".", 1).parse().ok())
             .flatten()
