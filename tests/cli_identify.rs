@@ -259,6 +259,9 @@ fn from_and_to_choose_the_span() {
             .contains("--to: 2 must come after --from 3")
     );
     assert!(bad(&["identify", &path, "--from", "1.5", "--to", "1.52"]).contains("too few samples"));
+    // The release (at 1 s) is looked for before --to only: ending the record
+    // while the mass is still held leaves nothing that oscillates.
+    assert!(bad(&["identify", &path, "--to", "0.9"]).contains("does not swing"));
 }
 
 #[test]

@@ -146,8 +146,10 @@ pub fn identify(record: &Record, options: &Options) -> Result<Identification, Id
     }
     let chosen = chosen_span(time, options)?;
     let noise = noise::rms(signal);
-    let start = chosen.start.unwrap_or_else(|| span::release(signal, noise));
     let mut end = chosen.end.unwrap_or(time.len());
+    let start = chosen
+        .start
+        .unwrap_or_else(|| span::release(&signal[..end], noise));
     if end - start < MIN_SAMPLES {
         return Err(IdentifyError::TooFewSamples { found: end - start });
     }
