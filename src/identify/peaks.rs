@@ -186,11 +186,8 @@ mod tests {
         assert_eq!(found.len(), expected.len(), "{found:?}");
         for (e, t) in found.iter().zip(expected) {
             assert!((e.time - t).abs() < 2e-3, "{e:?} vs {t}");
-            let sign = if (t * 2.0) as usize % 2 == 0 {
-                1.0
-            } else {
-                -1.0
-            };
+            // cos(2πt) is +1 at whole t, −1 at half.
+            let sign = (2.0 * PI * t).cos();
             // The parabola over ±π/4 sits 0.3 % below a cosine's top.
             assert!((e.value / sign - 0.997).abs() < 1e-3, "{e:?}");
         }
