@@ -84,12 +84,37 @@ fn json_has_every_contracted_key_and_the_true_values() {
     ] {
         assert!(json.get(key).is_some(), "missing {key}: {json}");
     }
-    for key in ["log_decrement", "zeta", "omega_d", "peaks"] {
+    // And the further keys docs/user-guide.md lists.
+    for key in [
+        "omega_d_ci95",
+        "decay_rate_ci95",
+        "log_decrement_ci95",
+        "amplitude",
+        "release_found",
+        "noise_floor_reached",
+    ] {
+        assert!(json.get(key).is_some(), "missing {key}: {json}");
+    }
+    for key in [
+        "log_decrement",
+        "log_decrement_first_last",
+        "zeta",
+        "omega_d",
+        "periods",
+        "peaks",
+    ] {
         assert!(
             json["from_peaks"].get(key).is_some(),
             "missing from_peaks.{key}"
         );
     }
+    let first_peak = &json["from_peaks"]["peaks"][0];
+    assert!(
+        first_peak["t"].is_f64() && first_peak["height"].is_f64(),
+        "{first_peak}"
+    );
+    assert_eq!(json["release_found"], true);
+    assert!((number(&json, "amplitude") / Decay::PLAIN.amplitude - 1.0).abs() < 0.05);
     for key in ["m", "k", "c", "c_cr"] {
         assert!(json.get(key).is_none(), "{key} without --m or --k");
     }
