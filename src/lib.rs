@@ -10,6 +10,7 @@ pub mod cli;
 pub mod export;
 pub mod expr;
 pub mod format;
+pub mod identify;
 pub mod inputs;
 pub mod keymap;
 pub mod lesson;
