@@ -180,6 +180,23 @@ fn rows(out: &mut String, rows: &[(&str, String, String)]) {
     }
 }
 
+/// The unit a column's header names, as data loggers and phone sensor apps
+/// write it: `Displacement (mm)`, `accel [m/s²]` or `x_m` (the part after the
+/// last underscore, when it is short and has no space).
+fn unit_in_name(name: &str) -> Option<&str> {
+    let name = name.trim();
+    for (open, close) in [('(', ')'), ('[', ']')] {
+        if let Some(inner) = name.strip_suffix(close)
+            && let Some(start) = inner.rfind(open)
+        {
+            let unit = inner[start + open.len_utf8()..].trim();
+            return (!unit.is_empty()).then_some(unit);
+        }
+    }
+    let (_, unit) = name.rsplit_once('_')?;
+    (!unit.is_empty() && unit.chars().count() <= 6 && !unit.contains(' ')).then_some(unit)
+}
+
 fn report(
     found: &Identification,
     physical: Option<&(Known, Physical)>,
@@ -188,6 +205,14 @@ fn report(
 ) -> String {
     let (span, fit, modal, peaks) = (&found.span, &found.fit, &found.modal, &found.from_peaks);
     let signal = record.signal_name.as_deref().unwrap_or("the signal");
+    let signal_unit = record
+        .signal_name
+        .as_deref()
+        .and_then(unit_in_name)
+        .map_or_else(
+            || " (the signal's unit)".to_string(),
+            |unit| format!(" {unit}"),
+        );
     let mut out = format!("free decay of {signal} in {source}\n");
     let begins = if span.release_found {
         "from the release"
@@ -243,12 +268,12 @@ fn report(
             ),
             (
                 "x̄",
-                number(fit.model.offset),
+                format!("{}{signal_unit}", number(fit.model.offset)),
                 "offset: the rest value of the signal".into(),
             ),
             (
                 "rms",
-                number(fit.residual_rms),
+                format!("{}{signal_unit}", number(fit.residual_rms)),
                 "residual RMS (the noise)".into(),
             ),
         ],
@@ -416,4 +441,19 @@ fn to_json(found: &Identification, physical: Option<&Physical>) -> Value {
         estimate_pair(&mut json, "c_cr", &p.c_cr);
     }
     Value::Object(json)
+}
+
+#[cfg(test)]
+mod unit_tests {
+    use super::unit_in_name;
+
+    #[test]
+    fn a_header_names_its_unit_in_brackets_or_after_an_underscore() {
+        assert_eq!(unit_in_name("Displacement (mm)"), Some("mm"));
+        assert_eq!(unit_in_name("accel [m/s²]"), Some("m/s²"));
+        assert_eq!(unit_in_name("x_m"), Some("m"));
+        assert_eq!(unit_in_name("accel"), None);
+        assert_eq!(unit_in_name("x ()"), None);
+        assert_eq!(unit_in_name("laser_distance sensor"), None);
+    }
 }
