@@ -4,12 +4,10 @@
 use std::fmt;
 
 use crate::expr::{self, DefinitionError};
+use crate::format::number_text;
 use crate::physics::{ParamError, Params};
 
-/// The parameter names, in the order they are shown.
-pub const NAMES: [&str; 5] = ["m", "c", "k", "x0", "v0"];
-
-/// The unit of each parameter, in the order of [`NAMES`].
+/// The unit of each parameter, in the order of [`Params::NAMES`].
 pub const UNITS: [&str; 5] = ["kg", "N·s/m", "N/m", "m", "m/s"];
 
 /// The texts of m, c, k, x0 and v0, e.g. `c = "2*sqrt(k*m)"`.
@@ -27,15 +25,15 @@ impl ParamTexts {
         }
     }
 
-    /// The text of parameter `name` (one of [`NAMES`]).
+    /// The text of parameter `name` (one of [`Params::NAMES`]).
     pub fn get(&self, name: &str) -> Option<&str> {
-        let index = NAMES.iter().position(|&n| n == name)?;
+        let index = Params::NAMES.iter().position(|&n| n == name)?;
         Some(&self.texts[index])
     }
 
     /// Replaces the text of parameter `name`; `false` if there is no such parameter.
     pub fn set(&mut self, name: &str, text: impl Into<String>) -> bool {
-        match NAMES.iter().position(|&n| n == name) {
+        match Params::NAMES.iter().position(|&n| n == name) {
             Some(index) => {
                 self.texts[index] = text.into();
                 true
@@ -46,7 +44,7 @@ impl ParamTexts {
 
     /// Evaluates the texts in dependency order and validates the result.
     pub fn resolve(&self) -> Result<Params, InputError> {
-        let definitions: Vec<(&str, &str)> = NAMES
+        let definitions: Vec<(&str, &str)> = Params::NAMES
             .iter()
             .zip(&self.texts)
             .map(|(&name, text)| (name, text.as_str()))
@@ -55,20 +53,6 @@ impl ParamTexts {
         let params = Params::from_array(std::array::from_fn(|i| values[i].1));
         params.validate().map_err(InputError::Physics)?;
         Ok(params)
-    }
-}
-
-/// `value` as it reads back exactly: plainly (`40`, `50000`, `0.1`), or in
-/// exponent form when the plain form would be long and that is shorter
-/// (`1e-12`, `5e-324`).
-pub fn number_text(value: f64) -> String {
-    const LONG: usize = 10;
-    let plain = value.to_string();
-    let exponent = format!("{value:e}");
-    if plain.len() > LONG && exponent.len() < plain.len() {
-        exponent
-    } else {
-        plain
     }
 }
 
@@ -115,19 +99,6 @@ mod tests {
     #[test]
     fn defaults_are_the_reference_system() {
         assert_eq!(ParamTexts::default().resolve(), Ok(Params::REFERENCE));
-    }
-
-    #[test]
-    fn number_texts_are_short_and_exact() {
-        assert_eq!(number_text(40.0), "40");
-        assert_eq!(number_text(0.1), "0.1");
-        assert_eq!(number_text(1e-12), "1e-12");
-        assert_eq!(number_text(50000.0), "50000");
-        assert_eq!(number_text(5e-324), "5e-324");
-        assert_eq!(number_text(-2.5e20), "-2.5e20");
-        for value in [5e-324, 1e-50, 0.1, 1e50, -3.0e-9] {
-            assert_eq!(crate::expr::eval_str(&number_text(value), &()), Ok(value));
-        }
     }
 
     #[test]

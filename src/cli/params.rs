@@ -4,7 +4,7 @@ use clap::Args;
 
 use super::CliError;
 use crate::expr::{self, Scope};
-use crate::inputs::{NAMES, ParamTexts};
+use crate::inputs::ParamTexts;
 use crate::physics::Params;
 
 /// m, c, k, x0, v0: each a number or an expression, which may use the others
@@ -70,22 +70,18 @@ impl ParamArgs {
 
     /// The options given, by name.
     fn given(&self) -> Vec<(&'static str, &str)> {
-        [
-            ("m", &self.m),
-            ("c", &self.c),
-            ("k", &self.k),
-            ("x0", &self.x0),
-            ("v0", &self.v0),
-        ]
-        .into_iter()
-        .filter_map(|(name, text)| text.as_deref().map(|t| (name, t)))
-        .collect()
+        let texts = [&self.m, &self.c, &self.k, &self.x0, &self.v0];
+        Params::NAMES
+            .into_iter()
+            .zip(texts)
+            .filter_map(|(name, text)| text.as_deref().map(|t| (name, t)))
+            .collect()
     }
 
     /// The validated parameters, or an error naming the option at fault.
     pub fn resolve(&self) -> Result<Params, CliError> {
         let texts = self.texts();
-        for name in NAMES {
+        for name in Params::NAMES {
             if let Some(text) = texts.get(name).filter(|text| underflows(text)) {
                 return Err(CliError::option(
                     name,

@@ -10,9 +10,10 @@ use super::CliError;
 use super::output::{Format, Row, stream, write_csv, write_json};
 use super::params::positive_time;
 use crate::expr::{self, DefinitionError, DefinitionErrorKind};
-use crate::format::compact;
-use crate::inputs::number_text;
-use crate::physics::examples::{Bicycle, Example, Model, ModelError, Simulation, SpringPendulum};
+use crate::format::{compact, number_text};
+use crate::physics::examples::{
+    Bicycle, Dynamics, Example, ModelError, Simulation, SpringPendulum,
+};
 use crate::physics::ode::OdeError;
 
 /// A worked example simulated over time.
@@ -293,7 +294,7 @@ struct Output<'a> {
     columns: [&'static str; 3],
 }
 
-fn simulate<M: Model>(
+fn simulate<M: Dynamics>(
     model: M,
     output: &Output<'_>,
     args: &SimulateArgs,

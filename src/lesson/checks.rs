@@ -7,11 +7,11 @@
 
 use nalgebra::Complex;
 
+use crate::format;
 use crate::physics::closed_form::ClosedForm;
 
-use super::pretty;
+use super::physics_scope::PhysicsScope;
 use super::schema::CheckKind;
-use super::scope::PhysicsScope;
 
 /// The largest relative residual that passes: 1e-9, far above rounding
 /// (~1e-15) and far below any mistake in the algebra.
@@ -54,7 +54,7 @@ impl CheckResult {
             "{} {} (residual {})",
             self.mark(),
             self.label,
-            pretty::value(self.residual)
+            format::typeset_number(self.residual)
         )
     }
 }

@@ -19,10 +19,12 @@
 use crate::expr::{BinaryOp, Expr, builtin_constant};
 use crate::format;
 
+use super::eval_error::{Cause, EvalError};
 use super::names::display_name;
 use super::pretty::{self, Style};
-use super::scope::{Binding, Cause, EvalError, StepScope};
+use super::scope::Lookup;
 use super::setting::Setting;
+use super::step_scope::StepScope;
 
 /// One live formula of a step.
 #[derive(Debug, Clone, PartialEq)]
@@ -137,10 +139,10 @@ impl Formula {
     /// says the motion does not oscillate, not that it is 0 or that √(−3)
     /// is not a number).
     pub fn evaluate(&self, scope: &StepScope) -> Result<FormulaValue, FormulaError> {
-        if let Some(Binding::Undefined(reason)) = self
+        if let Some(Lookup::Undefined(reason)) = self
             .name
             .as_deref()
-            .and_then(|name| scope.setting().binding(name))
+            .and_then(|name| scope.setting().lookup(name))
         {
             return Err(FormulaError {
                 part: Part::Expr,
@@ -179,8 +181,8 @@ impl Formula {
             Some(name) => format!("{} = {right}", display_name(name)),
             None => right,
         };
-        let lookup = |name: &str| match scope.binding(name) {
-            Some(Binding::Value(value)) => Some(value),
+        let lookup = |name: &str| match scope.lookup(name) {
+            Some(Lookup::Value(value)) => Some(value),
             _ => None,
         };
         let only_leaves =
@@ -241,11 +243,11 @@ impl Formula {
 
     /// `19.843 rad/s`, `−2.500 ± j19.843 1/s`.
     fn value_text(&self, value: &FormulaValue) -> String {
-        let center = pretty::value(value.center);
+        let center = format::typeset_number(value.center);
         let text = match value.plus_minus {
             Some(term) => {
                 let j = if self.imaginary { "j" } else { "" };
-                format!("{center} ± {j}{}", pretty::value(term.abs()))
+                format!("{center} ± {j}{}", format::typeset_number(term.abs()))
             }
             None => center,
         };
@@ -310,15 +312,7 @@ pub fn render_all(formulas: &[Formula], setting: &Setting) -> Vec<RenderedFormul
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::Params;
-
-    fn physics(c: f64) -> Setting {
-        Setting::theory(&Params {
-            c,
-            ..Params::REFERENCE
-        })
-        .unwrap()
-    }
+    use crate::lesson::setting::reference_with_damping;
 
     fn formula(text: &str, unit: &str) -> Formula {
         let mut f = Formula::parse(text, None).unwrap();
@@ -327,7 +321,7 @@ mod tests {
     }
 
     fn render(f: &Formula, c: f64) -> RenderedFormula {
-        let p = physics(c);
+        let p = reference_with_damping(c);
         f.render(&StepScope::new(&p))
     }
 
@@ -411,7 +405,7 @@ mod tests {
     #[test]
     fn later_formulas_see_earlier_definitions() {
         let formulas = [formula("w = 3", "rad/s"), formula("T = 2*pi/w", "s")];
-        let shown = render_all(&formulas, &physics(8.0));
+        let shown = render_all(&formulas, &reference_with_damping(8.0));
         assert_eq!(shown[1].substituted.as_deref(), Some("2·π/3"));
         assert_eq!(shown[1].value, Ok("2.094 s".to_string()));
     }
@@ -419,7 +413,7 @@ mod tests {
     #[test]
     fn errors_never_panic_and_keep_their_columns() {
         let error = Formula::parse("omega_d = omega_n*sqrt(1 - zetaa^2)", None).map(|f| {
-            let p = physics(0.5);
+            let p = reference_with_damping(0.5);
             f.evaluate(&StepScope::new(&p)).unwrap_err()
         });
         let error = error.unwrap();
