@@ -32,6 +32,8 @@ pub struct Progress {
     pub step: usize,
     /// The exercises answered right, by [`Model::exercise_key`].
     pub solved: BTreeSet<String>,
+    /// The exercises whose answer was revealed, keyed like `solved`.
+    pub revealed: BTreeSet<String>,
 }
 
 impl Progress {
@@ -41,6 +43,7 @@ impl Progress {
             lesson: model.lesson().id.clone(),
             step: model.step_index() + 1,
             solved: model.solved().clone(),
+            revealed: model.revealed().clone(),
         }
     }
 }
@@ -185,12 +188,13 @@ impl Autosave {
     }
 }
 
-/// Restores the solved exercises of `saved` and, for [`Place::Resume`],
+/// Restores the solved and revealed exercises of `saved` and, for [`Place::Resume`],
 /// opens its lesson and step (a step past the lesson's end opens its last:
 /// lessons may shrink). `Ok(true)` when the saved place was opened, `Err`
 /// saying why it could not be.
 fn restore(model: &mut Model, saved: Saved, place: Place) -> Result<bool, String> {
     model.restore_solved(saved.solved);
+    model.restore_revealed(saved.revealed);
     if place == Place::Keep {
         return Ok(false);
     }

@@ -771,6 +771,7 @@ fn verdict(m: &Model) -> String {
         _ => match m.feedback().map(|f| &f.grade) {
             Some(Grade::Wrong(why) | Grade::Invalid(why)) => why.clone(),
             Some(Grade::Right) => "right".to_string(),
+            Some(Grade::RightRevealed) => "right, revealed".to_string(),
             None => String::new(),
         },
     }
@@ -812,6 +813,25 @@ fn the_caption_number_is_named_and_the_answer_is_hidden_until_solved() {
     assert!(m.is_solved());
     let solved = play(&mut m, "", W, H);
     assert!(solved.contains("ζ = 0.125"), "{solved}");
+}
+
+#[test]
+fn a_revealed_answer_typed_back_is_right_but_not_solved() {
+    let mut m = model_at("underdamped", 2);
+    play(&mut m, "R", W, H);
+    play(&mut m, "a0.125<enter>", W, H);
+    assert_eq!(verdict(&m), "right, revealed");
+    assert!(!m.is_solved());
+    let pane = whole_pane(&mut m);
+    assert!(pane.contains("right — the answer was revealed, so it"), "{pane}");
+    assert!(!pane.contains("Exercise ✓") && !pane.contains("✓ right"), "{pane}");
+    let header = pane.lines().next().unwrap_or_default();
+    assert!(!header.ends_with('✓'), "{header}");
+    let list = play(&mut m, "L", W, H);
+    assert!(
+        list.contains("Underdamped motion (0 < ζ < 1) (7 steps, 0/3 solved)"),
+        "{list}"
+    );
 }
 
 #[test]

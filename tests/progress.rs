@@ -9,8 +9,9 @@ use std::process::{Command, Stdio};
 use std::thread;
 use std::time::{Duration, Instant, SystemTime};
 
-use zeta::app::Model;
-use zeta::lesson::loader;
+use zeta::app::editor::EditorAction;
+use zeta::app::{Action, Model, update};
+use zeta::lesson::{Grade, loader};
 use zeta::progress::{Autosave, FORMAT_VERSION, Place, Progress, STALE_AFTER, Store, to_text};
 
 fn model() -> Model {
@@ -31,6 +32,7 @@ fn progress(lesson: &str, step: usize, solved: &[&str]) -> Progress {
         lesson: lesson.to_string(),
         step,
         solved: solved.iter().map(|s| s.to_string()).collect(),
+        revealed: Default::default(),
     }
 }
 
@@ -46,6 +48,7 @@ fn loaded(store: &Store) -> Option<Progress> {
         lesson,
         step,
         solved: saved.solved,
+        revealed: saved.revealed,
     })
 }
 
@@ -459,6 +462,36 @@ fn a_workbook_that_only_moved_keeps_what_another_solved() {
         Some(progress("overdamped", 3, &["roots/solved by a"])),
         "the union of the solved, the position of the last saver"
     );
+}
+
+#[test]
+fn a_revealed_exercise_stays_revealed_after_reopening_and_merges_as_a_union() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    let mut first = model();
+    let mut autosave = Autosave::start(&mut first, Some(store.clone()), Place::Resume);
+    first.open(lesson_index(&first, "underdamped"), 1);
+    update(&mut first, Action::Reveal);
+    autosave.after_update(&mut first);
+    let mut other = model();
+    other.restore_revealed(["roots/revealed elsewhere".to_string()]);
+    store.save(&Progress::of(&other)).expect("saved");
+
+    let mut again = model();
+    again.open(lesson_index(&again, "underdamped"), 1);
+    Autosave::start(&mut again, Some(store.clone()), Place::Keep);
+    assert_eq!(again.exercise_key(), "underdamped/caption-zeta");
+    assert!(again.attempt().answer_shown(), "still revealed");
+    let keys: Vec<&str> = again.revealed().iter().map(String::as_str).collect();
+    assert_eq!(keys, ["roots/revealed elsewhere", "underdamped/caption-zeta"]);
+    update(&mut again, Action::StartAnswer);
+    update(&mut again, Action::Editor(EditorAction::Paste("0.125".into())));
+    update(&mut again, Action::Commit);
+    assert_eq!(
+        again.feedback().map(|f| &f.grade),
+        Some(&Grade::RightRevealed)
+    );
+    assert!(!again.is_solved() && again.solved().is_empty());
 }
 
 #[test]

@@ -140,6 +140,8 @@ pub struct Model {
     pub mode: Mode,
     attempts: BTreeMap<String, Attempt>,
     solved: BTreeSet<String>,
+    /// The exercises whose answer was revealed, by key (kept in progress).
+    revealed: BTreeSet<String>,
     feedback: Option<AnswerFeedback>,
     /// A one-line message for the student (a preset applied, a refused nudge…).
     pub notice: Option<String>,
@@ -196,6 +198,7 @@ impl Model {
             mode: Mode::Browse,
             attempts: BTreeMap::new(),
             solved: BTreeSet::new(),
+            revealed: BTreeSet::new(),
             feedback: None,
             notice: None,
             animation: Animation::START,
@@ -297,12 +300,22 @@ impl Model {
         exercise_key(self.lesson(), self.step())
     }
 
-    /// The student's attempt at the current step's exercise.
+    /// The student's attempt at the current step's exercise (revealed
+    /// when its answer was revealed, in this session or an earlier one).
     pub fn attempt(&self) -> Attempt {
-        self.attempts
-            .get(&self.exercise_key())
-            .copied()
-            .unwrap_or_default()
+        let key = self.exercise_key();
+        let mut attempt = self.attempts.get(&key).copied().unwrap_or_default();
+        if self.revealed.contains(&key) {
+            attempt.reveal();
+        }
+        attempt
+    }
+
+    /// Gives up on the current step's exercise: its answer is shown, and
+    /// a right answer typed afterwards no longer solves it.
+    pub(super) fn reveal(&mut self) {
+        let key = self.exercise_key();
+        self.revealed.insert(key);
     }
 
     pub(super) fn attempt_mut(&mut self) -> &mut Attempt {
@@ -314,9 +327,7 @@ impl Model {
     /// right and not revealed.
     fn is_open(&self, step: &Step) -> bool {
         let key = exercise_key(self.lesson(), step);
-        step.exercise.is_some()
-            && !self.solved.contains(&key)
-            && !self.attempts.get(&key).is_some_and(Attempt::answer_shown)
+        step.exercise.is_some() && !self.solved.contains(&key) && !self.revealed.contains(&key)
     }
 
     /// What the frame must not show while the current step's exercise is
@@ -387,14 +398,29 @@ impl Model {
             .count()
     }
 
+    /// The exercises whose answer was revealed, by key.
+    pub fn revealed(&self) -> &BTreeSet<String> {
+        &self.revealed
+    }
+
     /// Exercises solved before this session (restored from progress);
     /// old keys by step title are mapped to the exercise's id.
     pub fn restore_solved(&mut self, keys: impl IntoIterator<Item = String>) {
-        let keys: Vec<String> = keys
-            .into_iter()
-            .map(|key| current_key(&self.lessons, key))
-            .collect();
+        let keys = self.current_keys(keys);
         self.solved.extend(keys);
+    }
+
+    /// Exercises revealed before this session, keyed as [`Model::restore_solved`].
+    pub fn restore_revealed(&mut self, keys: impl IntoIterator<Item = String>) {
+        let keys = self.current_keys(keys);
+        self.revealed.extend(keys);
+    }
+
+    /// `keys` from a progress file, old keys by step title mapped to ids.
+    fn current_keys(&self, keys: impl IntoIterator<Item = String>) -> Vec<String> {
+        keys.into_iter()
+            .map(|key| current_key(&self.lessons, key))
+            .collect()
     }
 
     pub fn feedback(&self) -> Option<&AnswerFeedback> {

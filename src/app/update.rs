@@ -131,7 +131,7 @@ pub fn update(model: &mut Model, action: Action) {
         Action::Reveal => {
             if model.step().exercise.is_some() {
                 show_exercise(model);
-                model.attempt_mut().reveal();
+                model.reveal();
             }
         }
         Action::Editor(edit) => {

@@ -64,6 +64,8 @@ pub struct Mistake {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Grade {
     Right,
+    /// Right, after the answer was revealed: not marked solved.
+    RightRevealed,
     /// Not right; the feedback says its value, how far off, and why if known.
     Wrong(String),
     /// The answer is not graded; the message says why (with its column).
@@ -292,13 +294,17 @@ pub struct Attempt {
 }
 
 impl Attempt {
-    /// Grades `input`; a right answer solves the exercise.
+    /// Grades `input`; a right answer solves the exercise unless its
+    /// answer was revealed first (then it is [`Grade::RightRevealed`]).
     pub fn submit(&mut self, exercise: &Exercise, input: &str, scope: &StepScope) -> Grade {
-        let grade = exercise.grade(input, scope);
-        if grade == Grade::Right {
-            self.solved = true;
+        match exercise.grade(input, scope) {
+            Grade::Right if self.revealed => Grade::RightRevealed,
+            Grade::Right => {
+                self.solved = true;
+                Grade::Right
+            }
+            grade => grade,
         }
-        grade
     }
 
     /// Shows the next hint and returns it; `None` when all are shown.
@@ -521,5 +527,10 @@ mod tests {
         let mut given_up = Attempt::default();
         given_up.reveal();
         assert!(given_up.answer_shown() && !given_up.is_solved());
+        assert_eq!(
+            given_up.submit(&exercise, "4", &scope),
+            Grade::RightRevealed
+        );
+        assert!(!given_up.is_solved(), "a revealed answer typed back is not solved");
     }
 }

@@ -1,5 +1,6 @@
 //! The text of a progress file: a JSON object with `format_version`,
-//! `lesson`, `step` (from 1) and `solved` (exercise keys, opaque here).
+//! `lesson`, `step` (from 1), `solved` and `revealed` (exercise keys,
+//! opaque here).
 //!
 //! It is read leniently, so that nothing the student earned is lost to a
 //! detail: a position that cannot be used is reported, not fatal; fields
@@ -24,10 +25,12 @@ pub struct Saved {
     pub position: Result<(String, usize), String>,
     /// The solved exercises: every string of `solved`.
     pub solved: BTreeSet<String>,
+    /// The exercises whose answer was revealed: every string of `revealed`.
+    pub revealed: BTreeSet<String>,
     /// The fields this zeta does not know, written back as they are.
     pub extra: Map<String, Value>,
-    /// How many entries of `solved` are not strings (or 1 when `solved`
-    /// is not a list): what a rewrite would drop.
+    /// How many entries of `solved` and `revealed` are not strings (1 for
+    /// each that is not a list): what a rewrite would drop.
     pub dropped: usize,
 }
 
@@ -92,12 +95,14 @@ pub fn parse(bytes: &[u8]) -> Result<Saved, LoadError> {
         },
     }
     let position = position(fields.remove("lesson"), fields.remove("step"));
-    let (solved, dropped) = solved(fields.remove("solved"));
+    let (solved, dropped_solved) = keys(fields.remove("solved"));
+    let (revealed, dropped_revealed) = keys(fields.remove("revealed"));
     Ok(Saved {
         position,
         solved,
+        revealed,
         extra: fields,
-        dropped,
+        dropped: dropped_solved + dropped_revealed,
     })
 }
 
@@ -118,9 +123,9 @@ fn position(lesson: Option<Value>, step: Option<Value>) -> Result<(String, usize
     }
 }
 
-/// The strings of `solved`, and how many entries were not strings.
-fn solved(solved: Option<Value>) -> (BTreeSet<String>, usize) {
-    match solved {
+/// The strings of a list of exercise keys, and how many entries were not strings.
+fn keys(list: Option<Value>) -> (BTreeSet<String>, usize) {
+    match list {
         None => (BTreeSet::new(), 0),
         Some(Value::Array(entries)) => {
             let total = entries.len();
@@ -149,6 +154,10 @@ pub fn to_text(progress: &Progress, extra: &Map<String, Value>) -> String {
         "solved".into(),
         progress.solved.iter().cloned().collect::<Vec<_>>().into(),
     );
+    fields.insert(
+        "revealed".into(),
+        progress.revealed.iter().cloned().collect::<Vec<_>>().into(),
+    );
     // Serializing a JSON value cannot fail.
     serde_json::to_string_pretty(&Value::Object(fields)).unwrap_or_default() + "\n"
 }
@@ -162,6 +171,7 @@ mod tests {
             lesson: "underdamped".into(),
             step: 3,
             solved: ["underdamped/The envelope".to_string()].into(),
+            revealed: ["underdamped/caption-zeta".to_string()].into(),
         }
     }
 
@@ -174,6 +184,7 @@ mod tests {
         let saved = parse(text.as_bytes()).expect("it parses");
         assert_eq!(saved.position, Ok(("underdamped".into(), 3)));
         assert_eq!(saved.solved, progress().solved);
+        assert_eq!(saved.revealed, progress().revealed);
         assert_eq!(saved.extra, extra);
         assert_eq!(saved.dropped, 0);
     }

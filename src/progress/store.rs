@@ -1,8 +1,9 @@
 //! One progress file on disk, shared safely by every workbook that opens it.
 //!
 //! A save is read–merge–write under an advisory lock on a lock file beside
-//! it (`.progress.json.lock`): the solved exercises become the union of the
-//! file's and the saver's, the position is the saver's, unknown fields stay.
+//! it (`.progress.json.lock`): the solved exercises, and the revealed ones,
+//! become the union of the file's and the saver's, the position is the
+//! saver's, unknown fields stay.
 //! The write is atomic: a temporary file (`.progress.json.<pid>.tmp`) is
 //! written and synced, renamed over the file, and the directory synced, so a
 //! crash at any moment leaves the old file or the new one. Temporary files
@@ -137,6 +138,7 @@ impl Store {
         let extra = match current.saved {
             Some(saved) => {
                 merged.solved.extend(saved.solved);
+                merged.revealed.extend(saved.revealed);
                 saved.extra
             }
             None => Default::default(),
@@ -157,7 +159,10 @@ impl Store {
     fn current(&self) -> Result<Current, Refusal> {
         let (saved, why) = match self.load() {
             Ok(Some(saved)) if saved.dropped > 0 => {
-                let why = format!("{} solved entries are not exercise keys", saved.dropped);
+                let why = format!(
+                    "{} solved or revealed entries are not exercise keys",
+                    saved.dropped
+                );
                 (Some(saved), why)
             }
             Ok(saved) => {

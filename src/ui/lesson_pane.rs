@@ -165,6 +165,10 @@ pub fn lines(model: &Model, theme: &Theme, columns: usize) -> Vec<Line<'static>>
     text.lines
 }
 
+/// What a right answer typed after the answer was revealed is told.
+pub const REVEALED_RIGHT: &str =
+    "right — the answer was revealed, so it is not marked solved";
+
 fn exercise(model: &Model, text: &mut LessonText<'_>) {
     let Some(exercise) = &model.step().exercise else {
         return;
@@ -198,6 +202,10 @@ fn exercise(model: &Model, text: &mut LessonText<'_>) {
     } else if let Some(feedback) = model.feedback() {
         match feedback.grade {
             Grade::Right => text.led("✓ right: ", Role::Good, &feedback.answer, Role::Good),
+            Grade::RightRevealed => {
+                text.led("right: ", Role::Muted, &feedback.answer, Role::Value);
+                text.wrapped(REVEALED_RIGHT, "  ", Role::Muted);
+            }
             Grade::Wrong(ref why) => {
                 text.led("✗ not yet: ", Role::Bad, &feedback.answer, Role::Bad);
                 text.wrapped(why, "  ", Role::Muted);
