@@ -799,6 +799,24 @@ fn typing_a_derived_name_is_refused_with_the_reason() {
 }
 
 #[test]
+fn how_far_off_a_wrong_answer_is_is_too_coarse_to_divide_out() {
+    // ζ = 0.125, right within 0.5 %: no reply tells a ratio to divide by.
+    let mut m = model_at("underdamped", 2);
+    let replies = [
+        ("1", "too high by more than a factor 2 (right within 0.5 %)"),
+        ("0.1", "too low by more than 10 % (right within 0.5 %)"),
+        ("0.13", "close: within 10 %, but not within the 0.5 % tolerance"),
+        ("0.12", "close: within 10 %, but not within the 0.5 % tolerance"),
+        ("0.5/3", "= 0.167 · too high by more than 10 % (right within 0.5 %)"),
+    ];
+    for (typed, reply) in replies {
+        play(&mut m, &format!("a<c-u>{typed}<enter>"), W, H);
+        assert_eq!(verdict(&m), reply, "{typed}");
+    }
+    assert!(!m.is_solved());
+}
+
+#[test]
 fn the_caption_number_is_named_and_the_answer_is_hidden_until_solved() {
     let mut m = model_at("underdamped", 2);
     let open = whole_pane(&mut m);
@@ -807,7 +825,7 @@ fn the_caption_number_is_named_and_the_answer_is_hidden_until_solved() {
     play(&mut m, "a0.2<enter>", W, H);
     assert_eq!(
         verdict(&m),
-        "60 % too high (right within 0.5 %) · 0.2 is the caption's number, not the curve's: compute ζ = c/(2·√(k·m)) from c, k and m"
+        "0.2 is the caption's number, not the curve's: compute ζ = c/(2·√(k·m)) from c, k and m"
     );
     play(&mut m, "a<c-u>0.5/(2*sqrt(40*0.1))<enter>", W, H);
     assert!(m.is_solved());
@@ -854,7 +872,7 @@ fn a_formula_answer_is_graded_at_random_points() {
     assert!(!m.is_solved());
     assert_eq!(
         verdict(&m),
-        "= 1.265 N·s/m here · 0.32 times the answer (right within 1 %)"
+        "= 1.265 N·s/m here · too low by more than a factor 2 (right within 1 %)"
     );
     play(&mut m, "a<c-u>2*m*sqrt(k/m)<enter>", W, H);
     assert!(m.is_solved());

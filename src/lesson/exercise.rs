@@ -12,9 +12,9 @@
 //! - A formula ([`Exercise::formula`]) is right when it is right at every
 //!   point of [`sample::points`]: `2*sqrt(k*m)`, `sqrt(4*k*m)` and
 //!   `2*m*sqrt(k/m)` are, `2*sqrt(k)*m` is not.
-//! - A wrong answer is told its value, how far off it is and the
-//!   tolerance, and which mistake it looks like: one the lesson names
-//!   ([`Mistake`]) or a usual slip ([`slips`]).
+//! - A wrong answer is told its value, and which mistake it looks like:
+//!   one the lesson names ([`Mistake`]) or a usual slip ([`slips`]);
+//!   failing both, how far off it is in coarse bands and the tolerance.
 
 use crate::expr::{Expr, Token};
 use crate::format;
@@ -25,6 +25,9 @@ use super::sample;
 use super::scope::{Cause, EvalError, StepScope};
 use super::slips::{self, close};
 use super::source::Location;
+
+/// How close (relative) a wrong value is told it is "close".
+const CLOSE: f64 = 0.1;
 
 /// One exercise of a step.
 #[derive(Debug, Clone, PartialEq)]
@@ -122,7 +125,6 @@ impl Exercise {
             if !is_number(&typed) {
                 parts.push(format!("= {}", self.shown(value)));
             }
-            parts.push(self.off(value, expected));
             let mistake = self.mistakes.iter().find(|mistake| {
                 scope
                     .evaluate(&mistake.answer)
@@ -194,10 +196,7 @@ impl Exercise {
                 given::listed(&self.works_from())
             ));
         }
-        let parts = vec![
-            format!("= {} here", self.shown(here)),
-            self.off(here, expected),
-        ];
+        let parts = vec![format!("= {} here", self.shown(here))];
         let mistake = self.mistakes.iter().find(|mistake| {
             points.iter().zip(&pairs).all(|(point, &(value, _))| {
                 mistake
@@ -210,7 +209,8 @@ impl Exercise {
     }
 
     /// The feedback `parts`, then what the lesson says to the `mistake`
-    /// matched or, failing one, the slip the (typed, expected) `pairs` show.
+    /// matched or, failing one, the slip the (typed, expected) `pairs` show;
+    /// failing both, how far off the first pair is ([`Exercise::off`]).
     fn wrong(
         &self,
         mut parts: Vec<String>,
@@ -221,32 +221,45 @@ impl Exercise {
             Some(mistake) => Some(mistake.say.as_str()),
             None => slips::find(pairs, self.tolerance),
         };
-        parts.extend(why.map(str::to_string));
+        match (why, pairs.first()) {
+            (Some(why), _) => parts.push(why.to_string()),
+            (None, Some(&(value, expected))) => parts.push(self.off(value, expected)),
+            (None, None) => {}
+        }
         Grade::Wrong(parts.join(" · "))
     }
 
-    /// How far `value` is from `expected`, and the tolerance: "60 % too
-    /// high (right within 0.5 %)", "8.0 times the answer (…)".
+    /// How far `value` is from `expected`, in coarse bands so that it helps
+    /// find the mistake without giving the answer away (a precise ratio
+    /// would: answer = typed ÷ ratio): "too high by more than a factor 2",
+    /// "too low by more than 10 %", "close: within 10 %, but not within the
+    /// 0.5 % tolerance" (no direction), "the wrong sign". A negative answer
+    /// is spoken of by its size; a zero one says no direction at all.
     fn off(&self, value: f64, expected: f64) -> String {
-        let how = if expected == 0.0 {
-            format!("{} from 0", self.shown(value.abs()))
-        } else {
-            let ratio = value / expected;
-            if ratio > 0.5 && ratio < 2.0 {
-                let percent = (ratio - 1.0) * 100.0;
-                let direction = if percent > 0.0 { "high" } else { "low" };
-                format!("{} % too {direction}", two_digits(percent.abs()))
-            } else if ratio > 0.0 {
-                format!("{} times the answer", two_digits(ratio))
-            } else {
-                format!(
-                    "the wrong sign, {} times the answer's size",
-                    two_digits(-ratio)
-                )
-            }
-        };
         let tolerance = pretty::compact(self.tolerance * 100.0);
-        format!("{how} (right within {tolerance} %)")
+        if expected == 0.0 {
+            let within = format::with_unit(pretty::compact(self.tolerance), &self.unit);
+            return format!("not within {within} of the answer");
+        }
+        let ratio = value / expected;
+        if ratio < 0.0 {
+            return format!("the wrong sign (right within {tolerance} %)");
+        }
+        if (ratio - 1.0).abs() <= CLOSE {
+            return format!("close: within 10 %, but not within the {tolerance} % tolerance");
+        }
+        let (high, low) = if expected > 0.0 {
+            ("too high", "too low")
+        } else {
+            ("too large in size", "too small in size")
+        };
+        let direction = if ratio > 1.0 { high } else { low };
+        let band = if ratio > 2.0 || ratio < 0.5 {
+            "a factor 2"
+        } else {
+            "10 %"
+        };
+        format!("{direction} by more than {band} (right within {tolerance} %)")
     }
 
     /// A value with the exercise's unit.
@@ -270,19 +283,6 @@ fn is_number(expr: &Expr) -> bool {
         expr.rpn(),
         [Token::Number(_)] | [Token::Number(_), Token::Unary(_)]
     )
-}
-
-/// `x` (≥ 0) to two significant digits: `60`, `3.2`, `0.050`, `1.2e5`.
-fn two_digits(x: f64) -> String {
-    if x >= 1e4 || (x > 0.0 && x < 1e-4) {
-        return pretty::value(x);
-    }
-    let decimals = if x > 0.0 {
-        (1.0 - x.log10().floor()).max(0.0) as usize
-    } else {
-        0
-    };
-    format!("{x:.decimals$}")
 }
 
 /// A student's progress on one exercise: hints shown, solved or revealed.
@@ -374,7 +374,7 @@ mod tests {
         assert_eq!(exercise.grade("4.039", &scope), Grade::Right);
         assert_eq!(
             exercise.grade("4.05", &scope),
-            Grade::Wrong("1.2 % too high (right within 1 %)".to_string())
+            Grade::Wrong("close: within 10 %, but not within the 1 % tolerance".to_string())
         );
         assert_eq!(exercise.grade("2·√(k·m)", &scope), Grade::Right);
         assert_eq!(exercise.grade("4 N·s/m", &scope), Grade::Right);
@@ -436,7 +436,8 @@ mod tests {
         assert_eq!(
             exercise.grade("2*sqrt(k)*m", &scope),
             Grade::Wrong(
-                "= 1.265 N·s/m here · 0.32 times the answer (right within 1 %)".to_string()
+                "= 1.265 N·s/m here · too low by more than a factor 2 (right within 1 %)"
+                    .to_string()
             )
         );
         // 4 and 40·m are right at k = 40, m = 0.1, but not at other points.
@@ -452,7 +453,7 @@ mod tests {
         assert_eq!(
             exercise.grade("sqrt(k*m)", &scope),
             Grade::Wrong(
-                "= 2.000 N·s/m here · 0.50 times the answer (right within 1 %) · c_cr has a factor 2"
+                "= 2.000 N·s/m here · c_cr has a factor 2"
                     .to_string()
             )
         );
@@ -475,16 +476,54 @@ mod tests {
         assert_eq!(
             exercise.grade("4*1000", &scope),
             Grade::Wrong(
-                "= 4000.000 N·s/m · 1000 times the answer (right within 1 %) · 1000 times the answer: a unit prefix off (ms for s, mm for m)"
+                "= 4000.000 N·s/m · 1000 times the answer: a unit prefix off (ms for s, mm for m)"
                     .to_string()
             )
         );
         assert_eq!(
             exercise.grade("-4", &scope),
             Grade::Wrong(
-                "the wrong sign, 1.0 times the answer's size (right within 1 %) · the right size with the wrong sign: check the sign of each term"
+                "the right size with the wrong sign: check the sign of each term"
                     .to_string()
             )
+        );
+    }
+
+    #[test]
+    fn how_far_off_is_told_in_bands_too_coarse_to_compute_the_answer() {
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
+        let scope = StepScope::new(&physics);
+        let wrong = |exercise: &Exercise, typed: &str| match exercise.grade(typed, &scope) {
+            Grade::Wrong(why) => why,
+            other => panic!("{typed}: {other:?}"),
+        };
+        // c_cr = 4 N·s/m.
+        let exercise = critical_damping();
+        let bands = [
+            ("9", "too high by more than a factor 2 (right within 1 %)"),
+            ("5", "too high by more than 10 % (right within 1 %)"),
+            ("4.2", "close: within 10 %, but not within the 1 % tolerance"),
+            ("3.8", "close: within 10 %, but not within the 1 % tolerance"),
+            ("3", "too low by more than 10 % (right within 1 %)"),
+            ("1", "too low by more than a factor 2 (right within 1 %)"),
+            ("0", "too low by more than a factor 2 (right within 1 %)"),
+            ("-3", "the wrong sign (right within 1 %)"),
+        ];
+        for (typed, said) in bands {
+            assert_eq!(wrong(&exercise, typed), said, "{typed}");
+        }
+        // A negative answer is spoken of by its size.
+        let negative = Exercise {
+            answer: Expr::parse("-2*sqrt(k*m)").unwrap(),
+            ..critical_damping()
+        };
+        assert_eq!(
+            wrong(&negative, "-5"),
+            "too large in size by more than 10 % (right within 1 %)"
+        );
+        assert_eq!(
+            wrong(&negative, "-1"),
+            "too small in size by more than a factor 2 (right within 1 %)"
         );
     }
 
@@ -499,7 +538,7 @@ mod tests {
         assert_eq!(exercise.grade("0.005", &scope), Grade::Right);
         assert_eq!(
             exercise.grade("0.02", &scope),
-            Grade::Wrong("0.020 N·s/m from 0 (right within 1 %)".to_string())
+            Grade::Wrong("not within 0.01 N·s/m of the answer".to_string())
         );
     }
 
