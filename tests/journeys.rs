@@ -784,7 +784,7 @@ fn typing_a_derived_name_is_refused_with_the_reason() {
     assert!(!m.is_solved());
     assert_eq!(
         verdict(&m),
-        "ζ is what the question asks for: work it out from m, c and k"
+        "ζ is what the question asks for: work it out from m, c, k, x0 and v0"
     );
     assert!(
         text.contains("✗ ζ is what the question asks for:"),
@@ -794,7 +794,106 @@ fn typing_a_derived_name_is_refused_with_the_reason() {
     assert!(!m.is_solved());
     assert_eq!(
         verdict(&m),
-        "c_cr is not given by the question: work it out from m, c and k"
+        "c_cr is not given by the question: use only m, c, k, x0 and v0"
+    );
+}
+
+#[test]
+fn the_refusal_names_what_the_question_gives_not_what_the_answer_uses() {
+    // "Write the threshold as a formula in m, c, k and x0": the answer has no k.
+    let mut m = model_at("underdamped", 5);
+    play(&mut m, "azeta<enter>", W, H);
+    assert_eq!(
+        verdict(&m),
+        "ζ is not given by the question: use only m, c, k and x0"
+    );
+    // "…as a formula in m, c and k": the answer has no k either.
+    let mut m = model_at("roots", 1);
+    play(&mut m, "azeta<enter>", W, H);
+    assert!(
+        verdict(&m).ends_with("m, c, k, x0 and v0"),
+        "{}",
+        verdict(&m)
+    );
+}
+
+#[test]
+fn the_asked_parameter_dialled_in_by_eye_is_not_an_answer() {
+    // Dial c in by watching ζ until it reads 0.200, then answer `c`.
+    let mut m = model_at("damping-ratio", 3);
+    play(&mut m, "<tab><enter><c-u>0.8<enter><esc>", W, H);
+    assert_eq!(m.params().c, 0.8);
+    play(&mut m, "ac<enter>", W, H);
+    assert_eq!(
+        verdict(&m),
+        "c is what the question asks for: work it out from m, k, x0 and v0"
+    );
+    play(&mut m, "<c-u>0.8<enter>", W, H);
+    assert!(m.is_solved(), "the number found by nudging is still graded");
+}
+
+/// Every built-in exercise that asks for a parameter's value names it in
+/// `asks`; with that parameter dialled to the answer (at the starting
+/// values and each preset), typing its name is refused.
+#[test]
+fn no_built_in_exercise_is_answered_by_the_asked_parameter_dialled_in() {
+    let lessons = model().lessons().to_vec();
+    let mut asked = Vec::new();
+    for (l, lesson) in lessons.iter().enumerate() {
+        for (s, step) in lesson.steps.iter().enumerate() {
+            let Some(exercise) = &step.exercise else {
+                continue;
+            };
+            let Some(name) = &exercise.asks else {
+                continue;
+            };
+            let p = lesson
+                .inputs
+                .parameters()
+                .iter()
+                .position(|parameter| parameter.name == *name)
+                .unwrap_or_else(|| panic!("{}: asks {name}, not a parameter", lesson.id));
+            asked.push(format!("{}/{name}", lesson.id));
+            let mut m = model();
+            m.open(l, s);
+            for preset in std::iter::once(None).chain((0..step.presets.len()).map(Some)) {
+                m.reset_params();
+                if let Some(index) = preset {
+                    zeta::app::update(&mut m, zeta::app::Action::Preset(index));
+                }
+                let expected = exercise
+                    .expected(&m.step().scope(m.setting()))
+                    .expect("an expected value");
+                let mut texts = m.texts().to_vec();
+                texts[p] = format!("{expected:e}");
+                if m.set_texts(texts).is_err() {
+                    continue;
+                }
+                play(&mut m, &format!("a<c-u>{name}<enter>"), W, H);
+                assert!(
+                    !m.is_solved() && verdict(&m).contains(" is what the question asks for: "),
+                    "{}/{}: {}",
+                    lesson.id,
+                    step.title,
+                    verdict(&m)
+                );
+                play(&mut m, "<esc>", W, H);
+            }
+        }
+    }
+    asked.sort();
+    asked.dedup();
+    assert_eq!(
+        asked,
+        [
+            "bicycle-suspension/c1",
+            "damping-ratio/c",
+            "explorer/c",
+            "roots-in-zeta/c",
+            "spring-pendulum/c",
+            "three-regimes/c",
+            "underdamped/v0"
+        ]
     );
 }
 
@@ -805,9 +904,18 @@ fn how_far_off_a_wrong_answer_is_is_too_coarse_to_divide_out() {
     let replies = [
         ("1", "too high by more than a factor 2 (right within 0.5 %)"),
         ("0.1", "too low by more than 10 % (right within 0.5 %)"),
-        ("0.13", "close: within 10 %, but not within the 0.5 % tolerance"),
-        ("0.12", "close: within 10 %, but not within the 0.5 % tolerance"),
-        ("0.5/3", "= 0.167 · too high by more than 10 % (right within 0.5 %)"),
+        (
+            "0.13",
+            "close: within 10 %, but not within the 0.5 % tolerance",
+        ),
+        (
+            "0.12",
+            "close: within 10 %, but not within the 0.5 % tolerance",
+        ),
+        (
+            "0.5/3",
+            "= 0.167 · too high by more than 10 % (right within 0.5 %)",
+        ),
     ];
     for (typed, reply) in replies {
         play(&mut m, &format!("a<c-u>{typed}<enter>"), W, H);
@@ -841,8 +949,14 @@ fn a_revealed_answer_typed_back_is_right_but_not_solved() {
     assert_eq!(verdict(&m), "right, revealed");
     assert!(!m.is_solved());
     let pane = whole_pane(&mut m);
-    assert!(pane.contains("right — the answer was revealed, so it"), "{pane}");
-    assert!(!pane.contains("Exercise ✓") && !pane.contains("✓ right"), "{pane}");
+    assert!(
+        pane.contains("right — the answer was revealed, so it"),
+        "{pane}"
+    );
+    assert!(
+        !pane.contains("Exercise ✓") && !pane.contains("✓ right"),
+        "{pane}"
+    );
     let header = pane.lines().next().unwrap_or_default();
     assert!(!header.ends_with('✓'), "{header}");
     let list = play(&mut m, "L", W, H);

@@ -110,7 +110,9 @@ fn documented_exercise_fields_grade_as_documented() {
     assert_eq!(period.grade("0.3166 s", &scope), Grade::Right);
     assert_eq!(
         period.grade("2*pi/omega_n", &scope),
-        Grade::Invalid("ωn is not given by the question: work it out from ωd".to_string())
+        Grade::Invalid(
+            "ωn is not given by the question: use only m, c, k, x0, v0 and ωd".to_string()
+        )
     );
     let Grade::Wrong(why) = period.grade("omega_d/(2*pi)", &scope) else {
         panic!("graded right");
@@ -924,7 +926,7 @@ fn every_built_in_exercise_is_answerable_from_what_it_gives_and_only_from_that()
             } else {
                 let grade = exercise.grade(typed, &scope);
                 assert!(
-                    matches!(&grade, Grade::Invalid(why) if why.contains("work it out from")),
+                    matches!(&grade, Grade::Invalid(why) if why.contains("work it out from") || why.contains(": use only ")),
                     "{name}: {typed} gives {grade:?}"
                 );
             }

@@ -483,9 +483,15 @@ fn a_revealed_exercise_stays_revealed_after_reopening_and_merges_as_a_union() {
     assert_eq!(again.exercise_key(), "underdamped/caption-zeta");
     assert!(again.attempt().answer_shown(), "still revealed");
     let keys: Vec<&str> = again.revealed().iter().map(String::as_str).collect();
-    assert_eq!(keys, ["roots/revealed elsewhere", "underdamped/caption-zeta"]);
+    assert_eq!(
+        keys,
+        ["roots/revealed elsewhere", "underdamped/caption-zeta"]
+    );
     update(&mut again, Action::StartAnswer);
-    update(&mut again, Action::Editor(EditorAction::Paste("0.125".into())));
+    update(
+        &mut again,
+        Action::Editor(EditorAction::Paste("0.125".into())),
+    );
     update(&mut again, Action::Commit);
     assert_eq!(
         again.feedback().map(|f| &f.grade),

@@ -46,8 +46,10 @@ pub struct Exercise {
     /// Shown once the answer is right or revealed.
     pub explanation: String,
     /// The names a student's answer may use: the lesson's parameters, then
-    /// the exercise's own `given`.
+    /// the exercise's own `given`, less [`Exercise::asks`].
     pub given: Vec<String>,
+    /// The name of the quantity asked for, if the lesson names it: never given.
+    pub asks: Option<String>,
     /// Whether the answer is a formula, compared at several points.
     pub formula: bool,
     /// Wrong answers the lesson expects, tried in order.
@@ -134,29 +136,17 @@ impl Exercise {
         }
     }
 
-    /// Why `typed` is not graded: it uses a name the question does not give.
+    /// Why `typed` is not graded: it uses a name the question does not
+    /// give. The reason names what the question gives, never what the
+    /// lesson's answer uses (that would tell part of the answer).
     fn refusal(&self, typed: &Expr, expected: f64, scope: &StepScope) -> Option<String> {
         let name = given::not_given(typed, &self.given).into_iter().next()?;
-        let asked = self.answer.rpn() == [Token::Var(name.clone())]
+        let asked = self.asks.as_ref() == Some(&name)
+            || self.answer.rpn() == [Token::Var(name.clone())]
             || scope
                 .evaluate_str(&name)
                 .is_ok_and(|value| close(value, expected, self.tolerance));
-        Some(given::refusal(&name, asked, &self.works_from()))
-    }
-
-    /// The given names the answer is worked out from: those the lesson's
-    /// answer uses when it uses only given names, else all given names.
-    fn works_from(&self) -> Vec<String> {
-        let used = self.answer.variables();
-        if given::not_given(&self.answer, &self.given).is_empty() && !used.is_empty() {
-            self.given
-                .iter()
-                .filter(|name| used.contains(name))
-                .cloned()
-                .collect()
-        } else {
-            self.given.clone()
-        }
+        Some(given::refusal(&name, asked, &self.given))
     }
 
     /// The current values of the given names.
@@ -192,8 +182,8 @@ impl Exercise {
         }
         if right_at(&(here, expected)) {
             return Grade::Wrong(format!(
-                "right for these values only: the question asks for a formula in {}, true for any values",
-                given::listed(&self.works_from())
+                "right for these values only: the question asks for a formula, true whatever the values of {}",
+                given::listed(&self.given)
             ));
         }
         let parts = vec![format!("= {} here", self.shown(here))];
@@ -359,6 +349,7 @@ mod tests {
             explanation: String::new(),
             id: Some("c-cr".to_string()),
             given: ["m", "c", "k", "x0", "v0"].map(String::from).to_vec(),
+            asks: None,
             formula: false,
             mistakes: Vec::new(),
             at: Location { line: 1, column: 1 },
@@ -400,12 +391,16 @@ mod tests {
         assert_eq!(
             exercise.grade("c_cr", &scope),
             Grade::Invalid(
-                "c_cr is what the question asks for: work it out from m and k".to_string()
+                "c_cr is what the question asks for: work it out from m, c, k, x0 and v0"
+                    .to_string()
             )
         );
+        // The reason names what the question gives, not what the answer uses.
         assert_eq!(
             exercise.grade("2*m*omega_n", &scope),
-            Grade::Invalid("ωn is not given by the question: work it out from m and k".to_string())
+            Grade::Invalid(
+                "ωn is not given by the question: use only m, c, k, x0 and v0".to_string()
+            )
         );
         assert_eq!(
             exercise.grade("kk", &scope),
@@ -416,6 +411,30 @@ mod tests {
             ..critical_damping()
         };
         assert_eq!(widened.grade("2*m*omega_n", &scope), Grade::Right);
+    }
+
+    #[test]
+    fn the_quantity_asked_for_is_never_given_even_when_it_is_a_parameter() {
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
+        let scope = StepScope::new(&physics);
+        // "Which c gives ζ = 0.125?" at c = 0.5: the live c is the answer.
+        let which_c = Exercise {
+            answer: Expr::parse("0.125*2*sqrt(k*m)").unwrap(),
+            given: ["m", "k", "x0", "v0"].map(String::from).to_vec(),
+            asks: Some("c".to_string()),
+            ..critical_damping()
+        };
+        for typed in ["c", "c*1", "2*c/2"] {
+            assert_eq!(
+                which_c.grade(typed, &scope),
+                Grade::Invalid(
+                    "c is what the question asks for: work it out from m, k, x0 and v0".to_string()
+                ),
+                "{typed}"
+            );
+        }
+        assert_eq!(which_c.grade("0.125*2*sqrt(k*m)", &scope), Grade::Right);
+        assert_eq!(which_c.grade("0.5", &scope), Grade::Right);
     }
 
     #[test]
@@ -445,17 +464,14 @@ mod tests {
             assert_eq!(
                 exercise.grade(here_only, &scope),
                 Grade::Wrong(
-                    "right for these values only: the question asks for a formula in m and k, true for any values"
+                    "right for these values only: the question asks for a formula, true whatever the values of m, c, k, x0 and v0"
                         .to_string()
                 )
             );
         }
         assert_eq!(
             exercise.grade("sqrt(k*m)", &scope),
-            Grade::Wrong(
-                "= 2.000 N·s/m here · c_cr has a factor 2"
-                    .to_string()
-            )
+            Grade::Wrong("= 2.000 N·s/m here · c_cr has a factor 2".to_string())
         );
         let Grade::Wrong(why) = exercise.grade("4*sqrt(k*m)", &scope) else {
             panic!("graded right");
@@ -483,8 +499,7 @@ mod tests {
         assert_eq!(
             exercise.grade("-4", &scope),
             Grade::Wrong(
-                "the right size with the wrong sign: check the sign of each term"
-                    .to_string()
+                "the right size with the wrong sign: check the sign of each term".to_string()
             )
         );
     }
@@ -502,8 +517,14 @@ mod tests {
         let bands = [
             ("9", "too high by more than a factor 2 (right within 1 %)"),
             ("5", "too high by more than 10 % (right within 1 %)"),
-            ("4.2", "close: within 10 %, but not within the 1 % tolerance"),
-            ("3.8", "close: within 10 %, but not within the 1 % tolerance"),
+            (
+                "4.2",
+                "close: within 10 %, but not within the 1 % tolerance",
+            ),
+            (
+                "3.8",
+                "close: within 10 %, but not within the 1 % tolerance",
+            ),
             ("3", "too low by more than 10 % (right within 1 %)"),
             ("1", "too low by more than a factor 2 (right within 1 %)"),
             ("0", "too low by more than a factor 2 (right within 1 %)"),
@@ -570,6 +591,9 @@ mod tests {
             given_up.submit(&exercise, "4", &scope),
             Grade::RightRevealed
         );
-        assert!(!given_up.is_solved(), "a revealed answer typed back is not solved");
+        assert!(
+            !given_up.is_solved(),
+            "a revealed answer typed back is not solved"
+        );
     }
 }

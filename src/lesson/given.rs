@@ -23,17 +23,17 @@ pub fn not_given(answer: &Expr, given: &[String]) -> Vec<String> {
     names
 }
 
-/// Why a name that is not given is refused: "ζ is what the question asks
-/// for: work it out from m, c and k" when `asked`, else "c_cr is not given
-/// by the question: work it out from m, c and k".
-pub fn refusal(name: &str, asked: bool, from: &[String]) -> String {
+/// Why a name that is not given is refused, naming the `given` set: "ζ is
+/// what the question asks for: work it out from m, c and k" when `asked`,
+/// else "c_cr is not given by the question: use only m, c and k".
+pub fn refusal(name: &str, asked: bool, given: &[String]) -> String {
     let shown = display_name(name);
-    let what = if asked {
-        "is what the question asks for"
+    let given = listed(given);
+    if asked {
+        format!("{shown} is what the question asks for: work it out from {given}")
     } else {
-        "is not given by the question"
-    };
-    format!("{shown} {what}: work it out from {}", listed(from))
+        format!("{shown} is not given by the question: use only {given}")
+    }
 }
 
 /// `m, c and k`, each name as shown.
@@ -69,7 +69,7 @@ mod tests {
         );
         assert_eq!(
             refusal("omega_n", false, &["k".into(), "m".into()]),
-            "ωn is not given by the question: work it out from k and m"
+            "ωn is not given by the question: use only k and m"
         );
         assert_eq!(listed(&["theta0".into()]), "θ0");
     }

@@ -461,6 +461,10 @@ pub struct Exercise {
     /// constants and built-in functions.
     #[serde(default)]
     pub given: Vec<Spanned<String>>,
+    /// The quantity asked for, when it is a name (such as a parameter in
+    /// "which c gives ζ = 0.2?"): never given, even when it is a lesson
+    /// parameter, so the answer may not simply be that name.
+    pub asks: Option<Spanned<String>>,
     /// Whether the question asks for a formula: the answer is then
     /// compared with `answer` at several points of the given quantities,
     /// and `answer` may use only given names.

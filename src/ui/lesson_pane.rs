@@ -166,8 +166,7 @@ pub fn lines(model: &Model, theme: &Theme, columns: usize) -> Vec<Line<'static>>
 }
 
 /// What a right answer typed after the answer was revealed is told.
-pub const REVEALED_RIGHT: &str =
-    "right — the answer was revealed, so it is not marked solved";
+pub const REVEALED_RIGHT: &str = "right — the answer was revealed, so it is not marked solved";
 
 fn exercise(model: &Model, text: &mut LessonText<'_>) {
     let Some(exercise) = &model.step().exercise else {

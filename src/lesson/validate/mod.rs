@@ -660,6 +660,8 @@ impl Checker<'_> {
             .map(|i| i.names().into_iter().map(String::from).collect())
             .unwrap_or_default();
         given.extend(exercise.given.iter().map(|name| name.get_ref().clone()));
+        let asks = exercise.asks.as_ref().map(|name| name.get_ref().clone());
+        given.retain(|name| Some(name) != asks.as_ref());
         let answer = self.exercise_expr(&exercise.answer, "answer", exercise.formula, &given);
         let mut mistakes = Vec::new();
         for mistake in &exercise.mistakes {
@@ -681,6 +683,7 @@ impl Checker<'_> {
             hints: exercise.hints.iter().map(|h| h.get_ref().clone()).collect(),
             explanation: exercise.explanation.clone(),
             given,
+            asks,
             formula: exercise.formula,
             mistakes,
             at: self.source.location(exercise.answer.span().start),
