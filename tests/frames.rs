@@ -5,6 +5,7 @@
 mod common;
 
 use proptest::prelude::*;
+use zeta::app::{Action, update};
 use zeta::lesson::PlotKind;
 use zeta::ui::render;
 use zeta::ui::theme::Theme;
@@ -67,7 +68,10 @@ fn no_colour_means_no_colour() {
 
 #[test]
 fn critical_damping_typed_as_an_expression_turns_every_readout() {
-    let mut model = model_at("underdamped", 1);
+    // Step 2 asks for ζ: revealed, so step 1 shows it.
+    let mut model = model_at("underdamped", 2);
+    update(&mut model, Action::Reveal);
+    model.open(model.lesson_index(), 0);
     let mut texts = model.texts().to_vec();
     texts[1] = "2*sqrt(k*m)".to_string();
     model.set_texts(texts).expect("a valid expression");

@@ -5,7 +5,7 @@
 mod common;
 
 use zeta::app::model::Mode;
-use zeta::app::{Focus, Model};
+use zeta::app::{Action, Focus, Model, update};
 use zeta::lesson::{Grade, PlotKind};
 
 use common::{model, model_at, play, snapshot};
@@ -859,7 +859,7 @@ fn no_built_in_exercise_is_answered_by_the_asked_parameter_dialled_in() {
             for preset in std::iter::once(None).chain((0..step.presets.len()).map(Some)) {
                 m.reset_params();
                 if let Some(index) = preset {
-                    zeta::app::update(&mut m, zeta::app::Action::Preset(index));
+                    update(&mut m, Action::Preset(index));
                 }
                 let expected = exercise
                     .expected(&m.step().scope(m.setting()))
@@ -964,6 +964,29 @@ fn a_revealed_answer_typed_back_is_right_but_not_solved() {
         list.contains("Underdamped motion (0 < ζ < 1) (7 steps, 0/3 solved)"),
         "{list}"
     );
+}
+
+#[test]
+fn a_later_steps_answer_is_masked_until_that_step_is_solved_or_revealed() {
+    // Step 1's ζ readout is step 2's answer.
+    let mut m = model_at("underdamped", 1);
+    let open = play(&mut m, "", W, H);
+    assert!(open.contains("ζ = ?  underdamped"), "{open}");
+    play(&mut m, "na0.125<enter><esc>", W, H);
+    assert!(m.is_solved());
+    let back = play(&mut m, "p", W, H);
+    assert!(back.contains("ζ = 0.125  underdamped"), "{back}");
+    // The pendulum's c_nonlinear is within 1 % of step 7's c_design.
+    let mut m = model_at("spring-pendulum", 1);
+    let open = play(&mut m, "<tab>z", 120, 40);
+    assert!(open.contains("c_nonlinear ? N·s/m"), "{open}");
+    let index = m.lesson_index();
+    m.open(index, 6);
+    assert_eq!(m.exercise_key(), "spring-pendulum/design-by-eye");
+    update(&mut m, Action::Reveal);
+    m.open(index, 0);
+    let revealed = play(&mut m, "", 120, 40);
+    assert!(revealed.contains("c_nonlinear 21.099 N·s/m"), "{revealed}");
 }
 
 #[test]

@@ -658,6 +658,20 @@ fn check_lessons_passes_a_good_folder_and_the_built_in_lessons() {
 }
 
 #[test]
+fn check_lessons_looks_for_an_answer_on_earlier_steps_and_at_other_presets() {
+    let output = zeta(&["check-lessons", &format!("{FIXTURES}/giveaway-elsewhere")]);
+    assert_eq!(output.status.code(), Some(2));
+    assert_eq!(text(&output.stdout), "");
+    let stderr = text(&output.stderr).replace(FIXTURES, "");
+    assert_eq!(
+        stderr,
+        "/giveaway-elsewhere/answer-elsewhere.toml:25:10: at step 1 (with preset 'stronger'), the frame shows the answer of exercise 'which-c' at the starting parameters before it is earned: │▸ c   1.32\n\
+         /giveaway-elsewhere/answer-elsewhere.toml:44:10: with preset 'k = 160', the frame shows the answer of exercise 'four-k' at the starting parameters before it is earned: kg││ζ = 0.062  underdamped\n\
+         zeta: 2 problems in the lesson files\n"
+    );
+}
+
+#[test]
 fn check_lessons_refuses_a_frame_that_shows_an_open_answer() {
     let output = zeta(&["check-lessons", &format!("{FIXTURES}/giveaway")]);
     assert_eq!(output.status.code(), Some(2));

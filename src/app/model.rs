@@ -330,14 +330,27 @@ impl Model {
         step.exercise.is_some() && !self.solved.contains(&key) && !self.revealed.contains(&key)
     }
 
-    /// What the frame must not show while the current step's exercise is
-    /// open: its expected value, and the value of every goal its answer uses.
+    /// What the frame must not show while an exercise of the lesson at
+    /// this step or a later one is open: each one's expected value at the
+    /// current parameters (in its own step's scope), and the value of every
+    /// goal its answer uses. `None` when no exercise ahead is open.
     pub fn giveaway(&self) -> Option<Giveaway> {
-        let exercise = self.step().exercise.as_ref()?;
-        if !self.is_open(self.step()) {
+        self.lesson().steps[self.step..]
+            .iter()
+            .filter_map(|step| self.open_giveaway(step))
+            .reduce(|mut all, one| {
+                all.extend(one);
+                all
+            })
+    }
+
+    /// What `step`'s exercise hides while it is open.
+    fn open_giveaway(&self, step: &Step) -> Option<Giveaway> {
+        let exercise = step.exercise.as_ref()?;
+        if !self.is_open(step) {
             return None;
         }
-        let scope = self.step().scope(&self.setting);
+        let scope = step.scope(&self.setting);
         let used = exercise.answer.variables();
         let goals = self
             .setting

@@ -1,22 +1,23 @@
 //! Where an open exercise's answer would be given away: numbers in a text
 //! that show one of the hidden values to the precision written.
 //!
-//! A number shows a value v when its magnitude is within the exercise's
-//! tolerance of |v|, or rounds to it (|number − |v|| ≤ half a unit of its
+//! A number shows a value v when its magnitude is within v's tolerance
+//! (that of the exercise whose answer it is) of |v|, or rounds to it (|number − |v|| ≤ half a unit of its
 //! last digit: `0.13` shows 0.125). Numbers of one significant digit
 //! (`3`, `0.5`, `1e−9`) never count: they appear everywhere (step numbers,
 //! preset keys, round parameters) and tell nothing by themselves. A digit
-//! run that continues a name (`x0`, `λ1`) is not a number.
+//! run that continues a name (`x0`, `λ1`) is not a number, nor is an
+//! equation's number (`Eq. (12)`). An answer of 0 hides nothing: no
+//! number tells it (rounding residuals such as `2e−17` would all match).
 
 use std::ops::Range;
 
 use super::slips::close;
 
-/// The values an open exercise hides, and its tolerance.
+/// The values open exercises hide, each with its exercise's tolerance.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Giveaway {
-    values: Vec<f64>,
-    tolerance: f64,
+    hidden: Vec<(f64, f64)>,
 }
 
 /// One number written in a text.
@@ -30,16 +31,26 @@ struct Written {
 }
 
 impl Giveaway {
+    /// `values` hidden within `tolerance` (relative).
     pub fn new(values: Vec<f64>, tolerance: f64) -> Giveaway {
-        Giveaway { values, tolerance }
+        let hidden = values.into_iter().map(|v| (v, tolerance)).collect();
+        Giveaway { hidden }
+    }
+
+    /// Hides the values of `other` too, each within its own tolerance.
+    pub fn extend(&mut self, other: Giveaway) {
+        self.hidden.extend(other.hidden);
     }
 
     /// Whether `number` shows one of the values.
     fn shows(&self, number: &Written) -> bool {
         number.significant >= 2
-            && self.values.iter().any(|value| {
+            && self.hidden.iter().any(|&(value, tolerance)| {
                 let value = value.abs();
-                close(number.magnitude, value, self.tolerance)
+                if value == 0.0 {
+                    return false;
+                }
+                close(number.magnitude, value, tolerance)
                     || (number.magnitude - value).abs() <= number.half_unit * (1.0 + 1e-9)
             })
     }
@@ -76,7 +87,10 @@ fn numbers(text: &str) -> Vec<Written> {
             let before = chars[i - 1].1;
             before.is_alphanumeric() || before == '_' || before == '.'
         };
-        if !c.is_ascii_digit() || continues_name {
+        let equation = ["Eq. (", "Eqs. ("]
+            .iter()
+            .any(|reference| text[..start].ends_with(reference));
+        if !c.is_ascii_digit() || continues_name || equation {
             i += 1;
             continue;
         }
@@ -144,7 +158,15 @@ mod tests {
         );
         assert_eq!(zeta.find("step 2 of 6 · ζ = 0.125"), Some(18));
         assert_eq!(zeta.find("step 2 of 6"), None);
-        let c_cr = Giveaway::new(vec![4.0], 0.01);
+        let mut c_cr = Giveaway::new(vec![4.0], 0.01);
         assert_eq!(c_cr.mask("c_cr 4.000 N·s/m, 40, 4"), "c_cr ? N·s/m, 40, 4");
+        // Each value within its own exercise's tolerance.
+        c_cr.extend(Giveaway::new(vec![21.082], 0.01));
+        assert_eq!(c_cr.mask("21.099 21.4 4.03 4.05"), "? 21.4 ? 4.05");
+        let periods = Giveaway::new(vec![12.43, 0.0], 0.005);
+        assert_eq!(
+            periods.mask("Eq. (12) and Eqs. (12): 12.4 in 12 s, residual 2.3e−17"),
+            "Eq. (12) and Eqs. (12): ? in ? s, residual 2.3e−17"
+        );
     }
 }

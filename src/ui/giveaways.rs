@@ -1,9 +1,15 @@
 //! What `zeta check-lessons` checks on the frames themselves: that no open
-//! exercise's answer can be read off the screen. For every exercise, at
-//! the lesson's starting parameters and with each preset of its step, the
-//! step is drawn as the student would see it (tall enough for the whole
-//! lesson pane) and searched for a number that shows the expected value
-//! ([`Giveaway`](crate::lesson::giveaway::Giveaway)).
+//! exercise's answer can be read off the screen. For every exercise, its
+//! answers (at the lesson's starting parameters and with each preset of its
+//! step) are searched for in the frames of its step and of every earlier
+//! step of the lesson, each drawn at the starting parameters and with each
+//! of that step's presets, as the student would see it (tall enough for the
+//! whole lesson pane): a number that shows one
+//! ([`Giveaway`](crate::lesson::giveaway::Giveaway)) is a problem. A
+//! formula exercise's value is looked for only in its own step's frame
+//! with the same setup (a number never answers a formula). A preset
+//! that sets up the question's own "what if" (k four times larger) shows the
+//! answer at the starting parameters, and is caught so.
 
 use crate::app::{Action, Model, update};
 use crate::lesson::giveaway::Giveaway;
@@ -16,7 +22,37 @@ use super::theme::Theme;
 const WIDTH: u16 = 160;
 const HEIGHT: u16 = 120;
 
-/// One problem per exercise and setting whose frame shows its answer.
+/// One way a step is set up: its starting parameters or one of its presets.
+struct Setup {
+    /// "at the starting parameters", "with preset 'k = 160'".
+    said: String,
+    preset: Option<usize>,
+}
+
+/// The setups of step `s` of `lesson`.
+fn setups(lesson: &Lesson, s: usize) -> Vec<Setup> {
+    let presets = lesson.steps[s].presets.iter().enumerate();
+    std::iter::once(Setup {
+        said: "at the starting parameters".to_string(),
+        preset: None,
+    })
+    .chain(presets.map(|(index, preset)| Setup {
+        said: format!("with preset '{}'", preset.name),
+        preset: Some(index),
+    }))
+    .collect()
+}
+
+/// Opens step `s` of lesson `l` in `model`, set up as `setup`.
+fn set_up(model: &mut Model, l: usize, s: usize, setup: &Setup) {
+    model.open(l, s);
+    model.reset_params();
+    if let Some(index) = setup.preset {
+        update(model, Action::Preset(index));
+    }
+}
+
+/// One problem per exercise and frame (step and setup) that shows its answer.
 pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
     let Some(mut model) = Model::new(lessons.to_vec()) else {
         return Vec::new();
@@ -24,47 +60,67 @@ pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
     let theme = Theme::new(false, false);
     let mut problems = Vec::new();
     for (l, lesson) in lessons.iter().enumerate() {
+        // Each step's frames, drawn once: (step, setup said, frame text).
+        let mut frames: Vec<(usize, String, String)> = Vec::new();
+        for s in 0..lesson.steps.len() {
+            for setup in setups(lesson, s) {
+                set_up(&mut model, l, s, &setup);
+                let (buf, _) = render::frame(&model, &theme, WIDTH, HEIGHT);
+                frames.push((s, setup.said, render::text(&buf)));
+            }
+        }
         for (s, step) in lesson.steps.iter().enumerate() {
             let Some(exercise) = &step.exercise else {
                 continue;
             };
-            let settings = std::iter::once(None).chain((0..step.presets.len()).map(Some));
-            for preset in settings {
-                model.open(l, s);
-                model.reset_params();
-                let at = match preset {
-                    None => "at the starting parameters".to_string(),
-                    Some(index) => {
-                        update(&mut model, Action::Preset(index));
-                        format!("with preset '{}'", step.presets[index].name)
-                    }
-                };
-                let scope = model.step().scope(model.setting());
-                let Ok(expected) = exercise.expected(&scope) else {
+            let mut answers = Vec::new();
+            for setup in setups(lesson, s) {
+                set_up(&mut model, l, s, &setup);
+                if let Ok(expected) = exercise.expected(&model.step().scope(model.setting())) {
+                    answers.push((
+                        setup.said,
+                        Giveaway::new(vec![expected], exercise.tolerance),
+                    ));
+                }
+            }
+            let id = exercise.id.as_deref().unwrap_or(&step.title);
+            for (t, said, frame) in frames.iter().filter(|(t, _, _)| *t <= s) {
+                // A number never answers a formula: its value only matters
+                // where it is graded, at the frame's own step and setup.
+                let mut answers = answers.iter().filter(|(answer_said, _)| {
+                    !exercise.formula || (*t == s && answer_said == said)
+                });
+                let shown = answers.find_map(|(answer_said, giveaway)| {
+                    frame
+                        .lines()
+                        .find_map(|line| Some((answer_said, line, giveaway.find(line)?)))
+                });
+                let Some((answer_said, line, column)) = shown else {
                     continue;
                 };
-                let (buf, _) = render::frame(&model, &theme, WIDTH, HEIGHT);
-                let frame = render::text(&buf);
-                let giveaway = Giveaway::new(vec![expected], exercise.tolerance);
-                let shown = frame
-                    .lines()
-                    .find_map(|line| Some((line, giveaway.find(line)?)));
-                if let Some((line, column)) = shown {
-                    let excerpt: String = line
-                        .chars()
-                        .skip(column.saturating_sub(12))
-                        .take(32)
-                        .collect();
-                    problems.push(Problem {
-                        file: lesson.file.clone(),
-                        location: Some(exercise.at),
-                        message: format!(
-                            "{at}, the frame shows the answer of exercise '{}' before it is earned: {}",
-                            exercise.id.as_deref().unwrap_or(&step.title),
-                            excerpt.trim()
-                        ),
-                    });
-                }
+                let excerpt: String = line
+                    .chars()
+                    .skip(column.saturating_sub(12))
+                    .take(32)
+                    .collect();
+                let at = if *t == s {
+                    said.clone()
+                } else {
+                    format!("at step {} ({said})", t + 1)
+                };
+                let whose = if answer_said == said {
+                    String::new()
+                } else {
+                    format!(" {answer_said}")
+                };
+                problems.push(Problem {
+                    file: lesson.file.clone(),
+                    location: Some(exercise.at),
+                    message: format!(
+                        "{at}, the frame shows the answer of exercise '{id}'{whose} before it is earned: {}",
+                        excerpt.trim()
+                    ),
+                });
             }
         }
     }
