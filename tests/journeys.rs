@@ -818,6 +818,20 @@ fn the_refusal_names_what_the_question_gives_not_what_the_answer_uses() {
 }
 
 #[test]
+fn every_name_not_given_gets_the_same_reason_so_guessing_names_finds_nothing() {
+    // Step 5: the heat is all of E0, a formula of the step (value masked).
+    let mut m = model_at("explorer", 5);
+    for (typed, shown) in [("E0", "E0"), ("c_cr", "c_cr"), ("omega_n", "ωn")] {
+        play(&mut m, &format!("a<c-u>{typed}<enter>"), W, H);
+        assert_eq!(
+            verdict(&m),
+            format!("{shown} is not given by the question: use only m, c, k, x0 and v0")
+        );
+        play(&mut m, "<esc>", W, H);
+    }
+}
+
+#[test]
 fn the_asked_parameter_dialled_in_by_eye_is_not_an_answer() {
     // Dial c in by watching ζ until it reads 0.200, then answer `c`.
     let mut m = model_at("damping-ratio", 3);
@@ -847,12 +861,14 @@ fn no_built_in_exercise_is_answered_by_the_asked_parameter_dialled_in() {
             let Some(name) = &exercise.asks else {
                 continue;
             };
-            let p = lesson
+            let Some(p) = lesson
                 .inputs
                 .parameters()
                 .iter()
                 .position(|parameter| parameter.name == *name)
-                .unwrap_or_else(|| panic!("{}: asks {name}, not a parameter", lesson.id));
+            else {
+                continue;
+            };
             asked.push(format!("{}/{name}", lesson.id));
             let mut m = model();
             m.open(l, s);

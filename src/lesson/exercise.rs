@@ -111,7 +111,7 @@ impl Exercise {
             }
             result => result,
         };
-        if let Some(why) = self.refusal(&typed, expected, scope) {
+        if let Some(why) = self.refusal(&typed) {
             return Grade::Invalid(why);
         }
         let value = match value {
@@ -137,15 +137,16 @@ impl Exercise {
     }
 
     /// Why `typed` is not graded: it uses a name the question does not
-    /// give. The reason names what the question gives, never what the
-    /// lesson's answer uses (that would tell part of the answer).
-    fn refusal(&self, typed: &Expr, expected: f64, scope: &StepScope) -> Option<String> {
+    /// give. The reason is the same for every such name ("… is not given
+    /// by the question: use only m, c and k"), so that trying names does
+    /// not tell which one is the answer; only the lesson's own [`asks`]
+    /// name, which the question says, is "what the question asks for".
+    /// It lists what the question gives, never what the answer uses.
+    ///
+    /// [`asks`]: Exercise::asks
+    fn refusal(&self, typed: &Expr) -> Option<String> {
         let name = given::not_given(typed, &self.given).into_iter().next()?;
-        let asked = self.asks.as_ref() == Some(&name)
-            || self.answer.rpn() == [Token::Var(name.clone())]
-            || scope
-                .evaluate_str(&name)
-                .is_ok_and(|value| close(value, expected, self.tolerance));
+        let asked = self.asks.as_ref() == Some(&name);
         Some(given::refusal(&name, asked, &self.given))
     }
 
@@ -388,11 +389,11 @@ mod tests {
         let physics = Setting::theory(&Params::REFERENCE).unwrap();
         let scope = StepScope::new(&physics);
         let exercise = critical_damping();
+        // The answer's own name is refused like any other: no oracle.
         assert_eq!(
             exercise.grade("c_cr", &scope),
             Grade::Invalid(
-                "c_cr is what the question asks for: work it out from m, c, k, x0 and v0"
-                    .to_string()
+                "c_cr is not given by the question: use only m, c, k, x0 and v0".to_string()
             )
         );
         // The reason names what the question gives, not what the answer uses.
