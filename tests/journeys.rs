@@ -1104,10 +1104,28 @@ fn the_assumption_banner_appears_when_the_parameters_break_it_and_goes_with_the_
 }
 
 #[test]
+fn a_question_that_fixes_the_values_is_graded_at_them_not_at_the_live_ones() {
+    // "ζ of the tutorial's curve": c = 0 must not make 0 the answer.
+    let mut m = model_at("underdamped", 2);
+    play(&mut m, "<tab><enter><c-u>0<enter><tab><tab>", W, H);
+    assert_eq!(m.params().c, 0.0);
+    play(&mut m, "a0<enter>", W, H);
+    assert!(!m.is_solved(), "{}", verdict(&m));
+    play(&mut m, "<esc><tab><enter><c-u>8<enter><tab><tab>", W, H);
+    play(&mut m, "a<c-u>2<enter>", W, H);
+    assert!(!m.is_solved(), "{}", verdict(&m));
+    play(&mut m, "a<c-u>c/(2*sqrt(k*m))<enter>", W, H);
+    assert!(m.is_solved(), "at the tutorial's values: {}", verdict(&m));
+}
+
+#[test]
 fn the_caption_step_says_when_the_plot_is_no_longer_the_tutorials_curve() {
     let mut m = model_at("underdamped", 2);
     let text = play(&mut m, "<tab><enter><c-u>8<enter>", W, H);
-    assert!(text.contains("This step assumes c = 0.5; yours is"), "{text}");
+    assert!(
+        text.contains("This step assumes c = 0.5; yours is"),
+        "{text}"
+    );
     let text = play(&mut m, "1", W, H);
     assert!(!text.contains("This step assumes"), "{text}");
 }

@@ -344,13 +344,22 @@ impl Model {
             })
     }
 
+    /// The parameters `step`'s exercise is graded at: the lesson's
+    /// starting ones when its question fixes them, else the live ones.
+    pub fn graded_setting(&self, step: &Step) -> &Setting {
+        match &step.exercise {
+            Some(exercise) if exercise.at_start => &self.lesson().start,
+            _ => &self.setting,
+        }
+    }
+
     /// What `step`'s exercise hides while it is open.
     fn open_giveaway(&self, step: &Step) -> Option<Giveaway> {
         let exercise = step.exercise.as_ref()?;
         if !self.is_open(step) {
             return None;
         }
-        let scope = step.scope(&self.setting);
+        let scope = step.scope(self.graded_setting(step));
         let used = exercise.answer.variables();
         let goals = self
             .setting

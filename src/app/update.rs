@@ -238,7 +238,7 @@ fn commit_answer(model: &mut Model, text: &str) -> Result<(), String> {
     let Some(exercise) = model.step().exercise.clone() else {
         return Ok(());
     };
-    let scope = model.step().scope(model.setting());
+    let scope = model.step().scope(model.graded_setting(model.step()));
     let mut attempt = model.attempt();
     let grade = attempt.submit(&exercise, text, &scope);
     drop(scope);

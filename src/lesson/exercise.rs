@@ -50,6 +50,9 @@ pub struct Exercise {
     pub given: Vec<String>,
     /// The name of the quantity asked for, if the lesson names it: never given.
     pub asks: Option<String>,
+    /// Graded at the lesson's starting parameters, not the live ones: the
+    /// question fixes the values.
+    pub at_start: bool,
     /// Whether the answer is a formula, compared at several points.
     pub formula: bool,
     /// Wrong answers the lesson expects, tried in order.
@@ -351,6 +354,7 @@ mod tests {
             id: Some("c-cr".to_string()),
             given: ["m", "c", "k", "x0", "v0"].map(String::from).to_vec(),
             asks: None,
+            at_start: false,
             formula: false,
             mistakes: Vec::new(),
             at: Location { line: 1, column: 1 },

@@ -465,6 +465,11 @@ pub struct Exercise {
     /// "which c gives ζ = 0.2?"): never given, even when it is a lesson
     /// parameter, so the answer may not simply be that name.
     pub asks: Option<Spanned<String>>,
+    /// Whether the question fixes the values ("the tutorial's curve"): the
+    /// answer is then graded at the lesson's starting parameters, whatever
+    /// the student has set (c = 0 would make ζ = 0 right).
+    #[serde(default)]
+    pub at_start: bool,
     /// Whether the question asks for a formula: the answer is then
     /// compared with `answer` at several points of the given quantities,
     /// and `answer` may use only given names.

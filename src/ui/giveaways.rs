@@ -76,7 +76,8 @@ pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
             let mut answers = Vec::new();
             for setup in setups(lesson, s) {
                 set_up(&mut model, l, s, &setup);
-                if let Ok(expected) = exercise.expected(&model.step().scope(model.setting())) {
+                let scope = model.step().scope(model.graded_setting(model.step()));
+                if let Ok(expected) = exercise.expected(&scope) {
                     answers.push((
                         setup.said,
                         Giveaway::new(vec![expected], exercise.tolerance),

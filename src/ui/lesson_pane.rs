@@ -173,7 +173,7 @@ fn exercise(model: &Model, text: &mut LessonText<'_>) {
         return;
     };
     let attempt = model.attempt();
-    let scope = model.step().scope(model.setting());
+    let scope = model.step().scope(model.graded_setting(model.step()));
     // The question, the student's own answer and the feedback are shown as written.
     text.giveaway = None;
     text.blank();

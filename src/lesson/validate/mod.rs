@@ -684,6 +684,7 @@ impl Checker<'_> {
             explanation: exercise.explanation.clone(),
             given,
             asks,
+            at_start: exercise.at_start,
             formula: exercise.formula,
             mistakes,
             at: self.source.location(exercise.answer.span().start),
