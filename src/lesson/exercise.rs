@@ -248,7 +248,7 @@ impl Exercise {
             ("too large in size", "too small in size")
         };
         let direction = if ratio > 1.0 { high } else { low };
-        let band = if ratio > 2.0 || ratio < 0.5 {
+        let band = if !(0.5..=2.0).contains(&ratio) {
             "a factor 2"
         } else {
             "10 %"
