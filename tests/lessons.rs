@@ -914,6 +914,34 @@ fn every_built_in_exercise_has_an_id_names_a_likely_mistake_and_four_ask_for_a_f
     assert!(formulas >= 4, "{formulas} formula exercises");
 }
 
+/// A hint stops short of the answer: no part of it (the whole, or a piece
+/// between `=`, `:`, `;` and `,`), typed as the answer, is graded right.
+#[test]
+fn no_built_in_hint_can_be_typed_as_the_answer() {
+    let lessons = loader::load_embedded().unwrap();
+    for lesson in &lessons {
+        for step in &lesson.steps {
+            let Some(exercise) = &step.exercise else {
+                continue;
+            };
+            let scope = step.scope(&lesson.start);
+            for hint in &exercise.hints {
+                let pieces = hint.split(['=', ':', ';', ',']).chain([hint.as_str()]);
+                for piece in pieces {
+                    let typed = piece.trim().trim_end_matches('.');
+                    assert_ne!(
+                        exercise.grade(typed, &scope),
+                        Grade::Right,
+                        "{}/{}: the hint {hint:?} gives the answer {typed:?}",
+                        lesson.id,
+                        exercise.id.as_deref().unwrap_or_default()
+                    );
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn every_built_in_exercise_is_answerable_from_what_it_gives_and_only_from_that() {
     let lessons = loader::load_embedded().unwrap();
