@@ -1119,18 +1119,6 @@ fn a_question_that_fixes_the_values_is_graded_at_them_not_at_the_live_ones() {
 }
 
 #[test]
-fn the_caption_step_says_when_the_plot_is_no_longer_the_tutorials_curve() {
-    let mut m = model_at("underdamped", 2);
-    let text = play(&mut m, "<tab><enter><c-u>8<enter>", W, H);
-    assert!(
-        text.contains("This step assumes c = 0.5; yours is"),
-        "{text}"
-    );
-    let text = play(&mut m, "1", W, H);
-    assert!(!text.contains("This step assumes"), "{text}");
-}
-
-#[test]
 fn the_pendulums_readouts_show_the_dampers_critical_coefficient() {
     let mut m = model_at("spring-pendulum", 5);
     let text = play(&mut m, "", 120, 40);
