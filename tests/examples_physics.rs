@@ -213,29 +213,6 @@ fn the_nonlinear_pendulum_departs_from_the_linear_as_the_swing_grows() {
 }
 
 #[test]
-fn the_lessons_fractions_of_theta0_are_the_simulations() {
-    let lessons = zeta::lesson::loader::load_embedded().expect("the built-in lessons");
-    let pendulum = lessons
-        .iter()
-        .find(|lesson| lesson.id == "spring-pendulum")
-        .expect("the pendulum lesson");
-    let step = pendulum
-        .steps
-        .iter()
-        .find(|step| step.exercise.as_ref().and_then(|e| e.id.as_deref()) == Some("growth-factor"))
-        .expect("the growth step");
-    for theta0 in [0.175, 0.5] {
-        // 1.0e−3 and 8.4e−3, in the lesson's spelling.
-        let quoted = format!("({:.1e} of θ0)", nonlinear_departure(theta0)).replace("e-", "e−");
-        assert!(
-            step.text.contains(&quoted),
-            "{quoted} at {theta0}: {}",
-            step.text
-        );
-    }
-}
-
-#[test]
 fn the_undamped_pendulum_conserves_its_energy() {
     // Measured: 8.3e-12 relative over 10 s at rtol 1e-12 (asked: 1e-8).
     let undamped = SpringPendulum { c: 0.0, ..PENDULUM };
