@@ -1017,6 +1017,20 @@ fn a_plots_legend_is_masked_like_the_readouts() {
 }
 
 #[test]
+fn an_answer_of_zero_masks_nothing() {
+    // At x0 = 0 the threshold −c·x0/(2m) is 0: the formulas' zeros stay.
+    let mut m = model_at("underdamped", 5);
+    let names: Vec<&str> = m.parameters().iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names, ["m", "c", "k", "x0", "v0"]);
+    let mut texts = m.texts().to_vec();
+    texts[3] = "0".to_string();
+    texts[4] = "-1".to_string();
+    m.set_texts(texts).expect("valid");
+    let pane = whole_pane(&mut m);
+    assert!(pane.contains("= 6.172e−18 m") && pane.contains("= 0.000 m"), "{pane}");
+}
+
+#[test]
 fn revealing_unmasks_the_readouts() {
     // Tall enough for the whole readout panel.
     let mut m = model_at("three-regimes", 3);
