@@ -1006,17 +1006,6 @@ fn a_later_steps_answer_is_masked_until_that_step_is_solved_or_revealed() {
 }
 
 #[test]
-fn a_plots_legend_is_masked_like_the_readouts() {
-    let mut m = model_at("underdamped", 2);
-    let overlay = play(&mut m, "g", W, H);
-    assert_eq!(m.plot, PlotKind::Overlay);
-    assert!(overlay.contains("ζ=?"), "{overlay}");
-    assert!(!overlay.contains("0.125"), "{overlay}");
-    let revealed = play(&mut m, "R", W, H);
-    assert!(revealed.contains("ζ=0.125"), "{revealed}");
-}
-
-#[test]
 fn an_answer_of_zero_masks_nothing() {
     // At x0 = 0 the threshold −c·x0/(2m) is 0: the formulas' zeros stay.
     let mut m = model_at("underdamped", 5);

@@ -18,8 +18,6 @@ use super::slips::close;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Giveaway {
     hidden: Vec<(f64, f64)>,
-    /// Whether a number that only rounds to a value shows it too.
-    rounding: bool,
 }
 
 /// One number written in a text.
@@ -36,19 +34,7 @@ impl Giveaway {
     /// `values` hidden within `tolerance` (relative).
     pub fn new(values: Vec<f64>, tolerance: f64) -> Giveaway {
         let hidden = values.into_iter().map(|v| (v, tolerance)).collect();
-        Giveaway {
-            hidden,
-            rounding: true,
-        }
-    }
-
-    /// Only numbers within the tolerance show a value, not those that
-    /// merely round to it: the numbers that could be typed as the answer.
-    pub fn within_tolerance(self) -> Giveaway {
-        Giveaway {
-            rounding: false,
-            ..self
-        }
+        Giveaway { hidden }
     }
 
     /// Hides the values of `other` too, each within its own tolerance.
@@ -65,24 +51,14 @@ impl Giveaway {
                     return false;
                 }
                 close(number.magnitude, value, tolerance)
-                    || (self.rounding
-                        && (number.magnitude - value).abs() <= number.half_unit * (1.0 + 1e-9))
+                    || (number.magnitude - value).abs() <= number.half_unit * (1.0 + 1e-9)
             })
     }
 
     /// The character column of the first number of `text` that shows a value.
     pub fn find(&self, text: &str) -> Option<usize> {
-        self.columns(text).first().map(|columns| columns.start)
-    }
-
-    /// The character columns of every number of `text` that shows a value.
-    pub fn columns(&self, text: &str) -> Vec<Range<usize>> {
-        let column = |byte: usize| text[..byte].chars().count();
-        numbers(text)
-            .into_iter()
-            .filter(|n| self.shows(n))
-            .map(|n| column(n.bytes.start)..column(n.bytes.end))
-            .collect()
+        let number = numbers(text).into_iter().find(|n| self.shows(n))?;
+        Some(text[..number.bytes.start].chars().count())
     }
 
     /// `text` with every number that shows a value replaced by `?`.
@@ -182,14 +158,11 @@ mod tests {
         );
         assert_eq!(zeta.find("step 2 of 6 · ζ = 0.125"), Some(18));
         assert_eq!(zeta.find("step 2 of 6"), None);
-        assert_eq!(zeta.columns("ζ=0.125 under, ζ=1.250e−1"), [2..7, 17..25]);
         let mut c_cr = Giveaway::new(vec![4.0], 0.01);
         assert_eq!(c_cr.mask("c_cr 4.000 N·s/m, 40, 4"), "c_cr ? N·s/m, 40, 4");
         // Each value within its own exercise's tolerance.
         c_cr.extend(Giveaway::new(vec![21.082], 0.01));
         assert_eq!(c_cr.mask("21.099 21.4 4.03 4.05"), "? 21.4 ? 4.05");
-        let strict = Giveaway::new(vec![0.125], 0.005).within_tolerance();
-        assert_eq!(strict.mask("0.13 0.1251 0.126"), "0.13 ? 0.126");
         let periods = Giveaway::new(vec![12.43, 0.0], 0.005);
         assert_eq!(
             periods.mask("Eq. (12) and Eqs. (12): 12.4 in 12 s, residual 2.3e−17"),

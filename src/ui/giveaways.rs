@@ -3,12 +3,9 @@
 //! answers (at the lesson's starting parameters and with each preset of its
 //! step) are searched for in the frames of its step and of every earlier
 //! step of the lesson, each drawn at the starting parameters and with each
-//! of that step's presets, with each plot the student can switch to, as the
-//! student would see it (tall enough for the whole lesson pane): a number that shows one
-//! ([`Giveaway`](crate::lesson::giveaway::Giveaway)) is a problem; away
-//! from the exercise's own step and setup only a number within the
-//! tolerance counts (one that merely rounds to the answer cannot be typed
-//! as it). A
+//! of that step's presets, as the student would see it (tall enough for the
+//! whole lesson pane): a number that shows one
+//! ([`Giveaway`](crate::lesson::giveaway::Giveaway)) is a problem. A
 //! formula exercise's value is looked for only in its own step's frame
 //! with the same setup (a number never answers a formula). A preset
 //! that sets up the question's own "what if" (k four times larger) shows the
@@ -18,16 +15,12 @@ use crate::app::{Action, Model, update};
 use crate::lesson::giveaway::Giveaway;
 use crate::lesson::{Lesson, Problem};
 
-use super::plot;
 use super::render;
 use super::theme::Theme;
 
 /// The frame checked: wide and tall, so the lesson pane needs no scrolling.
 const WIDTH: u16 = 160;
 const HEIGHT: u16 = 120;
-/// The frame the step's other plots are checked in.
-const PLOT_WIDTH: u16 = 100;
-const PLOT_HEIGHT: u16 = 30;
 
 /// One way a step is set up: its starting parameters or one of its presets.
 struct Setup {
@@ -59,47 +52,7 @@ fn set_up(model: &mut Model, l: usize, s: usize, setup: &Setup) {
     }
 }
 
-/// One frame drawn for the check.
-struct Drawn {
-    step: usize,
-    /// How the step was set up ([`Setup::said`]).
-    said: String,
-    /// The plot shown when it is not the step's own.
-    plot: Option<&'static str>,
-    text: String,
-}
-
-/// Every frame of lesson `l`: each step, set up each way, with its own plot
-/// in a frame tall enough for the whole lesson pane, then with each other
-/// plot the student can switch to (those differ only in the plot pane, so
-/// a smaller frame shows it whole).
-fn frames(model: &mut Model, theme: &Theme, l: usize, lesson: &Lesson) -> Vec<Drawn> {
-    let mut frames = Vec::new();
-    for s in 0..lesson.steps.len() {
-        for setup in setups(lesson, s) {
-            set_up(model, l, s, &setup);
-            let own = model.plot;
-            for plot in model.plots() {
-                model.plot = plot;
-                let (width, height) = if plot == own {
-                    (WIDTH, HEIGHT)
-                } else {
-                    (PLOT_WIDTH, PLOT_HEIGHT)
-                };
-                let (buf, _) = render::frame(model, theme, width, height);
-                frames.push(Drawn {
-                    step: s,
-                    said: setup.said.clone(),
-                    plot: (plot != own).then(|| plot::title(plot)),
-                    text: render::text(&buf),
-                });
-            }
-        }
-    }
-    frames
-}
-
-/// One problem per exercise and frame (step, setup, plot) that shows its answer.
+/// One problem per exercise and frame (step and setup) that shows its answer.
 pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
     let Some(mut model) = Model::new(lessons.to_vec()) else {
         return Vec::new();
@@ -107,7 +60,15 @@ pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
     let theme = Theme::new(false, false);
     let mut problems = Vec::new();
     for (l, lesson) in lessons.iter().enumerate() {
-        let frames = frames(&mut model, &theme, l, lesson);
+        // Each step's frames, drawn once: (step, setup said, frame text).
+        let mut frames: Vec<(usize, String, String)> = Vec::new();
+        for s in 0..lesson.steps.len() {
+            for setup in setups(lesson, s) {
+                set_up(&mut model, l, s, &setup);
+                let (buf, _) = render::frame(&model, &theme, WIDTH, HEIGHT);
+                frames.push((s, setup.said, render::text(&buf)));
+            }
+        }
         for (s, step) in lesson.steps.iter().enumerate() {
             let Some(exercise) = &step.exercise else {
                 continue;
@@ -124,47 +85,31 @@ pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
                 }
             }
             let id = exercise.id.as_deref().unwrap_or(&step.title);
-            // One problem per step and setup, whichever of its plots shows it.
-            let mut reported: Vec<(usize, &str)> = Vec::new();
-            for frame in frames.iter().filter(|frame| frame.step <= s) {
-                if reported.contains(&(frame.step, frame.said.as_str())) {
-                    continue;
-                }
+            for (t, said, frame) in frames.iter().filter(|(t, _, _)| *t <= s) {
                 // A number never answers a formula: its value only matters
                 // where it is graded, at the frame's own step and setup.
                 let mut answers = answers.iter().filter(|(answer_said, _)| {
-                    !exercise.formula || (frame.step == s && *answer_said == frame.said)
+                    !exercise.formula || (*t == s && answer_said == said)
                 });
                 let shown = answers.find_map(|(answer_said, giveaway)| {
-                    // Elsewhere only a number that could be typed as the answer counts:
-                    // one that merely rounds to it there is a coincidence.
-                    let giveaway = if frame.step == s && *answer_said == frame.said {
-                        giveaway.clone()
-                    } else {
-                        giveaway.clone().within_tolerance()
-                    };
                     frame
-                        .text
                         .lines()
                         .find_map(|line| Some((answer_said, line, giveaway.find(line)?)))
                 });
                 let Some((answer_said, line, column)) = shown else {
                     continue;
                 };
-                reported.push((frame.step, frame.said.as_str()));
                 let excerpt: String = line
                     .chars()
                     .skip(column.saturating_sub(12))
                     .take(32)
                     .collect();
-                let mut at = frame.said.clone();
-                if let Some(plot) = frame.plot {
-                    at = format!("{at}, on the {plot} plot");
-                }
-                if frame.step != s {
-                    at = format!("at step {} ({at})", frame.step + 1);
-                }
-                let whose = if *answer_said == frame.said {
+                let at = if *t == s {
+                    said.clone()
+                } else {
+                    format!("at step {} ({said})", t + 1)
+                };
+                let whose = if answer_said == said {
                     String::new()
                 } else {
                     format!(" {answer_said}")

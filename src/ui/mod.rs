@@ -19,7 +19,6 @@ pub mod giveaways;
 pub mod hit;
 pub mod layout;
 mod lesson_pane;
-mod mask;
 mod overlay;
 mod panel;
 mod params_panel;

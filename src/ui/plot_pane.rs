@@ -10,7 +10,6 @@ use crate::app::model::Mode;
 use crate::app::{Focus, Model};
 use crate::lesson::PlotKind;
 
-use super::mask;
 use super::panel;
 use super::plot::{self, PlotView};
 use super::theme::{Role, Theme};
@@ -35,10 +34,6 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
         focused,
     };
     (&view).render(inner, buf);
-    // A plot draws numbers (legends, labels) of its own: none may show an open answer.
-    if let Some(giveaway) = model.giveaway() {
-        mask::area(&giveaway, area, buf);
-    }
 }
 
 /// What a piece of the tab strip does when it is clicked.
