@@ -1016,7 +1016,10 @@ fn an_answer_of_zero_masks_nothing() {
     texts[4] = "-1".to_string();
     m.set_texts(texts).expect("valid");
     let pane = whole_pane(&mut m);
-    assert!(pane.contains("= 6.172e−18 m") && pane.contains("= 0.000 m"), "{pane}");
+    assert!(
+        pane.contains("= 6.172e−18 m") && pane.contains("= 0.000 m"),
+        "{pane}"
+    );
 }
 
 #[test]
