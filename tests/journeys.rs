@@ -1121,6 +1121,37 @@ fn the_assumption_banner_appears_when_the_parameters_break_it_and_goes_with_the_
 }
 
 #[test]
+fn values_that_make_the_answer_zero_are_not_graded() {
+    // "Keep c and m, make k four times larger: the new ζ?" at c = 0.
+    let mut m = model_at("explorer", 2);
+    play(&mut m, "<tab><enter><c-u>0<enter><tab><tab>", W, H);
+    assert_eq!(m.params().c, 0.0);
+    play(&mut m, "a0<enter>", W, H);
+    assert_eq!(verdict(&m), zeta::app::update::TRIVIAL);
+    assert!(
+        !m.is_solved() && m.is_editing(),
+        "the answer stays for later"
+    );
+    // The kinetic share of the energy at v0 = 0.
+    let mut m = model_at("viscous-damping", 1);
+    let step = m
+        .lesson()
+        .steps
+        .iter()
+        .position(|s| s.exercise.as_ref().and_then(|e| e.id.as_deref()) == Some("kinetic-share"))
+        .expect("the kinetic-share exercise");
+    m.open(m.lesson_index(), step);
+    let mut texts = m.texts().to_vec();
+    texts[4] = "0".to_string();
+    m.set_texts(texts).expect("valid");
+    play(&mut m, "a0<enter>", W, H);
+    assert_eq!(verdict(&m), zeta::app::update::TRIVIAL);
+    // Back at the lesson's values the question is graded again.
+    play(&mut m, "<esc><tab>r<tab><tab>a<c-u>0<enter>", W, H);
+    assert!(verdict(&m).starts_with("too low"), "{}", verdict(&m));
+}
+
+#[test]
 fn a_question_that_fixes_the_values_is_graded_at_them_not_at_the_live_ones() {
     // "ζ of the tutorial's curve": c = 0 must not make 0 the answer.
     let mut m = model_at("underdamped", 2);

@@ -353,6 +353,21 @@ impl Model {
         }
     }
 
+    /// Whether the live parameters make the current step's value exercise
+    /// trivial: its answer is 0 here but not at the lesson's starting
+    /// parameters (c = 0 for "the new ζ?", v0 = 0 for "the kinetic share?").
+    pub fn answer_is_trivial_here(&self) -> bool {
+        let step = self.step();
+        let Some(exercise) = &step.exercise else {
+            return false;
+        };
+        let at = |setting: &Setting| exercise.expected(&step.scope(setting)).ok();
+        !exercise.formula
+            && !exercise.at_start
+            && at(&self.setting) == Some(0.0)
+            && at(&self.lesson().start).is_some_and(|start| start != 0.0)
+    }
+
     /// What `step`'s exercise hides while it is open.
     fn open_giveaway(&self, step: &Step) -> Option<Giveaway> {
         let exercise = step.exercise.as_ref()?;

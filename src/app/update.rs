@@ -234,10 +234,16 @@ fn commit_param(model: &mut Model, index: usize, text: &str) -> Result<(), Strin
     model.set_texts(texts).map_err(|e| e.to_string())
 }
 
+/// Why an answer is not graded at parameters that make it trivial.
+pub const TRIVIAL: &str = "your values make the answer 0, which shows nothing: change them first (r in Parameters resets the lesson's values)";
+
 fn commit_answer(model: &mut Model, text: &str) -> Result<(), String> {
     let Some(exercise) = model.step().exercise.clone() else {
         return Ok(());
     };
+    if model.answer_is_trivial_here() {
+        return Err(TRIVIAL.to_string());
+    }
     let scope = model.step().scope(model.graded_setting(model.step()));
     let mut attempt = model.attempt();
     let grade = attempt.submit(&exercise, text, &scope);
