@@ -32,6 +32,8 @@ pub struct Progress {
     pub step: usize,
     /// The exercises answered right, by [`Model::exercise_key`].
     pub solved: BTreeSet<String>,
+    /// The exercises whose answer was revealed, keyed like `solved`.
+    pub revealed: BTreeSet<String>,
 }
 
 impl Progress {
@@ -41,6 +43,7 @@ impl Progress {
             lesson: model.lesson().id.clone(),
             step: model.step_index() + 1,
             solved: model.solved().clone(),
+            revealed: model.revealed().clone(),
         }
     }
 }
@@ -187,7 +190,7 @@ impl Autosave {
     }
 }
 
-/// Restores the solved exercises of `saved` and, for [`Place::Resume`],
+/// Restores the solved and revealed exercises of `saved` and, for [`Place::Resume`],
 /// opens its lesson and step (a step past the lesson's end opens its last:
 /// lessons may shrink). `Ok(true)` when the saved place was opened, `Err`
 /// saying why it could not be.
@@ -195,6 +198,10 @@ fn restore(model: &mut Model, saved: Saved, place: Place) -> Result<bool, String
     update(
         model,
         Action::RestoreSolved(saved.solved.into_iter().collect()),
+    );
+    update(
+        model,
+        Action::RestoreRevealed(saved.revealed.into_iter().collect()),
     );
     if place == Place::Keep {
         return Ok(false);

@@ -5,7 +5,7 @@
 mod common;
 
 use zeta::app::model::Mode;
-use zeta::app::{Focus, Model};
+use zeta::app::{Action, Focus, Model, update};
 use zeta::lesson::{Grade, PlotKind};
 
 use common::{model, model_at, play, snapshot};
@@ -771,6 +771,7 @@ fn verdict(m: &Model) -> String {
         _ => match m.feedback().map(|f| &f.grade) {
             Some(Grade::Wrong(why) | Grade::Invalid(why)) => why.clone(),
             Some(Grade::Right) => "right".to_string(),
+            Some(Grade::RightRevealed) => "right, revealed".to_string(),
             None => String::new(),
         },
     }
@@ -783,7 +784,7 @@ fn typing_a_derived_name_is_refused_with_the_reason() {
     assert!(!m.is_solved());
     assert_eq!(
         verdict(&m),
-        "ζ is what the question asks for: work it out from m, c and k"
+        "ζ is what the question asks for: work it out from m, c, k, x0 and v0"
     );
     assert!(
         text.contains("✗ ζ is what the question asks for:"),
@@ -793,8 +794,150 @@ fn typing_a_derived_name_is_refused_with_the_reason() {
     assert!(!m.is_solved());
     assert_eq!(
         verdict(&m),
-        "c_cr is not given by the question: work it out from m, c and k"
+        "c_cr is not given by the question: use only m, c, k, x0 and v0"
     );
+}
+
+#[test]
+fn the_refusal_names_what_the_question_gives_not_what_the_answer_uses() {
+    // "Write the threshold as a formula in m, c, k and x0": the answer has no k.
+    let mut m = model_at("underdamped", 5);
+    play(&mut m, "azeta<enter>", W, H);
+    assert_eq!(
+        verdict(&m),
+        "ζ is not given by the question: use only m, c, k and x0"
+    );
+    // "…as a formula in m, c and k": the answer has no k either.
+    let mut m = model_at("roots", 1);
+    play(&mut m, "azeta<enter>", W, H);
+    assert!(
+        verdict(&m).ends_with("m, c, k, x0 and v0"),
+        "{}",
+        verdict(&m)
+    );
+}
+
+#[test]
+fn every_name_not_given_gets_the_same_reason_so_guessing_names_finds_nothing() {
+    // Step 5: the heat is all of E0, a formula of the step (value masked).
+    let mut m = model_at("explorer", 5);
+    for (typed, shown) in [("E0", "E0"), ("c_cr", "c_cr"), ("omega_n", "ωn")] {
+        play(&mut m, &format!("a<c-u>{typed}<enter>"), W, H);
+        assert_eq!(
+            verdict(&m),
+            format!("{shown} is not given by the question: use only m, c, k, x0 and v0")
+        );
+        play(&mut m, "<esc>", W, H);
+    }
+}
+
+#[test]
+fn the_asked_parameter_dialled_in_by_eye_is_not_an_answer() {
+    // Dial c in by watching ζ until it reads 0.200, then answer `c`.
+    let mut m = model_at("damping-ratio", 3);
+    play(&mut m, "<tab><enter><c-u>0.8<enter><esc>", W, H);
+    assert_eq!(m.params().c, 0.8);
+    play(&mut m, "ac<enter>", W, H);
+    assert_eq!(
+        verdict(&m),
+        "c is what the question asks for: work it out from m, k, x0 and v0"
+    );
+    play(&mut m, "<c-u>0.8<enter>", W, H);
+    assert!(m.is_solved(), "the number found by nudging is still graded");
+}
+
+/// Every built-in exercise that asks for a parameter's value names it in
+/// `asks`; with that parameter dialled to the answer (at the starting
+/// values and each preset), typing its name is refused.
+#[test]
+fn no_built_in_exercise_is_answered_by_the_asked_parameter_dialled_in() {
+    let lessons = model().lessons().to_vec();
+    let mut asked = Vec::new();
+    for (l, lesson) in lessons.iter().enumerate() {
+        for (s, step) in lesson.steps.iter().enumerate() {
+            let Some(exercise) = &step.exercise else {
+                continue;
+            };
+            let Some(name) = &exercise.asks else {
+                continue;
+            };
+            let Some(p) = lesson
+                .inputs
+                .parameters()
+                .iter()
+                .position(|parameter| parameter.name == *name)
+            else {
+                continue;
+            };
+            asked.push(format!("{}/{name}", lesson.id));
+            let mut m = model();
+            m.open(l, s);
+            for preset in std::iter::once(None).chain((0..step.presets.len()).map(Some)) {
+                m.reset_params();
+                if let Some(index) = preset {
+                    update(&mut m, Action::Preset(index));
+                }
+                let expected = exercise
+                    .expected(&m.step().scope(m.setting()))
+                    .expect("an expected value");
+                let mut texts = m.texts().to_vec();
+                texts[p] = format!("{expected:e}");
+                if m.set_texts(texts).is_err() {
+                    continue;
+                }
+                play(&mut m, &format!("a<c-u>{name}<enter>"), W, H);
+                assert!(
+                    !m.is_solved() && verdict(&m).contains(" is what the question asks for: "),
+                    "{}/{}: {}",
+                    lesson.id,
+                    step.title,
+                    verdict(&m)
+                );
+                play(&mut m, "<esc>", W, H);
+            }
+        }
+    }
+    asked.sort();
+    asked.dedup();
+    assert_eq!(
+        asked,
+        [
+            "bicycle-suspension/c1",
+            "damping-ratio/c",
+            "explorer/c",
+            "roots-in-zeta/c",
+            "spring-pendulum/c",
+            "three-regimes/c",
+            "underdamped/v0"
+        ]
+    );
+}
+
+#[test]
+fn how_far_off_a_wrong_answer_is_is_too_coarse_to_divide_out() {
+    // ζ = 0.125, right within 0.5 %: no reply tells a ratio to divide by.
+    let mut m = model_at("underdamped", 2);
+    let replies = [
+        ("1", "too high by more than a factor 2 (right within 0.5 %)"),
+        ("0.1", "too low by more than 10 % (right within 0.5 %)"),
+        (
+            "0.13",
+            "close: within 10 %, but not within the 0.5 % tolerance",
+        ),
+        (
+            "0.12",
+            "close: within 10 %, but not within the 0.5 % tolerance",
+        ),
+        (
+            "0.5/3",
+            "= 0.167 · too high by more than 10 % (right within 0.5 %)",
+        ),
+    ];
+    for (typed, reply) in replies {
+        play(&mut m, &format!("a<c-u>{typed}<enter>"), W, H);
+        assert_eq!(verdict(&m), reply, "{typed}");
+    }
+    assert!(!m.is_solved());
 }
 
 #[test]
@@ -806,12 +949,77 @@ fn the_caption_number_is_named_and_the_answer_is_hidden_until_solved() {
     play(&mut m, "a0.2<enter>", W, H);
     assert_eq!(
         verdict(&m),
-        "60 % too high (right within 0.5 %) · 0.2 is the caption's number, not the curve's: compute ζ = c/(2·√(k·m)) from c, k and m"
+        "0.2 is the caption's number, not the curve's: compute ζ = c/(2·√(k·m)) from c, k and m"
     );
     play(&mut m, "a<c-u>0.5/(2*sqrt(40*0.1))<enter>", W, H);
     assert!(m.is_solved());
     let solved = play(&mut m, "", W, H);
     assert!(solved.contains("ζ = 0.125"), "{solved}");
+}
+
+#[test]
+fn a_revealed_answer_typed_back_is_right_but_not_solved() {
+    let mut m = model_at("underdamped", 2);
+    play(&mut m, "R", W, H);
+    play(&mut m, "a0.125<enter>", W, H);
+    assert_eq!(verdict(&m), "right, revealed");
+    assert!(!m.is_solved());
+    let pane = whole_pane(&mut m);
+    assert!(
+        pane.contains("right — the answer was revealed, so it"),
+        "{pane}"
+    );
+    assert!(
+        !pane.contains("Exercise ✓") && !pane.contains("✓ right"),
+        "{pane}"
+    );
+    let header = pane.lines().next().unwrap_or_default();
+    assert!(!header.ends_with('✓'), "{header}");
+    let list = play(&mut m, "L", W, H);
+    assert!(
+        list.contains("Underdamped motion (0 < ζ < 1) (7 steps, 0/3 solved)"),
+        "{list}"
+    );
+}
+
+#[test]
+fn a_later_steps_answer_is_masked_until_that_step_is_solved_or_revealed() {
+    // Step 1's ζ readout is step 2's answer.
+    let mut m = model_at("underdamped", 1);
+    let open = play(&mut m, "", W, H);
+    assert!(open.contains("ζ = ?  underdamped"), "{open}");
+    play(&mut m, "na0.125<enter><esc>", W, H);
+    assert!(m.is_solved());
+    let back = play(&mut m, "p", W, H);
+    assert!(back.contains("ζ = 0.125  underdamped"), "{back}");
+    // The pendulum's c_nonlinear is within 1 % of step 7's c_design.
+    let mut m = model_at("spring-pendulum", 1);
+    let open = play(&mut m, "<tab>z", 120, 40);
+    assert!(open.contains("c_nonlinear ? N·s/m"), "{open}");
+    let index = m.lesson_index();
+    m.open(index, 6);
+    assert_eq!(m.exercise_key(), "spring-pendulum/design-by-eye");
+    update(&mut m, Action::Reveal);
+    m.open(index, 0);
+    let revealed = play(&mut m, "", 120, 40);
+    assert!(revealed.contains("c_nonlinear 21.099 N·s/m"), "{revealed}");
+}
+
+#[test]
+fn an_answer_of_zero_masks_nothing() {
+    // At x0 = 0 the threshold −c·x0/(2m) is 0: the formulas' zeros stay.
+    let mut m = model_at("underdamped", 5);
+    let names: Vec<&str> = m.parameters().iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names, ["m", "c", "k", "x0", "v0"]);
+    let mut texts = m.texts().to_vec();
+    texts[3] = "0".to_string();
+    texts[4] = "-1".to_string();
+    m.set_texts(texts).expect("valid");
+    let pane = whole_pane(&mut m);
+    assert!(
+        pane.contains("= 6.172e−18 m") && pane.contains("= 0.000 m"),
+        "{pane}"
+    );
 }
 
 #[test]
@@ -834,7 +1042,7 @@ fn a_formula_answer_is_graded_at_random_points() {
     assert!(!m.is_solved());
     assert_eq!(
         verdict(&m),
-        "= 1.265 N·s/m here · 0.32 times the answer (right within 1 %)"
+        "= 1.265 N·s/m here · too low by more than a factor 2 (right within 1 %)"
     );
     play(&mut m, "a<c-u>2*m*sqrt(k/m)<enter>", W, H);
     assert!(m.is_solved());
@@ -910,6 +1118,52 @@ fn the_assumption_banner_appears_when_the_parameters_break_it_and_goes_with_the_
     let text = play(&mut m, "1", W, H);
     assert_eq!(m.params().c, 4.0);
     assert!(!text.contains("This step assumes"), "{text}");
+}
+
+#[test]
+fn values_that_make_the_answer_zero_are_not_graded() {
+    // "Keep c and m, make k four times larger: the new ζ?" at c = 0.
+    let mut m = model_at("explorer", 2);
+    play(&mut m, "<tab><enter><c-u>0<enter><tab><tab>", W, H);
+    assert_eq!(m.params().c, 0.0);
+    play(&mut m, "a0<enter>", W, H);
+    assert_eq!(verdict(&m), zeta::app::update::TRIVIAL);
+    assert!(
+        !m.is_solved() && m.is_editing(),
+        "the answer stays for later"
+    );
+    // The kinetic share of the energy at v0 = 0.
+    let mut m = model_at("viscous-damping", 1);
+    let step = m
+        .lesson()
+        .steps
+        .iter()
+        .position(|s| s.exercise.as_ref().and_then(|e| e.id.as_deref()) == Some("kinetic-share"))
+        .expect("the kinetic-share exercise");
+    m.open(m.lesson_index(), step);
+    let mut texts = m.texts().to_vec();
+    texts[4] = "0".to_string();
+    m.set_texts(texts).expect("valid");
+    play(&mut m, "a0<enter>", W, H);
+    assert_eq!(verdict(&m), zeta::app::update::TRIVIAL);
+    // Back at the lesson's values the question is graded again.
+    play(&mut m, "<esc><tab>r<tab><tab>a<c-u>0<enter>", W, H);
+    assert!(verdict(&m).starts_with("too low"), "{}", verdict(&m));
+}
+
+#[test]
+fn a_question_that_fixes_the_values_is_graded_at_them_not_at_the_live_ones() {
+    // "ζ of the tutorial's curve": c = 0 must not make 0 the answer.
+    let mut m = model_at("underdamped", 2);
+    play(&mut m, "<tab><enter><c-u>0<enter><tab><tab>", W, H);
+    assert_eq!(m.params().c, 0.0);
+    play(&mut m, "a0<enter>", W, H);
+    assert!(!m.is_solved(), "{}", verdict(&m));
+    play(&mut m, "<esc><tab><enter><c-u>8<enter><tab><tab>", W, H);
+    play(&mut m, "a<c-u>2<enter>", W, H);
+    assert!(!m.is_solved(), "{}", verdict(&m));
+    play(&mut m, "a<c-u>c/(2*sqrt(k*m))<enter>", W, H);
+    assert!(m.is_solved(), "at the tutorial's values: {}", verdict(&m));
 }
 
 #[test]

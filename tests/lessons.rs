@@ -112,7 +112,9 @@ fn documented_exercise_fields_grade_as_documented() {
     assert_eq!(period.grade("0.3166 s", &scope), Grade::Right);
     assert_eq!(
         period.grade("2*pi/omega_n", &scope),
-        Grade::Invalid("ωn is not given by the question: work it out from ωd".to_string())
+        Grade::Invalid(
+            "ωn is not given by the question: use only m, c, k, x0, v0 and ωd".to_string()
+        )
     );
     let Grade::Wrong(why) = period.grade("omega_d/(2*pi)", &scope) else {
         panic!("graded right");
@@ -658,6 +660,20 @@ fn check_lessons_passes_a_good_folder_and_the_built_in_lessons() {
 }
 
 #[test]
+fn check_lessons_looks_for_an_answer_on_earlier_steps_and_at_other_presets() {
+    let output = zeta(&["check-lessons", &format!("{FIXTURES}/giveaway-elsewhere")]);
+    assert_eq!(output.status.code(), Some(2));
+    assert_eq!(text(&output.stdout), "");
+    let stderr = text(&output.stderr).replace(FIXTURES, "");
+    assert_eq!(
+        stderr,
+        "/giveaway-elsewhere/answer-elsewhere.toml:25:10: at step 1 (with preset 'stronger'), the frame shows the answer of exercise 'which-c' at the starting parameters before it is earned: │▸ c   1.32\n\
+         /giveaway-elsewhere/answer-elsewhere.toml:44:10: with preset 'k = 160', the frame shows the answer of exercise 'four-k' at the starting parameters before it is earned: kg││ζ = 0.062  underdamped\n\
+         zeta: 2 problems in the lesson files\n"
+    );
+}
+
+#[test]
 fn check_lessons_refuses_a_frame_that_shows_an_open_answer() {
     let output = zeta(&["check-lessons", &format!("{FIXTURES}/giveaway")]);
     assert_eq!(output.status.code(), Some(2));
@@ -900,6 +916,34 @@ fn every_built_in_exercise_has_an_id_names_a_likely_mistake_and_four_ask_for_a_f
     assert!(formulas >= 4, "{formulas} formula exercises");
 }
 
+/// A hint stops short of the answer: no part of it (the whole, or a piece
+/// between `=`, `:`, `;` and `,`), typed as the answer, is graded right.
+#[test]
+fn no_built_in_hint_can_be_typed_as_the_answer() {
+    let lessons = loader::load_embedded().unwrap();
+    for lesson in &lessons {
+        for step in &lesson.steps {
+            let Some(exercise) = &step.exercise else {
+                continue;
+            };
+            let scope = step.scope(&lesson.start);
+            for hint in &exercise.hints {
+                let pieces = hint.split(['=', ':', ';', ',']).chain([hint.as_str()]);
+                for piece in pieces {
+                    let typed = piece.trim().trim_end_matches('.');
+                    assert_ne!(
+                        exercise.grade(typed, &scope),
+                        Grade::Right,
+                        "{}/{}: the hint {hint:?} gives the answer {typed:?}",
+                        lesson.id,
+                        exercise.id.as_deref().unwrap_or_default()
+                    );
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn every_built_in_exercise_is_answerable_from_what_it_gives_and_only_from_that() {
     let lessons = loader::load_embedded().unwrap();
@@ -926,7 +970,7 @@ fn every_built_in_exercise_is_answerable_from_what_it_gives_and_only_from_that()
             } else {
                 let grade = exercise.grade(typed, &scope);
                 assert!(
-                    matches!(&grade, Grade::Invalid(why) if why.contains("work it out from")),
+                    matches!(&grade, Grade::Invalid(why) if why.contains("work it out from") || why.contains(": use only ")),
                     "{name}: {typed} gives {grade:?}"
                 );
             }

@@ -85,6 +85,8 @@ pub enum Action {
     SetTexts(Vec<String>),
     /// Count these exercises solved (keys restored from the progress file).
     RestoreSolved(Vec<String>),
+    /// Mark these exercises (progress keys) revealed, as restored from progress.
+    RestoreRevealed(Vec<String>),
     /// Say this on the notice line (what the progress file's autosave found).
     Notice(String),
     /// Write exports into this folder from now on (`--export-dir`).

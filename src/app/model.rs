@@ -140,6 +140,8 @@ pub struct Model {
     pub mode: Mode,
     attempts: BTreeMap<String, Attempt>,
     solved: BTreeSet<String>,
+    /// The exercises whose answer was revealed, by key (kept in progress).
+    revealed: BTreeSet<String>,
     feedback: Option<AnswerFeedback>,
     /// A one-line message for the student (a preset applied, a refused nudge…).
     pub notice: Option<String>,
@@ -196,6 +198,7 @@ impl Model {
             mode: Mode::Browse,
             attempts: BTreeMap::new(),
             solved: BTreeSet::new(),
+            revealed: BTreeSet::new(),
             feedback: None,
             notice: None,
             animation: Animation::START,
@@ -297,12 +300,22 @@ impl Model {
         exercise_key(self.lesson(), self.step())
     }
 
-    /// The student's attempt at the current step's exercise.
+    /// The student's attempt at the current step's exercise (revealed
+    /// when its answer was revealed, in this session or an earlier one).
     pub fn attempt(&self) -> Attempt {
-        self.attempts
-            .get(&self.exercise_key())
-            .copied()
-            .unwrap_or_default()
+        let key = self.exercise_key();
+        let mut attempt = self.attempts.get(&key).copied().unwrap_or_default();
+        if self.revealed.contains(&key) {
+            attempt.reveal();
+        }
+        attempt
+    }
+
+    /// Gives up on the current step's exercise: its answer is shown, and
+    /// a right answer typed afterwards no longer solves it.
+    pub(super) fn reveal(&mut self) {
+        let key = self.exercise_key();
+        self.revealed.insert(key);
     }
 
     pub(super) fn attempt_mut(&mut self) -> &mut Attempt {
@@ -314,19 +327,54 @@ impl Model {
     /// right and not revealed.
     fn is_open(&self, step: &Step) -> bool {
         let key = exercise_key(self.lesson(), step);
-        step.exercise.is_some()
-            && !self.solved.contains(&key)
-            && !self.attempts.get(&key).is_some_and(Attempt::answer_shown)
+        step.exercise.is_some() && !self.solved.contains(&key) && !self.revealed.contains(&key)
     }
 
-    /// What the frame must not show while the current step's exercise is
-    /// open: its expected value, and the value of every goal its answer uses.
+    /// What the frame must not show while an exercise of the lesson at
+    /// this step or a later one is open: each one's expected value at the
+    /// current parameters (in its own step's scope), and the value of every
+    /// goal its answer uses. `None` when no exercise ahead is open.
     pub fn giveaway(&self) -> Option<Giveaway> {
-        let exercise = self.step().exercise.as_ref()?;
-        if !self.is_open(self.step()) {
+        self.lesson().steps[self.step..]
+            .iter()
+            .filter_map(|step| self.open_giveaway(step))
+            .reduce(|mut all, one| {
+                all.extend(one);
+                all
+            })
+    }
+
+    /// The parameters `step`'s exercise is graded at: the lesson's
+    /// starting ones when its question fixes them, else the live ones.
+    pub fn graded_setting(&self, step: &Step) -> &Setting {
+        match &step.exercise {
+            Some(exercise) if exercise.at_start => &self.lesson().start,
+            _ => &self.setting,
+        }
+    }
+
+    /// Whether the live parameters make the current step's value exercise
+    /// trivial: its answer is 0 here but not at the lesson's starting
+    /// parameters (c = 0 for "the new ζ?", v0 = 0 for "the kinetic share?").
+    pub fn answer_is_trivial_here(&self) -> bool {
+        let step = self.step();
+        let Some(exercise) = &step.exercise else {
+            return false;
+        };
+        let at = |setting: &Setting| exercise.expected(&step.scope(setting)).ok();
+        !exercise.formula
+            && !exercise.at_start
+            && at(&self.setting) == Some(0.0)
+            && at(&self.lesson().start).is_some_and(|start| start != 0.0)
+    }
+
+    /// What `step`'s exercise hides while it is open.
+    fn open_giveaway(&self, step: &Step) -> Option<Giveaway> {
+        let exercise = step.exercise.as_ref()?;
+        if !self.is_open(step) {
             return None;
         }
-        let scope = self.step().scope(&self.setting);
+        let scope = step.scope(self.graded_setting(step));
         let used = exercise.answer.variables();
         let goals = self
             .setting
@@ -387,14 +435,29 @@ impl Model {
             .count()
     }
 
+    /// The exercises whose answer was revealed, by key.
+    pub fn revealed(&self) -> &BTreeSet<String> {
+        &self.revealed
+    }
+
     /// Exercises solved before this session (restored from progress);
     /// old keys by step title are mapped to the exercise's id.
     pub fn restore_solved(&mut self, keys: impl IntoIterator<Item = String>) {
-        let keys: Vec<String> = keys
-            .into_iter()
-            .map(|key| current_key(&self.lessons, key))
-            .collect();
+        let keys = self.current_keys(keys);
         self.solved.extend(keys);
+    }
+
+    /// Exercises revealed before this session, keyed as [`Model::restore_solved`].
+    pub fn restore_revealed(&mut self, keys: impl IntoIterator<Item = String>) {
+        let keys = self.current_keys(keys);
+        self.revealed.extend(keys);
+    }
+
+    /// `keys` from a progress file, old keys by step title mapped to ids.
+    fn current_keys(&self, keys: impl IntoIterator<Item = String>) -> Vec<String> {
+        keys.into_iter()
+            .map(|key| current_key(&self.lessons, key))
+            .collect()
     }
 
     pub fn feedback(&self) -> Option<&AnswerFeedback> {

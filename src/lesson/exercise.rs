@@ -12,9 +12,9 @@
 //! - A formula ([`Exercise::formula`]) is right when it is right at every
 //!   point of [`sample::points`]: `2*sqrt(k*m)`, `sqrt(4*k*m)` and
 //!   `2*m*sqrt(k/m)` are, `2*sqrt(k)*m` is not.
-//! - A wrong answer is told its value, how far off it is and the
-//!   tolerance, and which mistake it looks like: one the lesson names
-//!   ([`Mistake`]) or a usual slip ([`slips`]).
+//! - A wrong answer is told its value, and which mistake it looks like:
+//!   one the lesson names ([`Mistake`]) or a usual slip ([`slips`]);
+//!   failing both, how far off it is in coarse bands and the tolerance.
 
 use crate::expr::{Expr, Token};
 use crate::format;
@@ -25,6 +25,9 @@ use super::sample;
 use super::slips::{self, close};
 use super::source::Location;
 use super::step_scope::StepScope;
+
+/// How close (relative) a wrong value is told it is "close".
+const CLOSE: f64 = 0.1;
 
 /// One exercise of a step.
 #[derive(Debug, Clone, PartialEq)]
@@ -43,8 +46,13 @@ pub struct Exercise {
     /// Shown once the answer is right or revealed.
     pub explanation: String,
     /// The names a student's answer may use: the lesson's parameters, then
-    /// the exercise's own `given`.
+    /// the exercise's own `given`, less [`Exercise::asks`].
     pub given: Vec<String>,
+    /// The name of the quantity asked for, if the lesson names it: never given.
+    pub asks: Option<String>,
+    /// Graded at the lesson's starting parameters, not the live ones: the
+    /// question fixes the values.
+    pub at_start: bool,
     /// Whether the answer is a formula, compared at several points.
     pub formula: bool,
     /// Wrong answers the lesson expects, tried in order.
@@ -64,6 +72,8 @@ pub struct Mistake {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Grade {
     Right,
+    /// Right, after the answer was revealed: not marked solved.
+    RightRevealed,
     /// Not right; the feedback says its value, how far off, and why if known.
     Wrong(String),
     /// The answer is not graded; the message says why (with its column).
@@ -104,7 +114,7 @@ impl Exercise {
             }
             result => result,
         };
-        if let Some(why) = self.refusal(&typed, expected, scope) {
+        if let Some(why) = self.refusal(&typed) {
             return Grade::Invalid(why);
         }
         let value = match value {
@@ -120,7 +130,6 @@ impl Exercise {
             if !is_number(&typed) {
                 parts.push(format!("= {}", self.shown(value)));
             }
-            parts.push(self.off(value, expected));
             let mistake = self.mistakes.iter().find(|mistake| {
                 scope
                     .evaluate(&mistake.answer)
@@ -130,29 +139,18 @@ impl Exercise {
         }
     }
 
-    /// Why `typed` is not graded: it uses a name the question does not give.
-    fn refusal(&self, typed: &Expr, expected: f64, scope: &StepScope) -> Option<String> {
+    /// Why `typed` is not graded: it uses a name the question does not
+    /// give. The reason is the same for every such name ("… is not given
+    /// by the question: use only m, c and k"), so that trying names does
+    /// not tell which one is the answer; only the lesson's own [`asks`]
+    /// name, which the question says, is "what the question asks for".
+    /// It lists what the question gives, never what the answer uses.
+    ///
+    /// [`asks`]: Exercise::asks
+    fn refusal(&self, typed: &Expr) -> Option<String> {
         let name = given::not_given(typed, &self.given).into_iter().next()?;
-        let asked = self.answer.rpn() == [Token::Var(name.clone())]
-            || scope
-                .evaluate_str(&name)
-                .is_ok_and(|value| close(value, expected, self.tolerance));
-        Some(given::refusal(&name, asked, &self.works_from()))
-    }
-
-    /// The given names the answer is worked out from: those the lesson's
-    /// answer uses when it uses only given names, else all given names.
-    fn works_from(&self) -> Vec<String> {
-        let used = self.answer.variables();
-        if given::not_given(&self.answer, &self.given).is_empty() && !used.is_empty() {
-            self.given
-                .iter()
-                .filter(|name| used.contains(name))
-                .cloned()
-                .collect()
-        } else {
-            self.given.clone()
-        }
+        let asked = self.asks.as_ref() == Some(&name);
+        Some(given::refusal(&name, asked, &self.given))
     }
 
     /// The current values of the given names.
@@ -188,14 +186,11 @@ impl Exercise {
         }
         if right_at(&(here, expected)) {
             return Grade::Wrong(format!(
-                "right for these values only: the question asks for a formula in {}, true for any values",
-                given::listed(&self.works_from())
+                "right for these values only: the question asks for a formula, true whatever the values of {}",
+                given::listed(&self.given)
             ));
         }
-        let parts = vec![
-            format!("= {} here", self.shown(here)),
-            self.off(here, expected),
-        ];
+        let parts = vec![format!("= {} here", self.shown(here))];
         let mistake = self.mistakes.iter().find(|mistake| {
             points.iter().zip(&pairs).all(|(point, &(value, _))| {
                 mistake
@@ -208,7 +203,8 @@ impl Exercise {
     }
 
     /// The feedback `parts`, then what the lesson says to the `mistake`
-    /// matched or, failing one, the slip the (typed, expected) `pairs` show.
+    /// matched or, failing one, the slip the (typed, expected) `pairs` show;
+    /// failing both, how far off the first pair is ([`Exercise::off`]).
     fn wrong(
         &self,
         mut parts: Vec<String>,
@@ -219,32 +215,45 @@ impl Exercise {
             Some(mistake) => Some(mistake.say.as_str()),
             None => slips::find(pairs, self.tolerance),
         };
-        parts.extend(why.map(str::to_string));
+        match (why, pairs.first()) {
+            (Some(why), _) => parts.push(why.to_string()),
+            (None, Some(&(value, expected))) => parts.push(self.off(value, expected)),
+            (None, None) => {}
+        }
         Grade::Wrong(parts.join(" · "))
     }
 
-    /// How far `value` is from `expected`, and the tolerance: "60 % too
-    /// high (right within 0.5 %)", "8.0 times the answer (…)".
+    /// How far `value` is from `expected`, in coarse bands so that it helps
+    /// find the mistake without giving the answer away (a precise ratio
+    /// would: answer = typed ÷ ratio): "too high by more than a factor 2",
+    /// "too low by more than 10 %", "close: within 10 %, but not within the
+    /// 0.5 % tolerance" (no direction), "the wrong sign". A negative answer
+    /// is spoken of by its size; a zero one says no direction at all.
     fn off(&self, value: f64, expected: f64) -> String {
-        let how = if expected == 0.0 {
-            format!("{} from 0", self.shown(value.abs()))
-        } else {
-            let ratio = value / expected;
-            if ratio > 0.5 && ratio < 2.0 {
-                let percent = (ratio - 1.0) * 100.0;
-                let direction = if percent > 0.0 { "high" } else { "low" };
-                format!("{} % too {direction}", two_digits(percent.abs()))
-            } else if ratio > 0.0 {
-                format!("{} times the answer", two_digits(ratio))
-            } else {
-                format!(
-                    "the wrong sign, {} times the answer's size",
-                    two_digits(-ratio)
-                )
-            }
-        };
         let tolerance = format::typeset_compact(self.tolerance * 100.0);
-        format!("{how} (right within {tolerance} %)")
+        if expected == 0.0 {
+            let within = format::with_unit(format::typeset_compact(self.tolerance), &self.unit);
+            return format!("not within {within} of the answer");
+        }
+        let ratio = value / expected;
+        if ratio < 0.0 {
+            return format!("the wrong sign (right within {tolerance} %)");
+        }
+        if (ratio - 1.0).abs() <= CLOSE {
+            return format!("close: within 10 %, but not within the {tolerance} % tolerance");
+        }
+        let (high, low) = if expected > 0.0 {
+            ("too high", "too low")
+        } else {
+            ("too large in size", "too small in size")
+        };
+        let direction = if ratio > 1.0 { high } else { low };
+        let band = if !(0.5..=2.0).contains(&ratio) {
+            "a factor 2"
+        } else {
+            "10 %"
+        };
+        format!("{direction} by more than {band} (right within {tolerance} %)")
     }
 
     /// A value with the exercise's unit.
@@ -270,19 +279,6 @@ fn is_number(expr: &Expr) -> bool {
     )
 }
 
-/// `x` (≥ 0) to two significant digits: `60`, `3.2`, `0.050`, `1.2e5`.
-fn two_digits(x: f64) -> String {
-    if x >= 1e4 || (x > 0.0 && x < 1e-4) {
-        return format::typeset_number(x);
-    }
-    let decimals = if x > 0.0 {
-        (1.0 - x.log10().floor()).max(0.0) as usize
-    } else {
-        0
-    };
-    format!("{x:.decimals$}")
-}
-
 /// A student's progress on one exercise: hints shown, solved or revealed.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Attempt {
@@ -292,13 +288,17 @@ pub struct Attempt {
 }
 
 impl Attempt {
-    /// Grades `input`; a right answer solves the exercise.
+    /// Grades `input`; a right answer solves the exercise unless its
+    /// answer was revealed first (then it is [`Grade::RightRevealed`]).
     pub fn submit(&mut self, exercise: &Exercise, input: &str, scope: &StepScope) -> Grade {
-        let grade = exercise.grade(input, scope);
-        if grade == Grade::Right {
-            self.solved = true;
+        match exercise.grade(input, scope) {
+            Grade::Right if self.revealed => Grade::RightRevealed,
+            Grade::Right => {
+                self.solved = true;
+                Grade::Right
+            }
+            grade => grade,
         }
-        grade
     }
 
     /// Shows the next hint and returns it; `None` when all are shown.
@@ -353,6 +353,8 @@ mod tests {
             explanation: String::new(),
             id: Some("c-cr".to_string()),
             given: ["m", "c", "k", "x0", "v0"].map(String::from).to_vec(),
+            asks: None,
+            at_start: false,
             formula: false,
             mistakes: Vec::new(),
             at: Location { line: 1, column: 1 },
@@ -368,7 +370,7 @@ mod tests {
         assert_eq!(exercise.grade("4.039", &scope), Grade::Right);
         assert_eq!(
             exercise.grade("4.05", &scope),
-            Grade::Wrong("1.2 % too high (right within 1 %)".to_string())
+            Grade::Wrong("close: within 10 %, but not within the 1 % tolerance".to_string())
         );
         assert_eq!(exercise.grade("2·√(k·m)", &scope), Grade::Right);
         assert_eq!(exercise.grade("4 N·s/m", &scope), Grade::Right);
@@ -391,15 +393,19 @@ mod tests {
         let physics = Setting::theory(&Params::REFERENCE).unwrap();
         let scope = StepScope::new(&physics);
         let exercise = critical_damping();
+        // The answer's own name is refused like any other: no oracle.
         assert_eq!(
             exercise.grade("c_cr", &scope),
             Grade::Invalid(
-                "c_cr is what the question asks for: work it out from m and k".to_string()
+                "c_cr is not given by the question: use only m, c, k, x0 and v0".to_string()
             )
         );
+        // The reason names what the question gives, not what the answer uses.
         assert_eq!(
             exercise.grade("2*m*omega_n", &scope),
-            Grade::Invalid("ωn is not given by the question: work it out from m and k".to_string())
+            Grade::Invalid(
+                "ωn is not given by the question: use only m, c, k, x0 and v0".to_string()
+            )
         );
         assert_eq!(
             exercise.grade("kk", &scope),
@@ -410,6 +416,30 @@ mod tests {
             ..critical_damping()
         };
         assert_eq!(widened.grade("2*m*omega_n", &scope), Grade::Right);
+    }
+
+    #[test]
+    fn the_quantity_asked_for_is_never_given_even_when_it_is_a_parameter() {
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
+        let scope = StepScope::new(&physics);
+        // "Which c gives ζ = 0.125?" at c = 0.5: the live c is the answer.
+        let which_c = Exercise {
+            answer: Expr::parse("0.125*2*sqrt(k*m)").unwrap(),
+            given: ["m", "k", "x0", "v0"].map(String::from).to_vec(),
+            asks: Some("c".to_string()),
+            ..critical_damping()
+        };
+        for typed in ["c", "c*1", "2*c/2"] {
+            assert_eq!(
+                which_c.grade(typed, &scope),
+                Grade::Invalid(
+                    "c is what the question asks for: work it out from m, k, x0 and v0".to_string()
+                ),
+                "{typed}"
+            );
+        }
+        assert_eq!(which_c.grade("0.125*2*sqrt(k*m)", &scope), Grade::Right);
+        assert_eq!(which_c.grade("0.5", &scope), Grade::Right);
     }
 
     #[test]
@@ -430,7 +460,8 @@ mod tests {
         assert_eq!(
             exercise.grade("2*sqrt(k)*m", &scope),
             Grade::Wrong(
-                "= 1.265 N·s/m here · 0.32 times the answer (right within 1 %)".to_string()
+                "= 1.265 N·s/m here · too low by more than a factor 2 (right within 1 %)"
+                    .to_string()
             )
         );
         // 4 and 40·m are right at k = 40, m = 0.1, but not at other points.
@@ -438,17 +469,14 @@ mod tests {
             assert_eq!(
                 exercise.grade(here_only, &scope),
                 Grade::Wrong(
-                    "right for these values only: the question asks for a formula in m and k, true for any values"
+                    "right for these values only: the question asks for a formula, true whatever the values of m, c, k, x0 and v0"
                         .to_string()
                 )
             );
         }
         assert_eq!(
             exercise.grade("sqrt(k*m)", &scope),
-            Grade::Wrong(
-                "= 2.000 N·s/m here · 0.50 times the answer (right within 1 %) · c_cr has a factor 2"
-                    .to_string()
-            )
+            Grade::Wrong("= 2.000 N·s/m here · c_cr has a factor 2".to_string())
         );
         let Grade::Wrong(why) = exercise.grade("4*sqrt(k*m)", &scope) else {
             panic!("graded right");
@@ -469,16 +497,59 @@ mod tests {
         assert_eq!(
             exercise.grade("4*1000", &scope),
             Grade::Wrong(
-                "= 4000.000 N·s/m · 1000 times the answer (right within 1 %) · 1000 times the answer: a unit prefix off (ms for s, mm for m)"
+                "= 4000.000 N·s/m · 1000 times the answer: a unit prefix off (ms for s, mm for m)"
                     .to_string()
             )
         );
         assert_eq!(
             exercise.grade("-4", &scope),
             Grade::Wrong(
-                "the wrong sign, 1.0 times the answer's size (right within 1 %) · the right size with the wrong sign: check the sign of each term"
-                    .to_string()
+                "the right size with the wrong sign: check the sign of each term".to_string()
             )
+        );
+    }
+
+    #[test]
+    fn how_far_off_is_told_in_bands_too_coarse_to_compute_the_answer() {
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
+        let scope = StepScope::new(&physics);
+        let wrong = |exercise: &Exercise, typed: &str| match exercise.grade(typed, &scope) {
+            Grade::Wrong(why) => why,
+            other => panic!("{typed}: {other:?}"),
+        };
+        // c_cr = 4 N·s/m.
+        let exercise = critical_damping();
+        let bands = [
+            ("9", "too high by more than a factor 2 (right within 1 %)"),
+            ("5", "too high by more than 10 % (right within 1 %)"),
+            (
+                "4.2",
+                "close: within 10 %, but not within the 1 % tolerance",
+            ),
+            (
+                "3.8",
+                "close: within 10 %, but not within the 1 % tolerance",
+            ),
+            ("3", "too low by more than 10 % (right within 1 %)"),
+            ("1", "too low by more than a factor 2 (right within 1 %)"),
+            ("0", "too low by more than a factor 2 (right within 1 %)"),
+            ("-3", "the wrong sign (right within 1 %)"),
+        ];
+        for (typed, said) in bands {
+            assert_eq!(wrong(&exercise, typed), said, "{typed}");
+        }
+        // A negative answer is spoken of by its size.
+        let negative = Exercise {
+            answer: Expr::parse("-2*sqrt(k*m)").unwrap(),
+            ..critical_damping()
+        };
+        assert_eq!(
+            wrong(&negative, "-5"),
+            "too large in size by more than 10 % (right within 1 %)"
+        );
+        assert_eq!(
+            wrong(&negative, "-1"),
+            "too small in size by more than a factor 2 (right within 1 %)"
         );
     }
 
@@ -493,7 +564,7 @@ mod tests {
         assert_eq!(exercise.grade("0.005", &scope), Grade::Right);
         assert_eq!(
             exercise.grade("0.02", &scope),
-            Grade::Wrong("0.020 N·s/m from 0 (right within 1 %)".to_string())
+            Grade::Wrong("not within 0.01 N·s/m of the answer".to_string())
         );
     }
 
@@ -521,5 +592,13 @@ mod tests {
         let mut given_up = Attempt::default();
         given_up.reveal();
         assert!(given_up.answer_shown() && !given_up.is_solved());
+        assert_eq!(
+            given_up.submit(&exercise, "4", &scope),
+            Grade::RightRevealed
+        );
+        assert!(
+            !given_up.is_solved(),
+            "a revealed answer typed back is not solved"
+        );
     }
 }
