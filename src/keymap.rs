@@ -1,15 +1,23 @@
-//! The only place that knows terminal keys: each binding maps a key, in the
-//! contexts where it works, to an [`Action`]. The footer and the help
-//! overlay are generated from the same table, so they cannot drift. The
-//! mouse, which does nothing a key cannot, is in [`mouse`].
+//! The only place that knows terminal keys: each row of [`table::ROWS`]
+//! maps keys, in the contexts where they work, to [`Action`]s. The footer
+//! and the help overlay are generated from the same table, so they cannot
+//! drift; their labels are derived from the keys as the table writes them
+//! ([`keys`]), which is how test scripts write keys too. The mouse, which
+//! does nothing a key cannot, is in [`mouse`].
+
+use std::sync::LazyLock;
 
 use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 use crate::app::action::EditorAction;
 use crate::app::{Action, Focus, Mode, Model};
 
+mod keys;
 pub mod mouse;
+mod table;
+pub use keys::{Key, parse_key};
 pub use mouse::{DOUBLE_CLICK, Pointer};
+use table::{Does, Row};
 
 /// Where a binding works.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -45,560 +53,105 @@ impl Context {
 
     /// The heading of the context in the help overlay.
     pub fn heading(self) -> &'static str {
-        match self {
-            Context::Always => "anywhere",
-            Context::Browse => "reading a lesson",
-            Context::Focused(Focus::Lesson) => "lesson pane",
-            Context::Focused(Focus::Params) => "parameter panel",
-            Context::Focused(Focus::Plot) => "plot pane",
-            Context::Animation => "animation",
-            Context::Editing => "typing a value or an answer",
-            Context::Help => "help",
-            Context::LessonList => "lesson list",
-        }
+        HELP_ORDER
+            .iter()
+            .find(|(c, _)| *c == self)
+            .map_or("", |(_, h)| h)
     }
 }
 
-/// A key: a code and the modifiers that must be held.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Key {
-    pub code: KeyCode,
-    pub modifiers: KeyModifiers,
-}
-
-const fn key(code: KeyCode) -> Key {
-    Key {
-        code,
-        modifiers: KeyModifiers::NONE,
-    }
-}
-
-const fn ch(c: char) -> Key {
-    key(KeyCode::Char(c))
-}
-
-const fn shift(code: KeyCode) -> Key {
-    Key {
-        code,
-        modifiers: KeyModifiers::SHIFT,
-    }
-}
-
-const fn ctrl(c: char) -> Key {
-    Key {
-        code: KeyCode::Char(c),
-        modifiers: KeyModifiers::CONTROL,
-    }
-}
-
-impl Key {
-    /// Whether `event` is this key. Shift is part of a character (`N`, `+`),
-    /// so it is ignored for character keys.
-    fn matches(&self, event: &KeyEvent) -> bool {
-        let held = if matches!(event.code, KeyCode::Char(_)) {
-            event.modifiers - KeyModifiers::SHIFT
-        } else {
-            event.modifiers
-        };
-        let wanted = if matches!(self.code, KeyCode::Char(_)) {
-            self.modifiers - KeyModifiers::SHIFT
-        } else {
-            self.modifiers
-        };
-        self.code == event.code && held == wanted
-    }
-}
-
-/// One entry of the table.
+/// A row of the table, read: its keys with their actions, and its labels.
 pub struct Binding {
     pub context: Context,
-    pub keys: &'static [Key],
-    /// How the keys are written in the footer and help: `n/p`, `←→`.
-    pub label: &'static str,
+    /// Every key with what it does, in the order the row writes them.
+    pub keys: Vec<(Key, Action)>,
+    /// How the help writes the keys: `n/p`, `←→/hl`.
+    pub label: String,
+    /// How the footer writes them: the label without the vi letters (`←→`).
+    footer_keys: String,
     /// What they do, for the help overlay.
     pub help: &'static str,
-    /// The few words shown in the footer; empty to leave it out of the footer.
-    pub footer: &'static str,
-    pub action: Action,
+    /// The footer's word and its rank, if the footer shows the row.
+    footer: Option<(&'static str, usize)>,
 }
 
-/// Every binding, in the order the footer and help list them.
-pub static BINDINGS: &[Binding] = &[
-    Binding {
-        context: Context::Always,
-        keys: &[ctrl('c')],
-        label: "Ctrl-C",
-        help: "quit at once",
-        footer: "",
-        action: Action::ForceQuit,
-    },
-    Binding {
-        context: Context::Editing,
-        keys: &[key(KeyCode::Enter)],
-        label: "Enter",
-        help: "commit the text (an error keeps it for you to fix)",
-        footer: "commit",
-        action: Action::Commit,
-    },
-    Binding {
-        context: Context::Editing,
-        keys: &[key(KeyCode::Esc)],
-        label: "Esc",
-        help: "cancel: the last good value stays",
-        footer: "cancel",
-        action: Action::Back,
-    },
-    Binding {
-        context: Context::Editing,
-        keys: &[key(KeyCode::Left)],
-        label: "←→",
-        help: "move the cursor",
-        footer: "move",
-        action: Action::Editor(EditorAction::Left),
-    },
-    Binding {
-        context: Context::Editing,
-        keys: &[key(KeyCode::Right)],
-        label: "→",
-        help: "",
-        footer: "",
-        action: Action::Editor(EditorAction::Right),
-    },
-    Binding {
-        context: Context::Editing,
-        keys: &[key(KeyCode::Home), ctrl('a')],
-        label: "Home/End",
-        help: "to the start or the end",
-        footer: "",
-        action: Action::Editor(EditorAction::Home),
-    },
-    Binding {
-        context: Context::Editing,
-        keys: &[key(KeyCode::End), ctrl('e')],
-        label: "End",
-        help: "",
-        footer: "",
-        action: Action::Editor(EditorAction::End),
-    },
-    Binding {
-        context: Context::Editing,
-        keys: &[key(KeyCode::Backspace)],
-        label: "Bksp/Del",
-        help: "delete before or after the cursor",
-        footer: "",
-        action: Action::Editor(EditorAction::Backspace),
-    },
-    Binding {
-        context: Context::Editing,
-        keys: &[key(KeyCode::Delete)],
-        label: "Del",
-        help: "",
-        footer: "",
-        action: Action::Editor(EditorAction::Delete),
-    },
-    Binding {
-        context: Context::Editing,
-        keys: &[ctrl('u')],
-        label: "Ctrl-U",
-        help: "clear the text",
-        footer: "clear",
-        action: Action::Editor(EditorAction::Clear),
-    },
-    Binding {
-        context: Context::Help,
-        keys: &[key(KeyCode::Esc), ch('?'), ch('q')],
-        label: "Esc/?",
-        help: "close the help",
-        footer: "close help",
-        action: Action::ToggleHelp,
-    },
-    Binding {
-        context: Context::Help,
-        keys: &[key(KeyCode::Up), ch('k')],
-        label: "↑↓",
-        help: "scroll the help",
-        footer: "scroll",
-        action: Action::Scroll(-1),
-    },
-    Binding {
-        context: Context::Help,
-        keys: &[key(KeyCode::Down), ch('j')],
-        label: "↓",
-        help: "",
-        footer: "",
-        action: Action::Scroll(1),
-    },
-    Binding {
-        context: Context::Help,
-        keys: &[key(KeyCode::PageUp)],
-        label: "PgUp",
-        help: "",
-        footer: "",
-        action: Action::Scroll(-10),
-    },
-    Binding {
-        context: Context::Help,
-        keys: &[key(KeyCode::PageDown), ch(' ')],
-        label: "PgDn",
-        help: "",
-        footer: "",
-        action: Action::Scroll(10),
-    },
-    Binding {
-        context: Context::LessonList,
-        keys: &[key(KeyCode::Up), ch('k')],
-        label: "↑↓",
-        help: "choose a lesson",
-        footer: "choose",
-        action: Action::ListMove(-1),
-    },
-    Binding {
-        context: Context::LessonList,
-        keys: &[key(KeyCode::Down), ch('j')],
-        label: "↓",
-        help: "",
-        footer: "",
-        action: Action::ListMove(1),
-    },
-    Binding {
-        context: Context::LessonList,
-        keys: &[key(KeyCode::Enter)],
-        label: "Enter",
-        help: "open the lesson",
-        footer: "open",
-        action: Action::ListOpen,
-    },
-    Binding {
-        context: Context::LessonList,
-        keys: &[key(KeyCode::Esc), ch('L')],
-        label: "Esc",
-        help: "close the list",
-        footer: "close",
-        action: Action::Back,
-    },
-    Binding {
-        context: Context::Animation,
-        keys: &[ch(' ')],
-        label: "Space",
-        help: "play or pause the animation",
-        footer: "play/pause",
-        action: Action::TogglePlay,
-    },
-    Binding {
-        context: Context::Animation,
-        keys: &[ch('.')],
-        label: ". ,",
-        help: "one frame forward or back (pauses)",
-        footer: "frame",
-        action: Action::StepFrame(1),
-    },
-    Binding {
-        context: Context::Animation,
-        keys: &[ch(',')],
-        label: ",",
-        help: "",
-        footer: "",
-        action: Action::StepFrame(-1),
-    },
-    Binding {
-        context: Context::Animation,
-        keys: &[ch('f')],
-        label: "f/s",
-        help: "the animation faster or slower",
-        footer: "speed",
-        action: Action::Speed(2.0),
-    },
-    Binding {
-        context: Context::Animation,
-        keys: &[ch('s')],
-        label: "s",
-        help: "",
-        footer: "",
-        action: Action::Speed(0.5),
-    },
-    Binding {
-        context: Context::Focused(Focus::Lesson),
-        keys: &[key(KeyCode::Right), ch('l')],
-        label: "←→/hl",
-        help: "previous or next step",
-        footer: "step",
-        action: Action::NextStep,
-    },
-    Binding {
-        context: Context::Focused(Focus::Lesson),
-        keys: &[key(KeyCode::Left), ch('h')],
-        label: "←",
-        help: "",
-        footer: "",
-        action: Action::PrevStep,
-    },
-    Binding {
-        context: Context::Focused(Focus::Lesson),
-        keys: &[key(KeyCode::Up), ch('k')],
-        label: "↑↓/jk",
-        help: "scroll the lesson",
-        footer: "scroll",
-        action: Action::Scroll(-1),
-    },
-    Binding {
-        context: Context::Focused(Focus::Lesson),
-        keys: &[key(KeyCode::Down), ch('j')],
-        label: "↓",
-        help: "",
-        footer: "",
-        action: Action::Scroll(1),
-    },
-    Binding {
-        context: Context::Focused(Focus::Lesson),
-        keys: &[key(KeyCode::PageUp)],
-        label: "PgUp/PgDn",
-        help: "scroll by a page",
-        footer: "",
-        action: Action::Scroll(-10),
-    },
-    Binding {
-        context: Context::Focused(Focus::Lesson),
-        keys: &[key(KeyCode::PageDown), ch(' ')],
-        label: "PgDn",
-        help: "",
-        footer: "",
-        action: Action::Scroll(10),
-    },
-    Binding {
-        context: Context::Focused(Focus::Params),
-        keys: &[key(KeyCode::Up), ch('k')],
-        label: "↑↓/jk",
-        help: "select a parameter",
-        footer: "select",
-        action: Action::SelectParam(-1),
-    },
-    Binding {
-        context: Context::Focused(Focus::Params),
-        keys: &[key(KeyCode::Down), ch('j')],
-        label: "↓",
-        help: "",
-        footer: "",
-        action: Action::SelectParam(1),
-    },
-    Binding {
-        context: Context::Focused(Focus::Params),
-        keys: &[key(KeyCode::Enter)],
-        label: "Enter",
-        help: "type a value or an expression (e.g. 2*sqrt(k*m))",
-        footer: "edit",
-        action: Action::EditParam,
-    },
-    Binding {
-        context: Context::Focused(Focus::Params),
-        keys: &[key(KeyCode::Right), ch('+'), ch('=')],
-        label: "←→/+−",
-        help: "nudge the value by 1 % (with Shift: 10 %)",
-        footer: "nudge",
-        action: Action::Nudge(0.01),
-    },
-    Binding {
-        context: Context::Focused(Focus::Params),
-        keys: &[key(KeyCode::Left), ch('-')],
-        label: "←",
-        help: "",
-        footer: "",
-        action: Action::Nudge(-0.01),
-    },
-    Binding {
-        context: Context::Focused(Focus::Params),
-        keys: &[shift(KeyCode::Right), ch('>')],
-        label: "⇧→",
-        help: "",
-        footer: "",
-        action: Action::Nudge(0.1),
-    },
-    Binding {
-        context: Context::Focused(Focus::Params),
-        keys: &[shift(KeyCode::Left), ch('<')],
-        label: "⇧←",
-        help: "",
-        footer: "",
-        action: Action::Nudge(-0.1),
-    },
-    Binding {
-        context: Context::Focused(Focus::Params),
-        keys: &[ch('r')],
-        label: "r",
-        help: "reset the parameters to the lesson's values",
-        footer: "reset",
-        action: Action::ResetParams,
-    },
-    Binding {
-        context: Context::Focused(Focus::Plot),
-        keys: &[key(KeyCode::Right), ch('l')],
-        label: "←→",
-        help: "the next or previous plot",
-        footer: "plot",
-        action: Action::CyclePlot(1),
-    },
-    Binding {
-        context: Context::Focused(Focus::Plot),
-        keys: &[key(KeyCode::Left), ch('h')],
-        label: "←",
-        help: "",
-        footer: "",
-        action: Action::CyclePlot(-1),
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('n')],
-        label: "n/p",
-        help: "next or previous step",
-        footer: "step",
-        action: Action::NextStep,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('p')],
-        label: "p",
-        help: "",
-        footer: "",
-        action: Action::PrevStep,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch(']'), ch('N')],
-        label: "[ ]",
-        help: "previous or next lesson",
-        footer: "",
-        action: Action::NextLesson,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('['), ch('P')],
-        label: "[",
-        help: "",
-        footer: "",
-        action: Action::PrevLesson,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('L')],
-        label: "L",
-        help: "the list of lessons",
-        footer: "lessons",
-        action: Action::OpenLessonList,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[
-            ch('1'),
-            ch('2'),
-            ch('3'),
-            ch('4'),
-            ch('5'),
-            ch('6'),
-            ch('7'),
-            ch('8'),
-            ch('9'),
-        ],
-        label: "1-9",
-        help: "apply one of the step's presets",
-        footer: "preset",
-        action: Action::Preset(0),
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('a')],
-        label: "a",
-        help: "answer the step's exercise",
-        footer: "answer",
-        action: Action::StartAnswer,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('t')],
-        label: "t",
-        help: "a tip: the exercise's next hint",
-        footer: "hint",
-        action: Action::Hint,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('R')],
-        label: "R",
-        help: "reveal the exercise's answer",
-        footer: "",
-        action: Action::Reveal,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('g')],
-        label: "g",
-        help: "the next plot (G: the previous)",
-        footer: "plot",
-        action: Action::CyclePlot(1),
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('G')],
-        label: "G",
-        help: "",
-        footer: "",
-        action: Action::CyclePlot(-1),
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('e')],
-        label: "e",
-        help: "export the plot as an SVG and a CSV",
-        footer: "export",
-        action: Action::Export,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[key(KeyCode::Tab)],
-        label: "Tab",
-        help: "move focus: lesson, parameters, plot (Shift-Tab: back)",
-        footer: "focus",
-        action: Action::FocusNext,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[key(KeyCode::BackTab)],
-        label: "⇧Tab",
-        help: "",
-        footer: "",
-        action: Action::FocusPrev,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('z')],
-        label: "z",
-        help: "zoom: the focused panel gets the whole screen, and back",
-        footer: "zoom",
-        action: Action::ToggleZoom,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[key(KeyCode::Esc)],
-        label: "Esc",
-        help: "back to the lesson pane",
-        footer: "",
-        action: Action::Back,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('?')],
-        label: "?",
-        help: "this help",
-        footer: "help",
-        action: Action::ToggleHelp,
-    },
-    Binding {
-        context: Context::Browse,
-        keys: &[ch('q')],
-        label: "q",
-        help: "quit (your place is saved)",
-        footer: "quit",
-        action: Action::Quit,
-    },
-];
+/// Every binding, in table order (a unit test reads each row).
+pub static BINDINGS: LazyLock<Vec<Binding>> = LazyLock::new(|| {
+    let read = table::ROWS.iter().map(read).collect::<Result<_, _>>();
+    read.expect("every row of the key table reads (a unit test checks it)")
+});
+
+/// One word of a row's keys: its keys (a range has several), its label
+/// and whether the label shows it (not when in parentheses).
+fn word(text: &str) -> Result<(Vec<Key>, String, bool), String> {
+    let hidden = text.strip_prefix('(').and_then(|t| t.strip_suffix(')'));
+    let inner = hidden.filter(|t| !t.is_empty()).unwrap_or(text);
+    let keys = match inner.chars().collect::<Vec<_>>()[..] {
+        [first, '-', last] if first < last => (first..=last).map(Key::char).collect(),
+        _ => match parse_key(inner).map_err(|e| format!("{text:?}: {e}"))? {
+            (key, "") => vec![key],
+            _ => return Err(format!("{text:?} is more than one key")),
+        },
+    };
+    let label = match &keys[..] {
+        [key] => key.label(),
+        _ => inner.to_string(),
+    };
+    Ok((keys, label, inner == text))
+}
+
+/// Key pairs written as one: arrows and vi letters side by side, brackets
+/// and stops with a space between.
+const TOGETHER: [&str; 7] = ["←→", "↑↓", "hl", "jk", "+−", "[ ]", ". ,"];
+
+/// One column of a label, the shown keys at one place of each entry: `→`
+/// and `←` are `←→`, `n` and `p` are `n/p`.
+fn column(labels: &[String]) -> String {
+    let written = |t: &&&str| match labels {
+        [a, b] => [format!("{a}{b}"), format!("{b}{a}")].contains(&t.replace(' ', "")),
+        _ => false,
+    };
+    TOGETHER
+        .iter()
+        .find(written)
+        .map_or(labels.join("/"), |t| t.to_string())
+}
+
+/// Reads a row: parses its keys and derives its labels, column by column
+/// (`<right> l` and `<left> h` give `←→/hl`).
+fn read(row: &Row) -> Result<Binding, String> {
+    let Row(context, entries, help, footer) = *row;
+    let mut keys = Vec::new();
+    let mut columns: Vec<Vec<String>> = Vec::new();
+    for (text, does) in entries {
+        for (place, text) in text.split(' ').enumerate() {
+            let (word_keys, label, shown) = word(text)?;
+            for (n, key) in word_keys.into_iter().enumerate() {
+                let action = match does {
+                    Does::Act(action) => action.clone(),
+                    Does::Each(nth) => nth(n),
+                };
+                keys.push((key, action));
+            }
+            if shown {
+                columns.resize(columns.len().max(place + 1), Vec::new());
+                columns[place].push(label);
+            }
+        }
+    }
+    let columns: Vec<String> = columns.iter().map(|c| column(c)).collect();
+    let vi = |c: &&String| c.chars().all(|c| "hjkl".contains(c));
+    let footer_keys: Vec<String> = columns.iter().filter(|c| !vi(c)).cloned().collect();
+    let (label, footer_keys) = (columns.join("/"), footer_keys.join("/"));
+    Ok(Binding {
+        context,
+        keys,
+        label,
+        footer_keys,
+        help,
+        footer,
+    })
+}
 
 /// The action for a key press in the model's current context; key releases
 /// and repeats of nothing bound give `None`.
@@ -606,32 +159,20 @@ pub fn action_for_key(model: &Model, event: &KeyEvent) -> Option<Action> {
     if event.kind == KeyEventKind::Release {
         return None;
     }
-    let binding = BINDINGS
+    let bound = BINDINGS
         .iter()
-        .filter(|b| b.context.applies(model) && offered(model, &b.action))
-        .find(|b| b.keys.iter().any(|k| k.matches(event)));
-    if let Some(binding) = binding {
-        return Some(specialise(&binding.action, event));
+        .filter(|b| b.context.applies(model))
+        .flat_map(|b| &b.keys)
+        .find(|(key, action)| key.matches(event) && offered(model, action));
+    if let Some((_, action)) = bound {
+        return Some(action.clone());
     }
+    let held = KeyModifiers::CONTROL | KeyModifiers::ALT;
     match (event.code, &model.mode) {
-        (KeyCode::Char(c), Mode::Editing(_))
-            if !event
-                .modifiers
-                .intersects(KeyModifiers::CONTROL | KeyModifiers::ALT) =>
-        {
+        (KeyCode::Char(c), Mode::Editing(_)) if !event.modifiers.intersects(held) => {
             Some(Action::Editor(EditorAction::Insert(c)))
         }
         _ => None,
-    }
-}
-
-/// Fills in what the key itself says: which preset a digit names.
-fn specialise(action: &Action, event: &KeyEvent) -> Action {
-    match (action, event.code) {
-        (Action::Preset(_), KeyCode::Char(digit)) => {
-            Action::Preset(digit.to_digit(10).map_or(0, |d| d as usize - 1))
-        }
-        _ => action.clone(),
     }
 }
 
@@ -646,42 +187,8 @@ pub fn action_for_event(model: &Model, event: &Event) -> Option<Action> {
     }
 }
 
-/// Footer words, most important first. The first [`ESSENTIALS`] always
-/// come first; then the keys of the focused panel or of the open mode,
-/// then the rest, each group in this order: when the footer is too narrow,
-/// the hints that rank last are left out.
-const FOOTER_PRIORITY: &[&str] = &[
-    "quit",
-    "commit",
-    "cancel",
-    "close help",
-    "close",
-    "open",
-    "help",
-    "step",
-    "scroll",
-    "select",
-    "edit",
-    "nudge",
-    "play/pause",
-    "choose",
-    "hint",
-    "answer",
-    "focus",
-    "zoom",
-    // The plot's tab strip shows `g:` too.
-    "plot",
-    "preset",
-    "clear",
-    "move",
-    "reset",
-    "lessons",
-    "frame",
-    "speed",
-    "export",
-];
-
-/// How many words at the head of [`FOOTER_PRIORITY`] outrank the focused panel's keys.
+/// Footer ranks below this outrank the keys of the focused panel or the
+/// open mode, which outrank the rest; every rank is below 100.
 const ESSENTIALS: usize = 7;
 
 /// One hint of the footer.
@@ -696,44 +203,31 @@ pub struct Hint {
     pub priority: usize,
 }
 
-/// The keys of a label as the footer writes them: without the vi letters
-/// the help lists too (`←→/hl` → `←→`), for room.
-fn footer_keys(label: &'static str) -> &'static str {
-    match label.rsplit_once('/') {
-        Some((keys, vi)) if !vi.is_empty() && vi.chars().all(|c| "hjkl".contains(c)) => keys,
-        _ => label,
-    }
-}
-
-/// A footer word's rank: the essentials, then the keys of the focused
-/// panel or of the open mode (editing, help, the list), then the rest.
-fn footer_rank(binding: &Binding) -> usize {
-    let count = FOOTER_PRIORITY.len();
-    let word = FOOTER_PRIORITY
-        .iter()
-        .position(|&w| w == binding.footer)
-        .unwrap_or(count);
-    let group = match binding.context {
-        _ if word < ESSENTIALS => 0,
+/// A footer word's priority: the essentials, then the keys of the focused
+/// panel or of the open mode (editing, help, the list), then the rest, each
+/// group by rank.
+fn priority(context: Context, rank: usize) -> usize {
+    let group = match context {
+        _ if rank < ESSENTIALS => 0,
         Context::Browse | Context::Always | Context::Animation => 2,
         _ => 1,
     };
-    group * (count + 1) + word
+    group * 100 + rank
 }
 
 /// The footer: the keys that work now, in table order, each word once.
 pub fn footer(model: &Model) -> Vec<Hint> {
     let mut hints: Vec<Hint> = Vec::new();
-    for binding in BINDINGS {
-        let shown = !binding.footer.is_empty()
-            && binding.context.applies(model)
-            && offered(model, &binding.action)
-            && !hints.iter().any(|h| h.what == binding.footer);
-        if shown {
+    let working = BINDINGS
+        .iter()
+        .filter(|b| b.context.applies(model) && offered(model, &b.keys[0].1));
+    for (binding, (what, rank)) in working.filter_map(|b| Some((b, b.footer?))) {
+        if !hints.iter().any(|h| h.what == what) {
+            let (keys, priority) = (&binding.footer_keys, priority(binding.context, rank));
             hints.push(Hint {
-                keys: footer_keys(binding.label),
-                what: binding.footer,
-                priority: footer_rank(binding),
+                keys,
+                what,
+                priority,
             });
         }
     }
@@ -750,28 +244,28 @@ fn offered(model: &Model, action: &Action) -> bool {
     }
 }
 
-/// The order of the help's sections: what a reader needs first.
-const HELP_ORDER: [Context; 9] = [
-    Context::Browse,
-    Context::Focused(Focus::Lesson),
-    Context::Focused(Focus::Params),
-    Context::Focused(Focus::Plot),
-    Context::Animation,
-    Context::Editing,
-    Context::LessonList,
-    Context::Help,
-    Context::Always,
+/// The help's sections, in the order a reader needs them, with their headings.
+const HELP_ORDER: [(Context, &str); 9] = [
+    (Context::Browse, "reading a lesson"),
+    (Context::Focused(Focus::Lesson), "lesson pane"),
+    (Context::Focused(Focus::Params), "parameter panel"),
+    (Context::Focused(Focus::Plot), "plot pane"),
+    (Context::Animation, "animation"),
+    (Context::Editing, "typing a value or an answer"),
+    (Context::LessonList, "lesson list"),
+    (Context::Help, "help"),
+    (Context::Always, "anywhere"),
 ];
 
 /// Every binding with a description, grouped by context, for the help overlay.
 pub fn help() -> Vec<(Context, Vec<(&'static str, &'static str)>)> {
     HELP_ORDER
         .iter()
-        .map(|&context| {
+        .map(|&(context, _)| {
             let rows = BINDINGS
                 .iter()
-                .filter(|b| b.context == context && !b.help.is_empty())
-                .map(|b| (b.label, b.help))
+                .filter(|b| b.context == context)
+                .map(|b| (b.label.as_str(), b.help))
                 .collect();
             (context, rows)
         })
@@ -779,94 +273,107 @@ pub fn help() -> Vec<(Context, Vec<(&'static str, &'static str)>)> {
         .collect()
 }
 
-/// Parses a key script such as `"jj<tab>c<enter>2*sqrt(k*m)<enter>"` into
-/// key presses, for journey tests and demos: a character is its key;
-/// `<name>` is a named key (`enter esc tab backtab up down left right home
-/// end bksp del pgup pgdn space lt gt`) and `<c-x>`, `<s-right>` add Ctrl or
-/// Shift. An unknown `<name>` is an error naming it.
-pub fn parse_script(script: &str) -> Result<Vec<KeyEvent>, String> {
-    let mut keys = Vec::new();
-    let mut rest = script;
-    while let Some(c) = rest.chars().next() {
-        if c == '<' {
-            let end = rest
-                .find('>')
-                .ok_or_else(|| format!("unclosed '<' in {rest:?}"))?;
-            keys.push(named_key(&rest[1..end])?);
-            rest = &rest[end + 1..];
-        } else {
-            keys.push(KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE));
-            rest = &rest[c.len_utf8()..];
-        }
-    }
-    Ok(keys)
-}
-
-fn named_key(name: &str) -> Result<KeyEvent, String> {
-    let (modifiers, base) = match name.split_once('-') {
-        Some(("c", base)) => (KeyModifiers::CONTROL, base),
-        Some(("s", base)) => (KeyModifiers::SHIFT, base),
-        _ => (KeyModifiers::NONE, name),
-    };
-    let code = match base {
-        "enter" => KeyCode::Enter,
-        "esc" => KeyCode::Esc,
-        "tab" => KeyCode::Tab,
-        "backtab" => KeyCode::BackTab,
-        "up" => KeyCode::Up,
-        "down" => KeyCode::Down,
-        "left" => KeyCode::Left,
-        "right" => KeyCode::Right,
-        "home" => KeyCode::Home,
-        "end" => KeyCode::End,
-        "bksp" => KeyCode::Backspace,
-        "del" => KeyCode::Delete,
-        "pgup" => KeyCode::PageUp,
-        "pgdn" => KeyCode::PageDown,
-        "space" => KeyCode::Char(' '),
-        "lt" => KeyCode::Char('<'),
-        "gt" => KeyCode::Char('>'),
-        single if single.chars().count() == 1 => {
-            KeyCode::Char(single.chars().next().unwrap_or(' '))
-        }
-        other => return Err(format!("unknown key <{other}>")),
-    };
-    Ok(KeyEvent::new(code, modifiers))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use table::Does::{Act, Each};
+
+    fn read_one(entries: &'static [(&'static str, Does)]) -> Binding {
+        read(&Row(Context::Browse, entries, "", None)).unwrap()
+    }
 
     #[test]
-    fn every_binding_is_in_the_help_order() {
-        for binding in BINDINGS {
-            assert!(HELP_ORDER.contains(&binding.context), "{}", binding.label);
-        }
-        for binding in BINDINGS.iter().filter(|b| !b.footer.is_empty()) {
-            assert!(
-                FOOTER_PRIORITY.contains(&binding.footer),
-                "{}",
-                binding.footer
-            );
+    fn every_row_reads_into_the_help_with_one_rank_a_word() {
+        for row in table::ROWS {
+            let binding = read(row).unwrap_or_else(|e| panic!("{:?}: {e}", row.2));
+            let in_help = HELP_ORDER.iter().any(|(c, _)| *c == binding.context);
+            assert!(in_help, "{}", binding.label);
+            assert!(!binding.help.is_empty(), "{}", binding.label);
+            let Some((word, rank)) = binding.footer else {
+                continue;
+            };
+            assert!(rank < 100, "{word}");
+            for other in table::ROWS.iter().filter_map(|r| r.3) {
+                assert!(other.0 != word || other.1 == rank, "{word} has two ranks");
+            }
         }
     }
 
     #[test]
-    fn scripts_parse_into_keys() {
-        let keys = parse_script("a<enter><c-u><s-right><lt>").unwrap();
-        assert_eq!(keys[0].code, KeyCode::Char('a'));
-        assert_eq!(keys[1].code, KeyCode::Enter);
+    fn labels_come_from_the_keys_column_by_column() {
+        let step = read_one(&[
+            ("<right> l", Act(Action::NextStep)),
+            ("<left> h", Act(Action::PrevStep)),
+        ]);
         assert_eq!(
-            (keys[2].code, keys[2].modifiers),
-            (KeyCode::Char('u'), KeyModifiers::CONTROL)
+            (step.label.as_str(), step.footer_keys.as_str()),
+            ("←→/hl", "←→")
+        );
+        assert_eq!(step.keys.len(), 4);
+        assert_eq!(step.keys[3].1, Action::PrevStep);
+        let nudge = read_one(&[
+            ("<right> + (=)", Act(Action::Nudge(1.0))),
+            ("<left> -", Act(Action::Nudge(-1.0))),
+        ]);
+        assert_eq!(
+            (nudge.label.as_str(), nudge.footer_keys.as_str()),
+            ("←→/+−", "←→/+−")
         );
         assert_eq!(
-            (keys[3].code, keys[3].modifiers),
-            (KeyCode::Right, KeyModifiers::SHIFT)
+            read_one(&[("<esc> ? (q)", Act(Action::Back))]).label,
+            "Esc/?"
         );
-        assert_eq!(keys[4].code, KeyCode::Char('<'));
-        assert!(parse_script("<nope>").unwrap_err().contains("<nope>"));
-        assert!(parse_script("<enter").is_err());
+        assert_eq!(
+            read_one(&[("g", Act(Action::Quit)), ("(G)", Act(Action::Back))]).label,
+            "g"
+        );
+        let lessons = read_one(&[
+            ("] (N)", Act(Action::NextLesson)),
+            ("[ (P)", Act(Action::PrevLesson)),
+        ]);
+        assert_eq!(lessons.label, "[ ]");
+        assert_eq!(
+            read_one(&[("<home>", Act(Action::Quit)), ("<end>", Act(Action::Back))]).label,
+            "Home/End"
+        );
+        assert!(
+            read(&Row(
+                Context::Browse,
+                &[("<nope>", Act(Action::Quit))],
+                "",
+                None
+            ))
+            .is_err()
+        );
+    }
+
+    #[test]
+    fn a_range_gives_each_key_its_place() {
+        let presets = read_one(&[("1-9", Each(Action::Preset))]);
+        assert_eq!(presets.label, "1-9");
+        assert_eq!(presets.keys.len(), 9);
+        let digit = |c| KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE);
+        let for_key = |c| {
+            presets
+                .keys
+                .iter()
+                .find(|(k, _)| k.matches(&digit(c)))
+                .map(|(_, a)| a.clone())
+        };
+        assert_eq!(for_key('1'), Some(Action::Preset(0)));
+        assert_eq!(for_key('9'), Some(Action::Preset(8)));
+        assert_eq!(for_key('0'), None);
+    }
+
+    #[test]
+    fn ctrl_c_quits_from_anywhere() {
+        let ctrl_c = KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL);
+        let always = BINDINGS.iter().filter(|b| b.context == Context::Always);
+        let actions: Vec<&Action> = always
+            .flat_map(|b| &b.keys)
+            .filter(|(k, _)| k.matches(&ctrl_c))
+            .map(|(_, a)| a)
+            .collect();
+        assert_eq!(actions, [&Action::Quit]);
     }
 }

@@ -1,5 +1,5 @@
 //! docs/user-guide.md cannot lie about the keys: its table is generated from
-//! `keymap::BINDINGS`, and this test fails when the two differ. After
+//! `keymap::BINDINGS` (the rows of src/keymap/table.rs), and this test fails when the two differ. After
 //! changing a binding, `ZETA_UPDATE_GUIDE=1 cargo test --test user_guide --
 //! --test-threads=1` rewrites the table (one thread: the other tests read
 //! the file being rewritten).
@@ -8,7 +8,7 @@ use std::fs;
 use std::path::Path;
 
 use ratatui::crossterm::event::{KeyCode, KeyModifiers};
-use zeta::keymap::{BINDINGS, Binding, Context, Key};
+use zeta::keymap::{BINDINGS, Context, Key};
 
 const GUIDE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/user-guide.md");
 const BEGIN: &str = "<!-- keys:begin -->\n";
@@ -51,37 +51,22 @@ fn key_name(key: &Key) -> String {
     name + &base
 }
 
-/// The rows of one context: a binding with a description, followed by the
-/// bindings without one (its other half, such as `p` after `n`), as
-/// `(label, every key, description)`.
+/// The rows of one context, as `(label, every key, description)`.
 fn rows(context: Context) -> Vec<(&'static str, Vec<String>, &'static str)> {
-    let mut rows: Vec<(&str, Vec<String>, &str)> = Vec::new();
-    let in_context: Vec<&Binding> = BINDINGS.iter().filter(|b| b.context == context).collect();
-    for binding in in_context {
-        let keys = binding.keys.iter().map(key_name);
-        match rows.last_mut() {
-            Some((_, all, _)) if binding.help.is_empty() => all.extend(keys),
-            _ => rows.push((binding.label, keys.collect(), binding.help)),
-        }
-    }
-    rows
-}
-
-/// The contexts, in the order the help overlay lists them.
-fn contexts() -> Vec<Context> {
-    let mut contexts: Vec<Context> = zeta::keymap::help().iter().map(|(c, _)| *c).collect();
-    for binding in BINDINGS {
-        if !contexts.contains(&binding.context) {
-            contexts.push(binding.context);
-        }
-    }
-    contexts
+    BINDINGS
+        .iter()
+        .filter(|b| b.context == context)
+        .map(|b| {
+            let keys = b.keys.iter().map(|(key, _)| key_name(key)).collect();
+            (b.label.as_str(), keys, b.help)
+        })
+        .collect()
 }
 
 /// The guide's table of keys.
 fn table() -> String {
     let mut text = String::new();
-    for context in contexts() {
+    for (context, _) in zeta::keymap::help() {
         text.push_str(&format!("\n### {}\n\n", context.heading()));
         text.push_str("| shown as | keys | what they do |\n| --- | --- | --- |\n");
         for (label, keys, help) in rows(context) {
@@ -120,9 +105,9 @@ fn the_guide_lists_every_key_as_the_keymap_has_it() {
 #[test]
 fn every_label_and_description_appears_in_the_guide() {
     let guide = fs::read_to_string(GUIDE).expect("docs/user-guide.md");
-    for binding in BINDINGS.iter().filter(|b| !b.help.is_empty()) {
+    for binding in BINDINGS.iter() {
         assert!(
-            guide.contains(binding.label) && guide.contains(binding.help),
+            guide.contains(&binding.label) && guide.contains(binding.help),
             "the guide does not mention {:?} ({})",
             binding.label,
             binding.help

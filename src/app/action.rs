@@ -36,10 +36,8 @@ pub enum Action {
     ToggleHelp,
     /// Close what is open (help, list, editor); at the top, focus the lesson.
     Back,
-    /// Quit (only offered when no text field has focus).
+    /// Quit: `q` when no text field has focus, Ctrl-C anywhere.
     Quit,
-    /// Quit from anywhere (Ctrl-C).
-    ForceQuit,
     /// Move the parameter selection.
     SelectParam(isize),
     /// Scroll the lesson pane by lines.

@@ -84,7 +84,7 @@ pub fn update(model: &mut Model, action: Action) {
             Mode::Browse => model.focus = Focus::Lesson,
             _ => model.mode = Mode::Browse,
         },
-        Action::Quit | Action::ForceQuit => model.quit = true,
+        Action::Quit => model.quit = true,
         Action::SelectParam(by) => {
             model.selected = wrap(model.selected, by, model.parameters().len());
         }

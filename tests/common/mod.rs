@@ -7,6 +7,7 @@
 
 pub mod cli;
 
+use ratatui::crossterm::event::KeyEvent;
 use std::sync::OnceLock;
 use zeta::app::{Action, Model, update};
 use zeta::keymap;
@@ -56,12 +57,25 @@ pub fn redraw(model: &mut Model, theme: &Theme, width: u16, height: u16) -> Stri
     render::text(&buf)
 }
 
-/// Plays `script` (see [`keymap::parse_script`]) key by key through the
-/// keymap and update, redrawing after each key; returns the last frame.
+/// The key presses of a script such as `"<tab><enter><c-u>2*sqrt(k*m)<enter>"`,
+/// read key by key with the keymap's own parser ([`keymap::parse_key`]).
+pub fn parse_script(script: &str) -> Result<Vec<KeyEvent>, String> {
+    let mut keys = Vec::new();
+    let mut rest = script;
+    while !rest.is_empty() {
+        let (key, after) = keymap::parse_key(rest)?;
+        keys.push(KeyEvent::new(key.code, key.modifiers));
+        rest = after;
+    }
+    Ok(keys)
+}
+
+/// Plays `script` (see [`parse_script`]) key by key through the keymap and
+/// update, redrawing after each key; returns the last frame.
 pub fn play(model: &mut Model, script: &str, width: u16, height: u16) -> String {
     let theme = colour();
     let mut frame = redraw(model, &theme, width, height);
-    for key in keymap::parse_script(script).expect("a valid key script") {
+    for key in parse_script(script).expect("a valid key script") {
         if let Some(action) = keymap::action_for_key(model, &key) {
             update(model, action);
         }
