@@ -115,11 +115,6 @@ impl BinaryOp {
         }
     }
 
-    /// Whether `a op b op c` means `a op (b op c)`: only `^`.
-    pub fn is_right_associative(self) -> bool {
-        self == BinaryOp::Pow
-    }
-
     fn apply(self, left: f64, right: f64) -> f64 {
         match self {
             BinaryOp::Add => left + right,

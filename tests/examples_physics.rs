@@ -2,7 +2,7 @@
 //! "Reference numbers"), and the nonlinear pendulum against its linearisation.
 
 use zeta::physics::examples::design::{
-    self, EnvelopeGoal, SEARCH_TOLERANCES, linear_envelope, nonlinear_envelope,
+    self, DESIGN_TOLERANCE, EnvelopeGoal, SEARCH_TOLERANCES, linear_envelope, nonlinear_envelope,
 };
 use zeta::physics::examples::{
     Bicycle, DEFAULT_TOLERANCES, DesignError, Simulation, SpringPendulum,
@@ -13,6 +13,35 @@ use zeta::physics::{Derived, Response};
 
 const PENDULUM: SpringPendulum = SpringPendulum::TUTORIAL;
 const BICYCLE: Bicycle = Bicycle::TUTORIAL;
+
+/// The damper coefficient at which the linearised pendulum's envelope
+/// A·e^(−ζωn·t), A from the closed form, equals the goal.
+fn linear_envelope_damping(
+    pendulum: &SpringPendulum,
+    goal: EnvelopeGoal,
+) -> Result<f64, DesignError> {
+    design::envelope_damping(pendulum, goal, |candidate| {
+        let zeta = Derived::new(&candidate.linearized()).zeta;
+        linear_envelope(candidate, goal.time).ok_or(DesignError::NoEnvelope { zeta })
+    })
+}
+
+/// The least c1 at which the wheel does not oscillate: Brent's method on
+/// ζ(c1) − 1, ζ = 2·c1/(2·√(2·k1·m)).
+fn critical_damping_c1(bicycle: &Bicycle) -> f64 {
+    let zeta_minus_one =
+        |c1: f64| Derived::new(&Bicycle { c1, ..*bicycle }.equivalent()).zeta - 1.0;
+    let (low, high) = roots::expand_bracket(zeta_minus_one, 0.0, 1.0, 200).unwrap();
+    roots::brent(
+        zeta_minus_one,
+        low,
+        high,
+        DESIGN_TOLERANCE,
+        DEFAULT_MAX_ITERATIONS,
+    )
+    .unwrap()
+    .x
+}
 
 /// Far tighter than the default: the reference run of the tolerance proofs.
 const REFERENCE_TOLERANCES: Tolerances = Tolerances {
@@ -83,7 +112,7 @@ fn the_linear_design_damping_is_21_0820942() {
     // Brent on A·e^(−ζωn·3) − 0.0035 over the linearised system, A from the
     // closed form. The tutorial prints 21.08209418 from 10-digit arithmetic;
     // the 12 digits here are 21.0820941961.
-    let c = design::linear_envelope_damping(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
+    let c = linear_envelope_damping(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
     assert!((c - 21.0820942).abs() < 5e-8, "{c}");
     let envelope = linear_envelope(&SpringPendulum { c, ..PENDULUM }, 3.0).unwrap();
     assert!(relative_error(envelope, 0.0035) < 1e-12, "{envelope}");
@@ -95,7 +124,7 @@ fn the_nonlinear_design_damping_is_slightly_higher() {
     // (0.2467 m at +0.175 rad, 0.2453 m at −0.175 rad), so the large early
     // swings are damped less than the linearisation says: the nonlinear
     // model needs 21.0994822 N·s/m, 8.2e-4 more than the linear 21.0820942.
-    let linear = design::linear_envelope_damping(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
+    let linear = linear_envelope_damping(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
     let nonlinear = design::nonlinear_envelope_damping(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
     assert!((nonlinear - 21.0994822).abs() < 5e-8, "{nonlinear}");
     let shift = (nonlinear - linear) / linear;
@@ -143,7 +172,7 @@ fn the_nonlinear_design_does_not_depend_on_the_integrator_at_1e_12() {
 
 #[test]
 fn the_bicycles_least_damping_without_oscillation_is_100_root_30() {
-    let c1 = design::critical_damping_c1(&BICYCLE).unwrap();
+    let c1 = critical_damping_c1(&BICYCLE);
     let exact = 100.0 * 30f64.sqrt();
     assert!(relative_error(c1, exact) <= 1e-12, "{c1}");
     assert!((c1 - 547.7225575).abs() < 5e-8);
@@ -159,7 +188,7 @@ fn an_unreachable_goal_is_an_error_not_a_number() {
             time: 3.0,
         };
         for result in [
-            design::linear_envelope_damping(&PENDULUM, goal),
+            linear_envelope_damping(&PENDULUM, goal),
             design::nonlinear_envelope_damping(&PENDULUM, goal),
         ] {
             let error = result.unwrap_err();

@@ -229,7 +229,8 @@ fn operator_properties() {
     assert!(BinaryOp::Pow.precedence() > UnaryOp::PRECEDENCE);
     assert!(UnaryOp::PRECEDENCE > BinaryOp::Mul.precedence());
     assert!(BinaryOp::Mul.precedence() > BinaryOp::Sub.precedence());
-    assert!(BinaryOp::Pow.is_right_associative() && !BinaryOp::Div.is_right_associative());
+    // `^` alone groups from the right: 2^(3^2), but (8/4)/2.
+    assert_eq!((value("2^3^2"), value("8/4/2")), (512.0, 1.0));
     assert_eq!(BinaryOp::Rem.symbol(), '%');
     assert_eq!(UnaryOp::Minus.symbol(), '-');
 }

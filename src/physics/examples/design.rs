@@ -1,7 +1,6 @@
-//! The design questions of the two examples, answered by root finding:
-//! the pendulum's damping for a given envelope at a given time (on the
-//! linearised and on the nonlinear model) and the bicycle's least damping
-//! without oscillation.
+//! The pendulum's design question, answered by root finding: the damping
+//! for a given envelope at a given time, on the nonlinear model (or, with
+//! [`envelope_damping`], on any envelope).
 
 use std::fmt;
 
@@ -9,7 +8,6 @@ use crate::physics::ode::{OdeError, Tolerances};
 use crate::physics::roots::{self, DEFAULT_MAX_ITERATIONS, RootError, Tolerance};
 use crate::physics::{ClosedForm, Derived};
 
-use super::bicycle::Bicycle;
 use super::simulation::Simulation;
 use super::spring_pendulum::SpringPendulum;
 
@@ -166,20 +164,6 @@ pub fn require_envelope(pendulum: &SpringPendulum) -> Result<(), DesignError> {
     }
 }
 
-/// The damper coefficient c at which the linearised pendulum's envelope
-/// ([`linear_envelope`]) equals the goal: A·e^(−ζωn·t) = amplitude.
-/// See [`envelope_search_bracket`] for the interval searched.
-pub fn linear_envelope_damping(
-    pendulum: &SpringPendulum,
-    goal: EnvelopeGoal,
-) -> Result<f64, DesignError> {
-    search_envelope(pendulum, goal, |candidate| {
-        linear_envelope(candidate, goal.time).ok_or_else(|| DesignError::NoEnvelope {
-            zeta: Derived::new(&candidate.linearized()).zeta,
-        })
-    })
-}
-
 /// The damper coefficient c at which the nonlinear pendulum's envelope
 /// ([`nonlinear_envelope`], simulated at [`SEARCH_TOLERANCES`]) equals the goal.
 ///
@@ -190,7 +174,7 @@ pub fn nonlinear_envelope_damping(
     pendulum: &SpringPendulum,
     goal: EnvelopeGoal,
 ) -> Result<f64, DesignError> {
-    search_envelope(pendulum, goal, |candidate| {
+    envelope_damping(pendulum, goal, |candidate| {
         nonlinear_envelope(candidate, goal.time, SEARCH_TOLERANCES)
     })
 }
@@ -220,8 +204,11 @@ pub fn envelope_search_bracket(
     Ok([0.0, zeta_star * d.c_cr / (lever * lever)])
 }
 
-/// Brent's method on envelope(c) − amplitude over [`envelope_search_bracket`].
-fn search_envelope<E>(
+/// The damper coefficient c at which `envelope` of the pendulum with that c
+/// equals the goal: Brent's method on envelope(c) − amplitude over
+/// [`envelope_search_bracket`]. (The linearised design passes
+/// [`linear_envelope`].)
+pub fn envelope_damping<E>(
     pendulum: &SpringPendulum,
     goal: EnvelopeGoal,
     envelope: E,
@@ -264,34 +251,6 @@ where
         (None, Ok(root)) => Ok(root.x),
         (None, Err(error)) => Err(DesignError::Root(error)),
     }
-}
-
-/// The least c1 at which the wheel does not oscillate: ζ = 2·c1/(2·√(2·k1·m)) = 1,
-/// by Brent's method on ζ(c1) − 1 (exactly 100·√30 N·s/m for the tutorial's wheel).
-pub fn critical_damping_c1(bicycle: &Bicycle) -> Result<f64, DesignError> {
-    let zeta_minus_one =
-        |c1: f64| Derived::new(&Bicycle { c1, ..*bicycle }.equivalent()).zeta - 1.0;
-    let (low, high) =
-        roots::expand_bracket(zeta_minus_one, 0.0, 1.0, 200).map_err(|error| match error {
-            RootError::NoBracket { a, fa, b, fb } => DesignError::Unreachable {
-                quantity: "ζ",
-                goal: 1.0,
-                low: a.min(b),
-                high: a.max(b),
-                at_low: 1.0 + if a < b { fa } else { fb },
-                at_high: 1.0 + if a < b { fb } else { fa },
-            },
-            other => DesignError::Root(other),
-        })?;
-    roots::brent(
-        zeta_minus_one,
-        low,
-        high,
-        DESIGN_TOLERANCE,
-        DEFAULT_MAX_ITERATIONS,
-    )
-    .map(|root| root.x)
-    .map_err(DesignError::Root)
 }
 
 #[cfg(test)]
