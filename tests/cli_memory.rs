@@ -4,8 +4,8 @@
 //! end, while the child is still alive, its peak resident set size (VmHWM in
 //! /proc/<pid>/status) is read and bounded.
 //!
-//! Linux only: elsewhere (no /proc/<pid>/status) the test prints a note and
-//! passes without checking.
+//! Linux only: elsewhere (no /proc/<pid>/status) the test is ignored, so it
+//! shows as not run rather than passing without checking.
 
 use std::fs;
 use std::io::{BufRead, BufReader};
@@ -44,14 +44,13 @@ fn spawn_response() -> Child {
 }
 
 #[test]
+#[cfg_attr(
+    not(target_os = "linux"),
+    ignore = "peak memory is read from /proc/<pid>/status, which only Linux has"
+)]
 fn response_streams_without_growing_memory() {
     let mut child = spawn_response();
     let pid = child.id();
-    if fs::metadata(format!("/proc/{pid}/status")).is_err() {
-        println!("note: /proc/{pid}/status does not exist; peak memory not checked");
-        child.wait().expect("the child can be waited for");
-        return;
-    }
     let stdout = child.stdout.take().expect("stdout is piped");
     let mut reader = BufReader::with_capacity(1 << 16, stdout);
     let (mut lines, mut bytes) = (0usize, 0u64);

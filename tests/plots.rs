@@ -199,6 +199,21 @@ fn text(buf: &Buffer) -> String {
     lines(buf).join("\n")
 }
 
+/// What tests/frames.rs checks of every frame: the buffer is `width` ×
+/// `height` and no line is wider on screen than `width` columns.
+fn assert_fits(buf: &Buffer, width: u16, height: u16, what: &str) {
+    assert_eq!(buf.area, Rect::new(0, 0, width, height), "{what}");
+    let lines = lines(buf);
+    assert_eq!(lines.len(), usize::from(height), "{what}");
+    for line in lines {
+        let shown = zeta::ui::wrap::width(&line);
+        assert!(
+            shown <= usize::from(width),
+            "{what} {width}×{height}: {line:?}"
+        );
+    }
+}
+
 fn with_c(c: f64) -> Params {
     Params {
         c,
@@ -421,7 +436,8 @@ fn every_size_up_to_40_by_20_renders() {
         for kind in KINDS {
             for width in 0..=40 {
                 for height in 0..=20 {
-                    render(kind, &Params::REFERENCE, &theme, width, height);
+                    let buf = render(kind, &Params::REFERENCE, &theme, width, height);
+                    assert_fits(&buf, width, height, title(kind));
                 }
             }
         }
@@ -506,7 +522,8 @@ fn awkward_parameters_never_panic() {
     for params in awkward_params() {
         for kind in KINDS {
             for theme in [UNICODE, ASCII] {
-                render(kind, &params, &theme, 70, 22);
+                let buf = render(kind, &params, &theme, 70, 22);
+                assert_fits(&buf, 70, 22, &format!("{} {params:?}", title(kind)));
             }
         }
     }
@@ -733,7 +750,8 @@ fn every_size_up_to_40_by_20_renders_the_example_plots() {
             ] {
                 for width in 0..=40 {
                     for height in 0..=20 {
-                        render_view(&view(kind, &example, 1.0, &theme), width, height);
+                        let buf = render_view(&view(kind, &example, 1.0, &theme), width, height);
+                        assert_fits(&buf, width, height, title(kind));
                     }
                 }
             }
