@@ -62,9 +62,10 @@ pub fn write_csv(
 ) -> Result<(), Failure> {
     let [first, second, third] = columns;
     writeln!(out, "t,{first},{second},{third}")?;
+    let mut line = Vec::new();
     for row in rows {
         let (t, [a, b, c]) = row?;
-        writeln!(out, "{t},{a},{b},{c}")?;
+        write_fields(out, &mut line, ["", ",", ",", ","], [t, a, b, c], "\n")?;
     }
     Ok(())
 }
@@ -78,17 +79,224 @@ pub fn write_json(
     rows: impl Iterator<Item = Result<Row, CliError>>,
 ) -> Result<(), Failure> {
     write!(out, "{{{head},\"samples\":[")?;
-    let [first, second, third] = columns;
+    let [first, second, third] = columns.map(|name| format!(",\"{name}\":"));
+    let mut line = Vec::new();
     for (i, row) in rows.enumerate() {
         let (t, [a, b, c]) = row?;
-        let separator = if i == 0 { "" } else { "," };
-        // Rust's `Display` is the shortest round-trip form and never uses
-        // exponents, so every finite value is a valid JSON number.
-        write!(
-            out,
-            "{separator}\n{{\"t\":{t},\"{first}\":{a},\"{second}\":{b},\"{third}\":{c}}}"
-        )?;
+        let start = if i == 0 { "\n{\"t\":" } else { ",\n{\"t\":" };
+        // Numbers are written as Rust's `Display` writes them, never with an
+        // exponent, so every finite value is a valid JSON number.
+        let before = [start, &first, &second, &third];
+        write_fields(out, &mut line, before, [t, a, b, c], "}")?;
     }
     out.write_all(b"\n]}\n")?;
     Ok(())
+}
+
+/// Writes each number after the text before it, then `end`, gathered in
+/// `line` (reused from row to row) and written at once.
+fn write_fields(
+    out: &mut impl Write,
+    line: &mut Vec<u8>,
+    before: [&str; 4],
+    numbers: [f64; 4],
+    end: &str,
+) -> io::Result<()> {
+    line.clear();
+    for (text, x) in before.into_iter().zip(numbers) {
+        line.extend_from_slice(text.as_bytes());
+        push_number(line, x);
+    }
+    line.extend_from_slice(end.as_bytes());
+    out.write_all(line)
+}
+
+/// Appends `x` exactly as `format!("{x}")` writes it: the shortest digits
+/// that read back as the same f64, the closest of them to `x`, never an
+/// exponent (`1`, `-0`, `0.0000001`, `100000000000000000000`). The digits
+/// come from `ryu`, several times faster than `Display`'s search; its
+/// spelling (`1.0`, `1e-7`, `1.5e300`) is laid out again here. The two
+/// agree on the digits except when `x` lies exactly halfway between the two
+/// closest candidates: ryu then takes the even one, `Display` the larger,
+/// and so does this function.
+fn push_number(line: &mut Vec<u8>, x: f64) {
+    let mut buffer = ryu::Buffer::new();
+    let text = buffer.format(x).as_bytes();
+    let (sign, unsigned) = match text.split_first() {
+        Some((b'-', rest)) => (&text[..1], rest),
+        _ => (&text[..0], text),
+    };
+    let (mantissa, written) = match unsigned.iter().position(|&b| b == b'e') {
+        Some(e) => (&unsigned[..e], exponent(&unsigned[e + 1..])),
+        None => (unsigned, Some(0)),
+    };
+    let (Some(written), true) = (written, x.is_finite()) else {
+        return line.extend_from_slice(format!("{x}").as_bytes());
+    };
+    // The digits without the point (and without ryu's `.0`), and how many
+    // of them stand before the point once the exponent is applied.
+    let (whole, fraction) = match mantissa.iter().position(|&b| b == b'.') {
+        Some(dot) if &mantissa[dot..] == b".0" => (&mantissa[..dot], &[][..]),
+        Some(dot) => (&mantissa[..dot], &mantissa[dot + 1..]),
+        None => (mantissa, &[][..]),
+    };
+    let mut digits = [0u8; 32];
+    let count = whole.len() + fraction.len();
+    digits[..whole.len()].copy_from_slice(whole);
+    digits[whole.len()..count].copy_from_slice(fraction);
+    let point = whole.len() as i32 + written;
+    round_half_up(x, &mut digits[..count], point);
+    line.extend_from_slice(sign);
+    push_positional(line, &digits[..count], point);
+}
+
+/// The exponent ryu writes after `e`: `-7`, `300`.
+fn exponent(text: &[u8]) -> Option<i32> {
+    std::str::from_utf8(text).ok()?.parse().ok()
+}
+
+/// When |x| is exactly halfway between `digits` (the point after `point`
+/// of them) and the next number of as many digits, moves to that one, as
+/// `Display` does. With |x| = odd · 2^p and the digits D · 10^q, that is
+/// odd · 2^(p+1) = (2·D + 1) · 5^q · 2^q: the powers of two and the odd
+/// parts must agree. Ryu took the even one of the two, so the last digit
+/// goes up without a carry.
+fn round_half_up(x: f64, digits: &mut [u8], point: i32) {
+    let Some(last) = digits.iter().rposition(|&d| d != b'0') else {
+        return;
+    };
+    let q = point - last as i32 - 1;
+    let bits = x.to_bits();
+    let (biased, stored) = ((bits >> 52) & 0x7ff, bits & ((1 << 52) - 1));
+    let (mantissa, power) = match biased {
+        0 => (stored, -1074),
+        _ => (stored | 1 << 52, biased as i32 - 1075),
+    };
+    let zeros = mantissa.trailing_zeros();
+    if power + zeros as i32 + 1 != q {
+        return;
+    }
+    let significant = digits[..=last]
+        .iter()
+        .fold(0u128, |d, &b| d * 10 + u128::from(b - b'0'));
+    let (odd, middle) = (u128::from(mantissa >> zeros), 2 * significant + 1);
+    let halfway = match 5u128.checked_pow(q.unsigned_abs()) {
+        None => false,
+        Some(five) if q >= 0 => middle.checked_mul(five) == Some(odd),
+        Some(five) => odd.checked_mul(five) == Some(middle),
+    };
+    if halfway {
+        digits[last] += 1;
+    }
+}
+
+/// Appends the digits with the point after `point` of them, without an
+/// exponent, as `Display` does: `0.000123`, `1.5`, `1500`.
+fn push_positional(line: &mut Vec<u8>, digits: &[u8], point: i32) {
+    match usize::try_from(point) {
+        Err(_) | Ok(0) => {
+            line.extend_from_slice(b"0.");
+            line.resize(line.len() + point.unsigned_abs() as usize, b'0');
+            line.extend_from_slice(digits);
+        }
+        Ok(point) if point >= digits.len() => {
+            line.extend_from_slice(digits);
+            line.resize(line.len() + point - digits.len(), b'0');
+        }
+        Ok(point) => {
+            line.extend_from_slice(&digits[..point]);
+            line.push(b'.');
+            line.extend_from_slice(&digits[point..]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn written(x: f64) -> String {
+        let mut line = b"before ".to_vec();
+        push_number(&mut line, x);
+        String::from_utf8(line).unwrap()["before ".len()..].to_string()
+    }
+
+    /// The spelling is `Display`'s, and it reads back as the same bits.
+    fn check(x: f64) -> Result<(), TestCaseError> {
+        let text = written(x);
+        prop_assert_eq!(&text, &format!("{x}"));
+        if x.is_finite() {
+            let back: f64 = text.parse().unwrap();
+            prop_assert_eq!(back.to_bits(), x.to_bits(), "{}", text);
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn the_edges_are_written_as_display_writes_them() {
+        let edges = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.1 + 0.2,
+            1e-5,
+            1e-7,
+            1e15,
+            1e16,
+            123_456_789_012_345_680.0,
+            // Exactly halfway between …970.2 and …970.3, and 2^23 + 2^-10
+            // between …6562 and …6563: Display takes the larger.
+            -2_019_792_812_533_970.25,
+            8_388_608.000_976_562_5,
+            f64::MIN_POSITIVE,
+            f64::from_bits(1),
+            -f64::from_bits(1),
+            f64::MAX,
+            f64::MIN,
+            f64::EPSILON,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        for x in edges {
+            check(x).unwrap();
+        }
+        assert_eq!(written(1e-7), "0.0000001");
+        assert_eq!(written(-0.0), "-0");
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+        #[test]
+        fn every_bit_pattern_is_written_as_display_writes_it(bits: u64) {
+            check(f64::from_bits(bits))?;
+        }
+
+        #[test]
+        fn every_kind_of_f64_is_written_as_display_writes_it(x in proptest::num::f64::ANY) {
+            check(x)?;
+        }
+
+        /// Where 17 digits are about the ulp, a tie is common (2^49 to 2^53).
+        #[test]
+        fn where_ties_are_common_they_are_written_as_display_writes_them(x in 5.6e14f64..9.1e15) {
+            check(x)?;
+            check(-x)?;
+        }
+
+        /// (2^k + 1)·2^-j lies halfway between two shortest candidates for
+        /// many k and j, at every magnitude.
+        #[test]
+        fn binary_round_numbers_are_written_as_display_writes_them(k in 1i32..53, j in -60i32..60) {
+            check((2f64.powi(k) + 1.0) * 2f64.powi(-j))?;
+        }
+
+        #[test]
+        fn sampled_magnitudes_are_written_as_display_writes_them(m in -1.0f64..1.0, e in -330i32..310) {
+            check(m * 10f64.powi(e))?;
+        }
+    }
 }
