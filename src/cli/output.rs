@@ -248,8 +248,8 @@ mod tests {
             123_456_789_012_345_680.0,
             // Exactly halfway between …970.2 and …970.3, and 2^23 + 2^-10
             // between …6562 and …6563: Display takes the larger.
-            -2_019_792_812_533_970.25,
-            8_388_608.000_976_562_5,
+            -(2_019_792_812_533_970.0 + 0.25),
+            8_388_608.0 + 1.0 / 1024.0,
             f64::MIN_POSITIVE,
             f64::from_bits(1),
             -f64::from_bits(1),

@@ -109,26 +109,17 @@ mod tests {
     #[test]
     fn keys_parse_one_at_a_time() {
         let key = |text| parse_key(text).map(|(k, rest)| (k.code, k.modifiers, rest));
-        assert_eq!(
-            key("a<enter>"),
-            Ok((KeyCode::Char('a'), KeyModifiers::NONE, "<enter>"))
-        );
-        assert_eq!(
-            key("<enter>x"),
-            Ok((KeyCode::Enter, KeyModifiers::NONE, "x"))
-        );
-        assert_eq!(
-            key("<c-u>"),
-            Ok((KeyCode::Char('u'), KeyModifiers::CONTROL, ""))
-        );
-        assert_eq!(
-            key("<s-right>"),
-            Ok((KeyCode::Right, KeyModifiers::SHIFT, ""))
-        );
-        assert_eq!(
-            key("<lt>"),
-            Ok((KeyCode::Char('<'), KeyModifiers::NONE, ""))
-        );
+        let none = KeyModifiers::NONE;
+        let cases = [
+            ("a<enter>", KeyCode::Char('a'), none, "<enter>"),
+            ("<enter>x", KeyCode::Enter, none, "x"),
+            ("<c-u>", KeyCode::Char('u'), KeyModifiers::CONTROL, ""),
+            ("<s-right>", KeyCode::Right, KeyModifiers::SHIFT, ""),
+            ("<lt>", KeyCode::Char('<'), none, ""),
+        ];
+        for (text, code, modifiers, rest) in cases {
+            assert_eq!(key(text), Ok((code, modifiers, rest)), "{text}");
+        }
         assert!(key("<nope>").unwrap_err().contains("<nope>"));
         assert!(key("<enter").is_err());
         assert!(key("").is_err());
