@@ -6,7 +6,7 @@ mod common;
 
 use zeta::app::model::Mode;
 use zeta::app::{Focus, Model};
-use zeta::lesson::PlotKind;
+use zeta::lesson::{Grade, PlotKind};
 
 use common::{model, model_at, play, snapshot};
 
@@ -311,7 +311,7 @@ fn zoom_gives_the_focused_panel_the_whole_body_and_back() {
     insta::assert_snapshot!("zoom-lesson-80x24", frame(&m));
     // Tab moves the zoom with the focus: the parameters, with the readouts.
     let params = play(&mut m, "<tab>", W, H);
-    assert!(params.contains("▸ Parameters") && params.contains("ζ = 0.125  underdamped"));
+    assert!(params.contains("▸ Parameters") && params.contains("ζ = ?  underdamped"));
     assert!(
         params.contains("v0") && !params.contains("Lesson"),
         "{params}"
@@ -725,4 +725,197 @@ fn exporting_the_plot_writes_its_svg_and_csv_and_never_overwrites() {
     let notice = m.notice.clone().unwrap_or_default();
     assert!(notice.starts_with("cannot export the plot to"), "{notice}");
     assert!(!m.export_dir.exists());
+}
+
+#[test]
+fn a_paste_too_long_is_refused_whole_and_said_so() {
+    use ratatui::crossterm::event::Event;
+    let mut m = model_at("damping-ratio", 1);
+    play(&mut m, "<tab><enter><c-u>2*", W, H);
+    let long = format!("sqrt(k*m){}", "+0".repeat(130));
+    let paste = Event::Paste(long.clone());
+    let action = zeta::keymap::action_for_event(&m, &paste).expect("the editor takes a paste");
+    zeta::app::update(&mut m, action);
+    let text = play(&mut m, "", W, H);
+    let Mode::Editing(editing) = &m.mode else {
+        panic!("still editing: {:?}", m.mode);
+    };
+    assert_eq!(editing.editor.text(), "2*", "nothing was pasted");
+    assert!(
+        text.contains("✗ too long to paste: 271 > 256 chars"),
+        "{text}"
+    );
+    assert!(!text.contains("column"), "no column is blamed: {text}");
+    // What fits goes in whole, and commits.
+    let fits = Event::Paste("sqrt(k*m)".into());
+    let action = zeta::keymap::action_for_event(&m, &fits).expect("the editor takes a paste");
+    zeta::app::update(&mut m, action);
+    let text = play(&mut m, "<enter>", W, H);
+    assert_eq!(m.params().c, 4.0);
+    assert!(text.contains("ζ = 1.000  critically damped"), "{text}");
+}
+
+/// The lesson pane and readouts as the student scrolls through them to the end.
+fn whole_pane(m: &mut Model) -> String {
+    let mut text = play(m, "", W, H);
+    for _ in 0..m.scroll_limit + 1 {
+        text.push_str(&play(m, "j", W, H));
+    }
+    text
+}
+
+/// Why the answer being typed was refused, or the feedback on the last one.
+fn verdict(m: &Model) -> String {
+    match &m.mode {
+        Mode::Editing(editing) => editing.error.clone().unwrap_or_default(),
+        _ => match m.feedback().map(|f| &f.grade) {
+            Some(Grade::Wrong(why) | Grade::Invalid(why)) => why.clone(),
+            Some(Grade::Right) => "right".to_string(),
+            None => String::new(),
+        },
+    }
+}
+
+#[test]
+fn typing_a_derived_name_is_refused_with_the_reason() {
+    let mut m = model_at("underdamped", 2);
+    let text = play(&mut m, "azeta<enter>", W, H);
+    assert!(!m.is_solved());
+    assert_eq!(
+        verdict(&m),
+        "ζ is what the question asks for: work it out from m, c and k"
+    );
+    assert!(
+        text.contains("✗ ζ is what the question asks for:"),
+        "{text}"
+    );
+    play(&mut m, "<c-u>c/c_cr<enter>", W, H);
+    assert!(!m.is_solved());
+    assert_eq!(
+        verdict(&m),
+        "c_cr is not given by the question: work it out from m, c and k"
+    );
+}
+
+#[test]
+fn the_caption_number_is_named_and_the_answer_is_hidden_until_solved() {
+    let mut m = model_at("underdamped", 2);
+    let open = whole_pane(&mut m);
+    assert!(open.contains("ζ = ?"), "{open}");
+    assert!(!open.contains("0.125"), "{open}");
+    play(&mut m, "a0.2<enter>", W, H);
+    assert_eq!(
+        verdict(&m),
+        "60 % too high (right within 0.5 %) · 0.2 is the caption's number, not the curve's: compute ζ = c/(2·√(k·m)) from c, k and m"
+    );
+    play(&mut m, "a<c-u>0.5/(2*sqrt(40*0.1))<enter>", W, H);
+    assert!(m.is_solved());
+    let solved = play(&mut m, "", W, H);
+    assert!(solved.contains("ζ = 0.125"), "{solved}");
+}
+
+#[test]
+fn revealing_unmasks_the_readouts() {
+    // Tall enough for the whole readout panel.
+    let mut m = model_at("three-regimes", 3);
+    let open = play(&mut m, "", 120, 40);
+    assert!(open.contains("c_cr ?"), "{open}");
+    let revealed = play(&mut m, "R", 120, 40);
+    assert!(revealed.contains("c_cr 4.000 N·s/m"), "{revealed}");
+}
+
+#[test]
+fn a_formula_answer_is_graded_at_random_points() {
+    let mut m = model_at("three-regimes", 3);
+    play(&mut m, "a40*m<enter>", W, H);
+    assert!(!m.is_solved());
+    assert!(verdict(&m).starts_with("right for these values only"));
+    play(&mut m, "a<c-u>2*sqrt(k)*m<enter>", W, H);
+    assert!(!m.is_solved());
+    assert_eq!(
+        verdict(&m),
+        "= 1.265 N·s/m here · 0.32 times the answer (right within 1 %)"
+    );
+    play(&mut m, "a<c-u>2*m*sqrt(k/m)<enter>", W, H);
+    assert!(m.is_solved());
+}
+
+#[test]
+fn a_slip_and_a_lesson_named_mistake_are_recognised() {
+    let mut m = model_at("three-regimes", 3);
+    play(&mut m, "asqrt(k*m)<enter>", W, H);
+    assert!(verdict(&m).ends_with("half the answer: a factor 2 missing (c_cr = 2·√(k·m) has a 2)"));
+    play(&mut m, "a<c-u>sqrt(k/m)<enter>", W, H);
+    assert!(
+        verdict(&m)
+            .ends_with("that is ωn, a rate in rad/s: the question asks for a coefficient in N·s/m")
+    );
+    // Each built-in slip, on a value question: ζ = 0.125 at the tutorial's values.
+    let mut m = model_at("underdamped", 2);
+    let slips = [
+        ("-0.125", "the right size with the wrong sign"),
+        ("0.25", "twice the answer"),
+        ("0.0625", "half the answer"),
+        ("8", "the reciprocal of the answer"),
+        ("0.125*2*pi", "2π times the answer"),
+        ("0.125/(2*pi)", "the answer divided by 2π"),
+        ("7.162", "the answer in degrees"),
+        ("125", "1000 times the answer"),
+        ("0.000125", "a thousandth of the answer"),
+    ];
+    for (typed, slip) in slips {
+        play(&mut m, &format!("a<c-u>{typed}<enter>"), W, H);
+        assert!(verdict(&m).contains(slip), "{typed}: {}", verdict(&m));
+    }
+}
+
+#[test]
+fn a_goal_is_left_out_of_the_readouts_until_its_exercise_is_answered() {
+    let mut m = model_at("bicycle-suspension", 1);
+    let before = play(&mut m, "", W, H);
+    assert!(!before.contains("c1_min"), "{before}");
+    play(&mut m, "nn", W, H);
+    let open = play(&mut m, "", W, H);
+    assert!(!open.contains("547.72"), "{open}");
+    play(&mut m, "R", W, H);
+    let revealed = whole_pane(&mut m);
+    assert!(revealed.contains("547.72"), "{revealed}");
+}
+
+#[test]
+fn the_assumption_banner_appears_when_the_parameters_break_it_and_goes_with_the_preset() {
+    let mut m = model_at("critically-damped", 1);
+    let text = play(&mut m, "", W, H);
+    assert!(!text.contains("This step assumes"), "{text}");
+    let text = play(&mut m, "<tab><enter><c-u>4.4<enter><tab><tab>", W, H);
+    assert_eq!(m.params().c, 4.4);
+    assert_eq!(
+        m.step().broken_assumption(m.setting()),
+        Some((
+            "ζ = 1 (critically damped)".to_string(),
+            "ζ = 1.100".to_string()
+        ))
+    );
+    assert!(
+        text.contains("This step assumes ζ = 1 (critically"),
+        "{text}"
+    );
+    assert!(
+        text.contains("damped); yours is ζ = 1.100 · press"),
+        "{text}"
+    );
+    let pane = whole_pane(&mut m);
+    assert!(pane.contains("if ζ = 1 (critically damped): the"), "{pane}");
+    insta::assert_snapshot!("assumption-broken", frame(&m));
+    let text = play(&mut m, "1", W, H);
+    assert_eq!(m.params().c, 4.0);
+    assert!(!text.contains("This step assumes"), "{text}");
+}
+
+#[test]
+fn the_pendulums_readouts_show_the_dampers_critical_coefficient() {
+    let mut m = model_at("spring-pendulum", 5);
+    let text = play(&mut m, "", 120, 40);
+    assert!(text.contains("c_cr 4.703 N·m·s/rad (equivalent)"), "{text}");
+    assert!(text.contains("75.251 N·s/m (damper)"), "{text}");
 }

@@ -9,12 +9,16 @@ use zeta::format;
 use zeta::lesson::Setting;
 use zeta::lesson::pretty::{self, Style};
 use zeta::lesson::scope::{
-    BICYCLE_SIMULATION, Binding, EQUIVALENT, FUNCTIONS, NameInfo, PENDULUM_SIMULATION, VARIABLES,
+    BICYCLE_SIMULATION, EQUIVALENT, FUNCTIONS, Lookup, NameInfo, PENDULUM_SIMULATION, VARIABLES,
 };
-use zeta::lesson::{GoalError, Lesson, ModelKind, PhysicsScope, PlotKind, Problem, Source, loader};
+use zeta::lesson::{
+    Exercise, GoalError, Grade, Lesson, PhysicsScope, PlotKind, Problem, Source, loader,
+};
 use zeta::physics::Params;
 use zeta::physics::examples::design::{self, EnvelopeGoal};
-use zeta::physics::examples::{Bicycle, DEFAULT_TOLERANCES, Model, Simulation, SpringPendulum};
+use zeta::physics::examples::{
+    Bicycle, DEFAULT_TOLERANCES, Dynamics, Example, Simulation, SpringPendulum,
+};
 
 const DOC: &str = include_str!("../docs/lesson-format.md");
 const FIXTURES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/lessons");
@@ -98,6 +102,48 @@ fn documented_example_loads_and_renders_as_documented() {
 }
 
 #[test]
+fn documented_exercise_fields_grade_as_documented() {
+    let lesson = documented_lesson(0);
+    let (first, second) = (&lesson.steps[0], &lesson.steps[1]);
+    let scope = first.scope(&lesson.start);
+    let period = first.exercise.as_ref().unwrap();
+    assert_eq!(period.id.as_deref(), Some("damped-period"));
+    assert_eq!(period.grade("2*pi/omega_d", &scope), Grade::Right);
+    assert_eq!(period.grade("0.3166 s", &scope), Grade::Right);
+    assert_eq!(
+        period.grade("2*pi/omega_n", &scope),
+        Grade::Invalid("ωn is not given by the question: work it out from ωd".to_string())
+    );
+    let Grade::Wrong(why) = period.grade("omega_d/(2*pi)", &scope) else {
+        panic!("graded right");
+    };
+    assert!(
+        why.ends_with("that is the frequency in Hz: the period is its reciprocal"),
+        "{why}"
+    );
+
+    let radius = second.exercise.as_ref().unwrap();
+    let scope = second.scope(&lesson.start);
+    assert!(radius.formula);
+    assert_eq!(radius.grade("sqrt(k)/sqrt(m)", &scope), Grade::Right);
+    assert!(
+        matches!(radius.grade("20", &scope), Grade::Wrong(why) if why.starts_with("right for these values only"))
+    );
+    assert!(
+        matches!(radius.grade("k/m", &scope), Grade::Wrong(why) if why.ends_with("that is the radius squared"))
+    );
+
+    assert_eq!(second.broken_assumption(&lesson.start), None);
+    let critical = first.presets[1]
+        .apply(&lesson.inputs, &lesson.start)
+        .unwrap();
+    assert_eq!(
+        second.broken_assumption(&critical),
+        Some(("ζ < 1".to_string(), "ζ = 1.000".to_string()))
+    );
+}
+
+#[test]
 fn a_theory_lesson_edits_m_c_k_x0_v0_with_their_units() {
     let lesson = documented_lesson(0);
     let shown: Vec<(&str, &str, &str)> = lesson
@@ -117,7 +163,7 @@ fn a_theory_lesson_edits_m_c_k_x0_v0_with_their_units() {
         ]
     );
     assert_eq!(*lesson.start.params(), Params::REFERENCE);
-    assert_eq!(lesson.start.binding("m_eq"), None);
+    assert_eq!(lesson.start.lookup("m_eq"), None);
     assert!(lesson.inputs.goals().is_empty() && lesson.inputs.kind().is_none());
 }
 
@@ -127,7 +173,7 @@ fn the_pendulum_maps_to_its_equivalent_system_and_solves_its_goal() {
     let start = &lesson.start;
     let names = lesson.inputs.names();
     assert_eq!(names, ["m", "l", "k", "g", "c", "theta0", "theta_dot0"]);
-    assert_eq!(lesson.inputs.kind(), Some(ModelKind::SpringPendulum));
+    assert_eq!(lesson.inputs.kind(), Some(Example::SpringPendulum));
     let equivalent = start.params();
     assert_eq!((equivalent.m, equivalent.c), (0.5, 10.0 * 0.0625));
     assert!(close(equivalent.k, 20.0 * 0.0625 + 2.0 * 9.81 * 0.5, 1e-15));
@@ -160,7 +206,7 @@ fn the_pendulum_maps_to_its_equivalent_system_and_solves_its_goal() {
     let c_design = goal.value.clone().unwrap();
     assert!(close(c_design, 21.0820942, 1e-9), "{c_design}");
     assert!(close(c_design, 21.082_094_196_067_315, 1e-11), "{c_design}");
-    assert_eq!(start.binding("c_design"), Some(Binding::Value(c_design)));
+    assert_eq!(start.lookup("c_design"), Some(Lookup::Value(c_design)));
     // The numbers the documentation quotes are the ones shown.
     for formula in lesson.steps[0].render(start) {
         let value = formula.value.unwrap();
@@ -218,7 +264,7 @@ fn the_pendulums_target_and_time_plot_follow_the_preset_of_the_design() {
     );
     assert_eq!(
         design.texts()[4],
-        zeta::inputs::number_text(design.value("c").unwrap())
+        zeta::format::number_text(design.value("c").unwrap())
     );
 }
 
@@ -271,7 +317,7 @@ fn an_example_lessons_errors_name_the_parameter_or_the_equivalent_quantity() {
 fn the_bicycle_suspension_needs_c1_of_100_sqrt_30_not_to_oscillate() {
     let lessons = load_fixtures("good").unwrap();
     let bicycle = &lessons[2];
-    assert_eq!(bicycle.inputs.kind(), Some(ModelKind::BicycleSuspension));
+    assert_eq!(bicycle.inputs.kind(), Some(Example::BicycleSuspension));
     let c1_min = bicycle.start.goals()[0].value.clone().unwrap();
     assert!(close(c1_min, 547.7225575, 1e-9), "{c1_min}");
     assert!(close(c1_min, 100.0 * 30f64.sqrt(), 1e-12), "{c1_min}");
@@ -456,8 +502,8 @@ fn documented_rendering_rules_hold() {
         .skip_while(|l| !l.starts_with("| `"))
         .take_while(|l| l.starts_with('|'));
     let physics = PhysicsScope::new(&Params::REFERENCE).unwrap();
-    let values = |name: &str| match physics.binding(name) {
-        Some(Binding::Value(value)) => Some(value),
+    let values = |name: &str| match physics.lookup(name) {
+        Some(Lookup::Value(value)) => Some(value),
         _ => None,
     };
     let mut checked = 0;
@@ -510,6 +556,9 @@ fn every_broken_fixture_is_reported_at_its_place() {
         .map(|p| p.to_string().replace(&prefix, ""))
         .collect();
     let expected = [
+        "assumption-broken.toml:8:11: at the starting parameters: the step assumes ζ > 1 (overdamped), but ζ = 0.125",
+        "assumption-broken.toml:8:11: with preset 'c = 2': the step assumes ζ > 1 (overdamped), but ζ = 0.500",
+        "assumption-broken.toml:21:18: unexpected character '>'",
         "bad-formula.toml:10:9: the left side of '=' must be a name, e.g. omega_d = omega_n*sqrt(1 - zeta^2)",
         "bad-formula.toml:13:36: missing 2 ')', the innermost for '('",
         "bad-id.toml:2:6: id 'Bad Id' must be lowercase letters, digits and '-'",
@@ -519,6 +568,10 @@ fn every_broken_fixture_is_reported_at_its_place() {
         "bad-toml.toml:3:27: invalid basic string, expected `\"`",
         "duplicate-id-b.toml:2:6: duplicate id 'twin': duplicate-id-a.toml:2:6 uses it too",
         "equivalent-not-a-system.toml:46:5: k_eq = k*(l/2)^2 + m*g*l must be greater than 0, got −2.69",
+        "exercise-ids.toml:20:6: duplicate exercise id 'natural-frequency': 10:6 uses it too",
+        "exercise-ids.toml:29:6: exercise id 'Third Exercise' must be lowercase letters, digits and '-'",
+        "formula-not-given.toml:12:10: a formula exercise's answer may use only the names the question gives (m, c, k, x0, v0): 'omega_n' is not one; add it to `given` or write it out",
+        "formula-not-given.toml:16:10: a formula exercise's mistake may use only the names the question gives (m, c, k, x0, v0): 'omega_n' is not one; add it to `given` or write it out",
         "goal-bracket.toml:54:11: the bracket must be [low, high] with low < high, got [70, 1]",
         "goal-bracket.toml:61:11: the bracket's ends must be finite numbers, got [1, inf]",
         "goal-bracket.toml:68:11: the bracket needs two numbers [low, high], got 1",
@@ -555,7 +608,7 @@ fn every_broken_fixture_is_reported_at_its_place() {
         "too-many-hints.toml:18:24: too many hints: at most 2, found 3",
         "undefined-at-start.toml:13:8: at the starting parameters: ωd is undefined: the motion does not oscillate (ζ ≥ 1)",
         "unknown-check.toml:8:11: unknown variant `energy_balance`, expected one of `characteristic_equation`, `equation_of_motion`, `initial_conditions`, `constants`",
-        "unknown-field.toml:8:1: unknown field `colour`, expected one of `title`, `text`, `formulas`, `after`, `checks`, `targets`, `plot`, `plot_options`, `presets`, `exercise`",
+        "unknown-field.toml:8:1: unknown field `colour`, expected one of `title`, `text`, `formulas`, `after`, `checks`, `targets`, `plot`, `plot_options`, `presets`, `exercise`, `assumes`",
         "unknown-name.toml:10:36: unknown name 'zetaa'",
         "unknown-plot.toml:8:8: unknown variant `spectrum`, expected one of `response`, `overlay`, `phase`, `roots`, `energy`, `simulation`, `animation`",
         "wrong-version.toml:1:18: format_version 2 is not supported: this zeta reads format_version 1",
@@ -602,6 +655,18 @@ fn check_lessons_passes_a_good_folder_and_the_built_in_lessons() {
         text(&built_in.stderr)
     );
     assert!(text(&built_in.stdout).ends_with("steps: no problems\n"));
+}
+
+#[test]
+fn check_lessons_refuses_a_frame_that_shows_an_open_answer() {
+    let output = zeta(&["check-lessons", &format!("{FIXTURES}/giveaway")]);
+    assert_eq!(output.status.code(), Some(2));
+    assert_eq!(text(&output.stdout), "");
+    let stderr = text(&output.stderr).replace(FIXTURES, "");
+    assert_eq!(
+        stderr,
+        "/giveaway/answer-on-screen.toml:15:10: at the starting parameters, the frame shows the answer of exercise 'sixteenth' before it is earned: │▸ c   0.25\nzeta: 1 problem in the lesson files\n"
+    );
 }
 
 #[test]
@@ -707,4 +772,202 @@ fn opening_checks_the_start_and_check_lessons_checks_every_preset() {
         listed(&full)
     );
     assert!(loader::load_checked(&[source], Depth::AtStart).is_ok());
+}
+
+/// The problems `zeta check-lessons DIR` prints, with DIR left out, and
+/// its exit status.
+fn check_lessons_in(dir: &Path) -> (Option<i32>, Vec<String>) {
+    let output = zeta(&["check-lessons", &dir.display().to_string()]);
+    if output.status.code() != Some(0) {
+        assert_eq!(text(&output.stdout), "", "nothing on stdout");
+    }
+    let prefix = format!("{}/", dir.display());
+    let lines = text(&output.stderr)
+        .lines()
+        .map(|line| line.replace(&prefix, ""))
+        .collect();
+    (output.status.code(), lines)
+}
+
+#[test]
+fn value_and_encoding_problems_are_reported_once_at_their_place() {
+    let cases = [
+        (
+            "value-problems",
+            vec![
+                "long-answer.toml:32:10: the expression is too long (301 characters; at most 256)",
+                "nan-mass.toml:9:5: m must be a finite number",
+                "zeta: 2 problems in the lesson files",
+            ],
+        ),
+        (
+            "not-utf8",
+            vec![
+                "latin-1.toml:3:24: the file is not UTF-8 text: byte 0xE9 here is not valid UTF-8 (save the file as UTF-8)",
+                "zeta: 1 problem in the lesson files",
+            ],
+        ),
+    ];
+    for (folder, expected) in cases {
+        let (status, lines) = check_lessons_in(&Path::new(FIXTURES).join(folder));
+        assert_eq!(status, Some(2), "{folder}");
+        assert_eq!(lines, expected, "{folder}");
+    }
+}
+
+#[test]
+fn a_lesson_file_over_the_size_cap_is_refused_unread() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let good = std::fs::read(Path::new(FIXTURES).join("good/a-first.toml")).expect("a lesson");
+    let mut big = good.clone();
+    big.resize(zeta::lesson::source::MAX_BYTES as usize + 1, b'\n');
+    std::fs::write(dir.path().join("big.toml"), &big).expect("written");
+    std::fs::write(dir.path().join("good.toml"), &good).expect("written");
+    let (status, lines) = check_lessons_in(dir.path());
+    assert_eq!(status, Some(2));
+    assert_eq!(
+        lines,
+        [
+            "big.toml: the file is 1000001 bytes; a lesson file may be at most 1000000 bytes (1 MB)",
+            "zeta: 1 problem in the lesson files",
+        ]
+    );
+    // At the cap exactly, the same file is a lesson.
+    big.truncate(zeta::lesson::source::MAX_BYTES as usize);
+    std::fs::write(dir.path().join("big.toml"), &big).expect("written");
+    std::fs::remove_file(dir.path().join("good.toml")).expect("removed");
+    assert_eq!(check_lessons_in(dir.path()).0, Some(0));
+}
+
+#[cfg(unix)]
+#[test]
+fn entries_that_are_not_lesson_files_are_reported_not_skipped() {
+    use std::os::unix::fs::symlink;
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let at = |name: &str| dir.path().join(name);
+    std::fs::copy(Path::new(FIXTURES).join("good/a-first.toml"), at("a.toml")).expect("copied");
+    symlink(at("nowhere.txt"), at("dangling.toml")).expect("a symbolic link");
+    symlink(at("loop-b.toml"), at("loop-a.toml")).expect("a symbolic link");
+    symlink(at("loop-a.toml"), at("loop-b.toml")).expect("a symbolic link");
+    symlink(at("a.toml"), at("linked.toml")).expect("a symbolic link");
+    std::fs::create_dir(at("folder.toml")).expect("a folder");
+    let fifo = std::process::Command::new("mkfifo")
+        .arg(at("pipe.toml"))
+        .status()
+        .expect("mkfifo runs");
+    assert!(fifo.success());
+    let (status, lines) = check_lessons_in(dir.path());
+    assert_eq!(status, Some(2));
+    assert_eq!(lines.len(), 6, "{lines:#?}");
+    assert_eq!(
+        lines[0],
+        "dangling.toml: is a symbolic link to nothing: its target does not exist"
+    );
+    assert_eq!(lines[1], "folder.toml: is a folder, not a lesson file");
+    for (line, name) in lines[2..4].iter().zip(["loop-a.toml", "loop-b.toml"]) {
+        assert!(
+            line.starts_with(&format!(
+                "{name}: is a symbolic link that cannot be followed (a loop?): "
+            )),
+            "{line}"
+        );
+    }
+    assert_eq!(
+        lines[4],
+        "pipe.toml: is not a regular file (a FIFO, socket or device), so it is not read"
+    );
+    assert_eq!(lines[5], "zeta: 5 problems in the lesson files");
+}
+
+#[test]
+fn every_built_in_exercise_has_an_id_names_a_likely_mistake_and_four_ask_for_a_formula() {
+    let lessons = loader::load_embedded().unwrap();
+    let exercises: Vec<(&Lesson, &Exercise)> = lessons
+        .iter()
+        .flat_map(|l| {
+            l.steps
+                .iter()
+                .filter_map(move |s| Some((l, s.exercise.as_ref()?)))
+        })
+        .collect();
+    assert!(exercises.len() >= 22);
+    for (lesson, exercise) in &exercises {
+        let name = format!("{}: {}", lesson.id, exercise.question);
+        assert!(exercise.id.is_some(), "{name} has no id");
+        assert!(!exercise.mistakes.is_empty(), "{name} names no mistake");
+    }
+    let formulas = exercises.iter().filter(|(_, e)| e.formula).count();
+    assert!(formulas >= 4, "{formulas} formula exercises");
+}
+
+#[test]
+fn every_built_in_exercise_is_answerable_from_what_it_gives_and_only_from_that() {
+    let lessons = loader::load_embedded().unwrap();
+    for lesson in &lessons {
+        for step in lesson.steps.iter() {
+            let Some(exercise) = &step.exercise else {
+                continue;
+            };
+            let scope = step.scope(&lesson.start);
+            let expected = exercise.expected(&scope).unwrap();
+            let name = format!("{}/{}", lesson.id, exercise.id.as_deref().unwrap());
+            let uses_only_given = exercise
+                .answer
+                .variables()
+                .iter()
+                .all(|v| exercise.given.contains(v));
+            let typed = exercise.answer.source();
+            if exercise.formula || uses_only_given {
+                assert_eq!(
+                    exercise.grade(typed, &scope),
+                    Grade::Right,
+                    "{name}: {typed}"
+                );
+            } else {
+                let grade = exercise.grade(typed, &scope);
+                assert!(
+                    matches!(&grade, Grade::Invalid(why) if why.contains("work it out from")),
+                    "{name}: {typed} gives {grade:?}"
+                );
+            }
+            if !exercise.formula {
+                let number = format!("{expected:e}");
+                assert_eq!(exercise.grade(&number, &scope), Grade::Right, "{name}");
+            }
+            for mistake in &exercise.mistakes {
+                let Grade::Wrong(why) = exercise.grade(mistake.answer.source(), &scope) else {
+                    continue;
+                };
+                assert!(
+                    why.ends_with(&mistake.say) || !uses_names_given(&mistake.answer, exercise),
+                    "{name}: {why}"
+                );
+            }
+        }
+    }
+}
+
+/// Whether `expr` uses only the names `exercise` gives.
+fn uses_names_given(expr: &Expr, exercise: &Exercise) -> bool {
+    expr.variables().iter().all(|v| exercise.given.contains(v))
+}
+
+#[test]
+fn the_wheels_messages_name_its_coordinate_y() {
+    let lesson = built_in("bicycle-suspension");
+    let mut texts = lesson.inputs.start_texts();
+    let c1 = lesson
+        .inputs
+        .names()
+        .iter()
+        .position(|n| *n == "c1")
+        .unwrap();
+    texts[c1] = "800".to_string();
+    let setting = lesson.inputs.resolve(&texts).unwrap();
+    assert_eq!(
+        setting.lookup("overshoot"),
+        Some(Lookup::Undefined(
+            "overshoot is undefined: y never crosses 0".to_string()
+        ))
+    );
 }

@@ -6,6 +6,7 @@ pub mod action;
 pub mod editor;
 pub mod export;
 pub mod model;
+pub mod test_hook;
 pub mod update;
 
 pub use action::Action;

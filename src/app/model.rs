@@ -5,6 +5,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
 
+use crate::lesson::giveaway::Giveaway;
 use crate::lesson::{
     Attempt, Grade, Lesson, ParameterSpec, PhysicsScope, PlotKind, Setting, SettingError, Step,
 };
@@ -27,12 +28,12 @@ impl Focus {
     /// The next (`+1`) or previous (`-1`) panel, wrapping around.
     pub fn cycle(self, by: isize) -> Focus {
         let index = Focus::ALL.iter().position(|&f| f == self).unwrap_or(0);
-        Focus::ALL[wrap(index, by, Focus::ALL.len())]
+        Focus::ALL[cycled(index, by, Focus::ALL.len())]
     }
 }
 
 /// `index + by`, wrapped into `0..len` (`len > 0`).
-pub fn wrap(index: usize, by: isize, len: usize) -> usize {
+pub fn cycled(index: usize, by: isize, len: usize) -> usize {
     let len = len as isize;
     ((index as isize + by) % len + len) as usize % len as usize
 }
@@ -47,9 +48,30 @@ fn default_selection(lesson: &Lesson) -> usize {
         .unwrap_or(0)
 }
 
-/// `lesson-id/step title`: the key of a step's exercise in the progress.
+/// `lesson-id/exercise-id`: the key of a step's exercise in the progress,
+/// so retitling or moving the step keeps it; `lesson-id/step title` for an
+/// exercise without an id (and for every exercise in older progress files).
 fn exercise_key(lesson: &Lesson, step: &Step) -> String {
+    match step.exercise.as_ref().and_then(|e| e.id.as_ref()) {
+        Some(id) => format!("{}/{id}", lesson.id),
+        None => title_key(lesson, step),
+    }
+}
+
+/// `lesson-id/step title`: how progress files kept exercises before ids.
+fn title_key(lesson: &Lesson, step: &Step) -> String {
     format!("{}/{}", lesson.id, step.title)
+}
+
+/// The current key of the exercise an old key (`lesson-id/step title`)
+/// names in `lessons`, or the key itself when it names none (a lesson not
+/// loaded now keeps its marks).
+fn current_key(lessons: &[Lesson], key: String) -> String {
+    lessons
+        .iter()
+        .flat_map(|lesson| lesson.steps.iter().map(move |step| (lesson, step)))
+        .find(|(lesson, step)| step.exercise.is_some() && title_key(lesson, step) == key)
+        .map_or(key, |(lesson, step)| exercise_key(lesson, step))
 }
 
 /// What is being typed into.
@@ -269,8 +291,8 @@ impl Model {
         self.animation.time
     }
 
-    /// The key progress keeps an exercise by: lesson id and step title, so
-    /// reordering steps or lessons never mixes them up.
+    /// The key progress keeps an exercise by: lesson id and exercise id,
+    /// so reordering or retitling steps never mixes them up.
     pub fn exercise_key(&self) -> String {
         exercise_key(self.lesson(), self.step())
     }
@@ -286,6 +308,58 @@ impl Model {
     pub(super) fn attempt_mut(&mut self) -> &mut Attempt {
         let key = self.exercise_key();
         self.attempts.entry(key).or_default()
+    }
+
+    /// Whether `step`'s exercise is open: it has one, never answered
+    /// right and not revealed.
+    fn is_open(&self, step: &Step) -> bool {
+        let key = exercise_key(self.lesson(), step);
+        step.exercise.is_some()
+            && !self.solved.contains(&key)
+            && !self.attempts.get(&key).is_some_and(Attempt::answer_shown)
+    }
+
+    /// What the frame must not show while the current step's exercise is
+    /// open: its expected value, and the value of every goal its answer uses.
+    pub fn giveaway(&self) -> Option<Giveaway> {
+        let exercise = self.step().exercise.as_ref()?;
+        if !self.is_open(self.step()) {
+            return None;
+        }
+        let scope = self.step().scope(&self.setting);
+        let used = exercise.answer.variables();
+        let goals = self
+            .setting
+            .goals()
+            .iter()
+            .filter(|g| used.contains(&g.name));
+        let values = exercise
+            .expected(&scope)
+            .ok()
+            .into_iter()
+            .chain(goals.filter_map(|g| g.value.as_ref().ok().copied()))
+            .collect();
+        Some(Giveaway::new(values, exercise.tolerance))
+    }
+
+    /// The goals the readouts leave out: those the answer of an open
+    /// exercise, at this step or a later one, uses.
+    pub fn hidden_goals(&self) -> Vec<String> {
+        let ahead = &self.lesson().steps[self.step..];
+        self.setting
+            .goals()
+            .iter()
+            .map(|goal| goal.name.clone())
+            .filter(|name| {
+                ahead.iter().any(|step| {
+                    self.is_open(step)
+                        && step
+                            .exercise
+                            .as_ref()
+                            .is_some_and(|e| e.answer.variables().contains(name))
+                })
+            })
+            .collect()
     }
 
     /// Whether the current step's exercise was ever answered right.
@@ -313,8 +387,13 @@ impl Model {
             .count()
     }
 
-    /// Exercises solved before this session (restored from progress).
+    /// Exercises solved before this session (restored from progress);
+    /// old keys by step title are mapped to the exercise's id.
     pub fn restore_solved(&mut self, keys: impl IntoIterator<Item = String>) {
+        let keys: Vec<String> = keys
+            .into_iter()
+            .map(|key| current_key(&self.lessons, key))
+            .collect();
         self.solved.extend(keys);
     }
 
@@ -362,5 +441,46 @@ impl Model {
     /// Whether a text field has focus (then `q` types a q).
     pub fn is_editing(&self) -> bool {
         matches!(self.mode, Mode::Editing(_))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lesson::loader;
+
+    fn underdamped() -> Model {
+        let mut model = Model::new(loader::load_embedded().unwrap()).unwrap();
+        let index = model
+            .lessons()
+            .iter()
+            .position(|l| l.id == "underdamped")
+            .unwrap();
+        model.open(index, 1);
+        model
+    }
+
+    #[test]
+    fn exercises_are_kept_by_their_id_so_a_retitled_step_keeps_its_mark() {
+        let mut model = underdamped();
+        assert_eq!(model.exercise_key(), "underdamped/caption-zeta");
+        model.mark_solved();
+        let mut lessons = model.lessons().to_vec();
+        let lesson = lessons.iter_mut().find(|l| l.id == "underdamped").unwrap();
+        lesson.steps[1].title = "A new title".to_string();
+        let mut retitled = Model::new(lessons).unwrap();
+        retitled.restore_solved(model.solved().iter().cloned());
+        retitled.open(model.lesson_index(), 1);
+        assert!(retitled.is_solved());
+    }
+
+    #[test]
+    fn old_keys_by_step_title_map_to_the_exercise_and_unknown_keys_are_kept() {
+        let mut model = underdamped();
+        let old = format!("underdamped/{}", model.step().title);
+        model.restore_solved([old, "elsewhere/some step".to_string()]);
+        assert!(model.is_solved());
+        let keys: Vec<&str> = model.solved().iter().map(String::as_str).collect();
+        assert_eq!(keys, ["elsewhere/some step", "underdamped/caption-zeta"]);
     }
 }

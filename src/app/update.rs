@@ -1,12 +1,12 @@
 //! `update(&mut Model, Action)`: the only place the workbook's state changes.
 
-use crate::inputs::number_text;
+use crate::format::number_text;
 use crate::lesson::Grade;
 use crate::physics::Params;
 
 use super::action::Action;
 use super::editor::LineEditor;
-use super::model::{Animation, AnswerFeedback, EditTarget, Editing, Focus, Mode, Model, wrap};
+use super::model::{Animation, AnswerFeedback, EditTarget, Editing, Focus, Mode, Model, cycled};
 
 /// Significant digits kept when a nudge rewrites a value, so that 0.5
 /// nudged by 1 % reads 0.505, not 0.50500000000000001.
@@ -70,7 +70,7 @@ pub fn update(model: &mut Model, action: Action) {
         Action::CyclePlot(by) => {
             let plots = model.plots();
             let index = plots.iter().position(|&p| p == model.plot).unwrap_or(0);
-            model.plot = plots[wrap(index, by, plots.len())];
+            model.plot = plots[cycled(index, by, plots.len())];
         }
         Action::Export => export(model),
         Action::ToggleHelp => {
@@ -86,7 +86,7 @@ pub fn update(model: &mut Model, action: Action) {
         },
         Action::Quit => model.quit = true,
         Action::SelectParam(by) => {
-            model.selected = wrap(model.selected, by, model.parameters().len());
+            model.selected = cycled(model.selected, by, model.parameters().len());
         }
         Action::Scroll(by) if model.mode == Mode::Help => {
             model.help_scroll = scrolled(model.help_scroll, by, model.help_scroll_limit);
@@ -136,8 +136,7 @@ pub fn update(model: &mut Model, action: Action) {
         }
         Action::Editor(edit) => {
             if let Mode::Editing(editing) = &mut model.mode {
-                editing.editor.apply(&edit);
-                editing.error = None;
+                editing.error = editing.editor.apply(&edit).err();
             }
         }
         Action::Commit => commit(model),
@@ -162,6 +161,18 @@ pub fn update(model: &mut Model, action: Action) {
                 model.animation.time += seconds * model.animation.speed;
             }
         }
+        Action::OpenAt { lesson, step } => {
+            model.open(lesson, step);
+            model.reset_params();
+        }
+        Action::SetTexts(texts) => {
+            if let Err(error) = model.set_texts(texts) {
+                model.notice = Some(format!("cannot set the parameters: {error}"));
+            }
+        }
+        Action::RestoreSolved(keys) => model.restore_solved(keys),
+        Action::Notice(message) => model.notice = Some(message),
+        Action::ExportTo(dir) => model.export_dir = dir,
     }
 }
 
@@ -229,6 +240,7 @@ fn commit(model: &mut Model) {
 /// Sets parameter `index` to `text` if every parameter still resolves to a
 /// valid system; otherwise the message names what is wrong.
 fn commit_param(model: &mut Model, index: usize, text: &str) -> Result<(), String> {
+    super::test_hook::slow_commit();
     let mut texts = model.texts().to_vec();
     texts[index] = text.trim().to_string();
     model.set_texts(texts).map_err(|e| e.to_string())
@@ -368,5 +380,57 @@ mod tests {
         assert_eq!(model.notice.as_deref(), Some("saved"));
         update(&mut model, Action::Scroll(1));
         assert_eq!(model.notice, None);
+    }
+
+    #[test]
+    fn setup_goes_through_actions_and_bad_texts_keep_the_last_good_ones() {
+        let lessons = loader::load_embedded().unwrap_or_default();
+        let Some(mut model) = Model::new(lessons) else {
+            panic!("the built-in lessons load");
+        };
+        let last = model.lessons().len() - 1;
+        update(
+            &mut model,
+            Action::OpenAt {
+                lesson: last,
+                step: 1,
+            },
+        );
+        assert_eq!((model.lesson_index(), model.step_index()), (last, 1));
+        let start = model.texts().to_vec();
+        let mut nudged = start.clone();
+        nudged[0] = format!("2*({})", start[0]);
+        update(&mut model, Action::SetTexts(nudged.clone()));
+        assert_eq!(model.texts(), nudged.as_slice());
+        let mut broken = start.clone();
+        broken[0] = "1/0".to_string();
+        update(&mut model, Action::SetTexts(broken));
+        assert_eq!(model.texts(), nudged.as_slice(), "the last good texts stay");
+        let notice = model.notice.clone().unwrap_or_default();
+        assert!(
+            notice.starts_with("cannot set the parameters: "),
+            "{notice}"
+        );
+        update(
+            &mut model,
+            Action::OpenAt {
+                lesson: last,
+                step: 99,
+            },
+        );
+        let steps = model.lesson().steps.len();
+        assert_eq!(model.step_index(), steps - 1, "the step is clamped");
+        assert_eq!(
+            model.texts(),
+            start.as_slice(),
+            "opened with the lesson's own"
+        );
+        let key = model.exercise_key();
+        update(&mut model, Action::RestoreSolved(vec![key.clone()]));
+        assert!(model.solved().contains(&key));
+        update(&mut model, Action::Notice("saved".to_string()));
+        assert_eq!(model.notice.as_deref(), Some("saved"));
+        update(&mut model, Action::ExportTo("/tmp/report".into()));
+        assert_eq!(model.export_dir, Path::new("/tmp/report"));
     }
 }

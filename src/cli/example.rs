@@ -16,7 +16,7 @@ use super::CliError;
 use super::params::SetArgs;
 use super::solve::regime_meaning;
 use super::workbook;
-use crate::format::{damping_ratio, number, quantity};
+use crate::format::{damping_ratio, quantity, root_pair};
 use crate::lesson::goal::split_equation;
 use crate::lesson::pretty::{self, Style};
 use crate::lesson::scope::EQUIVALENT;
@@ -260,7 +260,8 @@ impl Report<'_> {
             absent,
         };
         let no_oscillation = "none: the motion does not oscillate";
-        vec![
+        let damper = self.lesson.inputs.critical_damper(self.setting);
+        let mut rows = vec![
             row(
                 "omega_n",
                 "ωn",
@@ -283,6 +284,14 @@ impl Report<'_> {
                 Some(d.c_cr),
                 self.unit_of("c_eq").as_deref(),
                 "critical damping 2√(k_eq·m_eq), in the unit of c_eq",
+                "",
+            ),
+            row(
+                "c_cr_damper",
+                "c_cr",
+                damper.map(|(c_cr, _)| c_cr),
+                damper.map(|(_, unit)| unit),
+                "the damper's c for ζ = 1: c_cr in the unit of c",
                 "",
             ),
             row(
@@ -317,7 +326,11 @@ impl Report<'_> {
                 "2 % settling time: after it |x| stays within 2 % of its peak",
                 "never: the motion does not decay",
             ),
-        ]
+        ];
+        if damper.is_none() {
+            rows.retain(|row| row.key != "c_cr_damper");
+        }
+        rows
     }
 
     fn text(&self) -> String {
@@ -405,7 +418,7 @@ impl Report<'_> {
         let roots = physics.derived().roots;
         rows.push([
             "λ1,2".to_string(),
-            format!("= {} 1/s", roots_text(roots)),
+            format!("= {} 1/s", root_pair(roots)),
             "roots of m_eq·λ² + c_eq·λ + k_eq = 0".to_string(),
         ]);
         table(out, &rows);
@@ -534,16 +547,6 @@ fn symbolic_equation(equation: &str) -> String {
         Some(format!("{} = {}", side(&lhs)?, side(&rhs)?))
     });
     shown.unwrap_or_else(|| equation.trim().to_string())
-}
-
-/// `-0.625 ± 4.661j` for a complex pair, `-1.000, -4.000` for real roots.
-fn roots_text(roots: [nalgebra::Complex<f64>; 2]) -> String {
-    let [first, second] = roots;
-    if first.im == 0.0 {
-        format!("{}, {}", number(first.re), number(second.re))
-    } else {
-        format!("{} ± {}j", number(first.re), number(first.im.abs()))
-    }
 }
 
 /// Rows of three columns, the first two padded to their widest cell.

@@ -54,6 +54,21 @@ pub fn stream(
     }
 }
 
+/// The row unchanged when every value is a number; else the failure naming
+/// the first that is not, so that NaN or ∞ is never written (and JSON
+/// always parses).
+fn finite(row: Row, columns: [&str; 3]) -> Result<Row, CliError> {
+    let (t, values) = row;
+    let names = std::iter::once("t").chain(columns);
+    let all = std::iter::once(t).chain(values);
+    match names.zip(all).find(|(_, value)| !value.is_finite()) {
+        None => Ok(row),
+        Some((name, value)) => Err(CliError::failure(format!(
+            "{name} at t = {t:e} came out as {value}, not a number; the output stops here"
+        ))),
+    }
+}
+
 /// `t,<columns>`, then one line a row, in Rust's shortest round-trip form.
 pub fn write_csv(
     out: &mut impl Write,
@@ -64,7 +79,7 @@ pub fn write_csv(
     writeln!(out, "t,{first},{second},{third}")?;
     let mut line = Vec::new();
     for row in rows {
-        let (t, [a, b, c]) = row?;
+        let (t, [a, b, c]) = finite(row?, columns)?;
         write_fields(out, &mut line, ["", ",", ",", ","], [t, a, b, c], "\n")?;
     }
     Ok(())
@@ -82,7 +97,7 @@ pub fn write_json(
     let [first, second, third] = columns.map(|name| format!(",\"{name}\":"));
     let mut line = Vec::new();
     for (i, row) in rows.enumerate() {
-        let (t, [a, b, c]) = row?;
+        let (t, [a, b, c]) = finite(row?, columns)?;
         let start = if i == 0 { "\n{\"t\":" } else { ",\n{\"t\":" };
         // Numbers are written as Rust's `Display` writes them, never with an
         // exponent, so every finite value is a valid JSON number.
@@ -297,6 +312,30 @@ mod tests {
         #[test]
         fn sampled_magnitudes_are_written_as_display_writes_them(m in -1.0f64..1.0, e in -330i32..310) {
             check(m * 10f64.powi(e))?;
+        }
+    }
+
+    #[test]
+    fn a_value_that_is_not_a_number_is_never_written() {
+        for json in [false, true] {
+            let rows = vec![
+                Ok((0.0, [1.0, 2.0, 3.0])),
+                Ok((0.5, [0.1, f64::INFINITY, f64::NAN])),
+            ];
+            let mut out = Vec::new();
+            let columns = ["x", "v", "a"];
+            let result = if json {
+                write_json(&mut out, "\"m\":1", columns, rows.into_iter())
+            } else {
+                write_csv(&mut out, columns, rows.into_iter())
+            };
+            let Err(Failure::Row(error)) = result else {
+                panic!("json = {json}: the infinite v was accepted");
+            };
+            assert!(error.message.starts_with("v at t = 5e-1"), "{error}");
+            let text = String::from_utf8(out).unwrap();
+            assert!(!text.contains("inf") && !text.contains("NaN"), "{text}");
+            assert!(text.contains('1'), "the good row is written: {text}");
         }
     }
 }

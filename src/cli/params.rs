@@ -63,24 +63,46 @@ impl ParamArgs {
         Ok(texts)
     }
 
+    /// Whether `--name` was given.
+    pub fn is_given(&self, name: &str) -> bool {
+        self.given().iter().any(|(given, _)| *given == name)
+    }
+
     /// The options given, by name.
     fn given(&self) -> Vec<(&'static str, &str)> {
-        [
-            ("m", &self.m),
-            ("c", &self.c),
-            ("k", &self.k),
-            ("x0", &self.x0),
-            ("v0", &self.v0),
-        ]
-        .into_iter()
-        .filter_map(|(name, text)| text.as_deref().map(|t| (name, t)))
-        .collect()
+        let texts = [&self.m, &self.c, &self.k, &self.x0, &self.v0];
+        Params::NAMES
+            .into_iter()
+            .zip(texts)
+            .filter_map(|(name, text)| text.as_deref().map(|t| (name, t)))
+            .collect()
     }
 
     /// The validated parameters, or an error naming the option at fault.
     pub fn resolve(&self) -> Result<Params, CliError> {
-        Ok(self.texts().resolve()?)
+        let texts = self.texts();
+        for name in Params::NAMES {
+            if let Some(text) = texts.get(name).filter(|text| underflows(text)) {
+                return Err(CliError::option(
+                    name,
+                    format!(
+                        "{name} = {} underflows to 0: no number closer to 0 than about 4.9e-324 can be represented",
+                        text.trim()
+                    ),
+                ));
+            }
+        }
+        Ok(texts.resolve()?)
     }
+}
+
+/// Whether `text` is a number literal that is not zero but rounds to 0,
+/// such as `1e-400`.
+fn underflows(text: &str) -> bool {
+    let text = text.trim();
+    let mantissa = text.split(['e', 'E']).next().unwrap_or("");
+    let nonzero = mantissa.chars().any(|c| ('1'..='9').contains(&c));
+    nonzero && text.parse::<f64>() == Ok(0.0)
 }
 
 /// The names m, c, k, x0, v0 with their values, for expressions such as --t-end.
@@ -113,9 +135,27 @@ pub struct SetArgs {
 }
 
 impl SetArgs {
-    /// `texts` (one per name of `names`) with the `--set` values replacing theirs.
+    /// Refuses a `--set NAME=…` whose NAME is also given as `--NAME`: one
+    /// parameter given twice, as `--c 1 --c 2` is.
+    pub fn check_not_in(&self, params: &ParamArgs) -> Result<(), CliError> {
+        let twice = self.set.iter().find_map(|assignment| {
+            let name = assignment.split_once('=')?.0.trim();
+            params.is_given(name).then_some(name)
+        });
+        match twice {
+            Some(name) => Err(CliError::option(
+                "set",
+                format!("{name} is also given as --{name}; give each parameter once"),
+            )),
+            None => Ok(()),
+        }
+    }
+
+    /// `texts` (one per name of `names`) with the `--set` values replacing
+    /// theirs. A name set twice is refused, as clap refuses `--c 1 --c 2`.
     pub fn over(&self, names: &[&str], texts: &[String]) -> Result<Vec<String>, CliError> {
         let mut texts = texts.to_vec();
+        let mut given: Vec<(&str, &str)> = Vec::new();
         for assignment in &self.set {
             let Some((name, text)) = assignment.split_once('=') else {
                 return Err(CliError::option(
@@ -133,6 +173,17 @@ impl SetArgs {
                     ),
                 ));
             };
+            if let Some((_, first)) = given.iter().find(|(n, _)| *n == name) {
+                return Err(CliError::option(
+                    "set",
+                    format!(
+                        "{name} is set twice ({}, then {}); set each parameter once",
+                        first.trim(),
+                        assignment.trim()
+                    ),
+                ));
+            }
+            given.push((name, assignment));
             texts[index] = text.trim().to_string();
         }
         Ok(texts)

@@ -10,8 +10,10 @@ use super::CliError;
 use super::output::{Format, Row, stream, write_csv, write_json};
 use super::params::positive_time;
 use crate::expr::{self, DefinitionError, DefinitionErrorKind};
-use crate::inputs::number_text;
-use crate::physics::examples::{Bicycle, Example, Model, ModelError, Simulation, SpringPendulum};
+use crate::format::{compact, number_text};
+use crate::physics::examples::{
+    Bicycle, Dynamics, Example, ModelError, Simulation, SpringPendulum,
+};
 use crate::physics::ode::OdeError;
 
 /// A worked example simulated over time.
@@ -292,7 +294,7 @@ struct Output<'a> {
     columns: [&'static str; 3],
 }
 
-fn simulate<M: Model>(
+fn simulate<M: Dynamics>(
     model: M,
     output: &Output<'_>,
     args: &SimulateArgs,
@@ -314,7 +316,7 @@ fn simulate<M: Model>(
     simulation.state_at(t_end).map_err(|error| {
         CliError::option(
             "t-end",
-            format!("the simulation cannot reach {t_end} s: {error}"),
+            format!("the simulation cannot reach {} s: {error}", compact(t_end)),
         )
     })?;
     let rows = samples.map(|sample| -> Result<Row, CliError> {

@@ -8,16 +8,14 @@
 //! opposite signs; the root is located to a relative tolerance of
 //! [`TOLERANCE`].
 
-use std::fmt;
-
 use crate::expr::Expr;
 use crate::format;
 use crate::physics::roots::{self, DEFAULT_MAX_ITERATIONS, RootError, Tolerance};
 
-use super::parameters::SettingError;
-use super::pretty;
-use super::scope::{Cause, EvalError, StepScope};
-use super::setting::Setting;
+use super::eval_error::{Cause, EvalError};
+use super::setting::{Setting, SettingError};
+use super::solved::GoalError;
+use super::step_scope::StepScope;
 
 /// The relative tolerance a goal is solved to.
 pub const TOLERANCE: f64 = 1e-12;
@@ -41,36 +39,6 @@ pub struct Goal {
     pub unit: String,
     pub description: String,
 }
-
-/// A goal solved at one setting.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Solved {
-    pub name: String,
-    pub unit: String,
-    pub description: String,
-    pub value: Result<f64, GoalError>,
-}
-
-/// Why a goal has no solution at the current parameters.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum GoalError {
-    /// The two sides differ with the same sign at both ends of the bracket:
-    /// "no c between 1 and 70 N·s/m makes env(3) = 0.0035: …".
-    NoSignChange(String),
-    /// The equation has no value somewhere in the bracket, or the solver
-    /// did not converge.
-    Failed(String),
-}
-
-impl fmt::Display for GoalError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            GoalError::NoSignChange(message) | GoalError::Failed(message) => f.write_str(message),
-        }
-    }
-}
-
-impl std::error::Error for GoalError {}
 
 /// The two sides of `lhs = rhs` and the column where the right one starts.
 pub fn split_equation(equation: &str) -> Result<(Expr, Expr, usize), EvalError> {
@@ -147,7 +115,11 @@ impl Goal {
                 .and_then(|setting| self.residual(&setting).map_err(|e| e.message().to_string()));
             residual.unwrap_or_else(|reason| {
                 failure.get_or_insert_with(|| {
-                    format!("at {} = {}, {reason}", self.unknown, pretty::compact(u))
+                    format!(
+                        "at {} = {}, {reason}",
+                        self.unknown,
+                        format::typeset_compact(u)
+                    )
                 });
                 f64::NAN
             })
@@ -156,8 +128,8 @@ impl Goal {
         let range = format!(
             "{} between {} and {}",
             self.unknown,
-            pretty::compact(low),
-            format::with_unit(pretty::compact(high), unit)
+            format::typeset_compact(low),
+            format::with_unit(format::typeset_compact(high), unit)
         );
         let equation = self.equation.trim();
         match roots::brent(
@@ -170,12 +142,12 @@ impl Goal {
             Ok(root) => Ok(root.x),
             Err(RootError::NoBracket { fa, fb, .. }) => Err(GoalError::NoSignChange(format!(
                 "no {range} makes {equation}: lhs − rhs is {} at {} = {} and {} at {} = {}, the same sign",
-                pretty::value(fa),
+                format::typeset_number(fa),
                 self.unknown,
-                pretty::compact(low),
-                pretty::value(fb),
+                format::typeset_compact(low),
+                format::typeset_number(fb),
                 self.unknown,
-                pretty::compact(high),
+                format::typeset_compact(high),
             ))),
             Err(RootError::NotFinite { .. }) => Err(GoalError::Failed(format!(
                 "cannot solve {equation} for {range}: {}",

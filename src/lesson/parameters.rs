@@ -15,17 +15,17 @@
 //! assert_eq!(error.name(), "k");
 //! ```
 
-use std::fmt;
-
-use crate::expr::{self, DefinitionError, Expr, ExprError};
-use crate::inputs::NAMES;
+use crate::expr::{self, Expr};
+use crate::format;
+use crate::inputs::ParamTexts;
+use crate::physics::examples::Example;
 use crate::physics::{ParamError, Params};
 
-use super::goal::{Goal, Solved};
-use super::pretty;
-use super::schema::{ModelKind, PlotKind};
+use super::goal::Goal;
+use super::schema::PlotKind;
 use super::scope::{EQUIVALENT, VARIABLES};
-use super::setting::Setting;
+use super::setting::{Setting, SettingError};
+use super::solved::Solved;
 
 /// One parameter as the panel shows it.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -92,17 +92,21 @@ impl Equivalent {
 
     /// The error of an equivalent system that is none, in `_eq` names.
     fn system_error(&self, error: &ParamError) -> SettingError {
-        let index = NAMES.iter().position(|&n| n == error.name()).unwrap_or(0);
+        let index = Params::NAMES
+            .iter()
+            .position(|&n| n == error.name())
+            .unwrap_or(0);
         let quantity = EQUIVALENT[index].name;
         let source = self.exprs[index].source().trim();
         let message = match error {
             ParamError::NotPositive { value, .. } => format!(
                 "{quantity} = {source} must be greater than 0, got {}",
-                pretty::compact(*value)
+                format::typeset_compact(*value)
             ),
             ParamError::NotFinite { value, .. } | ParamError::OutOfRange { value, .. } => format!(
                 "{quantity} = {source} is {value:e}, outside the range zeta computes with (|value| ≤ 1e50; m and k ≥ 1e-50)"
             ),
+            ParamError::TooLightlyDamped { .. } => format!("{quantity} = {source}: {error}"),
         };
         SettingError::Equivalent {
             quantity,
@@ -114,8 +118,8 @@ impl Equivalent {
 
 /// An example lesson's model: the mapping, its kind and its goals.
 #[derive(Debug, Clone, PartialEq)]
-struct Model {
-    kind: Option<ModelKind>,
+struct ExampleModel {
+    kind: Option<Example>,
     equivalent: Equivalent,
     goals: Vec<Goal>,
 }
@@ -124,14 +128,14 @@ struct Model {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Inputs {
     parameters: Vec<ParameterSpec>,
-    model: Option<Model>,
+    model: Option<ExampleModel>,
 }
 
 impl Inputs {
     /// A theory lesson's parameters m, c, k, x0, v0 with the starting texts
     /// `starts`, in that order.
     pub fn theory(starts: [String; 5]) -> Inputs {
-        let parameters = NAMES
+        let parameters = Params::NAMES
             .iter()
             .zip(starts)
             .map(|(&name, start)| {
@@ -154,12 +158,12 @@ impl Inputs {
     pub fn model(
         parameters: Vec<ParameterSpec>,
         equivalent: Equivalent,
-        kind: Option<ModelKind>,
+        kind: Option<Example>,
         goals: Vec<Goal>,
     ) -> Inputs {
         Inputs {
             parameters,
-            model: Some(Model {
+            model: Some(ExampleModel {
                 kind,
                 equivalent,
                 goals,
@@ -193,7 +197,7 @@ impl Inputs {
     }
 
     /// The mechanism the model simulates and animates, if it names one.
-    pub fn kind(&self) -> Option<ModelKind> {
+    pub fn kind(&self) -> Option<Example> {
         self.model.as_ref()?.kind
     }
 
@@ -201,6 +205,31 @@ impl Inputs {
     /// parameters are the system).
     pub fn equivalent(&self) -> Option<&Equivalent> {
         Some(&self.model.as_ref()?.equivalent)
+    }
+
+    /// The critical coefficient of a model's damper `c` and its unit, when
+    /// the model has a parameter `c` to which the equivalent damping c_eq is
+    /// proportional (c_eq = s·c): c_cr,damper = c_cr/s, the damper's c that
+    /// makes ζ = 1 (the pendulum's 75.251 N·s/m, where s = (l/2)²).
+    pub fn critical_damper(&self, setting: &Setting) -> Option<(f64, &str)> {
+        let equivalent = self.equivalent()?;
+        let damper = self.parameter("c")?;
+        let c_eq = |c: f64| {
+            let values: Vec<(String, f64)> = setting
+                .values()
+                .iter()
+                .map(|(name, value)| (name.clone(), if name == "c" { c } else { *value }))
+                .collect();
+            equivalent.params(&values).ok().map(|p| p.c)
+        };
+        let scale = c_eq(1.0)?;
+        let proportional = c_eq(0.0) == Some(0.0) && c_eq(2.0) == Some(2.0 * scale);
+        (proportional && scale > 0.0).then(|| {
+            (
+                setting.physics().derived().c_cr / scale,
+                damper.unit.as_str(),
+            )
+        })
     }
 
     /// The design goals, in the lesson's order.
@@ -241,6 +270,9 @@ impl Inputs {
                 found: texts.len(),
             });
         }
+        let Some(model) = &self.model else {
+            return theory_setting(texts);
+        };
         let definitions: Vec<(&str, &str)> = self
             .parameters
             .iter()
@@ -248,9 +280,9 @@ impl Inputs {
             .map(|(p, text)| (p.name.as_str(), text.as_str()))
             .collect();
         let values = expr::resolve(&definitions, &()).map_err(SettingError::Expression)?;
-        let setting = self.setting(values)?;
-        let goals = self
-            .goals()
+        let setting = model_setting(model, values)?;
+        let goals = model
+            .goals
             .iter()
             .map(|goal| {
                 if let Some(solved) = previous.and_then(|p| self.unchanged(goal, texts, p)) {
@@ -259,7 +291,7 @@ impl Inputs {
                 let unit = self
                     .parameter(&goal.unknown)
                     .map_or("", |p| p.unit.as_str());
-                let at = |u| self.setting_at(&definitions, &goal.unknown, u);
+                let at = |u| setting_at(model, &definitions, &goal.unknown, u);
                 Solved {
                     name: goal.name.clone(),
                     unit: goal.unit.clone(),
@@ -290,124 +322,83 @@ impl Inputs {
             .find(|s| s.name == goal.name)
             .cloned()
     }
-
-    /// The setting of `values` (in the panel's order), without goals.
-    fn setting(&self, values: Vec<(String, f64)>) -> Result<Setting, SettingError> {
-        match &self.model {
-            None => {
-                let value = |i: usize| values.get(i).map_or(f64::NAN, |&(_, v)| v);
-                let params = Params::from_array(std::array::from_fn(value));
-                Setting::theory(&params).map_err(SettingError::Physics)
-            }
-            Some(model) => {
-                let params = model.equivalent.params(&values)?;
-                Setting::model(values, &params, model.kind)
-                    .map_err(|e| model.equivalent.system_error(&e))
-            }
-        }
-    }
-
-    /// The setting of `definitions` with parameter `unknown` set to `u`
-    /// and the others recomputed from their texts, without goals.
-    fn setting_at(
-        &self,
-        definitions: &[(&str, &str)],
-        unknown: &str,
-        u: f64,
-    ) -> Result<Setting, SettingError> {
-        let others: Vec<(&str, &str)> = definitions
-            .iter()
-            .filter(|(name, _)| *name != unknown)
-            .copied()
-            .collect();
-        let resolved = expr::resolve(&others, &[(unknown, u)]).map_err(SettingError::Expression)?;
-        let values = definitions
-            .iter()
-            .map(|&(name, _)| {
-                let value = resolved
-                    .iter()
-                    .find(|(n, _)| n == name)
-                    .map_or(u, |&(_, v)| v);
-                (name.to_string(), value)
-            })
-            .collect();
-        self.setting(values)
-    }
 }
 
-/// Why a lesson's parameter texts give no setting; [`SettingError::name`]
-/// names the parameter (or equivalent quantity) at fault.
-#[derive(Debug, Clone, PartialEq)]
-pub enum SettingError {
-    /// A text does not parse or evaluate, or the texts refer to each other in a circle.
-    Expression(DefinitionError),
-    /// A theory lesson's values describe no system (m ≤ 0, k ≤ 0, …).
-    Physics(ParamError),
-    /// An example lesson's equivalent quantity (`m_eq`, …) has no value,
-    /// or none that makes a system (m_eq ≤ 0, k_eq ≤ 0, …).
-    Equivalent {
-        quantity: &'static str,
-        /// One line, e.g. `k_eq: unknown name 'gg'`.
-        message: String,
-        /// The 0-based column in the quantity's expression, when known.
-        position: Option<usize>,
-    },
-    /// A preset's value for parameter `name` uses a name that has no value
-    /// at the current parameters; `message` says why.
-    Undefined { name: String, message: String },
-    /// There is not one text per parameter.
-    Count { expected: usize, found: usize },
+/// A theory lesson's setting of the texts of m, c, k, x0, v0, resolved as
+/// the command line's are ([`ParamTexts::resolve`]).
+fn theory_setting(texts: &[String]) -> Result<Setting, SettingError> {
+    let five = std::array::from_fn(|i| texts.get(i).cloned().unwrap_or_default());
+    let params = ParamTexts { texts: five }.resolve()?;
+    let setting = Setting::theory(&params).map_err(SettingError::Physics)?;
+    Ok(setting.with_goals(Vec::new(), texts.to_vec()))
 }
 
-impl SettingError {
-    fn expression(quantity: &'static str, error: &ExprError) -> SettingError {
-        SettingError::Equivalent {
-            quantity,
-            message: format!("{quantity}: {}", error.kind()),
-            position: error.position(),
-        }
-    }
-
-    /// The parameter at fault (`m_eq` … for the equivalent system; empty
-    /// for a wrong count).
-    pub fn name(&self) -> &str {
-        match self {
-            SettingError::Expression(error) => error.name(),
-            SettingError::Physics(error) => error.name(),
-            SettingError::Equivalent { quantity, .. } => quantity,
-            SettingError::Undefined { name, .. } => name,
-            SettingError::Count { .. } => "",
-        }
-    }
+/// A model's setting of `values` (in the panel's order), without goals.
+fn model_setting(
+    model: &ExampleModel,
+    values: Vec<(String, f64)>,
+) -> Result<Setting, SettingError> {
+    let params = model.equivalent.params(&values)?;
+    Setting::model(values, &params, model.kind).map_err(|e| model.equivalent.system_error(&e))
 }
 
-impl fmt::Display for SettingError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            SettingError::Expression(error) => write!(f, "{error}"),
-            SettingError::Physics(error) => write!(f, "{error}"),
-            SettingError::Equivalent {
-                message, position, ..
-            } => {
-                f.write_str(message)?;
-                match position {
-                    Some(column) => write!(f, " at column {column}"),
-                    None => Ok(()),
-                }
-            }
-            SettingError::Undefined { name, message } => write!(f, "{name}: {message}"),
-            SettingError::Count { expected, found } => {
-                write!(f, "expected {expected} parameter texts, got {found}")
-            }
-        }
-    }
+/// A model's setting of `definitions` with parameter `unknown` set to `u`
+/// and the others recomputed from their texts, without goals.
+fn setting_at(
+    model: &ExampleModel,
+    definitions: &[(&str, &str)],
+    unknown: &str,
+    u: f64,
+) -> Result<Setting, SettingError> {
+    let others: Vec<(&str, &str)> = definitions
+        .iter()
+        .filter(|(name, _)| *name != unknown)
+        .copied()
+        .collect();
+    let resolved = expr::resolve(&others, &[(unknown, u)]).map_err(SettingError::Expression)?;
+    let values = definitions
+        .iter()
+        .map(|&(name, _)| {
+            let value = resolved
+                .iter()
+                .find(|(n, _)| n == name)
+                .map_or(u, |&(_, v)| v);
+            (name.to_string(), value)
+        })
+        .collect();
+    model_setting(model, values)
 }
-
-impl std::error::Error for SettingError {}
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_theory_lesson_resolves_its_texts_as_the_command_line_does() {
+        let texts = ["0.1", "2*sqrt(k*m)", "40", "x0", "10"].map(String::from);
+        let inputs = Inputs::theory(texts.clone());
+        let cli = ParamTexts {
+            texts: texts.clone(),
+        };
+        let circular = inputs.resolve(&texts).unwrap_err();
+        assert_eq!(circular, SettingError::from(cli.resolve().unwrap_err()));
+        let mut texts = texts;
+        texts[3] = "v0/100".to_string();
+        let cli = ParamTexts {
+            texts: texts.clone(),
+        };
+        let setting = inputs.resolve(&texts).unwrap();
+        assert_eq!(Ok(*setting.params()), cli.resolve());
+        assert_eq!(setting.source_texts(), texts.as_slice());
+        texts[1] = "0.5".to_string();
+        texts[2] = "-40".to_string();
+        let cli = ParamTexts {
+            texts: texts.clone(),
+        };
+        let error = inputs.resolve(&texts).unwrap_err();
+        assert_eq!(error, SettingError::from(cli.resolve().unwrap_err()));
+        assert_eq!(error.name(), "k");
+    }
     use crate::lesson::GoalError;
 
     fn spec(name: &str, start: &str) -> ParameterSpec {

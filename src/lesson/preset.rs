@@ -3,11 +3,12 @@
 //! parameters a preset leaves out keep their current values.
 
 use crate::expr::{self, Expr};
-use crate::inputs::number_text;
+use crate::format::number_text;
 
-use super::parameters::{Inputs, SettingError};
-use super::scope::{Binding, StepScope};
-use super::setting::Setting;
+use super::parameters::Inputs;
+use super::scope::Lookup;
+use super::setting::{Setting, SettingError};
+use super::step_scope::StepScope;
 
 /// A named parameter set, e.g. `c = 4`.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -61,7 +62,7 @@ impl Preset {
                 if self.values.iter().any(|(n, _)| *n == name) {
                     continue;
                 }
-                if let Some(Binding::Undefined(message)) = current.binding(&name) {
+                if let Some(Lookup::Undefined(message)) = current.lookup(&name) {
                     return Err(SettingError::Undefined {
                         name: parameter.clone(),
                         message,
@@ -115,11 +116,13 @@ mod tests {
     #[test]
     fn tiny_current_values_are_no_obstacle() {
         let now = current(Params {
-            c: 5e-324,
+            x0: 5e-324,
             ..Params::REFERENCE
         });
-        let applied = preset(&[("x0", "c*1e300")]).apply(&theory(), &now).unwrap();
-        assert_eq!(applied.params().c, 5e-324);
+        let applied = preset(&[("v0", "x0*1e300")])
+            .apply(&theory(), &now)
+            .unwrap();
+        assert_eq!(applied.params().x0, 5e-324);
     }
 
     #[test]

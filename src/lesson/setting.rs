@@ -19,15 +19,20 @@
 //! In a theory lesson the parameters are the system's own m, c, k, x0, v0,
 //! so only 3 applies (a theory lesson has no goals).
 
-use crate::expr::CallError;
-use crate::inputs::number_text;
+use std::fmt;
+
+use crate::expr::{CallError, DefinitionError, ExprError};
+use crate::format::number_text;
+use crate::inputs::InputError;
+use crate::physics::examples::Example;
 use crate::physics::{ParamError, Params};
 
-use super::goal::{GoalError, Solved};
+use super::eval_error::Cause;
 use super::names::display_name;
-use super::schema::ModelKind;
-use super::scope::{Binding, Cause, EQUIVALENT, PhysicsScope};
+use super::physics_scope::PhysicsScope;
+use super::scope::{EQUIVALENT, Lookup};
 use super::simulation::{self, Simulated};
+use super::solved::{GoalError, Solved};
 
 /// A lesson's parameters at one set of values, resolved.
 #[derive(Debug, Clone, PartialEq)]
@@ -70,7 +75,7 @@ impl Setting {
     pub(super) fn model(
         values: Vec<(String, f64)>,
         params: &Params,
-        kind: Option<ModelKind>,
+        kind: Option<Example>,
     ) -> Result<Setting, ParamError> {
         let physics = PhysicsScope::new(params)?;
         let simulated = kind.map(|kind| {
@@ -146,7 +151,7 @@ impl Setting {
 
     /// The mechanism the lesson's model names, if any: its simulation
     /// functions are known here.
-    pub fn kind(&self) -> Option<ModelKind> {
+    pub fn kind(&self) -> Option<Example> {
         self.simulated.as_ref().map(Simulated::kind)
     }
 
@@ -178,30 +183,135 @@ impl Setting {
 
     /// What `name` stands for here (see the [module documentation](self)
     /// for the order); `None` for a name the lesson does not know.
-    pub fn binding(&self, name: &str) -> Option<Binding> {
+    pub fn lookup(&self, name: &str) -> Option<Lookup> {
         if self.model {
             if let Some(value) = self.value(name) {
-                return Some(Binding::Value(value));
+                return Some(Lookup::Value(value));
             }
             if let Some(index) = EQUIVALENT.iter().position(|info| info.name == name) {
-                return Some(Binding::Value(self.params().named()[index].1));
+                return Some(Lookup::Value(self.params().named()[index].1));
             }
         }
-        self.physics
-            .binding(name)
-            .or_else(|| self.goal_binding(name))
+        let lookup = match (self.physics.lookup(name), self.kind()) {
+            (Some(Lookup::Undefined(why)), Some(kind)) => {
+                Some(Lookup::Undefined(in_coordinate(&why, kind)))
+            }
+            (lookup, _) => lookup,
+        };
+        lookup.or_else(|| self.goal_lookup(name))
     }
 
-    fn goal_binding(&self, name: &str) -> Option<Binding> {
+    fn goal_lookup(&self, name: &str) -> Option<Lookup> {
         let goal = self.goals.iter().find(|goal| goal.name == name)?;
         Some(match &goal.value {
-            Ok(value) => Binding::Value(*value),
-            Err(error) => Binding::Undefined(undefined(name, error)),
+            Ok(value) => Lookup::Value(*value),
+            Err(error) => Lookup::Undefined(undefined(name, error)),
         })
     }
+}
+
+/// The reference system with damping `c` as a theory lesson's setting:
+/// where the lesson layer's unit tests start.
+#[cfg(test)]
+pub(crate) fn reference_with_damping(c: f64) -> Setting {
+    let params = Params {
+        c,
+        ..Params::REFERENCE
+    };
+    Setting::theory(&params).expect("the reference system is valid for any finite c")
+}
+
+/// `why` with the equivalent system's x named as the mechanism's own
+/// coordinate: "y never crosses 0" for the wheel, "θ never crosses 0" for
+/// the pendulum.
+fn in_coordinate(why: &str, kind: Example) -> String {
+    let coordinate = match kind {
+        Example::SpringPendulum => "θ",
+        Example::BicycleSuspension => "y",
+    };
+    why.replace("x never crosses", &format!("{coordinate} never crosses"))
 }
 
 /// "c_design is undefined: no c between 1 and 70 N·s/m makes …".
 fn undefined(name: &str, error: &GoalError) -> String {
     format!("{} is undefined: {error}", display_name(name))
+}
+
+/// Why a lesson's parameter texts give no setting; [`SettingError::name`]
+/// names the parameter (or equivalent quantity) at fault.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SettingError {
+    /// A text does not parse or evaluate, or the texts refer to each other in a circle.
+    Expression(DefinitionError),
+    /// A theory lesson's values describe no system (m ≤ 0, k ≤ 0, …).
+    Physics(ParamError),
+    /// An example lesson's equivalent quantity (`m_eq`, …) has no value,
+    /// or none that makes a system (m_eq ≤ 0, k_eq ≤ 0, …).
+    Equivalent {
+        quantity: &'static str,
+        /// One line, e.g. `k_eq: unknown name 'gg'`.
+        message: String,
+        /// The 0-based column in the quantity's expression, when known.
+        position: Option<usize>,
+    },
+    /// A preset's value for parameter `name` uses a name that has no value
+    /// at the current parameters; `message` says why.
+    Undefined { name: String, message: String },
+    /// There is not one text per parameter.
+    Count { expected: usize, found: usize },
+}
+
+impl SettingError {
+    pub(super) fn expression(quantity: &'static str, error: &ExprError) -> SettingError {
+        SettingError::Equivalent {
+            quantity,
+            message: format!("{quantity}: {}", error.kind()),
+            position: error.position(),
+        }
+    }
+
+    /// The parameter at fault (`m_eq` … for the equivalent system; empty
+    /// for a wrong count).
+    pub fn name(&self) -> &str {
+        match self {
+            SettingError::Expression(error) => error.name(),
+            SettingError::Physics(error) => error.name(),
+            SettingError::Equivalent { quantity, .. } => quantity,
+            SettingError::Undefined { name, .. } => name,
+            SettingError::Count { .. } => "",
+        }
+    }
+}
+
+impl fmt::Display for SettingError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SettingError::Expression(error) => write!(f, "{error}"),
+            SettingError::Physics(error) => write!(f, "{error}"),
+            SettingError::Equivalent {
+                message, position, ..
+            } => {
+                f.write_str(message)?;
+                match position {
+                    Some(column) => write!(f, " at column {column}"),
+                    None => Ok(()),
+                }
+            }
+            SettingError::Undefined { name, message } => write!(f, "{name}: {message}"),
+            SettingError::Count { expected, found } => {
+                write!(f, "expected {expected} parameter texts, got {found}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for SettingError {}
+
+impl From<InputError> for SettingError {
+    fn from(error: InputError) -> SettingError {
+        match error {
+            InputError::Expression(error) => SettingError::Expression(error),
+            InputError::Physics(error) => SettingError::Physics(error),
+        }
+    }
 }

@@ -2,9 +2,10 @@
 //! ± guide lines at a band, a marker at an instant, and the time span.
 
 use crate::expr::Expr;
+use crate::format;
 
-use super::pretty;
-use super::scope::{Cause, EvalError, StepScope};
+use super::eval_error::{Cause, EvalError};
+use super::step_scope::StepScope;
 
 /// One option of the time plots.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -45,7 +46,7 @@ impl PlotOption {
             format!(
                 "{} must be {bound}, got {}",
                 self.name(),
-                pretty::compact(value)
+                format::typeset_compact(value)
             ),
             None,
             Cause::Expression,

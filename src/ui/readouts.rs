@@ -1,5 +1,6 @@
 //! The readouts: ζ first and prominent, the regime in words, ωn, ωd, c_cr
-//! and the roots, each with its unit.
+//! and the roots, each with its unit. While an exercise is open, a value
+//! that gives its answer away shows `?`, and goals it is about are left out.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -7,7 +8,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
 
 use crate::app::Model;
-use crate::format::{damping_ratio, number, quantity};
+use crate::format::{damping_ratio, number, quantity, root_pair};
 use crate::lesson::display_name;
 use crate::physics::Regime;
 
@@ -37,27 +38,27 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     block.render(area, buf);
     let d = model.physics().derived();
     let columns = inner.width as usize;
+    let giveaway = model.giveaway();
+    let masked = |text: String| match &giveaway {
+        Some(giveaway) => giveaway.mask(&text),
+        None => text,
+    };
     let row = |symbol: &str, value: String| {
-        let text = theme.text(&format!("{symbol:<5}{value}")).into_owned();
+        let text = theme
+            .text(&format!("{symbol:<5}{}", masked(value)))
+            .into_owned();
         Line::styled(
             truncate(&text, columns, theme.ascii),
             theme.style(Role::Text),
         )
     };
-    let roots = &d.roots;
     let root_text = if d.regime == Regime::CriticallyDamped {
         format!("{} (double) 1/s", number(-d.decay_rate))
-    } else if roots[0].im == 0.0 {
-        format!("{}, {} 1/s", number(roots[0].re), number(roots[1].re))
     } else {
-        format!(
-            "{} ± {}j 1/s",
-            number(roots[0].re),
-            number(roots[1].im.abs())
-        )
+        format!("{} 1/s", root_pair(d.roots))
     };
     let zeta = theme
-        .text(&format!("ζ = {}", damping_ratio(d.zeta)))
+        .text(&format!("ζ = {}", masked(damping_ratio(d.zeta))))
         .into_owned();
     let regime = format!("  {}", d.regime);
     let lines = vec![
@@ -74,14 +75,25 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
             ),
         ),
         critical_damping(model, d.c_cr, &row),
-        row("λ1,2", root_text),
     ];
-    let goals = model.setting().goals().iter().map(|goal| {
-        let value = match &goal.value {
-            Ok(value) => quantity(*value, &goal.unit),
-            Err(_) => "no solution here".to_string(),
-        };
-        row(&display_name(&goal.name), format!(" {value}"))
-    });
+    let lines = lines.into_iter().chain(
+        model
+            .lesson()
+            .inputs
+            .critical_damper(model.setting())
+            .map(|(c_cr, unit)| row("", format!("{} (damper)", quantity(c_cr, unit)))),
+    );
+    let lines: Vec<Line> = lines.chain([row("λ1,2", root_text)]).collect();
+    let hidden = model.hidden_goals();
+    let shown_goals = model.setting().goals().iter();
+    let goals = shown_goals
+        .filter(|g| !hidden.contains(&g.name))
+        .map(|goal| {
+            let value = match &goal.value {
+                Ok(value) => quantity(*value, &goal.unit),
+                Err(_) => "no solution here".to_string(),
+            };
+            row(&display_name(&goal.name), format!(" {value}"))
+        });
     Paragraph::new(lines.into_iter().chain(goals).collect::<Vec<_>>()).render(inner, buf);
 }

@@ -11,6 +11,7 @@ use std::ops::Range;
 use toml::Spanned;
 
 use crate::expr::{Expr, Token, builtin_constant, is_builtin_function, is_valid_name};
+use crate::physics::Params;
 
 use super::super::goal::{Goal, split_equation};
 use super::super::parameters::{Equivalent, Inputs, ParameterSpec};
@@ -22,11 +23,10 @@ use super::{CheckedInputs, Checker, GoalSpans, ValueSpans};
 /// The names every lesson gets from the physics layer for the equivalent
 /// system, which a model parameter cannot take: all but m, c, k, x0, v0.
 fn is_computed(name: &str) -> bool {
-    let base = ["m", "c", "k", "x0", "v0"];
     EQUIVALENT.iter().any(|info| info.name == name)
         || VARIABLES
             .iter()
-            .any(|info| info.name == name && !base.contains(&name))
+            .any(|info| info.name == name && !Params::NAMES.contains(&name))
 }
 
 /// Whether `name(t)` is one of the lesson functions every lesson has (`x`, `env`, …).
@@ -83,7 +83,7 @@ fn first_unknown(
 
 impl Checker<'_> {
     /// The inputs of an example lesson, or `None` after reporting why not.
-    pub(super) fn model(&mut self, spanned: &Spanned<schema::Model>) -> Option<CheckedInputs> {
+    pub(super) fn model(&mut self, spanned: &Spanned<schema::ModelTable>) -> Option<CheckedInputs> {
         let model = spanned.get_ref();
         let header = spanned.span().start;
         let problems_before = self.problems.len();
@@ -163,7 +163,7 @@ impl Checker<'_> {
     /// the expressions' spans to `named` (as m_eq, …).
     fn equivalent(
         &mut self,
-        equivalent: &schema::Equivalent,
+        equivalent: &schema::EquivalentTable,
         names: &[&str],
         named: &mut Vec<(String, Range<usize>)>,
     ) -> Option<Equivalent> {
@@ -226,7 +226,7 @@ impl Checker<'_> {
         spanned: &Spanned<schema::Goal>,
         names: &[&str],
         earlier: &[Goal],
-        model: &schema::Model,
+        model: &schema::ModelTable,
     ) -> Option<Goal> {
         let goal = spanned.get_ref();
         let name = goal.name.get_ref();
