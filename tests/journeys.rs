@@ -728,6 +728,75 @@ fn exporting_the_plot_writes_its_svg_and_csv_and_never_overwrites() {
 }
 
 #[test]
+fn the_plot_pane_masks_the_open_answer_on_every_plot() {
+    // Step 2 asks for ζ = 0.125: the overlay's legend names the curve's ζ.
+    let mut m = model_at("underdamped", 2);
+    let overlay = play(&mut m, "g", 120, 40);
+    assert_eq!(m.plot, PlotKind::Overlay);
+    assert!(overlay.contains("ζ=? under"), "{overlay}");
+    assert!(!overlay.contains("0.125"), "{overlay}");
+    play(&mut m, "a0.5/(2*sqrt(40*0.1))<enter><esc>", 120, 40);
+    assert!(m.is_solved());
+    let solved = play(&mut m, "", 120, 40);
+    assert!(solved.contains("ζ=0.125 under"), "{solved}");
+}
+
+#[test]
+fn a_formula_exercise_masks_no_number_its_value_typed_is_not_the_answer() {
+    // "Write c_cr as a formula in m and k": the readout's 4.000 stays.
+    let mut m = model_at("three-regimes", 3);
+    assert!(m.step().exercise.as_ref().is_some_and(|e| e.formula));
+    assert!(m.giveaway().is_none());
+    let text = play(&mut m, "", 120, 40);
+    assert!(text.contains("c_cr 4.000 N·s/m"), "{text}");
+    play(&mut m, "a4<enter>", 120, 40);
+    assert!(
+        verdict(&m).starts_with("right for these values only"),
+        "{}",
+        verdict(&m)
+    );
+    assert!(!m.is_solved());
+    // Thrown back from x0 = 0: the threshold −c·x0/(2m) is 0, and the
+    // velocity check of Eq. (17) keeps its 1.000 m/s.
+    let mut m = model_at("underdamped", 5);
+    play(&mut m, "3", 120, 40);
+    assert_eq!((m.params().x0, m.params().v0), (0.0, -1.0));
+    let pane = whole_pane(&mut m);
+    assert!(pane.contains("= 1.000 m/s"), "{pane}");
+}
+
+#[test]
+fn an_export_while_the_exercise_is_open_masks_its_answer_as_the_frame_does() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let mut m = model_at("underdamped", 2);
+    m.export_dir = dir.path().to_path_buf();
+    let read = |m: &Model, name: &str| {
+        let stem = format!("zeta-underdamped-2-{}{name}", m.plot.name());
+        let svg = std::fs::read_to_string(dir.path().join(format!("{stem}.svg")));
+        let csv = std::fs::read_to_string(dir.path().join(format!("{stem}.csv")));
+        (svg.expect("the SVG"), csv.expect("the CSV"))
+    };
+    play(&mut m, "e", W, H);
+    let (svg, _) = read(&m, "");
+    assert!(svg.contains("ζ = ? (underdamped)"), "{svg}");
+    assert!(!svg.contains("0.125"), "{svg}");
+    // The overlay: its legend (SVG) and series names (CSV) too.
+    play(&mut m, "ge", W, H);
+    let (svg, csv) = read(&m, "");
+    assert!(svg.contains("ζ=? under") && !svg.contains("0.125"), "{svg}");
+    assert!(
+        csv.contains("\nζ=? under,0,") && !csv.contains("ζ=0.125"),
+        "{csv}"
+    );
+    // Solved, the files say the value.
+    play(&mut m, "a0.5/(2*sqrt(40*0.1))<enter><esc>e", W, H);
+    assert!(m.is_solved());
+    let (svg, csv) = read(&m, "-1");
+    assert!(svg.contains("ζ=0.125 under"), "{svg}");
+    assert!(csv.contains("\nζ=0.125 under,0,"), "{csv}");
+}
+
+#[test]
 fn a_paste_too_long_is_refused_whole_and_said_so() {
     use ratatui::crossterm::event::Event;
     let mut m = model_at("damping-ratio", 1);

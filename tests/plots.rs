@@ -169,6 +169,7 @@ fn view<'a>(kind: PlotKind, example: &'a Example, time: f64, theme: &'a Theme) -
         time,
         theme,
         focused: false,
+        giveaway: None,
     }
 }
 
@@ -549,6 +550,7 @@ fn focus_makes_the_axis_bold() {
             time: 0.0,
             theme: &theme,
             focused,
+            giveaway: None,
         };
         view.render(buf.area, &mut buf);
         let axis = buf.content().iter().find(|c| c.symbol() == "┤").unwrap();

@@ -20,8 +20,14 @@ pub fn export(model: &Model) -> Result<Vec<PathBuf>, String> {
         model: model.lesson().inputs.kind(),
         time: model.animation_time(),
     };
-    let figure = kinds::figure(model.plot, &input, export::SAMPLES);
-    let report = Report::new(&figure, &title(model))?;
+    let mut figure = kinds::figure(model.plot, &input, export::SAMPLES);
+    let mut title = title(model);
+    // The files follow the frame: an open exercise's answer reads `?`.
+    if let Some(giveaway) = model.giveaway() {
+        figure = figure.masked(&giveaway);
+        title = title.map(|line| giveaway.mask(&line));
+    }
+    let report = Report::new(&figure, &title)?;
     files::write_new(&model.export_dir, &stem(model), &report.files()).map_err(|error| {
         format!(
             "cannot export the plot to {}: {error}",

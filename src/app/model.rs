@@ -353,10 +353,14 @@ impl Model {
         }
     }
 
-    /// What `step`'s exercise hides while it is open.
+    /// What `step`'s exercise hides while it is open. A formula
+    /// exercise hides nothing: its answer is a formula, and its value at
+    /// the live parameters, typed, is only "right for these values", so a
+    /// number on screen gives nothing away (and the 0 or 1.000 it often
+    /// is would blank the very numbers the step teaches with).
     fn open_giveaway(&self, step: &Step) -> Option<Giveaway> {
         let exercise = step.exercise.as_ref()?;
-        if !self.is_open(step) {
+        if !self.is_open(step) || exercise.formula {
             return None;
         }
         let scope = step.scope(self.graded_setting(step));

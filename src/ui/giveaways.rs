@@ -3,11 +3,10 @@
 //! answers (at the lesson's starting parameters and with each preset of its
 //! step) are searched for in the frames of its step and of every earlier
 //! step of the lesson, each drawn at the starting parameters and with each
-//! of that step's presets, as the student would see it (tall enough for the
-//! whole lesson pane): a number that shows one
+//! of that step's presets, with each plot `g` reaches, as the student would
+//! see it (tall enough for the whole lesson pane): a number that shows one
 //! ([`Giveaway`](crate::lesson::giveaway::Giveaway)) is a problem. A
-//! formula exercise's value is looked for only in its own step's frame
-//! with the same setup (a number never answers a formula). A preset
+//! formula exercise is not looked for: a number never answers it. A preset
 //! that sets up the question's own "what if" (k four times larger) shows the
 //! answer at the starting parameters, and is caught so.
 
@@ -15,6 +14,7 @@ use crate::app::{Action, Model, update};
 use crate::lesson::giveaway::Giveaway;
 use crate::lesson::{Lesson, Problem};
 
+use super::plot;
 use super::render;
 use super::theme::Theme;
 
@@ -60,17 +60,29 @@ pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
     let theme = Theme::new(false, false);
     let mut problems = Vec::new();
     for (l, lesson) in lessons.iter().enumerate() {
-        // Each step's frames, drawn once: (step, setup said, frame text).
-        let mut frames: Vec<(usize, String, String)> = Vec::new();
+        // Each step's frames, drawn once: (step, setup said, the frame
+        // with each plot `g` reaches, the step's own plot first).
+        let mut frames: Vec<(usize, String, Vec<(&str, String)>)> = Vec::new();
         for s in 0..lesson.steps.len() {
             for setup in setups(lesson, s) {
                 set_up(&mut model, l, s, &setup);
-                let (buf, _) = render::frame(&model, &theme, WIDTH, HEIGHT);
-                frames.push((s, setup.said, render::text(&buf)));
+                let own = model.plot;
+                let mut kinds = model.plots();
+                kinds.sort_by_key(|&kind| kind != own);
+                let plots = kinds
+                    .into_iter()
+                    .map(|kind| {
+                        model.plot = kind;
+                        let (buf, _) = render::frame(&model, &theme, WIDTH, HEIGHT);
+                        (plot::title(kind), render::text(&buf))
+                    })
+                    .collect();
+                frames.push((s, setup.said, plots));
             }
         }
         for (s, step) in lesson.steps.iter().enumerate() {
-            let Some(exercise) = &step.exercise else {
+            // A formula exercise hides nothing (a number never answers it).
+            let Some(exercise) = step.exercise.as_ref().filter(|e| !e.formula) else {
                 continue;
             };
             let mut answers = Vec::new();
@@ -85,18 +97,15 @@ pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
                 }
             }
             let id = exercise.id.as_deref().unwrap_or(&step.title);
-            for (t, said, frame) in frames.iter().filter(|(t, _, _)| *t <= s) {
-                // A number never answers a formula: its value only matters
-                // where it is graded, at the frame's own step and setup.
-                let mut answers = answers.iter().filter(|(answer_said, _)| {
-                    !exercise.formula || (*t == s && answer_said == said)
+            for (t, said, plots) in frames.iter().filter(|(t, ..)| *t <= s) {
+                let shown = answers.iter().find_map(|(answer_said, giveaway)| {
+                    plots.iter().enumerate().find_map(|(p, (plot, frame))| {
+                        frame.lines().find_map(|line| {
+                            Some((answer_said, p, plot, line, giveaway.find(line)?))
+                        })
+                    })
                 });
-                let shown = answers.find_map(|(answer_said, giveaway)| {
-                    frame
-                        .lines()
-                        .find_map(|line| Some((answer_said, line, giveaway.find(line)?)))
-                });
-                let Some((answer_said, line, column)) = shown else {
+                let Some((answer_said, p, plot, line, column)) = shown else {
                     continue;
                 };
                 let excerpt: String = line
@@ -104,10 +113,15 @@ pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
                     .skip(column.saturating_sub(12))
                     .take(32)
                     .collect();
-                let at = if *t == s {
+                let seen = if p == 0 {
                     said.clone()
                 } else {
-                    format!("at step {} ({said})", t + 1)
+                    format!("{said}, plot '{plot}'")
+                };
+                let at = if *t == s {
+                    seen
+                } else {
+                    format!("at step {} ({seen})", t + 1)
                 };
                 let whose = if answer_said == said {
                     String::new()

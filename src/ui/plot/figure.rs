@@ -3,6 +3,7 @@
 //! [`super::render`]; nothing here depends on the terminal, so every figure
 //! can be tested as numbers and labels.
 
+use crate::lesson::giveaway::Giveaway;
 use crate::ui::theme::Series;
 
 /// Everything one plot shows.
@@ -22,6 +23,28 @@ pub struct Figure {
     /// A line of text in the header, before the legend (a readout, the
     /// animation's clock); empty for none.
     pub caption: String,
+}
+
+impl Figure {
+    /// The figure with every number of its text (axis names and units,
+    /// legend, guide and marker labels, caption) that shows a hidden value
+    /// read `?`, by the rule of [`Giveaway::mask`]. The points stay: they
+    /// are the curve itself.
+    pub fn masked(mut self, giveaway: &Giveaway) -> Figure {
+        let mask = |text: &mut String| *text = giveaway.mask(text);
+        for axis in [&mut self.x_axis, &mut self.y_axis] {
+            mask(&mut axis.label);
+            mask(&mut axis.unit);
+        }
+        self.curves.iter_mut().for_each(|c| mask(&mut c.label));
+        self.guides
+            .iter_mut()
+            .filter_map(|g| g.label.as_mut())
+            .for_each(mask);
+        self.markers.iter_mut().for_each(|m| mask(&mut m.label));
+        mask(&mut self.caption);
+        self
+    }
 }
 
 /// An axis: what it measures, in which unit, over which range.
@@ -249,6 +272,36 @@ mod tests {
         assert_eq!(pattern(Stroke::Dashed), 5);
         assert_eq!(pattern(Stroke::Dotted), 4);
         assert_eq!(pattern(Stroke::Sparse), 2);
+    }
+
+    #[test]
+    fn a_masked_figure_hides_the_value_in_all_its_text_not_its_points() {
+        let figure = Figure {
+            x_axis: Axis::new("t·0.125", "s", Range::new(0.0, 1.0)),
+            y_axis: Axis::new("x", "0.125 m", Range::new(-1.0, 1.0)),
+            curves: vec![Curve::new(
+                "ζ=0.125 under",
+                Series::Primary,
+                Stroke::Solid,
+                vec![(0.125, 0.125)],
+            )],
+            guides: vec![
+                Guide::vertical(0.125).labelled("t = 0.125 s"),
+                Guide::horizontal(0.0),
+            ],
+            markers: vec![Marker::new(0.125, 0.0, "ζ 0.13")],
+            equal_aspect: false,
+            caption: "ζ = 0.125, k = 40".to_string(),
+        };
+        let masked = figure.clone().masked(&Giveaway::new(vec![0.125], 0.005));
+        assert_eq!(masked.x_axis.label, "t·?");
+        assert_eq!(masked.y_axis.unit, "? m");
+        assert_eq!(masked.curves[0].label, "ζ=? under");
+        assert_eq!(masked.curves[0].points, figure.curves[0].points);
+        assert_eq!(masked.guides[0].label.as_deref(), Some("t = ? s"));
+        assert_eq!(masked.guides[1].label, None);
+        assert_eq!(masked.markers[0].label, "ζ ?");
+        assert_eq!(masked.caption, "ζ = ?, k = 40");
     }
 
     #[test]

@@ -20,6 +20,7 @@ use ratatui::widgets::Widget;
 pub use figure::Figure;
 pub use kinds::PlotInput;
 
+use crate::lesson::giveaway::Giveaway;
 use crate::lesson::{ModelKind, PlotKind, Setting, TimePlot};
 use crate::ui::theme::Theme;
 
@@ -58,6 +59,8 @@ pub struct PlotView<'a> {
     pub theme: &'a Theme,
     /// The pane has focus: its axis lines take the focused border's style.
     pub focused: bool,
+    /// What the figure's text must not show (an open exercise's answer).
+    pub giveaway: Option<Giveaway>,
 }
 
 impl PlotView<'_> {
@@ -83,7 +86,10 @@ impl Widget for &PlotView<'_> {
         }
         let (dots_across, _) = render::dots_per_cell(self.theme);
         let samples = SAMPLES_PER_DOT * dots_across * usize::from(area.width);
-        let figure = kinds::figure(self.kind, &self.input(), samples);
+        let mut figure = kinds::figure(self.kind, &self.input(), samples);
+        if let Some(giveaway) = &self.giveaway {
+            figure = figure.masked(giveaway);
+        }
         render::draw(&figure, self.theme, self.focused, area, buf);
     }
 }
