@@ -1110,21 +1110,46 @@ fn a_slip_and_a_lesson_named_mistake_are_recognised() {
         verdict(&m)
             .ends_with("that is ωn, a rate in rad/s: the question asks for a coefficient in N·s/m")
     );
-    // Each built-in slip, on a value question: ζ = 0.125 at the tutorial's values.
+    // The slips of a pure number, on a value question: ζ = 0.125 at the
+    // tutorial's values; 2π, degrees and prefixes are not about a ratio.
     let mut m = model_at("underdamped", 2);
     let slips = [
-        ("-0.125", "the right size with the wrong sign"),
-        ("0.25", "twice the answer"),
-        ("0.0625", "half the answer"),
-        ("8", "the reciprocal of the answer"),
-        ("0.125*2*pi", "2π times the answer"),
-        ("0.125/(2*pi)", "the answer divided by 2π"),
-        ("7.162", "the answer in degrees"),
-        ("125", "1000 times the answer"),
-        ("0.000125", "a thousandth of the answer"),
+        ("-0.125", Some("the right size with the wrong sign")),
+        ("0.25", Some("twice the answer")),
+        ("0.0625", Some("half the answer")),
+        ("8", Some("the reciprocal of the answer")),
+        ("0.125*2*pi", None),
+        ("0.125/(2*pi)", None),
+        ("0.125*180/pi", None),
+        ("0.125*1000", None),
+        ("0.000125", None),
     ];
     for (typed, slip) in slips {
         play(&mut m, &format!("a<c-u>{typed}<enter>"), W, H);
+        let said = verdict(&m);
+        match slip {
+            Some(slip) => assert!(said.contains(slip), "{typed}: {said}"),
+            None => assert!(
+                ["2π", "degrees", "prefix"].iter().all(|u| !said.contains(u)),
+                "{typed}: {said}"
+            ),
+        }
+    }
+    // A time (the critical peak, in s): 2π and the prefixes too.
+    let mut m = model_at("critically-damped", 3);
+    let exercise = m.step().exercise.clone().expect("an exercise");
+    assert_eq!(exercise.unit, "s");
+    let e = exercise
+        .expected(&m.step().scope(m.graded_setting(m.step())))
+        .expect("a value");
+    let slips = [
+        (std::f64::consts::TAU * e, "2π times the answer"),
+        (e / std::f64::consts::TAU, "the answer divided by 2π"),
+        (1000.0 * e, "1000 times the answer"),
+        (e / 1000.0, "a thousandth of the answer"),
+    ];
+    for (typed, slip) in slips {
+        play(&mut m, &format!("a<c-u>{typed:e}<enter>"), W, H);
         assert!(verdict(&m).contains(slip), "{typed}: {}", verdict(&m));
     }
 }

@@ -213,7 +213,7 @@ impl Exercise {
     ) -> Grade {
         let why = match mistake {
             Some(mistake) => Some(mistake.say.as_str()),
-            None => slips::find(pairs, self.tolerance),
+            None => slips::find(pairs, self.tolerance, &self.unit),
         };
         match (why, pairs.first()) {
             (Some(why), _) => parts.push(why.to_string()),
