@@ -766,6 +766,23 @@ fn a_formula_exercise_masks_no_number_its_value_typed_is_not_the_answer() {
 }
 
 #[test]
+fn a_revealed_formula_exercise_expects_the_formula_with_its_value() {
+    let mut m = model_at("three-regimes", 3);
+    let pane = play(&mut m, "R", 120, 40);
+    assert!(
+        pane.contains("expected: 2·√(k·m) (= 4.000 N·s/m here)"),
+        "{pane}"
+    );
+    let mut m = model_at("viscous-damping", 3);
+    play(&mut m, "R", 120, 40);
+    let pane = play(&mut m, "", 120, 60);
+    assert!(
+        pane.contains("expected: −(k·x0 + c·v0)/m (= −90.000 m/s² here)"),
+        "{pane}"
+    );
+}
+
+#[test]
 fn an_export_while_the_exercise_is_open_masks_its_answer_as_the_frame_does() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let mut m = model_at("underdamped", 2);

@@ -86,11 +86,23 @@ impl Exercise {
         scope.evaluate(&self.answer)
     }
 
-    /// The expected value with its unit (`4.000 N·s/m`), or why there is none.
+    /// The expected value with its unit (`4.000 N·s/m`), or why there is
+    /// none; for a formula exercise the formula asked for with its value,
+    /// `2·√(k·m) (= 4.000 N·s/m here)` (or `(no value here: …)`).
     pub fn expected_text(&self, scope: &StepScope) -> Result<String, String> {
-        self.expected(scope)
+        let value = self
+            .expected(scope)
             .map(|value| self.shown(value))
-            .map_err(|e| e.message().to_string())
+            .map_err(|e| e.message().to_string());
+        if !self.formula {
+            return value;
+        }
+        let formula = pretty::write(&self.answer, pretty::Style::Symbolic)
+            .unwrap_or_else(|| self.answer.source().trim().to_string());
+        Ok(match value {
+            Ok(value) => format!("{formula} (= {value} here)"),
+            Err(why) => format!("{formula} (no value here: {why})"),
+        })
     }
 
     /// Grades the student's `input`.
@@ -386,6 +398,26 @@ mod tests {
             exercise.expected_text(&scope),
             Ok("4.000 N·s/m".to_string())
         );
+    }
+
+    #[test]
+    fn a_formula_exercise_expects_its_formula_with_the_value_here() {
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
+        let scope = StepScope::new(&physics);
+        let exercise = Exercise {
+            formula: true,
+            ..critical_damping()
+        };
+        assert_eq!(
+            exercise.expected_text(&scope),
+            Ok("2·√(k·m) (= 4.000 N·s/m here)".to_string())
+        );
+        let undefined = Exercise {
+            answer: Expr::parse("sqrt(-k*m)").unwrap(),
+            ..exercise
+        };
+        let shown = undefined.expected_text(&scope).unwrap();
+        assert!(shown.starts_with("√(−k·m) (no value here: "), "{shown}");
     }
 
     #[test]
