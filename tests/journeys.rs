@@ -1147,7 +1147,9 @@ fn a_slip_and_a_lesson_named_mistake_are_recognised() {
         match slip {
             Some(slip) => assert!(said.contains(slip), "{typed}: {said}"),
             None => assert!(
-                ["2π", "degrees", "prefix"].iter().all(|u| !said.contains(u)),
+                ["2π", "degrees", "prefix"]
+                    .iter()
+                    .all(|u| !said.contains(u)),
                 "{typed}: {said}"
             ),
         }

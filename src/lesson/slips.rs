@@ -146,7 +146,11 @@ mod tests {
         assert!(one(1.0 / e, e).unwrap().contains("reciprocal"));
         assert!(one(TAU * e, e).unwrap().starts_with("2π times"));
         assert!(one(e / TAU, e).unwrap().contains("divided by 2π"));
-        assert!(in_unit(e.to_degrees(), e, "rad").unwrap().contains("degrees"));
+        assert!(
+            in_unit(e.to_degrees(), e, "rad")
+                .unwrap()
+                .contains("degrees")
+        );
         assert!(one(1000.0 * e, e).unwrap().starts_with("1000 times"));
         assert!(one(e / 1000.0, e).unwrap().contains("thousandth"));
     }

@@ -22,6 +22,9 @@ use super::theme::Theme;
 const WIDTH: u16 = 160;
 const HEIGHT: u16 = 120;
 
+/// A frame drawn with one plot: the plot's name and the frame's text.
+type PlotFrame = (&'static str, String);
+
 /// One way a step is set up: its starting parameters or one of its presets.
 struct Setup {
     /// "at the starting parameters", "with preset 'k = 160'".
@@ -62,7 +65,7 @@ pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
     for (l, lesson) in lessons.iter().enumerate() {
         // Each step's frames, drawn once: (step, setup said, the frame
         // with each plot `g` reaches, the step's own plot first).
-        let mut frames: Vec<(usize, String, Vec<(&str, String)>)> = Vec::new();
+        let mut frames: Vec<(usize, String, Vec<PlotFrame>)> = Vec::new();
         for s in 0..lesson.steps.len() {
             for setup in setups(lesson, s) {
                 set_up(&mut model, l, s, &setup);
