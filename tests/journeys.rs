@@ -1094,11 +1094,11 @@ fn a_later_steps_answer_is_masked_until_that_step_is_solved_or_revealed() {
 #[test]
 fn revealing_unmasks_the_readouts() {
     // Tall enough for the whole readout panel.
-    let mut m = model_at("three-regimes", 3);
+    let mut m = model_at("underdamped", 2);
     let open = play(&mut m, "", 120, 40);
-    assert!(open.contains("c_cr ?"), "{open}");
+    assert!(open.contains("ζ = ?  underdamped"), "{open}");
     let revealed = play(&mut m, "R", 120, 40);
-    assert!(revealed.contains("c_cr 4.000 N·s/m"), "{revealed}");
+    assert!(revealed.contains("ζ = 0.125  underdamped"), "{revealed}");
 }
 
 #[test]
