@@ -683,15 +683,20 @@ fn check_lessons_refuses_a_frame_that_shows_an_open_answer() {
     );
 }
 
+/// What `zeta check-lessons` says of the fixture `folder` it refuses
+/// (exit 2, nothing on stdout), with the fixtures' path left out.
+fn refusal(folder: &str) -> String {
+    let output = zeta(&["check-lessons", &format!("{FIXTURES}/{folder}")]);
+    assert_eq!(output.status.code(), Some(2));
+    assert_eq!(text(&output.stdout), "");
+    text(&output.stderr).replace(FIXTURES, "")
+}
+
 #[test]
 fn check_lessons_looks_at_every_plot_of_the_step() {
     // ẍ(0) = −90 m/s² is a tick of the roots plot only, not of the step's x(t).
-    let output = zeta(&["check-lessons", &format!("{FIXTURES}/giveaway-plot")]);
-    assert_eq!(output.status.code(), Some(2));
-    assert_eq!(text(&output.stdout), "");
-    let stderr = text(&output.stderr).replace(FIXTURES, "");
     assert_eq!(
-        stderr,
+        refusal("giveaway-plot"),
         "/giveaway-plot/answer-on-a-plot.toml:13:10: at the starting parameters, plot 'roots', the frame shows the answer of exercise 'start-acceleration' before it is earned: 10  -100   -90   -80    -70   -6\nzeta: 1 problem in the lesson files\n"
     );
 }
