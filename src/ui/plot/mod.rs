@@ -20,6 +20,7 @@ use ratatui::widgets::Widget;
 pub use figure::Figure;
 pub use kinds::PlotInput;
 
+use crate::lesson::giveaway::Giveaway;
 use crate::lesson::{PlotKind, Setting, TimePlot};
 use crate::physics::examples::Example;
 use crate::ui::theme::Theme;
@@ -59,6 +60,8 @@ pub struct PlotView<'a> {
     pub theme: &'a Theme,
     /// The pane has focus: its axis lines take the focused border's style.
     pub focused: bool,
+    /// What the figure's text must not show (an open exercise's answer).
+    pub giveaway: Option<Giveaway>,
 }
 
 impl PlotView<'_> {
@@ -84,7 +87,10 @@ impl Widget for &PlotView<'_> {
         }
         let (dots_across, _) = render::dots_per_cell(self.theme);
         let samples = SAMPLES_PER_DOT * dots_across * usize::from(area.width);
-        let figure = kinds::figure(self.kind, &self.input(), samples);
+        let mut figure = kinds::figure(self.kind, &self.input(), samples);
+        if let Some(giveaway) = &self.giveaway {
+            figure = figure.masked(giveaway);
+        }
         render::draw(&figure, self.theme, self.focused, area, buf);
     }
 }
