@@ -1,6 +1,7 @@
 //! Embeds the lessons: every `lessons/*.toml` becomes an `include_str!` entry
-//! of `$OUT_DIR/embedded_lessons.rs`, so an installed `zeta` works anywhere
-//! and a teacher adding a file needs no change to the Rust code.
+//! of `$OUT_DIR/embedded_lessons.rs`, and so does every `lessons/data/*.csv`
+//! (the records lessons name), so an installed `zeta` works anywhere and a
+//! teacher adding a file needs no change to the Rust code.
 
 use std::env;
 use std::fs;
@@ -15,22 +16,31 @@ fn main() -> io::Result<()> {
     // Paths relative to the manifest, so that the generated code does not
     // depend on where this checkout lies (a target directory shared by two
     // checkouts must not embed the other one's lessons).
-    for name in lesson_files(&lessons)? {
-        let relative = format!("/lessons/{name}");
-        entries.push_str(&format!(
-            "    ({name:?}, include_str!(concat!(env!(\"CARGO_MANIFEST_DIR\"), {relative:?}))),\n"
-        ));
+    for name in files_ending(&lessons, "toml")? {
+        entries.push_str(&entry(&name, &format!("/lessons/{name}")));
+    }
+    let mut records = String::new();
+    for name in files_ending(&lessons.join("data"), "csv")? {
+        records.push_str(&entry(&format!("data/{name}"), &format!("/lessons/data/{name}")));
     }
     let code = format!(
         "/// `(file name, contents)` of every `lessons/*.toml`, by file name.\n\
-         const EMBEDDED: &[(&str, &str)] = &[\n{entries}];\n"
+         const EMBEDDED: &[(&str, &str)] = &[\n{entries}];\n\
+         /// `(data/name, contents)` of every `lessons/data/*.csv`, by file name.\n\
+         const EMBEDDED_DATA: &[(&str, &str)] = &[\n{records}];\n"
     );
     let out = PathBuf::from(env::var_os("OUT_DIR").unwrap_or_default());
     fs::write(out.join("embedded_lessons.rs"), code)
 }
 
-/// The names of the `*.toml` files of `dir` (none if it does not exist), sorted.
-fn lesson_files(dir: &Path) -> io::Result<Vec<String>> {
+/// One `(name, include_str!(manifest + relative))` entry of a table.
+fn entry(name: &str, relative: &str) -> String {
+    format!("    ({name:?}, include_str!(concat!(env!(\"CARGO_MANIFEST_DIR\"), {relative:?}))),\n")
+}
+
+/// The names of the files of `dir` ending in `.extension` (none if it does
+/// not exist), sorted.
+fn files_ending(dir: &Path, extension: &str) -> io::Result<Vec<String>> {
     let entries = match fs::read_dir(dir) {
         Ok(entries) => entries,
         Err(error) if error.kind() == io::ErrorKind::NotFound => return Ok(Vec::new()),
@@ -39,7 +49,7 @@ fn lesson_files(dir: &Path) -> io::Result<Vec<String>> {
     let mut names = Vec::new();
     for entry in entries {
         let path = entry?.path();
-        if path.is_file() && path.extension().is_some_and(|ext| ext == "toml") {
+        if path.is_file() && path.extension().is_some_and(|ext| ext == extension) {
             let name = path.file_name().and_then(|n| n.to_str()).ok_or_else(|| {
                 io::Error::other(format!("lesson file name is not UTF-8: {}", path.display()))
             })?;

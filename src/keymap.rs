@@ -6,6 +6,7 @@
 use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 use crate::app::action::EditorAction;
+use crate::app::lab::CursorMove;
 use crate::app::{Action, Focus, Mode, Model};
 
 pub mod mouse;
@@ -22,6 +23,8 @@ pub enum Context {
     Focused(Focus),
     /// Browsing while the plot pane shows the animation.
     Animation,
+    /// Browsing with the plot pane focused on the lesson's record.
+    Record,
     /// Typing into a text field.
     Editing,
     Help,
@@ -36,6 +39,9 @@ impl Context {
             (Context::Browse, Mode::Browse) => true,
             (Context::Focused(focus), Mode::Browse) => model.focus == focus,
             (Context::Animation, Mode::Browse) => model.is_animating(),
+            (Context::Record, Mode::Browse) => {
+                model.focus == Focus::Plot && model.plot == crate::lesson::PlotKind::Record
+            }
             (Context::Editing, Mode::Editing(_)) => true,
             (Context::Help, Mode::Help) => true,
             (Context::LessonList, Mode::LessonList { .. }) => true,
@@ -52,6 +58,7 @@ impl Context {
             Context::Focused(Focus::Params) => "parameter panel",
             Context::Focused(Focus::Plot) => "plot pane",
             Context::Animation => "animation",
+            Context::Record => "record (plot pane)",
             Context::Editing => "typing a value or an answer",
             Context::Help => "help",
             Context::LessonList => "lesson list",
@@ -429,6 +436,62 @@ pub static BINDINGS: &[Binding] = &[
         action: Action::ResetParams,
     },
     Binding {
+        context: Context::Record,
+        keys: &[key(KeyCode::Right), ch('l')],
+        label: "←→/hl",
+        help: "move the cursor one sample along the record",
+        footer: "cursor",
+        action: Action::MoveCursor(CursorMove::Samples(1)),
+    },
+    Binding {
+        context: Context::Record,
+        keys: &[key(KeyCode::Left), ch('h')],
+        label: "←",
+        help: "",
+        footer: "",
+        action: Action::MoveCursor(CursorMove::Samples(-1)),
+    },
+    Binding {
+        context: Context::Record,
+        keys: &[shift(KeyCode::Right)],
+        label: "Shift-←→",
+        help: "move the cursor ten samples",
+        footer: "",
+        action: Action::MoveCursor(CursorMove::Samples(10)),
+    },
+    Binding {
+        context: Context::Record,
+        keys: &[shift(KeyCode::Left)],
+        label: "Shift-←",
+        help: "",
+        footer: "",
+        action: Action::MoveCursor(CursorMove::Samples(-10)),
+    },
+    Binding {
+        context: Context::Record,
+        keys: &[key(KeyCode::PageDown), ch(']')],
+        label: "PgDn/PgUp ] [",
+        help: "move the cursor to the next or previous peak or trough",
+        footer: "",
+        action: Action::MoveCursor(CursorMove::Turning(1)),
+    },
+    Binding {
+        context: Context::Record,
+        keys: &[key(KeyCode::PageUp), ch('[')],
+        label: "PgUp",
+        help: "",
+        footer: "",
+        action: Action::MoveCursor(CursorMove::Turning(-1)),
+    },
+    Binding {
+        context: Context::Record,
+        keys: &[ch(' '), ch('m')],
+        label: "Space/m",
+        help: "pick the peak under the cursor, or unpick it",
+        footer: "pick",
+        action: Action::TogglePick,
+    },
+    Binding {
         context: Context::Focused(Focus::Plot),
         keys: &[key(KeyCode::Right), ch('l')],
         label: "←→",
@@ -664,6 +727,8 @@ const FOOTER_PRIORITY: &[&str] = &[
     "edit",
     "nudge",
     "play/pause",
+    "cursor",
+    "pick",
     "choose",
     "hint",
     "answer",
@@ -751,11 +816,12 @@ fn offered(model: &Model, action: &Action) -> bool {
 }
 
 /// The order of the help's sections: what a reader needs first.
-const HELP_ORDER: [Context; 9] = [
+const HELP_ORDER: [Context; 10] = [
     Context::Browse,
     Context::Focused(Focus::Lesson),
     Context::Focused(Focus::Params),
     Context::Focused(Focus::Plot),
+    Context::Record,
     Context::Animation,
     Context::Editing,
     Context::LessonList,

@@ -72,4 +72,8 @@ pub enum Action {
     Speed(f64),
     /// Real seconds have passed while the animation plays.
     Tick(f64),
+    /// Move the cursor along the lesson's record.
+    MoveCursor(super::lab::CursorMove),
+    /// Pick the peak under the record's cursor, or unpick it.
+    TogglePick,
 }

@@ -19,6 +19,7 @@ pub fn export(model: &Model) -> Result<Vec<PathBuf>, String> {
         options: model.step().time_plot(setting),
         model: model.lesson().inputs.kind(),
         time: model.animation_time(),
+        record: model.record_plot(),
     };
     let figure = kinds::figure(model.plot, &input, export::SAMPLES);
     let report = Report::new(&figure, &title(model))?;

@@ -5,6 +5,7 @@
 pub mod action;
 pub mod editor;
 pub mod export;
+pub mod lab;
 pub mod model;
 pub mod test_hook;
 pub mod update;

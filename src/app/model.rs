@@ -10,8 +10,10 @@ use crate::lesson::{
     Attempt, Grade, Lesson, ParameterSpec, PhysicsScope, PlotKind, Setting, SettingError, Step,
 };
 use crate::physics::Params;
+use crate::ui::plot::kinds::RecordPlot;
 
 use super::editor::LineEditor;
+use super::lab::Lab;
 
 /// The panel keys go to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -148,6 +150,8 @@ pub struct Model {
     /// Where `e` writes the plot's SVG and CSV (`--export-dir`; the current folder).
     pub export_dir: PathBuf,
     pub quit: bool,
+    /// The cursor and picks on the lesson's record, if it has one.
+    lab: Option<Lab>,
 }
 
 /// The animation plot's clock: simulated time, whether it runs, how fast.
@@ -179,6 +183,7 @@ impl Model {
         let first = lessons.first()?;
         let setting = first.start.clone();
         let plot = first.steps.first()?.plot;
+        let lab = first.record.clone().map(Lab::new);
         Some(Model {
             selected: default_selection(first),
             setting,
@@ -201,6 +206,7 @@ impl Model {
             animation: Animation::START,
             export_dir: PathBuf::from("."),
             quit: false,
+            lab,
         })
     }
 
@@ -275,6 +281,7 @@ impl Model {
         let lesson = lesson.min(self.lessons.len() - 1);
         if lesson != self.lesson {
             self.lesson = lesson;
+            self.lab = self.lesson().record.clone().map(Lab::new);
             self.reset_params();
             self.selected = default_selection(self.lesson());
         }
@@ -284,6 +291,25 @@ impl Model {
         self.follow_end = false;
         self.feedback = None;
         self.animation = Animation::START;
+    }
+
+    /// The cursor and picks on the lesson's record; `None` without one.
+    pub fn lab(&self) -> Option<&Lab> {
+        self.lab.as_ref()
+    }
+
+    pub(super) fn lab_mut(&mut self) -> Option<&mut Lab> {
+        self.lab.as_mut()
+    }
+
+    /// What the record plot draws: the record, the cursor and the picks.
+    pub fn record_plot(&self) -> Option<RecordPlot<'_>> {
+        self.lab.as_ref().map(|lab| RecordPlot {
+            record: lab.record(),
+            rest: lab.rest(),
+            cursor: lab.cursor(),
+            picks: lab.picks(),
+        })
     }
 
     /// The animation's simulated time, s.

@@ -156,6 +156,16 @@ pub fn update(model: &mut Model, action: Action) {
                 crate::format::compact(speed)
             ));
         }
+        Action::MoveCursor(by) => {
+            if let Some(lab) = model.lab_mut() {
+                lab.move_cursor(by);
+            }
+        }
+        Action::TogglePick => {
+            if let Some(lab) = model.lab_mut() {
+                lab.toggle_pick();
+            }
+        }
         Action::Tick(seconds) => {
             if model.animation.playing && model.is_animating() {
                 model.animation.time += seconds * model.animation.speed;

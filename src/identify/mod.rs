@@ -11,6 +11,7 @@ pub mod estimate;
 pub mod fit;
 pub mod noise;
 pub mod peaks;
+pub mod picks;
 pub mod span;
 pub mod table;
 

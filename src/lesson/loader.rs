@@ -29,6 +29,16 @@ pub fn embedded_sources() -> Vec<Source> {
         .collect()
 }
 
+/// The embedded record `name` (`data/lab-decay.csv`) when `source` is one
+/// of the embedded lessons; a teacher's lessons read their own files.
+pub fn embedded_record(source: &Source, name: &str) -> Option<&'static str> {
+    let embedded = EMBEDDED
+        .iter()
+        .any(|(file, text)| source.name == format!("lessons/{file}") && source.text == *text);
+    let (_, text) = EMBEDDED_DATA.iter().find(|(n, _)| *n == name)?;
+    embedded.then_some(*text)
+}
+
 /// The `*.toml` files of `dir`, sorted by file name. A folder that cannot
 /// be read, a folder without lesson files, and every `*.toml` entry that is
 /// not a readable UTF-8 file of at most [`MAX_BYTES`] (a folder, a FIFO, a

@@ -45,10 +45,12 @@ pub mod giveaway;
 mod given;
 pub mod goal;
 pub mod loader;
+pub mod measured;
 mod names;
 pub mod parameters;
 pub mod preset;
 pub mod pretty;
+pub mod record;
 mod sample;
 pub mod schema;
 pub mod scope;
@@ -60,7 +62,11 @@ pub mod target;
 pub mod time_plot;
 pub mod validate;
 
+use std::sync::Arc;
+
+
 pub use assumption::Assumption;
+pub use measured::MeasuredRecord;
 pub use checks::CheckResult;
 pub use exercise::{Attempt, Exercise, Grade, Mistake};
 pub use formula::{Formula, RenderedFormula};
@@ -95,13 +101,17 @@ pub struct Lesson {
     pub steps: Vec<Step>,
     /// The file it was read from (a [`Source::name`]).
     pub file: String,
+    /// The measured record the `record` plot shows, if the lesson names one.
+    pub record: Option<Arc<MeasuredRecord>>,
 }
 
 impl Lesson {
-    /// The plots the student can cycle through: the theory plots, then the
-    /// simulation and animation when the model names a kind.
+    /// The plots the student can cycle through: the record when the lesson
+    /// has one, the theory plots, then the simulation and animation when
+    /// the model names a kind.
     pub fn plots(&self) -> Vec<PlotKind> {
-        self.inputs.plots()
+        let record = self.record.as_ref().map(|_| PlotKind::Record);
+        record.into_iter().chain(self.inputs.plots()).collect()
     }
 }
 

@@ -16,12 +16,14 @@
 //! ```
 
 use std::fmt;
+use std::sync::Arc;
 
 use crate::expr::{self, DefinitionError, Expr, ExprError};
 use crate::inputs::NAMES;
 use crate::physics::{ParamError, Params};
 
 use super::goal::{Goal, Solved};
+use super::measured::MeasuredRecord;
 use super::pretty;
 use super::schema::{ModelKind, PlotKind};
 use super::scope::{EQUIVALENT, VARIABLES};
@@ -126,6 +128,8 @@ struct Model {
 pub struct Inputs {
     parameters: Vec<ParameterSpec>,
     model: Option<Model>,
+    /// The lesson's record, whose names every setting binds.
+    measured: Option<Arc<MeasuredRecord>>,
 }
 
 impl Inputs {
@@ -148,6 +152,7 @@ impl Inputs {
         Inputs {
             parameters,
             model: None,
+            measured: None,
         }
     }
 
@@ -165,7 +170,13 @@ impl Inputs {
                 equivalent,
                 goals,
             }),
+            measured: None,
         }
+    }
+
+    /// The same inputs, with the names of the lesson's record bound in every setting.
+    pub fn with_record(self, measured: Option<Arc<MeasuredRecord>>) -> Inputs {
+        Inputs { measured, ..self }
     }
 
     /// The parameters, in the panel's order.
@@ -294,7 +305,8 @@ impl Inputs {
                 }
             })
             .collect();
-        Ok(setting.with_goals(goals, texts.to_vec()))
+        let setting = setting.with_goals(goals, texts.to_vec());
+        Ok(setting.with_record(self.measured.clone()))
     }
 
     /// `goal` as `previous` solved it, if every parameter but its unknown

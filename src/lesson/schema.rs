@@ -42,6 +42,9 @@ pub struct LessonFile {
     pub params: Option<Spanned<ParamValues>>,
     /// An example lesson's physical model. Not with `params`.
     pub model: Option<Spanned<Model>>,
+    /// A measured record the `record` plot shows, as a path relative to the
+    /// lesson file (`data/lab-decay.csv`): a table of time and signal.
+    pub record: Option<Spanned<String>>,
     /// The steps, in order (at least one); each spanned by its `[[steps]]` header.
     pub steps: Spanned<Vec<Spanned<Step>>>,
 }
@@ -350,6 +353,9 @@ pub enum PlotKind {
     Simulation,
     /// The model's mechanism moving (needs `model.kind`).
     Animation,
+    /// The lesson's measured record, with a cursor and the peaks picked
+    /// on it (needs the lesson's `record`).
+    Record,
 }
 
 impl PlotKind {
@@ -382,6 +388,7 @@ impl PlotKind {
             PlotKind::Energy => "energy",
             PlotKind::Simulation => "simulation",
             PlotKind::Animation => "animation",
+            PlotKind::Record => "record",
         }
     }
 }

@@ -19,11 +19,14 @@
 //! In a theory lesson the parameters are the system's own m, c, k, x0, v0,
 //! so only 3 applies (a theory lesson has no goals).
 
+use std::sync::Arc;
+
 use crate::expr::CallError;
 use crate::inputs::number_text;
 use crate::physics::{ParamError, Params};
 
 use super::goal::{GoalError, Solved};
+use super::measured::MeasuredRecord;
 use super::names::display_name;
 use super::schema::ModelKind;
 use super::scope::{Binding, Cause, EQUIVALENT, PhysicsScope};
@@ -41,6 +44,8 @@ pub struct Setting {
     simulated: Option<Simulated>,
     /// The texts (numbers or expressions) these values were resolved from.
     source: Vec<String>,
+    /// The lesson's record, whose names ([`super::measured`]) come last.
+    measured: Option<Arc<MeasuredRecord>>,
 }
 
 impl Setting {
@@ -57,6 +62,7 @@ impl Setting {
             goals: Vec::new(),
             model: false,
             simulated: None,
+            measured: None,
             source: params
                 .named()
                 .iter()
@@ -85,6 +91,7 @@ impl Setting {
             model: true,
             simulated,
             source: Vec::new(),
+            measured: None,
         })
     }
 
@@ -95,6 +102,11 @@ impl Setting {
             source,
             ..self
         }
+    }
+
+    /// The same setting with the names of the lesson's record bound.
+    pub(super) fn with_record(self, measured: Option<Arc<MeasuredRecord>>) -> Setting {
+        Setting { measured, ..self }
     }
 
     /// The texts (numbers or expressions) the values were resolved from,
@@ -193,7 +205,8 @@ impl Setting {
             }
             (binding, _) => binding,
         };
-        binding.or_else(|| self.goal_binding(name))
+        let measured = || self.measured.as_ref()?.value(name).map(Binding::Value);
+        binding.or_else(|| self.goal_binding(name)).or_else(measured)
     }
 
     fn goal_binding(&self, name: &str) -> Option<Binding> {

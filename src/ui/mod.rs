@@ -24,6 +24,7 @@ mod panel;
 mod params_panel;
 pub mod plot;
 pub mod plot_pane;
+mod lab_readouts;
 mod readouts;
 pub mod render;
 pub mod theme;

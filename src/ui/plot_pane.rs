@@ -32,6 +32,7 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
         time: model.animation_time(),
         theme,
         focused,
+        record: model.record_plot(),
     };
     (&view).render(inner, buf);
 }

@@ -52,6 +52,10 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
             theme.style(Role::Text),
         )
     };
+    if let Some(lab) = model.lab() {
+        Paragraph::new(super::lab_readouts::lines(lab, &row)).render(inner, buf);
+        return;
+    }
     let roots = &d.roots;
     let root_text = if d.regime == Regime::CriticallyDamped {
         format!("{} (double) 1/s", number(-d.decay_rate))

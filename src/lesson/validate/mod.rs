@@ -27,6 +27,7 @@
 mod model;
 
 use std::ops::Range;
+use std::sync::Arc;
 
 use toml::Spanned;
 
@@ -40,6 +41,7 @@ use super::given::not_given;
 use super::goal::GoalError;
 use super::parameters::{Inputs, SettingError};
 use super::preset::Preset;
+use super::record;
 use super::schema::{
     self, DEFAULT_TOLERANCE, FORMAT_VERSION, LessonFile, MAX_HINTS, ModelKind, ParamValues,
     PlotKind, Value,
@@ -49,7 +51,7 @@ use super::setting::Setting;
 use super::source::{Location, Problem, Source};
 use super::target::{Bound, Target};
 use super::time_plot::{PlotOption, PlotOptions};
-use super::{Assumption, Lesson, Step, checks};
+use super::{Assumption, Lesson, MeasuredRecord, Step, checks};
 
 /// One file checked: the lesson if it has no problems, and its id.
 #[derive(Debug, Clone)]
@@ -239,6 +241,11 @@ impl Checker<'_> {
             (_, Some(model)) => self.model(model),
             (params, None) => Some(self.theory(params.as_ref(), id_at)),
         };
+        let record = self.record(file).map(Arc::new);
+        let checked = checked.map(|c| CheckedInputs {
+            inputs: c.inputs.with_record(record.clone()),
+            ..c
+        });
         let start = checked.as_ref().and_then(|c| self.start(c));
         // A theory lesson's steps are still checked at the reference system
         // when its own parameters are wrong; a broken model stops there.
@@ -273,6 +280,7 @@ impl Checker<'_> {
             start: start?,
             steps,
             file: self.source.name.clone(),
+            record,
         })
     }
 
@@ -542,6 +550,20 @@ impl Checker<'_> {
                 None
             }
         }
+    }
+
+    /// The lesson's record, read; a `record` plot needs one.
+    fn record(&mut self, file: &LessonFile) -> Option<MeasuredRecord> {
+        let Some(name) = &file.record else {
+            let plots = file.steps.get_ref().iter().filter_map(|s| s.get_ref().plot.as_ref());
+            for plot in plots.filter(|p| *p.get_ref() == PlotKind::Record) {
+                let message = "plot 'record' shows a measured record: the lesson needs record = \"data/….csv\"";
+                self.at(plot.span().start, message);
+            }
+            return None;
+        };
+        let read = record::resolve(self.source, name.get_ref());
+        read.map_err(|message| self.in_string(&name.span(), None, message)).ok()
     }
 
     /// The step's plot; a mechanism's plot needs a model with a kind.

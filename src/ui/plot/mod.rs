@@ -39,6 +39,7 @@ pub fn title(kind: PlotKind) -> &'static str {
         PlotKind::Energy => "energy",
         PlotKind::Simulation => "simulation",
         PlotKind::Animation => "animation",
+        PlotKind::Record => "record",
     }
 }
 
@@ -58,6 +59,8 @@ pub struct PlotView<'a> {
     pub theme: &'a Theme,
     /// The pane has focus: its axis lines take the focused border's style.
     pub focused: bool,
+    /// The lesson's record, cursor and picks, for the record plot.
+    pub record: Option<kinds::RecordPlot<'a>>,
 }
 
 impl PlotView<'_> {
@@ -69,6 +72,7 @@ impl PlotView<'_> {
             options: self.options,
             model: self.model,
             time: self.time,
+            record: self.record,
         }
     }
 }

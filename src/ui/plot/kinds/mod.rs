@@ -7,11 +7,13 @@ mod mechanism;
 mod over_time;
 mod overlay;
 mod phase;
+mod record;
 mod response;
 mod roots;
 mod simulation;
 
 pub use over_time::Coordinate;
+pub use record::{PICK_LABEL, RecordPlot};
 
 use crate::lesson::{ModelKind, PlotKind, TimePlot};
 use crate::physics::Params;
@@ -38,6 +40,8 @@ pub struct PlotInput<'a> {
     pub model: Option<ModelKind>,
     /// The animation's clock, s.
     pub time: f64,
+    /// The lesson's record, cursor and picks, for the record plot.
+    pub record: Option<RecordPlot<'a>>,
 }
 
 impl<'a> PlotInput<'a> {
@@ -49,6 +53,7 @@ impl<'a> PlotInput<'a> {
             options: TimePlot::default(),
             model: None,
             time: 0.0,
+            record: None,
         }
     }
 
@@ -74,6 +79,7 @@ pub fn figure(kind: PlotKind, input: &PlotInput, samples: usize) -> Figure {
         PlotKind::Energy => energy::figure(input, samples),
         PlotKind::Simulation => simulation::figure(input, samples),
         PlotKind::Animation => animation::figure(input),
+        PlotKind::Record => record::figure(input),
     }
 }
 

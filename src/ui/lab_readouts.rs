@@ -1,0 +1,31 @@
+//! The readouts of a lesson with a record: the textbook estimate from the
+//! student's picks (δ over n periods, ζ, ωd, ωn) and the picks themselves,
+//! each number masked like every readout while an exercise is open.
+
+use ratatui::text::Line;
+
+use crate::app::lab::Lab;
+use crate::format::{compact, damping_ratio, quantity};
+
+/// The lines, each built by `row(symbol, value)`.
+pub fn lines(lab: &Lab, row: &dyn Fn(&str, String) -> Line<'static>) -> Vec<Line<'static>> {
+    let estimate = match lab.picked() {
+        Some(p) => vec![
+            row("δ", format!("{} over n = {} periods", compact(p.decrement), compact(p.periods))),
+            row("ζ", damping_ratio(p.zeta)),
+            row("ωd", quantity(p.omega_d, "rad/s")),
+            row("ωn", quantity(p.omega_n, "rad/s")),
+        ],
+        None => vec![row(
+            "δ",
+            "pick two peaks (Tab to the plot, Space) to measure it".to_string(),
+        )],
+    };
+    let record = lab.record();
+    let picks = lab.picks().iter().enumerate().map(|(k, &i)| {
+        let (t, x) = (record.time[i], record.signal[i] - lab.rest());
+        row(&format!("#{}", k + 1), format!("t {} s  x {}", compact(t), compact(x)))
+    });
+    let rest = row("x̄", format!("{} (rest: heights x are measured from it)", compact(lab.rest())));
+    estimate.into_iter().chain([rest]).chain(picks).collect()
+}
