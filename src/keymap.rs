@@ -786,13 +786,20 @@ fn footer_rank(binding: &Binding) -> usize {
     group * (count + 1) + word
 }
 
-/// The footer: the keys that work now, in table order, each word once.
+/// The footer: the keys that work now, in table order, each word once; a
+/// binding whose keys an earlier one takes (the record's ←→) is left out.
 pub fn footer(model: &Model) -> Vec<Hint> {
     let mut hints: Vec<Hint> = Vec::new();
+    let mut taken: Vec<Key> = Vec::new();
     for binding in BINDINGS {
+        let works = binding.context.applies(model) && offered(model, &binding.action);
+        let shadowed = binding.keys.iter().all(|k| taken.contains(k));
+        if works {
+            taken.extend(binding.keys);
+        }
         let shown = !binding.footer.is_empty()
-            && binding.context.applies(model)
-            && offered(model, &binding.action)
+            && works
+            && !shadowed
             && !hints.iter().any(|h| h.what == binding.footer);
         if shown {
             hints.push(Hint {

@@ -9,8 +9,8 @@ use super::Record;
 use super::peaks::{self, Extremum, FromPeaks, zeta_from_decrement};
 
 /// Turning points count when they stand out by this fraction of the
-/// record's largest |value| (well above a lesson record's noise).
-const TURNING_FRACTION: f64 = 0.05;
+/// record's largest |value| (ten times a lesson record's noise).
+const TURNING_FRACTION: f64 = 0.01;
 
 /// The sample indices nearest the turning points of the record about `rest`, in time order.
 pub fn turning_points(record: &Record, rest: f64) -> Vec<usize> {

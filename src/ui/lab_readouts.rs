@@ -1,6 +1,7 @@
 //! The readouts of a lesson with a record: the textbook estimate from the
-//! student's picks (δ over n periods, ζ, ωd, ωn) and the picks themselves,
-//! each number masked like every readout while an exercise is open.
+//! student's picks (δ over n periods, ζ, ωn and ωd), the rest value and
+//! the picks themselves (#k, time, height above the rest value), each
+//! number masked like every readout while an exercise is open.
 
 use ratatui::text::Line;
 
@@ -11,21 +12,20 @@ use crate::format::{compact, damping_ratio, quantity};
 pub fn lines(lab: &Lab, row: &dyn Fn(&str, String) -> Line<'static>) -> Vec<Line<'static>> {
     let estimate = match lab.picked() {
         Some(p) => vec![
-            row("δ", format!("{} over n = {} periods", compact(p.decrement), compact(p.periods))),
+            row("δ", format!("{} over n = {}", compact(p.decrement), compact(p.periods))),
             row("ζ", damping_ratio(p.zeta)),
-            row("ωd", quantity(p.omega_d, "rad/s")),
-            row("ωn", quantity(p.omega_n, "rad/s")),
+            row(
+                "ωn",
+                format!("{} (ωd {})", quantity(p.omega_n, "rad/s"), compact(p.omega_d)),
+            ),
         ],
-        None => vec![row(
-            "δ",
-            "pick two peaks (Tab to the plot, Space) to measure it".to_string(),
-        )],
+        None => vec![row("δ", "pick two peaks with Space".to_string())],
     };
     let record = lab.record();
     let picks = lab.picks().iter().enumerate().map(|(k, &i)| {
         let (t, x) = (record.time[i], record.signal[i] - lab.rest());
         row(&format!("#{}", k + 1), format!("t {} s  x {}", compact(t), compact(x)))
     });
-    let rest = row("x̄", format!("{} (rest: heights x are measured from it)", compact(lab.rest())));
-    estimate.into_iter().chain([rest]).chain(picks).collect()
+    let rest = row("x̄", format!("{} (rest: x is measured from it)", compact(lab.rest())));
+    estimate.into_iter().chain(picks).chain([rest]).collect()
 }

@@ -13,7 +13,7 @@ mod roots;
 mod simulation;
 
 pub use over_time::Coordinate;
-pub use record::{PICK_LABEL, RecordPlot};
+pub use record::RecordPlot;
 
 use crate::lesson::{ModelKind, PlotKind, TimePlot};
 use crate::physics::Params;

@@ -9,8 +9,6 @@ use crate::ui::theme::Series;
 
 use super::{PlotInput, nothing};
 
-/// The label of a picked peak's marker.
-pub const PICK_LABEL: &str = "picked";
 
 /// What the record plot draws: the record, the cursor's sample and the
 /// picked samples (indices into the record).
@@ -36,7 +34,8 @@ pub fn figure(input: &PlotInput) -> Figure {
         .picks
         .iter()
         .filter_map(|&i| sample(i))
-        .map(|(t, x)| Marker::new(t, x, PICK_LABEL))
+        .enumerate()
+        .map(|(k, (t, x))| Marker::new(t, x, &format!("#{}", k + 1)))
         .collect();
     let (caption, cursor) = match sample(plot.cursor) {
         Some((t, x)) => (
@@ -90,7 +89,7 @@ mod tests {
         assert_eq!(super::super::curve(&figure, "record")[3], (1.5, -0.25));
         assert_eq!(
             figure.markers,
-            [Marker::new(0.0, 2.0, PICK_LABEL), Marker::new(1.0, 0.5, PICK_LABEL)]
+            [Marker::new(0.0, 2.0, "#1"), Marker::new(1.0, 0.5, "#2")]
         );
         assert!(figure.guides.contains(&Guide::vertical(0.5)));
         assert!(figure.guides.contains(&Guide::horizontal(0.25)));

@@ -1,0 +1,197 @@
+//! The lab lesson "Measuring damping: the logarithmic decrement": a
+//! student's journeys along the shipped record, played through the real
+//! keymap, update and view at 80×24, with snapshots of its steps.
+
+mod common;
+
+use zeta::app::{Focus, Model};
+use zeta::lesson::PlotKind;
+
+use common::{model_at, play, snapshot};
+
+const W: u16 = 80;
+const H: u16 = 24;
+/// A terminal tall enough for the readouts to list the picks.
+const TALL: (u16, u16) = (100, 40);
+
+fn frame(model: &Model) -> String {
+    snapshot(model, &common::colour(), W, H)
+}
+
+fn tall_frame(model: &Model) -> String {
+    snapshot(model, &common::colour(), TALL.0, TALL.1)
+}
+
+/// The lab lesson at step `step` (from 1), the plot pane focused.
+fn lab(step: usize) -> Model {
+    let mut m = model_at("lab-decrement", step);
+    play(&mut m, "<tab><tab>", W, H);
+    assert_eq!(m.focus, Focus::Plot);
+    assert_eq!(m.plot, PlotKind::Record);
+    m
+}
+
+fn cursor(m: &Model) -> usize {
+    m.lab().unwrap().cursor()
+}
+
+fn picks(m: &Model) -> Vec<usize> {
+    m.lab().unwrap().picks().to_vec()
+}
+
+/// The heights above the rest value of the record's samples `i`.
+fn height(m: &Model, i: usize) -> f64 {
+    let lab = m.lab().unwrap();
+    lab.record().signal[i] - lab.rest()
+}
+
+#[test]
+fn the_cursor_moves_by_samples_by_ten_and_to_the_turning_points() {
+    let mut m = lab(1);
+    play(&mut m, "<right><right>l", W, H);
+    assert_eq!(cursor(&m), 3);
+    play(&mut m, "<left>h<left><left>", W, H);
+    assert_eq!(cursor(&m), 0, "stops at the first sample");
+    play(&mut m, "<s-right>", W, H);
+    assert_eq!(cursor(&m), 10);
+    play(&mut m, "<s-left><s-left>", W, H);
+    assert_eq!(cursor(&m), 0);
+    // The next turning point is the first trough, half a period (16 samples) on.
+    let text = play(&mut m, "<pgdn>", W, H);
+    let trough = cursor(&m);
+    assert!((14..=18).contains(&trough), "{trough}");
+    assert!(height(&m, trough) < 0.0);
+    assert!(height(&m, trough) < height(&m, trough - 1));
+    assert!(height(&m, trough) < height(&m, trough + 1));
+    assert!(text.contains("cursor t = "), "{text}");
+    play(&mut m, "]", W, H);
+    let peak = cursor(&m);
+    assert!(height(&m, peak) > 0.0 && (28..=36).contains(&(peak - trough + 16)), "{peak}");
+    play(&mut m, "[", W, H);
+    assert_eq!(cursor(&m), trough);
+    play(&mut m, "<pgup><pgup>", W, H);
+    assert_eq!(cursor(&m), trough, "no turning point before the first: it stays");
+    let last = m.lab().unwrap().record().time.len() - 1;
+    play(&mut m, &"<s-right>".repeat(50), W, H);
+    assert_eq!(cursor(&m), last, "stops at the last sample");
+}
+
+#[test]
+fn picking_and_unpicking_lists_the_picks_and_gives_delta_zeta_and_omega_n() {
+    let mut m = lab(4);
+    let text = play(&mut m, "", TALL.0, TALL.1);
+    assert!(text.contains("pick two peaks with Space"), "{text}");
+    // The first maximum after the release, and the one two periods later.
+    let text = play(&mut m, "]]<space>]]]]m", TALL.0, TALL.1);
+    let [first, second] = picks(&m)[..] else {
+        panic!("{:?}", picks(&m))
+    };
+    let (t, x) = {
+        let record = m.lab().unwrap().record();
+        (record.time.clone(), [height(&m, first), height(&m, second)])
+    };
+    let listed = |k: usize, i: usize, x: f64| {
+        let (t, x) = (zeta::format::compact(t[i]), zeta::format::compact(x));
+        format!("#{k}   t {t} s  x {x}")
+    };
+    assert!(text.contains(&listed(1, first, x[0])), "{text}");
+    assert!(text.contains(&listed(2, second, x[1])), "{text}");
+    let picked = m.lab().unwrap().picked().unwrap();
+    assert_eq!(picked.periods, 2.0);
+    let delta = (x[0] / x[1]).ln() / 2.0;
+    assert!((picked.decrement - delta).abs() < 1e-12);
+    let zeta = delta / (4.0 * std::f64::consts::PI.powi(2) + delta * delta).sqrt();
+    assert!((picked.zeta - zeta).abs() < 1e-12);
+    let omega_d = 2.0 * std::f64::consts::PI * 2.0 / (t[second] - t[first]);
+    assert!((picked.omega_n - omega_d / (1.0 - zeta * zeta).sqrt()).abs() < 1e-9);
+    assert!(text.contains("over n = 2"), "{text}");
+    // The fit's ζ is within a few per cent of the picks'.
+    assert!((picked.zeta / 0.08 - 1.0).abs() < 0.05, "{}", picked.zeta);
+    insta::assert_snapshot!("lab-two-picks", tall_frame(&m));
+    // Space on a picked sample unpicks it.
+    play(&mut m, "<space>", TALL.0, TALL.1);
+    assert_eq!(picks(&m), [first]);
+    let text = play(&mut m, "", TALL.0, TALL.1);
+    assert!(text.contains("pick two peaks with Space"), "{text}");
+}
+
+#[test]
+fn the_delta_readout_is_masked_while_the_decrement_exercise_is_open() {
+    let mut m = lab(1);
+    // The first maximum after the release and the sixth.
+    let text = play(&mut m, &format!("]]<space>{}<space>", "]".repeat(10)), W, H);
+    let picked = m.lab().unwrap().picked().unwrap();
+    assert_eq!(picked.periods, 5.0);
+    let shown = zeta::format::compact(picked.decrement);
+    assert!(text.contains("δ    ? over n = 5"), "{text}");
+    assert!(!text.contains(&shown), "{shown} in\n{text}");
+    insta::assert_snapshot!("lab-decrement-open", frame(&m));
+    // Answered right, the readout shows it.
+    play(&mut m, "<tab>a", W, H);
+    let text = play(&mut m, &format!("{}<enter>", picked.decrement), W, H);
+    assert!(m.is_solved(), "{text}");
+    assert!(text.contains(&format!("δ    {shown} over")), "{text}");
+}
+
+/// The verdict on `answer` at step `step`.
+fn graded(step: usize, answer: &str) -> (Model, String) {
+    let mut m = model_at("lab-decrement", step);
+    let text = play(&mut m, &format!("a{answer}<enter>"), W, H);
+    (m, text)
+}
+
+/// δ over five periods from the record's own peaks, as the lesson names them.
+fn five_period_decrement(m: &Model) -> (f64, f64, f64) {
+    let record = m.lesson().record.as_ref().unwrap();
+    let peak = |name: &str| record.value(name).unwrap();
+    (peak("peak1"), peak("peak6"), record.rest())
+}
+
+#[test]
+fn each_named_mistake_of_the_decrement_is_told_what_went_wrong() {
+    let (m, _) = graded(1, "1");
+    let (x1, x6, rest) = five_period_decrement(&m);
+    let cases = [
+        (format!("ln({x1}/{x6})/6"), "six peaks span five periods"),
+        (
+            format!("ln({}/{})/5", x1 + rest, x6 + rest),
+            "those are the sensor's",
+        ),
+        (format!("log10({x1}/{x6})/5"), "that is the logarithm"),
+    ];
+    for (answer, say) in cases {
+        let (m, text) = graded(1, &answer);
+        assert!(!m.is_solved(), "{answer}");
+        assert!(text.contains(say), "{answer}:\n{text}");
+    }
+    let (m, _) = graded(1, &format!("ln({x1}/{x6})/5"));
+    assert!(m.is_solved());
+}
+
+#[test]
+fn zeta_from_a_base_10_decrement_and_omega_d_for_omega_n_are_named() {
+    let (m, _) = graded(1, "1");
+    let (x1, x6, _) = five_period_decrement(&m);
+    let ten = (x1 / x6).log10() / 5.0;
+    let (m, text) = graded(2, &format!("{ten}/sqrt(4*pi^2 + {ten}^2)"));
+    assert!(!m.is_solved());
+    assert!(text.contains("that δ was taken with"), "{text}");
+    let right = (x1 / x6).ln() / 5.0;
+    let (m, _) = graded(2, &format!("{right}/sqrt(4*pi^2 + {right}^2)"));
+    assert!(m.is_solved());
+    let (m, text) = graded(3, "omega_d");
+    assert!(!m.is_solved());
+    assert!(text.contains("that is ωd, the"), "{text}");
+    let (m, _) = graded(3, "omega_d/sqrt(1 - zeta^2)");
+    assert!(m.is_solved());
+}
+
+#[test]
+fn the_fit_step_shows_the_fits_zeta_and_its_interval() {
+    let mut m = model_at("lab-decrement", 4);
+    let text = play(&mut m, "", TALL.0, TALL.1);
+    let record = m.lesson().record.as_ref().unwrap();
+    let zeta = zeta::format::compact(record.value("zeta_fit").unwrap());
+    assert!(text.contains(&zeta), "{zeta}:\n{text}");
+    insta::assert_snapshot!("lab-fit-step", tall_frame(&m));
+}
