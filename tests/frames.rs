@@ -143,8 +143,13 @@ fn at_80x24_the_lesson_gets_16_lines_and_zeta_stays_in_view() {
                     lesson_lines(&text) >= lines,
                     "lesson {lesson} step {step} at {width}×{height}:\n{text}"
                 );
+                // A lab lesson's readouts measure its record instead.
+                let readout = match model.lesson().record {
+                    Some(_) => text.contains("δ    "),
+                    None => text.contains("ζ = ") && text.contains(&regime),
+                };
                 assert!(
-                    text.contains("ζ = ") && text.contains(&regime),
+                    readout,
                     "lesson {lesson} step {step} at {width}×{height}:\n{text}"
                 );
             }

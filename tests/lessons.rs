@@ -596,6 +596,9 @@ fn every_broken_fixture_is_reported_at_its_place() {
         "preset-division.toml:14:10: with preset 'c = 8': division by zero",
         "preset-not-a-parameter.toml:63:1: preset 'swing less': 'theta' is not a parameter of this lesson (m, l, k, g, c, theta0, theta_dot0)",
         "preset-theory-name.toml:11:1: preset 'longer': 'l' is not a parameter of this lesson (m, c, k, x0, v0)",
+        "record-missing.toml:4:10: the record data/none.csv does not exist",
+        "record-outside.toml:4:10: record '../good/data.csv' must be a relative path inside the lesson folder, e.g. \"data/lab-decay.csv\"",
+        "record-plot-without-record.toml:8:8: plot 'record' shows a measured record: the lesson needs record = \"data/….csv\"",
         "simulation-goal-other-kind.toml:48:26: env_nl(t) exists only in a spring-pendulum lesson (model.kind = \"spring-pendulum\")",
         "simulation-in-theory.toml:10:14: theta_nl(t) exists only in a spring-pendulum lesson (model.kind = \"spring-pendulum\")",
         "simulation-other-kind.toml:50:23: theta_nl(t) exists only in a spring-pendulum lesson (model.kind = \"spring-pendulum\")",
@@ -608,7 +611,7 @@ fn every_broken_fixture_is_reported_at_its_place() {
         "unknown-check.toml:8:11: unknown variant `energy_balance`, expected one of `characteristic_equation`, `equation_of_motion`, `initial_conditions`, `constants`",
         "unknown-field.toml:8:1: unknown field `colour`, expected one of `title`, `text`, `formulas`, `after`, `checks`, `targets`, `plot`, `plot_options`, `presets`, `exercise`, `assumes`",
         "unknown-name.toml:10:36: unknown name 'zetaa'",
-        "unknown-plot.toml:8:8: unknown variant `spectrum`, expected one of `response`, `overlay`, `phase`, `roots`, `energy`, `simulation`, `animation`",
+        "unknown-plot.toml:8:8: unknown variant `spectrum`, expected one of `response`, `overlay`, `phase`, `roots`, `energy`, `simulation`, `animation`, `record`",
         "wrong-version.toml:1:18: format_version 2 is not supported: this zeta reads format_version 1",
     ];
     assert_eq!(shown, expected);

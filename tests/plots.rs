@@ -169,6 +169,7 @@ fn view<'a>(kind: PlotKind, example: &'a Example, time: f64, theme: &'a Theme) -
         time,
         theme,
         focused: false,
+        record: None,
     }
 }
 
@@ -549,6 +550,7 @@ fn focus_makes_the_axis_bold() {
             time: 0.0,
             theme: &theme,
             focused,
+            record: None,
         };
         view.render(buf.area, &mut buf);
         let axis = buf.content().iter().find(|c| c.symbol() == "┤").unwrap();
@@ -822,6 +824,7 @@ fn awkward_model_values_never_panic_nor_write_outside_the_area() {
                 options: TUTORIAL_OPTIONS,
                 model: Some(model),
                 time,
+                record: None,
             };
             for theme in [UNICODE, ASCII] {
                 for kind in [PlotKind::Simulation, PlotKind::Animation] {

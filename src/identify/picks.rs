@@ -109,7 +109,7 @@ mod tests {
     fn turning_points_alternate_half_a_period_apart() {
         let record = decay();
         let turns = turning_points(&record, 0.0);
-        assert_eq!(&turns[..4], [50, 100, 150, 200].map(|i| i - 25).as_slice());
+        assert_eq!(turns[..4], [25, 50, 75, 100]);
         assert!(record.signal[turns[0]] < 0.0 && record.signal[turns[1]] > 0.0);
         let period = period(&record, 0.0).unwrap();
         assert!((period * 50.0 / (record.time[50]) - 50.0).abs() < 0.01, "{period}");
@@ -129,6 +129,19 @@ mod tests {
         let half = from_picks(&record, 0.0, &[50, 75], period).unwrap();
         assert_eq!(half.periods, 0.5);
         assert!((half.decrement - delta).abs() < 1e-9);
+    }
+
+    #[test]
+    fn heights_are_measured_from_the_rest_value() {
+        let mut record = decay();
+        let period = period(&record, 0.0).unwrap();
+        let about_zero = from_picks(&record, 0.0, &[50, 150], period).unwrap();
+        record.signal.iter_mut().for_each(|x| *x += 12.5);
+        assert_eq!(turning_points(&record, 12.5), turning_points(&decay(), 0.0));
+        let about_rest = from_picks(&record, 12.5, &[50, 150], period).unwrap();
+        assert!((about_rest.decrement - about_zero.decrement).abs() < 1e-12);
+        let from_zero = from_picks(&record, 0.0, &[50, 150], period).unwrap();
+        assert!(from_zero.decrement < 0.2 * about_zero.decrement);
     }
 
     #[test]

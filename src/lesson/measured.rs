@@ -93,10 +93,11 @@ mod tests {
         close("omega_n_fit", 2.0 * PI);
         close("offset_fit", 12.0);
         assert!(measured.value("zeta_fit_ci").unwrap() < 1e-6);
-        // The first maximum after t = 0 is one period later: 3·e^(−δ).
+        // The first maximum after t = 0 is one period later: 3·e^(−δ), to
+        // the parabola's small bias at the vertex.
         let delta = measured.value("delta_fit").unwrap();
         let peak1 = measured.value("peak1").unwrap();
-        assert!((peak1 - 3.0 * (-delta).exp()).abs() < 1e-3, "{peak1}");
+        assert!((peak1 / (3.0 * (-delta).exp()) - 1.0).abs() < 2e-3, "{peak1}");
         assert!(measured.value("peak2").unwrap() < peak1);
         assert_eq!(measured.value("peak0"), None);
         assert_eq!(measured.value("peak999"), None);

@@ -52,7 +52,10 @@ fn read_beside(source: &Source, path: &Path) -> Result<String, String> {
     let file = folder.join(path);
     let shown = file.display();
     let size = fs::metadata(&file)
-        .map_err(|e| format!("cannot read the record {shown}: {e}"))?
+        .map_err(|e| match e.kind() {
+            std::io::ErrorKind::NotFound => format!("the record {shown} does not exist"),
+            _ => format!("cannot read the record {shown}: {e}"),
+        })?
         .len();
     if size > MAX_BYTES {
         return Err(format!(
@@ -86,7 +89,7 @@ mod tests {
         assert_eq!(record.record.time.len(), 200);
         assert!((record.value("omega_d_fit").unwrap() - 0.5).abs() < 1e-6);
         let missing = resolve(&source, "data/none.csv").unwrap_err();
-        assert!(missing.starts_with("cannot read the record"), "{missing}");
+        assert!(missing.ends_with("data/none.csv does not exist"), "{missing}");
         fs::remove_dir_all(dir).unwrap();
     }
 

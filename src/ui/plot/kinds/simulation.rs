@@ -121,6 +121,7 @@ mod tests {
             options,
             model: Some(ModelKind::SpringPendulum),
             time: 0.0,
+            record: None,
         };
         figure(&input, 800)
     }
@@ -225,6 +226,7 @@ mod tests {
             options: TimePlot::default(),
             model: Some(ModelKind::BicycleSuspension),
             time: 0.0,
+            record: None,
         };
         let figure = figure(&input, 400);
         assert_eq!(figure.y_axis.title(), "y [m]");
