@@ -143,7 +143,7 @@ fn graded(step: usize, answer: &str) -> (Model, String) {
 /// δ over five periods from the record's own peaks, as the lesson names them.
 fn five_period_decrement(m: &Model) -> (f64, f64, f64) {
     let record = m.lesson().record.as_ref().unwrap();
-    let peak = |name: &str| record.value(name).unwrap();
+    let peak = |name: &str| record.value(name).unwrap().unwrap();
     (peak("peak1"), peak("peak6"), record.rest())
 }
 
@@ -191,7 +191,47 @@ fn the_fit_step_shows_the_fits_zeta_and_its_interval() {
     let mut m = model_at("lab-decrement", 4);
     let text = play(&mut m, "", TALL.0, TALL.1);
     let record = m.lesson().record.as_ref().unwrap();
-    let zeta = zeta::format::compact(record.value("zeta_fit").unwrap());
+    let zeta = zeta::format::compact(record.value("zeta_fit").unwrap().unwrap());
     assert!(text.contains(&zeta), "{zeta}:\n{text}");
     insta::assert_snapshot!("lab-fit-step", tall_frame(&m));
+}
+
+/// The fit's ζ and the picks' δ at the current noise.
+fn fit_and_picks(m: &Model) -> (f64, f64) {
+    let measured = m.setting().measured().unwrap();
+    let zeta = measured.value("zeta_fit").unwrap().unwrap();
+    (zeta, m.lab().unwrap().picked().unwrap().decrement)
+}
+
+#[test]
+fn noise_moves_the_picks_delta_more_than_the_fits_zeta() {
+    let mut m = lab(4);
+    // The first maximum after the release and the one six periods on.
+    play(&mut m, &format!("]]<space>{}<space>", "]".repeat(12)), W, H);
+    let (clean_fit, clean_picks) = fit_and_picks(&m);
+    assert_eq!(m.lab().unwrap().picked().unwrap().periods, 6.0);
+    let frame_clean = play(&mut m, "", W, H);
+    // The preset adds 0.5 mm RMS of seeded noise; the picks stay.
+    let text = play(&mut m, "1", W, H);
+    assert_eq!(m.setting().value("noise"), Some(0.5));
+    assert_eq!(m.lab().unwrap().picks().len(), 2);
+    let (noisy_fit, noisy_picks) = fit_and_picks(&m);
+    assert_eq!(m.lab().unwrap().picked().unwrap().periods, 6.0);
+    let fit_moved = (noisy_fit / clean_fit - 1.0).abs();
+    let picks_moved = (noisy_picks / clean_picks - 1.0).abs();
+    assert!(fit_moved < 0.05, "{fit_moved}");
+    assert!(picks_moved > 3.0 * fit_moved, "{picks_moved} vs {fit_moved}");
+    assert_ne!(text, frame_clean, "the trace and the readouts change");
+    // The same noise every time: back to clean and noisy again.
+    play(&mut m, "21", W, H);
+    assert_eq!(fit_and_picks(&m), (noisy_fit, noisy_picks));
+    insta::assert_snapshot!("lab-noisy", frame(&m));
+}
+
+#[test]
+fn a_negative_noise_is_refused_and_the_last_good_value_stays() {
+    let mut m = model_at("lab-decrement", 4);
+    let text = play(&mut m, "<tab><enter><c-u>-1<enter>", W, H);
+    assert_eq!(m.setting().value("noise"), Some(0.0));
+    assert!(text.contains("must be at least 0, got -1"), "{text}");
 }

@@ -23,7 +23,8 @@ pub struct Lab {
     measured: Arc<MeasuredRecord>,
     /// The samples nearest the record's turning points, in order.
     turning: Vec<usize>,
-    /// The record's damped period, s, from its turning points.
+    /// The record's damped period, s: 2π/ωd of the fit, else from its
+    /// turning points.
     period: Option<f64>,
     cursor: usize,
     /// Picked samples, increasing.
@@ -36,10 +37,23 @@ impl Lab {
         let record = &measured.record;
         Lab {
             turning: picks::turning_points(record, measured.rest()),
-            period: picks::period(record, measured.rest()),
+            period: measured.period().or_else(|| picks::period(record, measured.rest())),
             measured,
             cursor: 0,
             picks: Vec::new(),
+        }
+    }
+
+    /// The same cursor and picks on `measured`, the record with other noise
+    /// (the same time stamps, so the same samples stay picked).
+    pub(super) fn follow(&mut self, measured: &Arc<MeasuredRecord>) {
+        if !Arc::ptr_eq(&self.measured, measured) {
+            let (cursor, picks) = (self.cursor, std::mem::take(&mut self.picks));
+            *self = Lab {
+                cursor,
+                picks,
+                ..Lab::new(Arc::clone(measured))
+            };
         }
     }
 

@@ -183,7 +183,7 @@ impl Model {
         let first = lessons.first()?;
         let setting = first.start.clone();
         let plot = first.steps.first()?.plot;
-        let lab = first.record.clone().map(Lab::new);
+        let lab = setting.measured().cloned().map(Lab::new);
         Some(Model {
             selected: default_selection(first),
             setting,
@@ -258,16 +258,20 @@ impl Model {
     /// Replaces the parameter texts if they resolve to a valid system;
     /// otherwise nothing changes and the error names the parameter.
     pub fn set_texts(&mut self, texts: Vec<String>) -> Result<(), SettingError> {
-        self.setting = self
+        let setting = self
             .lesson()
             .inputs
             .resolve_after(&texts, Some(&self.setting))?;
+        self.set_setting(setting);
         Ok(())
     }
 
-    /// Replaces the setting (already resolved).
+    /// Replaces the setting (already resolved); the lab follows its record.
     pub(super) fn set_setting(&mut self, setting: Setting) {
         self.setting = setting;
+        if let (Some(lab), Some(measured)) = (&mut self.lab, self.setting.measured()) {
+            lab.follow(measured);
+        }
     }
 
     /// Back to the lesson's own starting parameters.
@@ -281,8 +285,8 @@ impl Model {
         let lesson = lesson.min(self.lessons.len() - 1);
         if lesson != self.lesson {
             self.lesson = lesson;
-            self.lab = self.lesson().record.clone().map(Lab::new);
             self.reset_params();
+            self.lab = self.setting.measured().cloned().map(Lab::new);
             self.selected = default_selection(self.lesson());
         }
         self.step = step.min(self.lesson().steps.len() - 1);

@@ -5,13 +5,22 @@
 //! `peak1`, `peak2`, … the heights of the record's maxima above the rest
 //! value, in time order.
 
-use crate::identify::{self, Identification, Options, Record};
+use std::sync::Arc;
 
-/// The record and its identification.
+use crate::identify::{self, Identification, Options, Record, noise};
+
+/// The name of the lesson parameter that adds noise to the record: its
+/// RMS, in the record's unit.
+pub const NOISE: &str = "noise";
+
+/// The seed of the noise added to the record: the same noise every time.
+const NOISE_SEED: u64 = 20_261_217;
+
+/// The record and its identification (or why it has none).
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeasuredRecord {
     pub record: Record,
-    pub identification: Identification,
+    pub identification: Result<Identification, String>,
 }
 
 /// The names of the fit, in the order the documentation lists them.
@@ -25,24 +34,66 @@ pub const FIT_NAMES: [&str; 6] = [
 ];
 
 impl MeasuredRecord {
-    /// The record identified over the free decay it holds, or why it cannot be.
-    pub fn new(record: Record) -> Result<MeasuredRecord, String> {
+    /// The record identified over the free decay it holds, whether or not it can be.
+    pub fn new(record: Record) -> MeasuredRecord {
         let identification = identify::identify(&record, &Options::default())
-            .map_err(|e| format!("the record cannot be identified: {e}"))?;
-        Ok(MeasuredRecord {
+            .map_err(|e| format!("the record cannot be identified: {e}"));
+        MeasuredRecord {
             record,
             identification,
-        })
+        }
     }
 
-    /// The rest value of the signal, x̄ of the fit.
+    /// The record identified, or why it cannot be (what a lesson's record must be).
+    pub fn identified(record: Record) -> Result<MeasuredRecord, String> {
+        let measured = MeasuredRecord::new(record);
+        match &measured.identification {
+            Ok(_) => Ok(measured),
+            Err(why) => Err(why.clone()),
+        }
+    }
+
+    /// The record with seeded Gaussian noise of RMS `rms` added to every
+    /// sample, identified again; the record itself when `rms` is 0.
+    pub fn with_noise(self: &Arc<Self>, rms: f64) -> Arc<MeasuredRecord> {
+        if rms == 0.0 {
+            return Arc::clone(self);
+        }
+        let mut rng = fastrand::Rng::with_seed(NOISE_SEED);
+        let mut record = self.record.clone();
+        for x in &mut record.signal {
+            *x += rms * gaussian(&mut rng);
+        }
+        Arc::new(MeasuredRecord::new(record))
+    }
+
+    /// The damped period 2π/ωd of the fit, s, if the record was identified.
+    pub fn period(&self) -> Option<f64> {
+        let identification = self.identification.as_ref().ok()?;
+        Some(std::f64::consts::TAU / identification.modal.omega_d.value)
+    }
+
+    /// The rest value of the signal: x̄ of the fit, else the median sample.
     pub fn rest(&self) -> f64 {
-        self.identification.fit.model.offset
+        match &self.identification {
+            Ok(identification) => identification.fit.model.offset,
+            Err(_) => noise::median(&mut self.record.signal.clone()),
+        }
     }
 
-    /// The value of `name` (a fit name or `peakN`), if it is one.
-    pub fn value(&self, name: &str) -> Option<f64> {
-        let modal = &self.identification.modal;
+    /// The value of `name` (a fit name or `peakN`), or why it has none
+    /// here; `None` when it is not one of the record's names.
+    pub fn value(&self, name: &str) -> Option<Result<f64, String>> {
+        let number = name.strip_prefix("peak").and_then(|n| n.parse::<usize>().ok());
+        let index = FIT_NAMES.iter().position(|&n| n == name);
+        if number.is_none() && index.is_none() {
+            return None;
+        }
+        let identification = match &self.identification {
+            Ok(identification) => identification,
+            Err(why) => return Some(Err(why.clone())),
+        };
+        let modal = &identification.modal;
         let fit = [
             modal.zeta.value,
             modal.zeta.half_width,
@@ -51,13 +102,19 @@ impl MeasuredRecord {
             modal.log_decrement.value,
             self.rest(),
         ];
-        if let Some(index) = FIT_NAMES.iter().position(|&n| n == name) {
-            return Some(fit[index]);
+        if let Some(index) = index {
+            return Some(Ok(fit[index]));
         }
-        let number: usize = name.strip_prefix("peak")?.parse().ok()?;
-        let maxima = self.identification.from_peaks.peaks.iter().filter(|p| p.value > 0.0);
-        maxima.map(|p| p.value).nth(number.checked_sub(1)?)
+        let maxima = identification.from_peaks.peaks.iter().filter(|p| p.value > 0.0);
+        let height = number.and_then(|n| maxima.map(|p| p.value).nth(n.checked_sub(1)?));
+        Some(height.ok_or_else(|| format!("{name} is undefined: the record has no such maximum above the noise")))
     }
+}
+
+/// A standard normal variate by the Box–Muller transform.
+fn gaussian(rng: &mut fastrand::Rng) -> f64 {
+    let u = 1.0 - rng.f64();
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * rng.f64()).cos()
 }
 
 #[cfg(test)]
@@ -74,7 +131,7 @@ mod tests {
             .iter()
             .map(|&t| 12.0 + 3.0 * (-zeta * omega_n * t).exp() * (omega_d * t).cos())
             .collect();
-        MeasuredRecord::new(Record {
+        MeasuredRecord::identified(Record {
             time,
             signal,
             signal_name: None,
@@ -86,21 +143,22 @@ mod tests {
     fn the_fit_and_the_peaks_are_names() {
         let measured = measured();
         let close = |name: &str, expected: f64| {
-            let value = measured.value(name).unwrap();
+            let value = measured.value(name).unwrap().unwrap();
             assert!((value - expected).abs() < 1e-6 * expected.abs().max(1.0), "{name} = {value}");
         };
         close("zeta_fit", 0.05);
         close("omega_n_fit", 2.0 * PI);
         close("offset_fit", 12.0);
-        assert!(measured.value("zeta_fit_ci").unwrap() < 1e-6);
+        assert!(measured.value("zeta_fit_ci").unwrap().unwrap() < 1e-6);
         // The first maximum after t = 0 is one period later: 3·e^(−δ), to
         // the parabola's small bias at the vertex.
-        let delta = measured.value("delta_fit").unwrap();
-        let peak1 = measured.value("peak1").unwrap();
+        let delta = measured.value("delta_fit").unwrap().unwrap();
+        let peak1 = measured.value("peak1").unwrap().unwrap();
         assert!((peak1 / (3.0 * (-delta).exp()) - 1.0).abs() < 2e-3, "{peak1}");
-        assert!(measured.value("peak2").unwrap() < peak1);
-        assert_eq!(measured.value("peak0"), None);
-        assert_eq!(measured.value("peak999"), None);
+        assert!(measured.value("peak2").unwrap().unwrap() < peak1);
+        assert!(measured.value("peak0").unwrap().is_err());
+        let none = measured.value("peak999").unwrap().unwrap_err();
+        assert_eq!(none, "peak999 is undefined: the record has no such maximum above the noise");
         assert_eq!(measured.value("zeta"), None);
     }
 
@@ -111,7 +169,33 @@ mod tests {
             signal: vec![1.0; 40],
             signal_name: None,
         };
-        let error = MeasuredRecord::new(record).unwrap_err();
+        let error = MeasuredRecord::identified(record).unwrap_err();
         assert!(error.starts_with("the record cannot be identified: the signal is constant"), "{error}");
+    }
+
+    #[test]
+    fn noise_is_seeded_and_the_noisy_record_is_identified_again() {
+        let measured = Arc::new(measured());
+        assert!(Arc::ptr_eq(&measured.with_noise(0.0), &measured));
+        let noisy = measured.with_noise(0.05);
+        assert_eq!(noisy, measured.with_noise(0.05), "the same noise every time");
+        let added: Vec<f64> = noisy
+            .record
+            .signal
+            .iter()
+            .zip(&measured.record.signal)
+            .map(|(a, b)| a - b)
+            .collect();
+        let rms = (added.iter().map(|d| d * d).sum::<f64>() / added.len() as f64).sqrt();
+        assert!((rms / 0.05 - 1.0).abs() < 0.15, "{rms}");
+        let zeta = noisy.value("zeta_fit").unwrap().unwrap();
+        assert!(zeta != measured.value("zeta_fit").unwrap().unwrap() && (zeta / 0.05 - 1.0).abs() < 0.05);
+        let period = measured.period().unwrap();
+        assert!((period * (2.0 * PI * (1.0 - 0.0025_f64).sqrt()) / (2.0 * PI) - 1.0).abs() < 1e-9);
+        // So much noise that no decay stands out: the names say why.
+        let drowned = measured.with_noise(1e3);
+        let why = drowned.value("zeta_fit").unwrap().unwrap_err();
+        assert!(why.starts_with("the record cannot be identified"), "{why}");
+        assert!(drowned.rest().is_finite());
     }
 }

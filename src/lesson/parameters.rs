@@ -19,11 +19,11 @@ use std::fmt;
 use std::sync::Arc;
 
 use crate::expr::{self, DefinitionError, Expr, ExprError};
-use crate::inputs::NAMES;
+use crate::inputs::{NAMES, number_text};
 use crate::physics::{ParamError, Params};
 
 use super::goal::{Goal, Solved};
-use super::measured::MeasuredRecord;
+use super::measured::{MeasuredRecord, NOISE};
 use super::pretty;
 use super::schema::{ModelKind, PlotKind};
 use super::scope::{EQUIVALENT, VARIABLES};
@@ -305,8 +305,16 @@ impl Inputs {
                 }
             })
             .collect();
+        let noise = setting.value(NOISE).unwrap_or(0.0);
+        if noise < 0.0 && self.measured.is_some() {
+            return Err(SettingError::Undefined {
+                name: NOISE.to_string(),
+                message: format!("must be at least 0, got {}", number_text(noise)),
+            });
+        }
+        let measured = self.measured.as_ref().map(|m| m.with_noise(noise));
         let setting = setting.with_goals(goals, texts.to_vec());
-        Ok(setting.with_record(self.measured.clone()))
+        Ok(setting.with_record(measured))
     }
 
     /// `goal` as `previous` solved it, if every parameter but its unknown

@@ -30,7 +30,7 @@ pub fn resolve(source: &Source, name: &str) -> Result<MeasuredRecord, String> {
         Some(text) => text.to_string(),
         None => read_beside(source, path)?,
     };
-    MeasuredRecord::new(from_text(&text, name)?)
+    MeasuredRecord::identified(from_text(&text, name)?)
 }
 
 /// The record in `text` (a table whose first two columns are time and
@@ -87,7 +87,7 @@ mod tests {
         let source = lesson_at(&dir.join("lab.toml").display().to_string());
         let record = resolve(&source, "data/mine.csv").unwrap();
         assert_eq!(record.record.time.len(), 200);
-        assert!((record.value("omega_d_fit").unwrap() - 0.5).abs() < 1e-6);
+        assert!((record.value("omega_d_fit").unwrap().unwrap() - 0.5).abs() < 1e-6);
         let missing = resolve(&source, "data/none.csv").unwrap_err();
         assert!(missing.ends_with("data/none.csv does not exist"), "{missing}");
         fs::remove_dir_all(dir).unwrap();

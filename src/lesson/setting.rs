@@ -109,6 +109,11 @@ impl Setting {
         Setting { measured, ..self }
     }
 
+    /// The lesson's record at these values (with their noise), if it has one.
+    pub fn measured(&self) -> Option<&Arc<MeasuredRecord>> {
+        self.measured.as_ref()
+    }
+
     /// The texts (numbers or expressions) the values were resolved from,
     /// in the order of [`Setting::values`].
     pub fn source_texts(&self) -> &[String] {
@@ -205,7 +210,10 @@ impl Setting {
             }
             (binding, _) => binding,
         };
-        let measured = || self.measured.as_ref()?.value(name).map(Binding::Value);
+        let measured = || {
+            let value = self.measured.as_ref()?.value(name)?;
+            Some(value.map_or_else(Binding::Undefined, Binding::Value))
+        };
         binding.or_else(|| self.goal_binding(name)).or_else(measured)
     }
 
