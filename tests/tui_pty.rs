@@ -613,3 +613,22 @@ fn workbook_options_with_a_command_are_refused() {
     assert_eq!(output.stdout, b"");
     assert!(String::from_utf8_lossy(&output.stderr).starts_with("zeta: --lesson: "));
 }
+
+#[test]
+fn the_lab_lesson_opens_on_the_students_own_record() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let decay = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/decay.csv");
+    let mut zeta = Pty::zeta(&["--data", decay], state.path());
+    zeta.wait_for("Measuring damping: the logarithmic decrement");
+    zeta.wait_for("step 1 of 4");
+    // The plot shows the file's record, named by its header.
+    zeta.wait_for("Displacement (mm)");
+    // The last step gives the fit of this record: ζ = 0.02 (tools/gen_decay.py).
+    zeta.send("nnn");
+    zeta.wait_for("step 4 of 4");
+    zeta.wait_for("= 0.020");
+    zeta.send("q");
+    assert_eq!(zeta.exit_code(), 0);
+    zeta.drain();
+    zeta.assert_restored();
+}

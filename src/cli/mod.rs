@@ -59,6 +59,9 @@ pub struct Cli {
     /// Where the workbook's e writes the plot's SVG and CSV [default: the current folder]
     #[arg(long, value_name = "DIR")]
     pub export_dir: Option<std::path::PathBuf>,
+    /// Open the lab lesson on your own record (a table of t and x, as zeta identify reads it)
+    #[arg(long, value_name = "FILE")]
+    pub data: Option<std::path::PathBuf>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -99,14 +102,17 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
             ascii: cli.ascii,
             lessons_dir: cli.lessons.as_deref(),
             export_dir: cli.export_dir.as_deref(),
+            data: cli.data.as_deref(),
         };
         return workbook::run(args).unwrap_or_else(|error| error.report());
     };
-    if cli.lesson.is_some() || cli.ascii || cli.export_dir.is_some() {
+    if cli.lesson.is_some() || cli.ascii || cli.export_dir.is_some() || cli.data.is_some() {
         let option = if cli.ascii {
             "ascii"
         } else if cli.lesson.is_some() {
             "lesson"
+        } else if cli.data.is_some() {
+            "data"
         } else {
             "export-dir"
         };

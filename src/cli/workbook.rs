@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use super::CliError;
 use crate::app::Model;
-use crate::lesson::{Lesson, loader};
+use crate::lesson::{Lesson, loader, record};
 use crate::progress::{Autosave, Place, Store};
 use crate::tui;
 use crate::ui::theme::Theme;
@@ -23,15 +23,23 @@ pub struct WorkbookArgs<'a> {
     pub lessons_dir: Option<&'a Path>,
     /// `--export-dir DIR`: where `e` writes.
     pub export_dir: Option<&'a Path>,
+    /// `--data FILE`: the lab lesson on this record.
+    pub data: Option<&'a Path>,
 }
 
 /// Opens the workbook; returns when the student quits or the terminal goes.
 pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
-    let lessons = load_lessons(args.lessons_dir)?;
-    let index = args
-        .lesson
-        .map(|id| lesson_index(&lessons, id))
-        .transpose()?;
+    let mut lessons = load_lessons(args.lessons_dir)?;
+    let index = match (args.data, args.lesson) {
+        (Some(_), Some(_)) => {
+            return Err(CliError::option(
+                "data",
+                "opens the lab lesson on the record: give it without --lesson",
+            ));
+        }
+        (Some(path), None) => Some(lab_on(&mut lessons, path)?),
+        (None, lesson) => lesson.map(|id| lesson_index(&lessons, id)).transpose()?,
+    };
     if !tui::has_terminal() {
         return Err(CliError::input(
             "the workbook needs a terminal (stdin and stdout must be a TTY); for headless use see zeta --help",
@@ -59,6 +67,14 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
             Ok(ExitCode::from(super::error::FAILURE))
         }
     }
+}
+
+/// Reads the record at `path` as `zeta identify` does and puts it in the
+/// lab lesson; that lesson's index.
+fn lab_on(lessons: &mut [Lesson], path: &Path) -> Result<usize, CliError> {
+    let (text, source) = super::identify::read_text(&path.to_path_buf(), &mut io::empty())?;
+    let record = record::from_text(&text, &source).map_err(CliError::input)?;
+    record::measure(lessons, record).map_err(|e| CliError::input(format!("{source}: {e}")))
 }
 
 /// The lessons of `dir`, or the built-in ones, checked at their starting

@@ -4,10 +4,12 @@
 
 use std::fs;
 use std::path::{Component, Path};
+use std::sync::Arc;
 
 use crate::identify::table::{self, Layout};
 use crate::identify::{MIN_SAMPLES, Record};
 
+use super::Lesson;
 use super::measured::MeasuredRecord;
 
 use super::loader;
@@ -31,6 +33,24 @@ pub fn resolve(source: &Source, name: &str) -> Result<MeasuredRecord, String> {
         None => read_beside(source, path)?,
     };
     MeasuredRecord::identified(from_text(&text, name)?)
+}
+
+/// Puts `record` in place of the record of the first lesson that has one
+/// (the lab lesson), which then measures it; the index of that lesson.
+pub fn measure(lessons: &mut [Lesson], record: Record) -> Result<usize, String> {
+    let index = lessons
+        .iter()
+        .position(|lesson| lesson.record.is_some())
+        .ok_or("no lesson shows a record (the lab lesson is not among the lessons)")?;
+    let measured = Arc::new(MeasuredRecord::identified(record)?);
+    let lesson = &mut lessons[index];
+    lesson.inputs = lesson.inputs.clone().with_record(Some(Arc::clone(&measured)));
+    lesson.start = lesson
+        .inputs
+        .resolve(&lesson.inputs.start_texts())
+        .map_err(|e| e.to_string())?;
+    lesson.record = Some(measured);
+    Ok(index)
 }
 
 /// The record in `text` (a table whose first two columns are time and
@@ -107,5 +127,26 @@ mod tests {
         assert_eq!(short, "data/short.csv: 2 samples, a record needs at least 16");
         let bad = from_text("0,1\n1,x\n", "data/bad.csv").unwrap_err();
         assert!(bad.starts_with("data/bad.csv:2:"), "{bad}");
+    }
+
+    #[test]
+    fn the_lab_lesson_measures_a_record_it_is_given() {
+        let mut lessons = loader::load_embedded().unwrap();
+        let rows: String = (0..400)
+            .map(|i| format!("{},{}\n", i as f64 / 50.0, (-0.1 * i as f64 / 50.0).exp() * (5.0 * i as f64 / 50.0).cos()))
+            .collect();
+        let record = from_text(&rows, "mine.csv").unwrap();
+        let index = measure(&mut lessons, record.clone()).unwrap();
+        let lab = &lessons[index];
+        assert_eq!(lab.id, "lab-decrement");
+        assert_eq!(lab.record.as_ref().unwrap().record, record);
+        let omega_d = lab.start.binding("omega_d_fit");
+        assert!(matches!(omega_d, Some(crate::lesson::scope::Binding::Value(w)) if (w - 5.0).abs() < 1e-6), "{omega_d:?}");
+        let flat: String = (0..20).map(|i| format!("{i},1\n")).collect();
+        let flat = from_text(&flat, "flat.csv").unwrap();
+        let error = measure(&mut lessons, flat).unwrap_err();
+        assert!(error.starts_with("the record cannot be identified"), "{error}");
+        let mut none: Vec<Lesson> = lessons.into_iter().filter(|l| l.record.is_none()).collect();
+        assert!(measure(&mut none, record).unwrap_err().starts_with("no lesson shows a record"));
     }
 }
