@@ -33,3 +33,16 @@ fn data_opens_the_lab_lesson_so_it_takes_no_lesson_and_no_command() {
     let command = bad(&["--data", decay, "solve"]);
     assert!(command.contains("--data"), "{command}");
 }
+
+#[test]
+fn seed_is_a_number_and_takes_neither_data_nor_lesson() {
+    let decay = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/decay.csv");
+    let both = bad(&["--seed", "7", "--data", decay]);
+    assert!(both.contains("--seed") && both.contains("either --data or --seed"), "{both}");
+    let lesson = bad(&["--seed", "7", "--lesson", "underdamped"]);
+    assert!(lesson.contains("--seed") && lesson.contains("without --lesson"), "{lesson}");
+    let word = bad(&["--seed", "seven"]);
+    assert!(word.contains("--seed"), "{word}");
+    let command = bad(&["--seed", "7", "solve"]);
+    assert!(command.contains("--seed"), "{command}");
+}

@@ -632,3 +632,29 @@ fn the_lab_lesson_opens_on_the_students_own_record() {
     zeta.drain();
     zeta.assert_restored();
 }
+
+/// The fit's ζ the last step of the lab lesson shows under `args`.
+fn lab_fit_zeta(args: &[&str]) -> String {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = Pty::zeta(args, state.path());
+    zeta.wait_for("Measuring damping: the logarithmic decrement");
+    zeta.send("nnn");
+    zeta.wait_for("step 4 of 4");
+    zeta.wait_for("the fit's ζ");
+    let contents = zeta.contents();
+    zeta.send("q");
+    assert_eq!(zeta.exit_code(), 0);
+    zeta.drain();
+    let lines: Vec<&str> = contents.lines().collect();
+    let at = lines.iter().position(|l| l.contains("ζfit")).expect("the fit's ζ");
+    let value = lines[at + 1].split("= ").nth(1).unwrap_or("");
+    value.split_whitespace().next().unwrap_or("").to_string()
+}
+
+#[test]
+fn each_seed_gives_its_own_mystery_system() {
+    let seven = lab_fit_zeta(&["--seed", "7"]);
+    assert!(seven.starts_with("0.0"), "{seven}");
+    assert_eq!(lab_fit_zeta(&["--seed", "7"]), seven, "the same seed, the same system");
+    assert_ne!(lab_fit_zeta(&["--seed", "8"]), seven);
+}

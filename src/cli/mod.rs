@@ -62,6 +62,9 @@ pub struct Cli {
     /// Open the lab lesson on your own record (a table of t and x, as zeta identify reads it)
     #[arg(long, value_name = "FILE")]
     pub data: Option<std::path::PathBuf>,
+    /// Open the lab lesson on a mystery system: its hidden parameters drawn from this seed
+    #[arg(long, value_name = "N")]
+    pub seed: Option<u64>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -103,16 +106,20 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
             lessons_dir: cli.lessons.as_deref(),
             export_dir: cli.export_dir.as_deref(),
             data: cli.data.as_deref(),
+            seed: cli.seed,
         };
         return workbook::run(args).unwrap_or_else(|error| error.report());
     };
-    if cli.lesson.is_some() || cli.ascii || cli.export_dir.is_some() || cli.data.is_some() {
+    let lab = cli.data.is_some() || cli.seed.is_some();
+    if cli.lesson.is_some() || cli.ascii || cli.export_dir.is_some() || lab {
         let option = if cli.ascii {
             "ascii"
         } else if cli.lesson.is_some() {
             "lesson"
         } else if cli.data.is_some() {
             "data"
+        } else if cli.seed.is_some() {
+            "seed"
         } else {
             "export-dir"
         };

@@ -7,7 +7,8 @@ use std::process::ExitCode;
 
 use super::CliError;
 use crate::app::Model;
-use crate::lesson::{Lesson, loader, record};
+use crate::identify::Record;
+use crate::lesson::{Lesson, loader, mystery, record};
 use crate::progress::{Autosave, Place, Store};
 use crate::tui;
 use crate::ui::theme::Theme;
@@ -25,19 +26,25 @@ pub struct WorkbookArgs<'a> {
     pub export_dir: Option<&'a Path>,
     /// `--data FILE`: the lab lesson on this record.
     pub data: Option<&'a Path>,
+    /// `--seed N`: the lab lesson on the mystery system of this seed.
+    pub seed: Option<u64>,
 }
 
 /// Opens the workbook; returns when the student quits or the terminal goes.
 pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
     let mut lessons = load_lessons(args.lessons_dir)?;
-    let index = match (args.data, args.lesson) {
+    let index = match (lab_record(&args)?, args.lesson) {
         (Some(_), Some(_)) => {
+            let option = if args.data.is_some() { "data" } else { "seed" };
             return Err(CliError::option(
-                "data",
+                option,
                 "opens the lab lesson on the record: give it without --lesson",
             ));
         }
-        (Some(path), None) => Some(lab_on(&mut lessons, path)?),
+        (Some((record, source)), None) => Some(
+            record::measure(&mut lessons, record)
+                .map_err(|e| CliError::input(format!("{source}: {e}")))?,
+        ),
         (None, lesson) => lesson.map(|id| lesson_index(&lessons, id)).transpose()?,
     };
     if !tui::has_terminal() {
@@ -69,12 +76,23 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
     }
 }
 
-/// Reads the record at `path` as `zeta identify` does and puts it in the
-/// lab lesson; that lesson's index.
-fn lab_on(lessons: &mut [Lesson], path: &Path) -> Result<usize, CliError> {
-    let (text, source) = super::identify::read_text(&path.to_path_buf(), &mut io::empty())?;
-    let record = record::from_text(&text, &source).map_err(CliError::input)?;
-    record::measure(lessons, record).map_err(|e| CliError::input(format!("{source}: {e}")))
+/// The record the lab lesson opens on, and how messages name it: the
+/// file of `--data` (read as `zeta identify` reads it), the mystery system
+/// of `--seed`, or none.
+fn lab_record(args: &WorkbookArgs<'_>) -> Result<Option<(Record, String)>, CliError> {
+    match (args.data, args.seed) {
+        (Some(_), Some(_)) => Err(CliError::option(
+            "seed",
+            "draws the lab lesson's record: give either --data or --seed",
+        )),
+        (Some(path), None) => {
+            let (text, source) = super::identify::read_text(&path.to_path_buf(), &mut io::empty())?;
+            let record = record::from_text(&text, &source).map_err(CliError::input)?;
+            Ok(Some((record, source)))
+        }
+        (None, Some(seed)) => Ok(Some((mystery::record(seed), format!("--seed {seed}")))),
+        (None, None) => Ok(None),
+    }
 }
 
 /// The lessons of `dir`, or the built-in ones, checked at their starting

@@ -112,7 +112,7 @@ impl MeasuredRecord {
 }
 
 /// A standard normal variate by the Box–Muller transform.
-fn gaussian(rng: &mut fastrand::Rng) -> f64 {
+pub(super) fn gaussian(rng: &mut fastrand::Rng) -> f64 {
     let u = 1.0 - rng.f64();
     (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * rng.f64()).cos()
 }

@@ -46,6 +46,7 @@ mod given;
 pub mod goal;
 pub mod loader;
 pub mod measured;
+pub mod mystery;
 mod names;
 pub mod parameters;
 pub mod preset;
