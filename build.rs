@@ -21,7 +21,10 @@ fn main() -> io::Result<()> {
     }
     let mut records = String::new();
     for name in files_ending(&lessons.join("data"), "csv")? {
-        records.push_str(&entry(&format!("data/{name}"), &format!("/lessons/data/{name}")));
+        records.push_str(&entry(
+            &format!("data/{name}"),
+            &format!("/lessons/data/{name}"),
+        ));
     }
     let code = format!(
         "/// `(file name, contents)` of every `lessons/*.toml`, by file name.\n\

@@ -13,23 +13,36 @@ fn a_bad_data_file_is_refused_before_the_workbook_starts() {
     let dir = tempfile::tempdir().unwrap();
     let path = |name: &str| dir.path().join(name).display().to_string();
     fs::write(path("cell.csv"), "0,1\n0.1,x\n").unwrap();
-    fs::write(path("flat.csv"), (0..40).map(|i| format!("{i},1\n")).collect::<String>()).unwrap();
+    fs::write(
+        path("flat.csv"),
+        (0..40).map(|i| format!("{i},1\n")).collect::<String>(),
+    )
+    .unwrap();
     fs::write(path("short.csv"), "0,1\n1,2\n").unwrap();
     let missing = bad(&["--data", &path("none.csv")]);
     assert!(missing.contains("none.csv: cannot read it"), "{missing}");
     let cell = bad(&["--data", &path("cell.csv")]);
     assert!(cell.contains("cell.csv:2:"), "{cell}");
     let flat = bad(&["--data", &path("flat.csv")]);
-    assert!(flat.contains("the record cannot be identified: the signal is constant"), "{flat}");
+    assert!(
+        flat.contains("the record cannot be identified: the signal is constant"),
+        "{flat}"
+    );
     let short = bad(&["--data", &path("short.csv")]);
-    assert!(short.contains("2 samples, a record needs at least 16"), "{short}");
+    assert!(
+        short.contains("2 samples, a record needs at least 16"),
+        "{short}"
+    );
 }
 
 #[test]
 fn data_opens_the_lab_lesson_so_it_takes_no_lesson_and_no_command() {
     let decay = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/decay.csv");
     let both = bad(&["--data", decay, "--lesson", "underdamped"]);
-    assert!(both.contains("--data") && both.contains("without --lesson"), "{both}");
+    assert!(
+        both.contains("--data") && both.contains("without --lesson"),
+        "{both}"
+    );
     let command = bad(&["--data", decay, "solve"]);
     assert!(command.contains("--data"), "{command}");
 }
@@ -38,9 +51,15 @@ fn data_opens_the_lab_lesson_so_it_takes_no_lesson_and_no_command() {
 fn seed_is_a_number_and_takes_neither_data_nor_lesson() {
     let decay = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/decay.csv");
     let both = bad(&["--seed", "7", "--data", decay]);
-    assert!(both.contains("--seed") && both.contains("either --data or --seed"), "{both}");
+    assert!(
+        both.contains("--seed") && both.contains("either --data or --seed"),
+        "{both}"
+    );
     let lesson = bad(&["--seed", "7", "--lesson", "underdamped"]);
-    assert!(lesson.contains("--seed") && lesson.contains("without --lesson"), "{lesson}");
+    assert!(
+        lesson.contains("--seed") && lesson.contains("without --lesson"),
+        "{lesson}"
+    );
     let word = bad(&["--seed", "seven"]);
     assert!(word.contains("--seed"), "{word}");
     let command = bad(&["--seed", "7", "solve"]);

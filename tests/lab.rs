@@ -66,11 +66,18 @@ fn the_cursor_moves_by_samples_by_ten_and_to_the_turning_points() {
     assert!(text.contains("cursor t = "), "{text}");
     play(&mut m, "]", W, H);
     let peak = cursor(&m);
-    assert!(height(&m, peak) > 0.0 && (28..=36).contains(&(peak - trough + 16)), "{peak}");
+    assert!(
+        height(&m, peak) > 0.0 && (28..=36).contains(&(peak - trough + 16)),
+        "{peak}"
+    );
     play(&mut m, "[", W, H);
     assert_eq!(cursor(&m), trough);
     play(&mut m, "<pgup><pgup>", W, H);
-    assert_eq!(cursor(&m), trough, "no turning point before the first: it stays");
+    assert_eq!(
+        cursor(&m),
+        trough,
+        "no turning point before the first: it stays"
+    );
     let last = m.lab().unwrap().record().time.len() - 1;
     play(&mut m, &"<s-right>".repeat(50), W, H);
     assert_eq!(cursor(&m), last, "stops at the last sample");
@@ -220,7 +227,10 @@ fn noise_moves_the_picks_delta_more_than_the_fits_zeta() {
     let fit_moved = (noisy_fit / clean_fit - 1.0).abs();
     let picks_moved = (noisy_picks / clean_picks - 1.0).abs();
     assert!(fit_moved < 0.05, "{fit_moved}");
-    assert!(picks_moved > 3.0 * fit_moved, "{picks_moved} vs {fit_moved}");
+    assert!(
+        picks_moved > 3.0 * fit_moved,
+        "{picks_moved} vs {fit_moved}"
+    );
     assert_ne!(text, frame_clean, "the trace and the readouts change");
     // The same noise every time: back to clean and noisy again.
     play(&mut m, "21", W, H);

@@ -646,7 +646,10 @@ fn lab_fit_zeta(args: &[&str]) -> String {
     assert_eq!(zeta.exit_code(), 0);
     zeta.drain();
     let lines: Vec<&str> = contents.lines().collect();
-    let at = lines.iter().position(|l| l.contains("ζfit")).expect("the fit's ζ");
+    let at = lines
+        .iter()
+        .position(|l| l.contains("ζfit"))
+        .expect("the fit's ζ");
     let value = lines[at + 1].split("= ").nth(1).unwrap_or("");
     value.split_whitespace().next().unwrap_or("").to_string()
 }
@@ -655,6 +658,10 @@ fn lab_fit_zeta(args: &[&str]) -> String {
 fn each_seed_gives_its_own_mystery_system() {
     let seven = lab_fit_zeta(&["--seed", "7"]);
     assert!(seven.starts_with("0.0"), "{seven}");
-    assert_eq!(lab_fit_zeta(&["--seed", "7"]), seven, "the same seed, the same system");
+    assert_eq!(
+        lab_fit_zeta(&["--seed", "7"]),
+        seven,
+        "the same seed, the same system"
+    );
     assert_ne!(lab_fit_zeta(&["--seed", "8"]), seven);
 }

@@ -37,7 +37,9 @@ impl Lab {
         let record = &measured.record;
         Lab {
             turning: picks::turning_points(record, measured.rest()),
-            period: measured.period().or_else(|| picks::period(record, measured.rest())),
+            period: measured
+                .period()
+                .or_else(|| picks::period(record, measured.rest())),
             measured,
             cursor: 0,
             picks: Vec::new(),
@@ -86,7 +88,12 @@ impl Lab {
         self.cursor = match by {
             CursorMove::Samples(n) => Some(self.cursor.saturating_add_signed(n).min(last)),
             CursorMove::Turning(1) => self.turning.iter().copied().find(|&i| i > self.cursor),
-            CursorMove::Turning(_) => self.turning.iter().copied().rev().find(|&i| i < self.cursor),
+            CursorMove::Turning(_) => self
+                .turning
+                .iter()
+                .copied()
+                .rev()
+                .find(|&i| i < self.cursor),
         }
         .unwrap_or(self.cursor);
     }

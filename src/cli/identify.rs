@@ -122,7 +122,10 @@ fn known(args: &IdentifyArgs) -> Result<Option<Known>, CliError> {
 }
 
 /// The text of the record and its name for messages.
-pub(super) fn read_text(path: &PathBuf, stdin: &mut dyn Read) -> Result<(String, String), CliError> {
+pub(super) fn read_text(
+    path: &PathBuf,
+    stdin: &mut dyn Read,
+) -> Result<(String, String), CliError> {
     let from_stdin = path.as_os_str() == "-";
     let source = if from_stdin {
         "stdin".to_string()

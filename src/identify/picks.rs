@@ -93,7 +93,9 @@ mod tests {
     fn decay() -> Record {
         let (zeta, omega_n) = (0.05_f64, 2.0 * PI);
         let omega_d = omega_n * (1.0 - zeta * zeta).sqrt();
-        let time: Vec<f64> = (0..400).map(|i| i as f64 * (2.0 * PI / omega_d) / 50.0).collect();
+        let time: Vec<f64> = (0..400)
+            .map(|i| i as f64 * (2.0 * PI / omega_d) / 50.0)
+            .collect();
         let signal = time
             .iter()
             .map(|&t| (-zeta * omega_n * t).exp() * (omega_d * t).cos())
@@ -112,7 +114,10 @@ mod tests {
         assert_eq!(turns[..4], [25, 50, 75, 100]);
         assert!(record.signal[turns[0]] < 0.0 && record.signal[turns[1]] > 0.0);
         let period = period(&record, 0.0).unwrap();
-        assert!((period * 50.0 / (record.time[50]) - 50.0).abs() < 0.01, "{period}");
+        assert!(
+            (period * 50.0 / (record.time[50]) - 50.0).abs() < 0.01,
+            "{period}"
+        );
     }
 
     #[test]
@@ -122,7 +127,11 @@ mod tests {
         let picked = from_picks(&record, 0.0, &[150, 50], period).unwrap();
         assert_eq!(picked.periods, 2.0);
         let delta = 2.0 * PI * 0.05 / (1.0 - 0.05_f64.powi(2)).sqrt();
-        assert!((picked.decrement - delta).abs() < 1e-9, "{}", picked.decrement);
+        assert!(
+            (picked.decrement - delta).abs() < 1e-9,
+            "{}",
+            picked.decrement
+        );
         assert!((picked.zeta - 0.05).abs() < 1e-9);
         assert!((picked.omega_n - 2.0 * PI).abs() < 1e-9);
         // A peak and the trough after it are half a period apart.

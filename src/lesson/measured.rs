@@ -84,7 +84,9 @@ impl MeasuredRecord {
     /// The value of `name` (a fit name or `peakN`), or why it has none
     /// here; `None` when it is not one of the record's names.
     pub fn value(&self, name: &str) -> Option<Result<f64, String>> {
-        let number = name.strip_prefix("peak").and_then(|n| n.parse::<usize>().ok());
+        let number = name
+            .strip_prefix("peak")
+            .and_then(|n| n.parse::<usize>().ok());
         let index = FIT_NAMES.iter().position(|&n| n == name);
         if number.is_none() && index.is_none() {
             return None;
@@ -105,9 +107,15 @@ impl MeasuredRecord {
         if let Some(index) = index {
             return Some(Ok(fit[index]));
         }
-        let maxima = identification.from_peaks.peaks.iter().filter(|p| p.value > 0.0);
+        let maxima = identification
+            .from_peaks
+            .peaks
+            .iter()
+            .filter(|p| p.value > 0.0);
         let height = number.and_then(|n| maxima.map(|p| p.value).nth(n.checked_sub(1)?));
-        Some(height.ok_or_else(|| format!("{name} is undefined: the record has no such maximum above the noise")))
+        Some(height.ok_or_else(|| {
+            format!("{name} is undefined: the record has no such maximum above the noise")
+        }))
     }
 }
 
@@ -144,7 +152,10 @@ mod tests {
         let measured = measured();
         let close = |name: &str, expected: f64| {
             let value = measured.value(name).unwrap().unwrap();
-            assert!((value - expected).abs() < 1e-6 * expected.abs().max(1.0), "{name} = {value}");
+            assert!(
+                (value - expected).abs() < 1e-6 * expected.abs().max(1.0),
+                "{name} = {value}"
+            );
         };
         close("zeta_fit", 0.05);
         close("omega_n_fit", 2.0 * PI);
@@ -154,11 +165,17 @@ mod tests {
         // the parabola's small bias at the vertex.
         let delta = measured.value("delta_fit").unwrap().unwrap();
         let peak1 = measured.value("peak1").unwrap().unwrap();
-        assert!((peak1 / (3.0 * (-delta).exp()) - 1.0).abs() < 2e-3, "{peak1}");
+        assert!(
+            (peak1 / (3.0 * (-delta).exp()) - 1.0).abs() < 2e-3,
+            "{peak1}"
+        );
         assert!(measured.value("peak2").unwrap().unwrap() < peak1);
         assert!(measured.value("peak0").unwrap().is_err());
         let none = measured.value("peak999").unwrap().unwrap_err();
-        assert_eq!(none, "peak999 is undefined: the record has no such maximum above the noise");
+        assert_eq!(
+            none,
+            "peak999 is undefined: the record has no such maximum above the noise"
+        );
         assert_eq!(measured.value("zeta"), None);
     }
 
@@ -170,7 +187,10 @@ mod tests {
             signal_name: None,
         };
         let error = MeasuredRecord::identified(record).unwrap_err();
-        assert!(error.starts_with("the record cannot be identified: the signal is constant"), "{error}");
+        assert!(
+            error.starts_with("the record cannot be identified: the signal is constant"),
+            "{error}"
+        );
     }
 
     #[test]
@@ -178,7 +198,11 @@ mod tests {
         let measured = Arc::new(measured());
         assert!(Arc::ptr_eq(&measured.with_noise(0.0), &measured));
         let noisy = measured.with_noise(0.05);
-        assert_eq!(noisy, measured.with_noise(0.05), "the same noise every time");
+        assert_eq!(
+            noisy,
+            measured.with_noise(0.05),
+            "the same noise every time"
+        );
         let added: Vec<f64> = noisy
             .record
             .signal
@@ -189,7 +213,10 @@ mod tests {
         let rms = (added.iter().map(|d| d * d).sum::<f64>() / added.len() as f64).sqrt();
         assert!((rms / 0.05 - 1.0).abs() < 0.15, "{rms}");
         let zeta = noisy.value("zeta_fit").unwrap().unwrap();
-        assert!(zeta != measured.value("zeta_fit").unwrap().unwrap() && (zeta / 0.05 - 1.0).abs() < 0.05);
+        assert!(
+            zeta != measured.value("zeta_fit").unwrap().unwrap()
+                && (zeta / 0.05 - 1.0).abs() < 0.05
+        );
         let period = measured.period().unwrap();
         assert!((period * (2.0 * PI * (1.0 - 0.0025_f64).sqrt()) / (2.0 * PI) - 1.0).abs() < 1e-9);
         // So much noise that no decay stands out: the names say why.

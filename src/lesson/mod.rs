@@ -65,13 +65,12 @@ pub mod validate;
 
 use std::sync::Arc;
 
-
 pub use assumption::Assumption;
-pub use measured::MeasuredRecord;
 pub use checks::CheckResult;
 pub use exercise::{Attempt, Exercise, Grade, Mistake};
 pub use formula::{Formula, RenderedFormula};
 pub use goal::{Goal, GoalError, Solved};
+pub use measured::MeasuredRecord;
 pub use names::display_name;
 pub use parameters::{Equivalent, Inputs, ParameterSpec, SettingError};
 pub use preset::Preset;

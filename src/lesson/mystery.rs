@@ -59,7 +59,8 @@ impl Hidden {
         let signal = time
             .iter()
             .map(|&t| {
-                let x = self.rest + response.state(t).x + NOISE * super::measured::gaussian(&mut rng);
+                let x =
+                    self.rest + response.state(t).x + NOISE * super::measured::gaussian(&mut rng);
                 (x / RESOLUTION).round() * RESOLUTION
             })
             .collect();
@@ -90,7 +91,10 @@ mod tests {
             let measured = MeasuredRecord::identified(record(seed)).unwrap();
             let zeta = measured.value("zeta_fit").unwrap().unwrap();
             let omega_n = measured.value("omega_n_fit").unwrap().unwrap();
-            assert!((zeta / hidden.zeta - 1.0).abs() < 0.02, "{seed}: {zeta} vs {hidden:?}");
+            assert!(
+                (zeta / hidden.zeta - 1.0).abs() < 0.02,
+                "{seed}: {zeta} vs {hidden:?}"
+            );
             let expected = std::f64::consts::TAU * hidden.f_n;
             assert!((omega_n / expected - 1.0).abs() < 1e-3, "{seed}: {omega_n}");
             assert!((measured.rest() - hidden.rest).abs() < 0.01, "{seed}");

@@ -44,7 +44,10 @@ pub fn measure(lessons: &mut [Lesson], record: Record) -> Result<usize, String> 
         .ok_or("no lesson shows a record (the lab lesson is not among the lessons)")?;
     let measured = Arc::new(MeasuredRecord::identified(record)?);
     let lesson = &mut lessons[index];
-    lesson.inputs = lesson.inputs.clone().with_record(Some(Arc::clone(&measured)));
+    lesson.inputs = lesson
+        .inputs
+        .clone()
+        .with_record(Some(Arc::clone(&measured)));
     lesson.start = lesson
         .inputs
         .resolve(&lesson.inputs.start_texts())
@@ -101,7 +104,12 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("zeta-record-{}", std::process::id()));
         fs::create_dir_all(dir.join("data")).unwrap();
         let rows: String = (0..200)
-            .map(|i| format!("{i},{}\n", (-0.02 * i as f64).exp() * (0.5 * i as f64).cos()))
+            .map(|i| {
+                format!(
+                    "{i},{}\n",
+                    (-0.02 * i as f64).exp() * (0.5 * i as f64).cos()
+                )
+            })
             .collect();
         fs::write(dir.join("data/mine.csv"), rows).unwrap();
         let source = lesson_at(&dir.join("lab.toml").display().to_string());
@@ -109,7 +117,10 @@ mod tests {
         assert_eq!(record.record.time.len(), 200);
         assert!((record.value("omega_d_fit").unwrap().unwrap() - 0.5).abs() < 1e-6);
         let missing = resolve(&source, "data/none.csv").unwrap_err();
-        assert!(missing.ends_with("data/none.csv does not exist"), "{missing}");
+        assert!(
+            missing.ends_with("data/none.csv does not exist"),
+            "{missing}"
+        );
         fs::remove_dir_all(dir).unwrap();
     }
 
@@ -124,7 +135,10 @@ mod tests {
     #[test]
     fn a_short_or_unreadable_table_says_why() {
         let short = from_text("0,1\n1,2\n", "data/short.csv").unwrap_err();
-        assert_eq!(short, "data/short.csv: 2 samples, a record needs at least 16");
+        assert_eq!(
+            short,
+            "data/short.csv: 2 samples, a record needs at least 16"
+        );
         let bad = from_text("0,1\n1,x\n", "data/bad.csv").unwrap_err();
         assert!(bad.starts_with("data/bad.csv:2:"), "{bad}");
     }
@@ -133,7 +147,13 @@ mod tests {
     fn the_lab_lesson_measures_a_record_it_is_given() {
         let mut lessons = loader::load_embedded().unwrap();
         let rows: String = (0..400)
-            .map(|i| format!("{},{}\n", i as f64 / 50.0, (-0.1 * i as f64 / 50.0).exp() * (5.0 * i as f64 / 50.0).cos()))
+            .map(|i| {
+                format!(
+                    "{},{}\n",
+                    i as f64 / 50.0,
+                    (-0.1 * i as f64 / 50.0).exp() * (5.0 * i as f64 / 50.0).cos()
+                )
+            })
             .collect();
         let record = from_text(&rows, "mine.csv").unwrap();
         let index = measure(&mut lessons, record.clone()).unwrap();
@@ -141,12 +161,22 @@ mod tests {
         assert_eq!(lab.id, "lab-decrement");
         assert_eq!(lab.record.as_ref().unwrap().record, record);
         let omega_d = lab.start.binding("omega_d_fit");
-        assert!(matches!(omega_d, Some(crate::lesson::scope::Binding::Value(w)) if (w - 5.0).abs() < 1e-6), "{omega_d:?}");
+        assert!(
+            matches!(omega_d, Some(crate::lesson::scope::Binding::Value(w)) if (w - 5.0).abs() < 1e-6),
+            "{omega_d:?}"
+        );
         let flat: String = (0..20).map(|i| format!("{i},1\n")).collect();
         let flat = from_text(&flat, "flat.csv").unwrap();
         let error = measure(&mut lessons, flat).unwrap_err();
-        assert!(error.starts_with("the record cannot be identified"), "{error}");
+        assert!(
+            error.starts_with("the record cannot be identified"),
+            "{error}"
+        );
         let mut none: Vec<Lesson> = lessons.into_iter().filter(|l| l.record.is_none()).collect();
-        assert!(measure(&mut none, record).unwrap_err().starts_with("no lesson shows a record"));
+        assert!(
+            measure(&mut none, record)
+                .unwrap_err()
+                .starts_with("no lesson shows a record")
+        );
     }
 }

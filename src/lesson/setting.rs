@@ -214,7 +214,9 @@ impl Setting {
             let value = self.measured.as_ref()?.value(name)?;
             Some(value.map_or_else(Binding::Undefined, Binding::Value))
         };
-        binding.or_else(|| self.goal_binding(name)).or_else(measured)
+        binding
+            .or_else(|| self.goal_binding(name))
+            .or_else(measured)
     }
 
     fn goal_binding(&self, name: &str) -> Option<Binding> {

@@ -12,11 +12,18 @@ use crate::format::{compact, damping_ratio, quantity};
 pub fn lines(lab: &Lab, row: &dyn Fn(&str, String) -> Line<'static>) -> Vec<Line<'static>> {
     let estimate = match lab.picked() {
         Some(p) => vec![
-            row("δ", format!("{} over n = {}", compact(p.decrement), compact(p.periods))),
+            row(
+                "δ",
+                format!("{} over n = {}", compact(p.decrement), compact(p.periods)),
+            ),
             row("ζ", damping_ratio(p.zeta)),
             row(
                 "ωn",
-                format!("{} (ωd {})", quantity(p.omega_n, "rad/s"), compact(p.omega_d)),
+                format!(
+                    "{} (ωd {})",
+                    quantity(p.omega_n, "rad/s"),
+                    compact(p.omega_d)
+                ),
             ),
         ],
         None => vec![row("δ", "pick two peaks with Space".to_string())],
@@ -24,8 +31,14 @@ pub fn lines(lab: &Lab, row: &dyn Fn(&str, String) -> Line<'static>) -> Vec<Line
     let record = lab.record();
     let picks = lab.picks().iter().enumerate().map(|(k, &i)| {
         let (t, x) = (record.time[i], record.signal[i] - lab.rest());
-        row(&format!("#{}", k + 1), format!("t {} s  x {}", compact(t), compact(x)))
+        row(
+            &format!("#{}", k + 1),
+            format!("t {} s  x {}", compact(t), compact(x)),
+        )
     });
-    let rest = row("x̄", format!("{} (rest: x is measured from it)", compact(lab.rest())));
+    let rest = row(
+        "x̄",
+        format!("{} (rest: x is measured from it)", compact(lab.rest())),
+    );
     estimate.into_iter().chain(picks).chain([rest]).collect()
 }

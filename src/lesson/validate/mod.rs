@@ -555,7 +555,11 @@ impl Checker<'_> {
     /// The lesson's record, read; a `record` plot needs one.
     fn record(&mut self, file: &LessonFile) -> Option<MeasuredRecord> {
         let Some(name) = &file.record else {
-            let plots = file.steps.get_ref().iter().filter_map(|s| s.get_ref().plot.as_ref());
+            let plots = file
+                .steps
+                .get_ref()
+                .iter()
+                .filter_map(|s| s.get_ref().plot.as_ref());
             for plot in plots.filter(|p| *p.get_ref() == PlotKind::Record) {
                 let message = "plot 'record' shows a measured record: the lesson needs record = \"data/….csv\"";
                 self.at(plot.span().start, message);
@@ -563,7 +567,8 @@ impl Checker<'_> {
             return None;
         };
         let read = record::resolve(self.source, name.get_ref());
-        read.map_err(|message| self.in_string(&name.span(), None, message)).ok()
+        read.map_err(|message| self.in_string(&name.span(), None, message))
+            .ok()
     }
 
     /// The step's plot; a mechanism's plot needs a model with a kind.

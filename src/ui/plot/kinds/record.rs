@@ -9,7 +9,6 @@ use crate::ui::theme::Series;
 
 use super::{PlotInput, nothing};
 
-
 /// What the record plot draws: the record, the cursor's sample and the
 /// picked samples (indices into the record).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -26,7 +25,12 @@ pub fn figure(input: &PlotInput) -> Figure {
         return nothing("this lesson has no record".to_string());
     };
     let record = plot.record;
-    let points: Vec<(f64, f64)> = record.time.iter().copied().zip(record.signal.iter().copied()).collect();
+    let points: Vec<(f64, f64)> = record
+        .time
+        .iter()
+        .copied()
+        .zip(record.signal.iter().copied())
+        .collect();
     let sample = |i: usize| points.get(i).copied();
     let t = Bounds::default().with_all(record.time.iter().copied());
     let x = Bounds::default().with_all(record.signal.iter().copied());
@@ -39,7 +43,11 @@ pub fn figure(input: &PlotInput) -> Figure {
         .collect();
     let (caption, cursor) = match sample(plot.cursor) {
         Some((t, x)) => (
-            format!("cursor t = {} s, x = {}", format::compact(t), format::compact(x)),
+            format!(
+                "cursor t = {} s, x = {}",
+                format::compact(t),
+                format::compact(x)
+            ),
             vec![Guide::vertical(t)],
         ),
         None => (String::new(), Vec::new()),
@@ -49,7 +57,10 @@ pub fn figure(input: &PlotInput) -> Figure {
         x_axis: Axis::new("t", "s", t.range()),
         y_axis: Axis::new(name, "as recorded", x.range()),
         curves: vec![Curve::new("record", Series::Primary, Stroke::Solid, points)],
-        guides: [Guide::horizontal(plot.rest)].into_iter().chain(cursor).collect(),
+        guides: [Guide::horizontal(plot.rest)]
+            .into_iter()
+            .chain(cursor)
+            .collect(),
         markers,
         equal_aspect: false,
         caption,
