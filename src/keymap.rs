@@ -30,6 +30,8 @@ pub enum Context {
     Focused(Focus),
     /// Browsing while the plot pane shows the animation.
     Animation,
+    /// Browsing with the plot pane focused on the lesson's record.
+    Record,
     /// Typing into a text field.
     Editing,
     Help,
@@ -44,6 +46,9 @@ impl Context {
             (Context::Browse, Mode::Browse) => true,
             (Context::Focused(focus), Mode::Browse) => model.focus == focus,
             (Context::Animation, Mode::Browse) => model.is_animating(),
+            (Context::Record, Mode::Browse) => {
+                model.focus == Focus::Plot && model.plot == crate::lesson::PlotKind::Record
+            }
             (Context::Editing, Mode::Editing(_)) => true,
             (Context::Help, Mode::Help) => true,
             (Context::LessonList, Mode::LessonList { .. }) => true,
@@ -215,14 +220,22 @@ fn priority(context: Context, rank: usize) -> usize {
     group * 100 + rank
 }
 
-/// The footer: the keys that work now, in table order, each word once.
+/// The footer: the keys that work now, in table order, each word once; a
+/// binding whose keys an earlier one takes (the record's ←→) is left out.
 pub fn footer(model: &Model) -> Vec<Hint> {
     let mut hints: Vec<Hint> = Vec::new();
-    let working = BINDINGS
-        .iter()
-        .filter(|b| b.context.applies(model) && offered(model, &b.keys[0].1));
-    for (binding, (what, rank)) in working.filter_map(|b| Some((b, b.footer?))) {
-        if !hints.iter().any(|h| h.what == what) {
+    let mut taken: Vec<&Key> = Vec::new();
+    for binding in BINDINGS.iter() {
+        let works = binding.context.applies(model) && offered(model, &binding.keys[0].1);
+        if !works {
+            continue;
+        }
+        let shadowed = binding.keys.iter().all(|(key, _)| taken.contains(&key));
+        taken.extend(binding.keys.iter().map(|(key, _)| key));
+        let Some((what, rank)) = binding.footer else {
+            continue;
+        };
+        if !shadowed && !hints.iter().any(|h| h.what == what) {
             let (keys, priority) = (&binding.footer_keys, priority(binding.context, rank));
             hints.push(Hint {
                 keys,
@@ -245,11 +258,12 @@ fn offered(model: &Model, action: &Action) -> bool {
 }
 
 /// The help's sections, in the order a reader needs them, with their headings.
-const HELP_ORDER: [(Context, &str); 9] = [
+const HELP_ORDER: [(Context, &str); 10] = [
     (Context::Browse, "reading a lesson"),
     (Context::Focused(Focus::Lesson), "lesson pane"),
     (Context::Focused(Focus::Params), "parameter panel"),
     (Context::Focused(Focus::Plot), "plot pane"),
+    (Context::Record, "record (plot pane)"),
     (Context::Animation, "animation"),
     (Context::Editing, "typing a value or an answer"),
     (Context::LessonList, "lesson list"),

@@ -171,6 +171,7 @@ fn view<'a>(kind: PlotKind, example: &'a Example, time: f64, theme: &'a Theme) -
         theme,
         focused: false,
         giveaway: None,
+        record: None,
     }
 }
 
@@ -569,6 +570,7 @@ fn focus_makes_the_axis_bold() {
             theme: &theme,
             focused,
             giveaway: None,
+            record: None,
         };
         view.render(buf.area, &mut buf);
         let axis = buf.content().iter().find(|c| c.symbol() == "┤").unwrap();
@@ -843,6 +845,7 @@ fn awkward_model_values_never_panic_nor_write_outside_the_area() {
                 options: TUTORIAL_OPTIONS,
                 model: Some(model),
                 time,
+                record: None,
             };
             for theme in [UNICODE, ASCII] {
                 for kind in [PlotKind::Simulation, PlotKind::Animation] {

@@ -89,4 +89,8 @@ pub enum Action {
     Notice(String),
     /// Write exports into this folder from now on (`--export-dir`).
     ExportTo(std::path::PathBuf),
+    /// Move the cursor along the lesson's record.
+    MoveCursor(super::lab::CursorMove),
+    /// Pick the peak under the record's cursor, or unpick it.
+    TogglePick,
 }

@@ -10,8 +10,10 @@ use crate::lesson::{
     Attempt, Grade, Lesson, ParameterSpec, PhysicsScope, PlotKind, Setting, SettingError, Step,
 };
 use crate::physics::Params;
+use crate::ui::plot::kinds::RecordPlot;
 
 use super::editor::LineEditor;
+use super::lab::Lab;
 
 /// The panel keys go to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -150,6 +152,8 @@ pub struct Model {
     /// Where `e` writes the plot's SVG and CSV (`--export-dir`; the current folder).
     pub export_dir: PathBuf,
     pub quit: bool,
+    /// The cursor and picks on the lesson's record, if it has one.
+    lab: Option<Lab>,
 }
 
 /// The animation plot's clock: simulated time, whether it runs, how fast.
@@ -181,6 +185,7 @@ impl Model {
         let first = lessons.first()?;
         let setting = first.start.clone();
         let plot = first.steps.first()?.plot;
+        let lab = setting.measured().cloned().map(Lab::new);
         Some(Model {
             selected: default_selection(first),
             setting,
@@ -204,6 +209,7 @@ impl Model {
             animation: Animation::START,
             export_dir: PathBuf::from("."),
             quit: false,
+            lab,
         })
     }
 
@@ -255,16 +261,20 @@ impl Model {
     /// Replaces the parameter texts if they resolve to a valid system;
     /// otherwise nothing changes and the error names the parameter.
     pub fn set_texts(&mut self, texts: Vec<String>) -> Result<(), SettingError> {
-        self.setting = self
+        let setting = self
             .lesson()
             .inputs
             .resolve_after(&texts, Some(&self.setting))?;
+        self.set_setting(setting);
         Ok(())
     }
 
-    /// Replaces the setting (already resolved).
+    /// Replaces the setting (already resolved); the lab follows its record.
     pub(super) fn set_setting(&mut self, setting: Setting) {
         self.setting = setting;
+        if let (Some(lab), Some(measured)) = (&mut self.lab, self.setting.measured()) {
+            lab.follow(measured);
+        }
     }
 
     /// Back to the lesson's own starting parameters.
@@ -279,6 +289,7 @@ impl Model {
         if lesson != self.lesson {
             self.lesson = lesson;
             self.reset_params();
+            self.lab = self.setting.measured().cloned().map(Lab::new);
             self.selected = default_selection(self.lesson());
         }
         self.step = step.min(self.lesson().steps.len() - 1);
@@ -287,6 +298,25 @@ impl Model {
         self.follow_end = false;
         self.feedback = None;
         self.animation = Animation::START;
+    }
+
+    /// The cursor and picks on the lesson's record; `None` without one.
+    pub fn lab(&self) -> Option<&Lab> {
+        self.lab.as_ref()
+    }
+
+    pub(super) fn lab_mut(&mut self) -> Option<&mut Lab> {
+        self.lab.as_mut()
+    }
+
+    /// What the record plot draws: the record, the cursor and the picks.
+    pub fn record_plot(&self) -> Option<RecordPlot<'_>> {
+        self.lab.as_ref().map(|lab| RecordPlot {
+            record: lab.record(),
+            rest: lab.rest(),
+            cursor: lab.cursor(),
+            picks: lab.picks(),
+        })
     }
 
     /// The animation's simulated time, s.

@@ -7,7 +7,8 @@ use std::process::ExitCode;
 
 use super::CliError;
 use crate::app::{Action, Model, update};
-use crate::lesson::{Lesson, loader};
+use crate::identify::Record;
+use crate::lesson::{Lesson, loader, mystery, record};
 use crate::progress::{Autosave, Place, Store};
 use crate::tui;
 use crate::ui::theme::Theme;
@@ -23,15 +24,29 @@ pub struct WorkbookArgs<'a> {
     pub lessons_dir: Option<&'a Path>,
     /// `--export-dir DIR`: where `e` writes.
     pub export_dir: Option<&'a Path>,
+    /// `--data FILE`: the lab lesson on this record.
+    pub data: Option<&'a Path>,
+    /// `--seed N`: the lab lesson on the mystery system of this seed.
+    pub seed: Option<u64>,
 }
 
 /// Opens the workbook; returns when the student quits or the terminal goes.
 pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
-    let lessons = load_lessons(args.lessons_dir)?;
-    let index = args
-        .lesson
-        .map(|id| lesson_index(&lessons, id))
-        .transpose()?;
+    let mut lessons = load_lessons(args.lessons_dir)?;
+    let index = match (lab_record(&args)?, args.lesson) {
+        (Some(_), Some(_)) => {
+            let option = if args.data.is_some() { "data" } else { "seed" };
+            return Err(CliError::option(
+                option,
+                "opens the lab lesson on the record: give it without --lesson",
+            ));
+        }
+        (Some((record, source)), None) => Some(
+            record::measure(&mut lessons, record)
+                .map_err(|e| CliError::input(format!("{source}: {e}")))?,
+        ),
+        (None, lesson) => lesson.map(|id| lesson_index(&lessons, id)).transpose()?,
+    };
     if !tui::has_terminal() {
         return Err(CliError::input(
             "the workbook needs a terminal (stdin and stdout must be a TTY); for headless use see zeta --help",
@@ -64,6 +79,25 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
             let _ = writeln!(io::stderr(), "zeta: cannot set up the terminal: {error}");
             Ok(ExitCode::from(super::error::FAILURE))
         }
+    }
+}
+
+/// The record the lab lesson opens on, and how messages name it: the
+/// file of `--data` (read as `zeta identify` reads it), the mystery system
+/// of `--seed`, or none.
+fn lab_record(args: &WorkbookArgs<'_>) -> Result<Option<(Record, String)>, CliError> {
+    match (args.data, args.seed) {
+        (Some(_), Some(_)) => Err(CliError::option(
+            "seed",
+            "draws the lab lesson's record: give either --data or --seed",
+        )),
+        (Some(path), None) => {
+            let (text, source) = super::identify::read_text(&path.to_path_buf(), &mut io::empty())?;
+            let record = record::from_text(&text, &source).map_err(CliError::input)?;
+            Ok(Some((record, source)))
+        }
+        (None, Some(seed)) => Ok(Some((mystery::record(seed), format!("--seed {seed}")))),
+        (None, None) => Ok(None),
     }
 }
 

@@ -10,6 +10,7 @@ use super::Context::{self, *};
 use crate::app::Action::{self, *};
 use crate::app::Focus;
 use crate::app::action::EditorAction as Edit;
+use crate::app::lab::CursorMove::{Samples, Turning};
 
 /// What a row's keys do: an action, or for a range the action for the
 /// key's place in it (`1` → `Preset(0)`).
@@ -52,6 +53,11 @@ pub static ROWS: &[Row] = &[
     Row(Focused(Focus::Params), &[("<enter>", Act(EditParam))], "type a value or an expression (e.g. 2*sqrt(k*m))", Some(("edit", 10))),
     Row(Focused(Focus::Params), &[("<right> + (=)", Act(Nudge(0.01))), ("<left> -", Act(Nudge(-0.01))), ("(<s-right>) (<gt>)", Act(Nudge(0.1))), ("(<s-left>) (<lt>)", Act(Nudge(-0.1)))], "nudge the value by 1 % (with Shift: 10 %)", Some(("nudge", 11))),
     Row(Focused(Focus::Params), &[("r", Act(ResetParams))], "reset the parameters to the lesson's values", Some(("reset", 22))),
+    // Before the plot pane's ←→: on the record they move the cursor.
+    Row(Record, &[("<right> l", Act(MoveCursor(Samples(1)))), ("<left> h", Act(MoveCursor(Samples(-1))))], "move the cursor one sample along the record", Some(("cursor", 12))),
+    Row(Record, &[("<s-right>", Act(MoveCursor(Samples(10)))), ("<s-left>", Act(MoveCursor(Samples(-10))))], "move the cursor ten samples", None),
+    Row(Record, &[("<pgdn> ]", Act(MoveCursor(Turning(1)))), ("<pgup> [", Act(MoveCursor(Turning(-1))))], "move the cursor to the next or previous peak or trough", None),
+    Row(Record, &[("<space> m", Act(TogglePick))], "pick the peak under the cursor, or unpick it", Some(("pick", 12))),
     Row(Focused(Focus::Plot), &[("<right> (l)", Act(CyclePlot(1))), ("<left> (h)", Act(CyclePlot(-1)))], "the next or previous plot", Some(("plot", 18))),
     Row(Browse, &[("n", Act(NextStep)), ("p", Act(PrevStep))], "next or previous step", Some(("step", 7))),
     Row(Browse, &[("] (N)", Act(NextLesson)), ("[ (P)", Act(PrevLesson))], "previous or next lesson", None),

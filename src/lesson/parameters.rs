@@ -15,6 +15,8 @@
 //! assert_eq!(error.name(), "k");
 //! ```
 
+use std::sync::Arc;
+
 use crate::expr::{self, Expr};
 use crate::format;
 use crate::inputs::ParamTexts;
@@ -22,6 +24,7 @@ use crate::physics::examples::Example;
 use crate::physics::{ParamError, Params};
 
 use super::goal::Goal;
+use super::measured::{MeasuredRecord, NOISE};
 use super::schema::PlotKind;
 use super::scope::{EQUIVALENT, VARIABLES};
 use super::setting::{Setting, SettingError};
@@ -129,6 +132,8 @@ struct ExampleModel {
 pub struct Inputs {
     parameters: Vec<ParameterSpec>,
     model: Option<ExampleModel>,
+    /// The lesson's record, whose names every setting binds.
+    measured: Option<Arc<MeasuredRecord>>,
 }
 
 impl Inputs {
@@ -151,6 +156,7 @@ impl Inputs {
         Inputs {
             parameters,
             model: None,
+            measured: None,
         }
     }
 
@@ -168,7 +174,13 @@ impl Inputs {
                 equivalent,
                 goals,
             }),
+            measured: None,
         }
+    }
+
+    /// The same inputs, with the names of the lesson's record bound in every setting.
+    pub fn with_record(self, measured: Option<Arc<MeasuredRecord>>) -> Inputs {
+        Inputs { measured, ..self }
     }
 
     /// The parameters, in the panel's order.
@@ -271,7 +283,7 @@ impl Inputs {
             });
         }
         let Some(model) = &self.model else {
-            return theory_setting(texts);
+            return theory_setting(texts).map(|s| s.with_record(self.measured.clone()));
         };
         let definitions: Vec<(&str, &str)> = self
             .parameters
@@ -300,7 +312,16 @@ impl Inputs {
                 }
             })
             .collect();
-        Ok(setting.with_goals(goals, texts.to_vec()))
+        let noise = setting.value(NOISE).unwrap_or(0.0);
+        if noise < 0.0 && self.measured.is_some() {
+            return Err(SettingError::Undefined {
+                name: NOISE.to_string(),
+                message: format!("must be at least 0, got {}", format::number_text(noise)),
+            });
+        }
+        let measured = self.measured.as_ref().map(|m| m.with_noise(noise));
+        let setting = setting.with_goals(goals, texts.to_vec());
+        Ok(setting.with_record(measured))
     }
 
     /// `goal` as `previous` solved it, if every parameter but its unknown

@@ -20,6 +20,7 @@
 //! so only 3 applies (a theory lesson has no goals).
 
 use std::fmt;
+use std::sync::Arc;
 
 use crate::expr::{CallError, DefinitionError, ExprError};
 use crate::format::number_text;
@@ -28,6 +29,7 @@ use crate::physics::examples::Example;
 use crate::physics::{ParamError, Params};
 
 use super::eval_error::Cause;
+use super::measured::MeasuredRecord;
 use super::names::display_name;
 use super::physics_scope::PhysicsScope;
 use super::scope::{EQUIVALENT, Lookup};
@@ -46,6 +48,8 @@ pub struct Setting {
     simulated: Option<Simulated>,
     /// The texts (numbers or expressions) these values were resolved from.
     source: Vec<String>,
+    /// The lesson's record, whose names ([`super::measured`]) come last.
+    measured: Option<Arc<MeasuredRecord>>,
 }
 
 impl Setting {
@@ -62,6 +66,7 @@ impl Setting {
             goals: Vec::new(),
             model: false,
             simulated: None,
+            measured: None,
             source: params
                 .named()
                 .iter()
@@ -90,6 +95,7 @@ impl Setting {
             model: true,
             simulated,
             source: Vec::new(),
+            measured: None,
         })
     }
 
@@ -100,6 +106,16 @@ impl Setting {
             source,
             ..self
         }
+    }
+
+    /// The same setting with the names of the lesson's record bound.
+    pub(super) fn with_record(self, measured: Option<Arc<MeasuredRecord>>) -> Setting {
+        Setting { measured, ..self }
+    }
+
+    /// The lesson's record at these values (with their noise), if it has one.
+    pub fn measured(&self) -> Option<&Arc<MeasuredRecord>> {
+        self.measured.as_ref()
     }
 
     /// The texts (numbers or expressions) the values were resolved from,
@@ -198,7 +214,11 @@ impl Setting {
             }
             (lookup, _) => lookup,
         };
-        lookup.or_else(|| self.goal_lookup(name))
+        let measured = || {
+            let value = self.measured.as_ref()?.value(name)?;
+            Some(value.map_or_else(Lookup::Undefined, Lookup::Value))
+        };
+        lookup.or_else(|| self.goal_lookup(name)).or_else(measured)
     }
 
     fn goal_lookup(&self, name: &str) -> Option<Lookup> {

@@ -17,6 +17,7 @@ pub mod ascii;
 mod chrome;
 pub mod giveaways;
 pub mod hit;
+mod lab_readouts;
 pub mod layout;
 mod lesson_pane;
 mod overlay;

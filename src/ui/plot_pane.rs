@@ -33,6 +33,7 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
         theme,
         focused,
         giveaway: model.giveaway(),
+        record: model.record_plot(),
     };
     (&view).render(inner, buf);
 }

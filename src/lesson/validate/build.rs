@@ -2,6 +2,8 @@
 //! into a [`Lesson`], every problem at `file:line:column`. A step whose
 //! parts all compiled is then evaluated ([`super::evaluate`]).
 
+use std::sync::Arc;
+
 use toml::Spanned;
 
 use crate::expr::{DefinitionErrorKind, Expr};
@@ -14,6 +16,7 @@ use super::super::formula::{Formula, Part};
 use super::super::given::not_given;
 use super::super::parameters::Inputs;
 use super::super::preset::Preset;
+use super::super::record;
 use super::super::schema::{
     self, DEFAULT_TOLERANCE, LessonFile, MAX_HINTS, ParamValues, PlotKind, Value,
 };
@@ -21,7 +24,7 @@ use super::super::setting::{Setting, SettingError};
 use super::super::solved::GoalError;
 use super::super::target::{Bound, Target};
 use super::super::time_plot::{PlotOption, PlotOptions};
-use super::super::{Assumption, Lesson, Step};
+use super::super::{Assumption, Lesson, MeasuredRecord, Step};
 use super::{
     CheckedInputs, Checker, Depth, StepSpans, TargetSpans, ValueSpans, check_version, is_valid_id,
 };
@@ -53,6 +56,11 @@ impl Checker<'_> {
             (_, Some(model)) => self.model(model),
             (params, None) => Some(self.theory(params.as_ref(), id_at)),
         };
+        let record = self.record(file).map(Arc::new);
+        let checked = checked.map(|c| CheckedInputs {
+            inputs: c.inputs.with_record(record.clone()),
+            ..c
+        });
         let start = checked.as_ref().and_then(|c| self.start(c));
         // A theory lesson's steps are still checked at the reference system
         // when its own parameters are wrong; a broken model stops there.
@@ -87,6 +95,7 @@ impl Checker<'_> {
             start: start?,
             steps,
             file: self.source.name.clone(),
+            record,
         })
     }
 
@@ -356,6 +365,25 @@ impl Checker<'_> {
                 None
             }
         }
+    }
+
+    /// The lesson's record, read; a `record` plot needs one.
+    fn record(&mut self, file: &LessonFile) -> Option<MeasuredRecord> {
+        let Some(name) = &file.record else {
+            let plots = file
+                .steps
+                .get_ref()
+                .iter()
+                .filter_map(|s| s.get_ref().plot.as_ref());
+            for plot in plots.filter(|p| *p.get_ref() == PlotKind::Record) {
+                let message = "plot 'record' shows a measured record: the lesson needs record = \"data/….csv\"";
+                self.at(plot.span().start, message);
+            }
+            return None;
+        };
+        let read = record::resolve(self.source, name.get_ref());
+        read.map_err(|message| self.in_string(&name.span(), None, message))
+            .ok()
     }
 
     /// The step's plot; a mechanism's plot needs a model with a kind.

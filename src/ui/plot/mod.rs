@@ -41,6 +41,7 @@ pub fn title(kind: PlotKind) -> &'static str {
         PlotKind::Energy => "energy",
         PlotKind::Simulation => "simulation",
         PlotKind::Animation => "animation",
+        PlotKind::Record => "record",
     }
 }
 
@@ -62,6 +63,8 @@ pub struct PlotView<'a> {
     pub focused: bool,
     /// What the figure's text must not show (an open exercise's answer).
     pub giveaway: Option<Giveaway>,
+    /// The lesson's record, cursor and picks, for the record plot.
+    pub record: Option<kinds::RecordPlot<'a>>,
 }
 
 impl PlotView<'_> {
@@ -73,6 +76,7 @@ impl PlotView<'_> {
             options: self.options,
             model: self.model,
             time: self.time,
+            record: self.record,
         }
     }
 }

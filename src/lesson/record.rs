@@ -1,0 +1,182 @@
+//! A measured record a lesson names (`record = "data/lab-decay.csv"`): a
+//! table of time and signal read by [`crate::identify::table`], embedded in
+//! the binary with the lessons or read from the teacher's folder.
+
+use std::fs;
+use std::path::{Component, Path};
+use std::sync::Arc;
+
+use crate::identify::table::{self, Layout};
+use crate::identify::{MIN_SAMPLES, Record};
+
+use super::Lesson;
+use super::measured::MeasuredRecord;
+
+use super::loader;
+use super::source::{MAX_BYTES, Source};
+
+/// The record `name` of the lesson in `source`, identified: the embedded one for a
+/// built-in lesson, else the file `name` next to the lesson file. `name`
+/// is a relative path (`data/lab-decay.csv`) that stays inside the folder.
+pub fn resolve(source: &Source, name: &str) -> Result<MeasuredRecord, String> {
+    let path = Path::new(name);
+    let inside = path
+        .components()
+        .all(|part| matches!(part, Component::Normal(_)));
+    if name.trim().is_empty() || !inside {
+        return Err(format!(
+            "record '{name}' must be a relative path inside the lesson folder, e.g. \"data/lab-decay.csv\""
+        ));
+    }
+    let text = match loader::embedded_record(source, name) {
+        Some(text) => text.to_string(),
+        None => read_beside(source, path)?,
+    };
+    MeasuredRecord::identified(from_text(&text, name)?)
+}
+
+/// Puts `record` in place of the record of the first lesson that has one
+/// (the lab lesson), which then measures it; the index of that lesson.
+pub fn measure(lessons: &mut [Lesson], record: Record) -> Result<usize, String> {
+    let index = lessons
+        .iter()
+        .position(|lesson| lesson.record.is_some())
+        .ok_or("no lesson shows a record (the lab lesson is not among the lessons)")?;
+    let measured = Arc::new(MeasuredRecord::identified(record)?);
+    let lesson = &mut lessons[index];
+    lesson.inputs = lesson
+        .inputs
+        .clone()
+        .with_record(Some(Arc::clone(&measured)));
+    lesson.start = lesson
+        .inputs
+        .resolve(&lesson.inputs.start_texts())
+        .map_err(|e| e.to_string())?;
+    lesson.record = Some(measured);
+    Ok(index)
+}
+
+/// The record in `text` (a table whose first two columns are time and
+/// signal), with at least [`MIN_SAMPLES`] samples; the error names `name`.
+pub fn from_text(text: &str, name: &str) -> Result<Record, String> {
+    let record = table::read(text, name, &Layout::default()).map_err(|e| e.to_string())?;
+    if record.time.len() < MIN_SAMPLES {
+        return Err(format!(
+            "{name}: {} samples, a record needs at least {MIN_SAMPLES}",
+            record.time.len()
+        ));
+    }
+    Ok(record)
+}
+
+/// The text of `path` in the folder of the lesson file `source`.
+fn read_beside(source: &Source, path: &Path) -> Result<String, String> {
+    let folder = Path::new(&source.name).parent().unwrap_or(Path::new(""));
+    let file = folder.join(path);
+    let shown = file.display();
+    let size = fs::metadata(&file)
+        .map_err(|e| match e.kind() {
+            std::io::ErrorKind::NotFound => format!("the record {shown} does not exist"),
+            _ => format!("cannot read the record {shown}: {e}"),
+        })?
+        .len();
+    if size > MAX_BYTES {
+        return Err(format!(
+            "the record {shown} has {size} bytes, more than the {MAX_BYTES} a lesson's record may have"
+        ));
+    }
+    fs::read_to_string(&file).map_err(|e| format!("cannot read the record {shown}: {e}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lesson_at(name: &str) -> Source {
+        Source {
+            name: name.to_string(),
+            text: String::new(),
+        }
+    }
+
+    #[test]
+    fn a_record_next_to_a_teachers_lesson_is_read() {
+        let dir = std::env::temp_dir().join(format!("zeta-record-{}", std::process::id()));
+        fs::create_dir_all(dir.join("data")).unwrap();
+        let rows: String = (0..200)
+            .map(|i| {
+                format!(
+                    "{i},{}\n",
+                    (-0.02 * i as f64).exp() * (0.5 * i as f64).cos()
+                )
+            })
+            .collect();
+        fs::write(dir.join("data/mine.csv"), rows).unwrap();
+        let source = lesson_at(&dir.join("lab.toml").display().to_string());
+        let record = resolve(&source, "data/mine.csv").unwrap();
+        assert_eq!(record.record.time.len(), 200);
+        assert!((record.value("omega_d_fit").unwrap().unwrap() - 0.5).abs() < 1e-6);
+        let missing = resolve(&source, "data/none.csv").unwrap_err();
+        assert!(
+            missing.ends_with("data/none.csv does not exist"),
+            "{missing}"
+        );
+        fs::remove_dir_all(dir).unwrap();
+    }
+
+    #[test]
+    fn a_path_leaving_the_folder_is_refused() {
+        for name in ["../x.csv", "/etc/passwd", " ", "data/../../x.csv"] {
+            let error = resolve(&lesson_at("t/lab.toml"), name).unwrap_err();
+            assert!(error.contains("relative path inside"), "{name}: {error}");
+        }
+    }
+
+    #[test]
+    fn a_short_or_unreadable_table_says_why() {
+        let short = from_text("0,1\n1,2\n", "data/short.csv").unwrap_err();
+        assert_eq!(
+            short,
+            "data/short.csv: 2 samples, a record needs at least 16"
+        );
+        let bad = from_text("0,1\n1,x\n", "data/bad.csv").unwrap_err();
+        assert!(bad.starts_with("data/bad.csv:2:"), "{bad}");
+    }
+
+    #[test]
+    fn the_lab_lesson_measures_a_record_it_is_given() {
+        let mut lessons = loader::load_embedded().unwrap();
+        let rows: String = (0..400)
+            .map(|i| {
+                format!(
+                    "{},{}\n",
+                    i as f64 / 50.0,
+                    (-0.1 * i as f64 / 50.0).exp() * (5.0 * i as f64 / 50.0).cos()
+                )
+            })
+            .collect();
+        let record = from_text(&rows, "mine.csv").unwrap();
+        let index = measure(&mut lessons, record.clone()).unwrap();
+        let lab = &lessons[index];
+        assert_eq!(lab.id, "lab-decrement");
+        assert_eq!(lab.record.as_ref().unwrap().record, record);
+        let omega_d = lab.start.lookup("omega_d_fit");
+        assert!(
+            matches!(omega_d, Some(crate::lesson::scope::Lookup::Value(w)) if (w - 5.0).abs() < 1e-6),
+            "{omega_d:?}"
+        );
+        let flat: String = (0..20).map(|i| format!("{i},1\n")).collect();
+        let flat = from_text(&flat, "flat.csv").unwrap();
+        let error = measure(&mut lessons, flat).unwrap_err();
+        assert!(
+            error.starts_with("the record cannot be identified"),
+            "{error}"
+        );
+        let mut none: Vec<Lesson> = lessons.into_iter().filter(|l| l.record.is_none()).collect();
+        assert!(
+            measure(&mut none, record)
+                .unwrap_err()
+                .starts_with("no lesson shows a record")
+        );
+    }
+}
