@@ -62,6 +62,26 @@ fn solve_json_names_every_regime() {
 }
 
 #[test]
+fn solve_at_the_critical_case_reports_one_real_double_root() {
+    for c in ["4", "2*sqrt(k*m)"] {
+        let json = solve_json(&["--c", c]);
+        let decay_rate = json["decay_rate"].as_f64().unwrap();
+        for root in json["roots"].as_array().unwrap() {
+            assert_eq!(root["re"].as_f64(), Some(-decay_rate), "c = {c}");
+            assert_eq!(root["im"], 0.0, "c = {c}");
+        }
+        let text = success(&["solve", "--c", c]);
+        for symbol in ["λ1", "λ2"] {
+            let line = text
+                .lines()
+                .find(|line| line.trim_start().starts_with(symbol))
+                .unwrap();
+            assert!(line.contains("= -20.000 1/s"), "c = {c}: {line}");
+        }
+    }
+}
+
+#[test]
 fn solve_report_shows_each_quantity_with_its_unit() {
     let output = zeta(&["solve"]);
     assert!(output.status.success());

@@ -21,7 +21,9 @@ pub struct Derived {
     /// oscillates (|ζ| < 1 beyond the critical tolerance); `None` otherwise.
     pub omega_d: Option<f64>,
     /// λ1,2 = −ζωn ∓ ωn√(ζ² − 1): λ1 takes the minus sign (for complex roots,
-    /// λ1 = −σ − jωd), so that λ1 ≤ λ2 when they are real.
+    /// λ1 = −σ − jωd), so that λ1 ≤ λ2 when they are real. Within the
+    /// critical tolerance (||ζ| − 1| ≤ 1e-9) the double root λ1 = λ2 = −σ,
+    /// real, as the closed form (a1 + a2·t)·e^(−σ·t) has it.
     pub roots: [Complex<f64>; 2],
     /// The kind of motion.
     pub regime: Regime,
@@ -41,7 +43,9 @@ impl Derived {
         let zeta = p.c / c_cr;
         let sigma = response.sigma();
         let oscillates = 1.0 - zeta.abs() > CRITICAL_TOLERANCE;
+        let double_root = (zeta.abs() - 1.0).abs() <= CRITICAL_TOLERANCE;
         let roots = match response.kernel() {
+            _ if double_root => [Complex::new(-sigma, 0.0); 2],
             Kernel::Oscillatory { omega_d } => [
                 Complex::new(-sigma, -omega_d),
                 Complex::new(-sigma, omega_d),
@@ -104,6 +108,17 @@ mod tests {
         let mu = 20.0 * 3.0_f64.sqrt();
         assert!((over.roots[0].re - (-40.0 - mu)).abs() < 1e-12);
         assert!((over.roots[1].re - (-40.0 + mu)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn roots_within_the_critical_tolerance_are_one_real_double_root() {
+        for c in [4.0, 4.0 * (1.0 - 5e-10), 4.0 * (1.0 + 5e-10), -4.0] {
+            let d = with_c(c);
+            let double = Complex::new(-d.decay_rate, 0.0);
+            assert_eq!(d.roots, [double, double], "c = {c}");
+        }
+        let outside = with_c(4.0 * (1.0 - 1e-8));
+        assert!(outside.roots[0].im < 0.0 && outside.roots[1].im > 0.0);
     }
 
     #[test]
