@@ -81,6 +81,50 @@ fn solve_at_the_critical_case_reports_one_real_double_root() {
     }
 }
 
+/// The figure row `label` of a text or Markdown report.
+fn figure_row<'a>(report: &'a str, label: &str) -> &'a str {
+    report
+        .lines()
+        .find(|line| {
+            line.trim_start()
+                .trim_start_matches("| ")
+                .starts_with(label)
+        })
+        .unwrap_or_else(|| panic!("no {label} row in {report}"))
+}
+
+#[test]
+fn solve_gives_the_reason_peak_and_overshoot_are_absent() {
+    let growing = "not defined (c < 0: the motion grows without bound)";
+    let cases: [(&[&str], &str, &str); 4] = [
+        (&["--c", "-0.5"], growing, growing),
+        (&["--c", "-8"], growing, growing),
+        (
+            &["--x0", "0", "--v0", "0"],
+            "none (at rest: x0 = v0 = 0)",
+            "none (at rest: x0 = v0 = 0)",
+        ),
+        (
+            &["--c", "8", "--v0", "0"],
+            "0.100 m at t = 0.000 s",
+            "none (x never crosses 0)",
+        ),
+    ];
+    for (args, peak, overshoot) in cases {
+        for format in ["text", "markdown"] {
+            let report = success(&[&["solve", "--format", format], args].concat());
+            assert!(
+                figure_row(&report, "peak").contains(peak),
+                "{args:?} {format}"
+            );
+            assert!(
+                figure_row(&report, "overshoot").contains(overshoot),
+                "{args:?} {format}"
+            );
+        }
+    }
+}
+
 #[test]
 fn solve_report_shows_each_quantity_with_its_unit() {
     let output = zeta(&["solve"]);

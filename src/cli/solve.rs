@@ -172,7 +172,7 @@ fn report(s: &Analysis) -> String {
         let _ = writeln!(out, "  {line}");
     }
     out.push_str("\nfigures\n");
-    for (label, value) in figure_rows(&s.figures) {
+    for (label, value) in figure_rows(&s.params, &s.figures) {
         let _ = writeln!(out, "  {label:<24} {value}");
     }
     out
@@ -194,7 +194,7 @@ fn markdown_report(s: &Analysis) -> String {
             ]
         })
         .collect();
-    let figures: Vec<[String; 2]> = figure_rows(&s.figures)
+    let figures: Vec<[String; 2]> = figure_rows(&s.params, &s.figures)
         .into_iter()
         .map(|(label, value)| [label.to_string(), value])
         .collect();
@@ -285,8 +285,20 @@ fn extremum(e: &Extremum) -> String {
     )
 }
 
+/// The cell of an absent peak or overshoot: none at rest; not defined for
+/// c < 0, where the motion grows without bound; else none for `reason`.
+fn no_swing(p: &Params, reason: &str) -> String {
+    if p.x0 == 0.0 && p.v0 == 0.0 {
+        "none (at rest: x0 = v0 = 0)".to_string()
+    } else if p.c < 0.0 {
+        "not defined (c < 0: the motion grows without bound)".to_string()
+    } else {
+        format!("none ({reason})")
+    }
+}
+
 /// The figures as (label, value) rows, with "none" and a reason where one does not exist.
-pub fn figure_rows(f: &Figures) -> Vec<(&'static str, String)> {
+pub fn figure_rows(p: &Params, f: &Figures) -> Vec<(&'static str, String)> {
     let time_constants = match f.time_constants {
         TimeConstants::None => "none (nothing decays)".to_string(),
         TimeConstants::Envelope { tau } => format!("τ = 1/(ζωn) = {}", quantity(tau, "s")),
@@ -302,7 +314,7 @@ pub fn figure_rows(f: &Figures) -> Vec<(&'static str, String)> {
             extremum(&o.extremum),
             compact(100.0 * o.fraction)
         ),
-        None => "none (x never crosses 0)".to_string(),
+        None => no_swing(p, "x never crosses 0"),
     };
     let settling = match (f.settling_time, f.settling_rule_of_thumb) {
         (Some(ts), Some(rule)) => format!(
@@ -329,7 +341,9 @@ pub fn figure_rows(f: &Figures) -> Vec<(&'static str, String)> {
         ("time constants", time_constants),
         (
             "peak |x|",
-            f.peak.as_ref().map_or_else(|| "none".to_string(), extremum),
+            f.peak
+                .as_ref()
+                .map_or_else(|| no_swing(p, "x stays 0"), extremum),
         ),
         ("overshoot", overshoot),
         ("settling time (2 %)", settling),
