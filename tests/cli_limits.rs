@@ -295,22 +295,42 @@ fn long_horizons_are_refused_in_readable_numbers() {
 
 #[test]
 fn sizes_outside_their_ranges_are_refused() {
-    for (w, h, option) in [
-        ("65535", "65535", "--width"),
-        ("1001", "40", "--width"),
-        ("120", "0", "--height"),
+    let (min_width, min_height) = (zeta::ui::MIN_WIDTH, zeta::ui::MIN_HEIGHT);
+    let (below_width, below_height) = ((min_width - 1).to_string(), (min_height - 1).to_string());
+    for (w, h, option, range) in [
+        ("65535", "65535", "--width", format!("{min_width}..=1000")),
+        ("1001", "40", "--width", format!("{min_width}..=1000")),
+        ("10", "40", "--width", format!("{min_width}..=1000")),
+        (&below_width, "40", "--width", format!("{min_width}..=1000")),
+        ("120", "0", "--height", format!("{min_height}..=1000")),
+        (
+            "120",
+            &below_height,
+            "--height",
+            format!("{min_height}..=1000"),
+        ),
     ] {
         let line = bad(&[
             "render", "--lesson", "explorer", "--step", "1", "--width", w, "--height", h,
         ]);
-        assert!(line.contains(option) && line.contains("1..=1000"), "{line}");
+        assert!(line.contains(option) && line.contains(&range), "{line}");
     }
-    let frame = success(&[
-        "render", "--lesson", "explorer", "--step", "1", "--width", "1000", "--height", "1000",
-    ]);
-    assert_eq!(frame.lines().count(), 1000);
+    for (w, h) in [
+        ("1000", "1000"),
+        (&*min_width.to_string(), &*min_height.to_string()),
+    ] {
+        let frame = success(&[
+            "render", "--lesson", "explorer", "--step", "1", "--width", w, "--height", h,
+        ]);
+        assert_eq!(frame.lines().count().to_string(), h);
+        assert!(!frame.contains("zeta needs a terminal"), "{frame}");
+    }
     let help = success(&["render", "--help"]);
-    assert!(help.contains("Width in columns (1 to 1000)"), "{help}");
+    assert!(
+        help.contains(&format!("Width in columns ({min_width} to 1000"))
+            && help.contains(&format!("Height in lines ({min_height} to 1000")),
+        "{help}"
+    );
 }
 
 #[test]

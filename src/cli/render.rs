@@ -10,14 +10,16 @@ use super::CliError;
 use super::params::{ParamArgs, SetArgs};
 use super::workbook;
 use crate::app::Model;
-use crate::ui::render;
 use crate::ui::theme::Theme;
+use crate::ui::{MIN_HEIGHT, MIN_WIDTH, render};
 
 /// The largest width and height of a rendered frame: 10⁶ cells, some 50 MB
 /// of buffer (65535 × 65535 asked for 206 GB and aborted).
 pub const MAX_SIZE: i64 = 1000;
 
-/// One frame of a lesson step as plain text.
+/// One frame of a lesson step as plain text, at least the workbook's own
+/// minimum of [`MIN_WIDTH`] × [`MIN_HEIGHT`] (a smaller frame would only ask
+/// for a larger terminal).
 #[derive(Debug, Clone, Args)]
 #[command(
     after_help = "Examples:\n  zeta render --lesson underdamped --step 1\n  zeta render --lesson explorer --step 2 --c \"2*sqrt(k*m)\" --width 80 --height 24 --ascii\n  zeta render --lesson spring-pendulum --step 3 --set c=21.08"
@@ -29,22 +31,22 @@ pub struct RenderArgs {
     /// The step, counting from 1
     #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub step: i64,
-    /// Width in columns (1 to 1000)
+    /// Width in columns (60 to 1000, the workbook's minimum width up)
     #[arg(
         long,
         value_name = "W",
         default_value_t = 120,
         allow_hyphen_values = true,
-        value_parser = clap::value_parser!(u16).range(1..=MAX_SIZE)
+        value_parser = clap::value_parser!(u16).range(MIN_WIDTH as i64..=MAX_SIZE)
     )]
     pub width: u16,
-    /// Height in lines (1 to 1000)
+    /// Height in lines (18 to 1000, the workbook's minimum height up)
     #[arg(
         long,
         value_name = "H",
         default_value_t = 40,
         allow_hyphen_values = true,
-        value_parser = clap::value_parser!(u16).range(1..=MAX_SIZE)
+        value_parser = clap::value_parser!(u16).range(MIN_HEIGHT as i64..=MAX_SIZE)
     )]
     pub height: u16,
     /// Parameters replacing the lesson's own (the lesson's values for the rest)
