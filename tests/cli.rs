@@ -126,6 +126,40 @@ fn solve_gives_the_reason_peak_and_overshoot_are_absent() {
 }
 
 #[test]
+fn render_help_says_parameters_default_to_the_lesson_values() {
+    let options = [
+        "--m <EXPR>",
+        "--c <EXPR>",
+        "--k <EXPR>",
+        "--x0 <EXPR>",
+        "--v0 <EXPR>",
+    ];
+    let option_line = |help: &str, option: &str| -> String {
+        let line = help
+            .lines()
+            .find(|line| line.trim_start().starts_with(option));
+        line.unwrap_or_else(|| panic!("no {option} in {help}"))
+            .to_string()
+    };
+    let render = success(&["render", "--help"]);
+    for option in options {
+        let line = option_line(&render, option);
+        assert!(line.ends_with("[default: the lesson's value]"), "{line}");
+    }
+    for command in ["solve", "response", "plot"] {
+        let help = success(&[command, "--help"]);
+        assert!(
+            option_line(&help, "--c <EXPR>").ends_with("[default: 0.5]"),
+            "{command}"
+        );
+        assert!(
+            option_line(&help, "--v0 <EXPR>").ends_with("[default: 10]"),
+            "{command}"
+        );
+    }
+}
+
+#[test]
 fn solve_report_shows_each_quantity_with_its_unit() {
     let output = zeta(&["solve"]);
     assert!(output.status.success());

@@ -1,6 +1,6 @@
 //! The PARAMS every physics subcommand takes: --m --c --k --x0 --v0.
 
-use clap::Args;
+use clap::{Arg, Args};
 
 use super::CliError;
 use crate::expr::{self, Scope};
@@ -97,6 +97,23 @@ impl ParamArgs {
             }
         }
         Ok(texts.resolve()?)
+    }
+}
+
+/// `arg` with the "[default: …]" of a parameter's help reading "[default:
+/// the lesson's value]", for a command that starts from a lesson's values
+/// (`zeta render`); other arguments unchanged.
+pub fn lesson_default(arg: Arg) -> Arg {
+    if !NAMES.contains(&arg.get_id().as_str()) {
+        return arg;
+    }
+    let help = arg.get_help().map(ToString::to_string).unwrap_or_default();
+    match help.split_once(" [default: ") {
+        Some((meaning, _)) => {
+            let help = format!("{meaning} [default: the lesson's value]");
+            arg.help(help)
+        }
+        None => arg,
     }
 }
 

@@ -22,6 +22,7 @@ pub const MAX_SIZE: i64 = 1000;
 /// for a larger terminal).
 #[derive(Debug, Clone, Args)]
 #[command(
+    mut_args(super::params::lesson_default),
     after_help = "Examples:\n  zeta render --lesson underdamped --step 1\n  zeta render --lesson explorer --step 2 --c \"2*sqrt(k*m)\" --width 80 --height 24 --ascii\n  zeta render --lesson spring-pendulum --step 3 --set c=21.08"
 )]
 pub struct RenderArgs {
