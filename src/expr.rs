@@ -14,7 +14,7 @@
 //! let k_m = [("k", 40.0), ("m", 0.1)];
 //! assert_eq!(eval_str("2·√(k·m)", &k_m), Ok(4.0));
 //! let error = eval_str("2*sqrt(kk*m)", &k_m).unwrap_err();
-//! assert_eq!(error.to_string(), "unknown name 'kk' at column 7");
+//! assert_eq!(error.to_string(), "unknown name 'kk' at column 8");
 //! assert_eq!(Expr::parse("c/(2*sqrt(k*m))").unwrap().variables(), ["c", "k", "m"]);
 //! ```
 //!
@@ -56,8 +56,9 @@
 //!
 //! Every failure is an [`ExprError`]: an [`ErrorKind`] to match on, a
 //! one-line message for a student (`unknown name 'kk' at column 3`, `missing
-//! ')' for '(' at column 5`, `division by zero at column 1`) and the 0-based
-//! character column in the original, untrimmed input. Every step of an
+//! ')' for '(' at column 5`, `division by zero at column 2`: columns count
+//! characters from 1) and [`ExprError::position`], the 0-based character
+//! column in the original, untrimmed input. Every step of an
 //! evaluation must be finite: `1/0`, `exp(1000)`, `sqrt(-1)` are errors, not
 //! ∞ or NaN. Nothing here panics, whatever the input.
 
@@ -74,7 +75,7 @@ use std::str::FromStr;
 
 pub use builtins::{builtin_constant, is_builtin_function};
 pub use definitions::{DefinitionError, DefinitionErrorKind, is_valid_name, resolve};
-pub use error::{Arity, ErrorKind, ExprError};
+pub use error::{Arity, ErrorKind, ExprError, at_column};
 pub use normalize::symbol_for;
 pub use scope::{CallError, Scope};
 

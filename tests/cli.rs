@@ -298,7 +298,12 @@ fn expression_errors_say_where() {
     let output = zeta(&["solve", "--c", "2*sqrt(kk*m)"]);
     assert_eq!(
         stderr(&output).trim(),
-        "zeta: --c: unknown name 'kk' at column 7"
+        "zeta: --c: unknown name 'kk' at column 8"
+    );
+    let output = zeta(&["solve", "--c", "kk"]);
+    assert_eq!(
+        stderr(&output).trim(),
+        "zeta: --c: unknown name 'kk' at column 1"
     );
 }
 

@@ -455,11 +455,11 @@ fn bad_settings_name_the_parameter() {
     );
     assert_eq!(
         pendulum("c=kk"),
-        "zeta: --set: c: unknown name 'kk' at column 0"
+        "zeta: --set: c: unknown name 'kk' at column 1"
     );
     assert_eq!(
         pendulum("c=1/0"),
-        "zeta: --set: c: division by zero at column 1"
+        "zeta: --set: c: division by zero at column 2"
     );
     assert_eq!(pendulum("c=c"), "zeta: --set: c refers to itself");
     assert!(pendulum("c=").starts_with("zeta: --set: c: "));

@@ -263,7 +263,7 @@ fn errors_give_the_reason() {
     );
     assert_eq!(
         message(&["simulate", "spring-pendulum", "--theta-dot0", "2*omeg"]),
-        "zeta: --theta-dot0: unknown name 'omeg' at column 2"
+        "zeta: --theta-dot0: unknown name 'omeg' at column 3"
     );
     assert_eq!(
         message(&["simulate", "bicycle-suspension", "--c1", "-5"]),

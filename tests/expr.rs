@@ -298,7 +298,7 @@ fn unexpected_characters() {
     );
     assert_eq!(
         error("1+\u{7}").to_string(),
-        "unexpected character '\\u{7}' at column 2"
+        "unexpected character '\\u{7}' at column 3"
     );
 }
 
@@ -316,7 +316,7 @@ fn malformed_numbers() {
         failure(".5"),
         (ErrorKind::MalformedNumber { text: text(".5") }, Some(0))
     );
-    assert_eq!(error("1e").to_string(), "malformed number '1e' at column 0");
+    assert_eq!(error("1e").to_string(), "malformed number '1e' at column 1");
 }
 
 #[test]
@@ -336,7 +336,7 @@ fn missing_operators() {
     assert_eq!(failure("2√k").1, Some(1));
     assert_eq!(
         error("1 2").to_string(),
-        "missing operator (such as *) before '2' at column 2"
+        "missing operator (such as *) before '2' at column 3"
     );
 }
 
@@ -368,7 +368,7 @@ fn values_expected() {
     );
     assert_eq!(
         error("1 +").to_string(),
-        "expected a value after '+' at column 2"
+        "expected a value after '+' at column 3"
     );
     // The group that `³⁻` becomes, `^(3-)`, ends too early.
     assert_eq!(
@@ -402,11 +402,11 @@ fn parentheses() {
     );
     assert_eq!(
         error("2*(k+m*(c").to_string(),
-        "missing 2 ')', the innermost for '(' at column 7"
+        "missing 2 ')', the innermost for '(' at column 8"
     );
     assert_eq!(
         error("1/(k*m").to_string(),
-        "missing ')' for '(' at column 2"
+        "missing ')' for '(' at column 3"
     );
 }
 
@@ -439,7 +439,7 @@ fn commas() {
     );
     assert_eq!(
         error("0,5").to_string(),
-        "',' outside the arguments of a function (write a decimal point as '.') at column 1"
+        "',' outside the arguments of a function (write a decimal point as '.') at column 2"
     );
 }
 
@@ -449,7 +449,7 @@ fn dangling_roots() {
     assert_eq!(failure("2*√"), (ErrorKind::DanglingRoot, Some(2)));
     assert_eq!(
         error("√").to_string(),
-        "'√' needs a number, a name or '(' after it at column 0"
+        "'√' needs a number, a name or '(' after it at column 1"
     );
 }
 
@@ -465,11 +465,11 @@ fn unknown_names_and_functions() {
             Some(4)
         )
     );
-    assert_eq!(error("kk").to_string(), "unknown name 'kk' at column 0");
+    assert_eq!(error("kk").to_string(), "unknown name 'kk' at column 1");
     assert_eq!(error("  kk").position(), Some(2));
     assert_eq!(
         error("1+α").to_string(),
-        "unknown name 'α' (read as 'alpha') at column 2"
+        "unknown name 'α' (read as 'alpha') at column 3"
     );
     assert_eq!(
         failure("1+foo(2)"),
@@ -483,7 +483,7 @@ fn unknown_names_and_functions() {
     );
     assert_eq!(
         error("log(2)").to_string(),
-        "unknown function 'log' (use ln or log10) at column 0"
+        "unknown function 'log' (use ln or log10) at column 1"
     );
     assert_eq!(failure("sqrt").1, Some(0));
 }
@@ -503,11 +503,11 @@ fn argument_counts() {
     );
     assert_eq!(
         error("1+atan2(1)").to_string(),
-        "'atan2' takes 2 arguments, got 1 at column 2"
+        "'atan2' takes 2 arguments, got 1 at column 3"
     );
     assert_eq!(
         error("x(1, 2)").to_string(),
-        "'x' takes 1 argument, got 2 at column 0"
+        "'x' takes 1 argument, got 2 at column 1"
     );
     assert_eq!(Arity::AtLeast(1).to_string(), "at least 1 argument");
     assert!(Arity::AtLeast(1).accepts(3) && !Arity::Exactly(2).accepts(3));
@@ -527,7 +527,7 @@ fn failing_scope_function() {
     );
     assert_eq!(
         error("fail(1)").to_string(),
-        "'fail': t must not be negative at column 0"
+        "'fail': t must not be negative at column 1"
     );
 }
 
@@ -536,7 +536,7 @@ fn non_finite_values() {
     assert_eq!(failure("1/0"), (ErrorKind::DivisionByZero, Some(1)));
     assert_eq!(failure("0/0"), (ErrorKind::DivisionByZero, Some(1)));
     assert_eq!(failure("1 % (k-k)"), (ErrorKind::DivisionByZero, Some(2)));
-    assert_eq!(error("1/0").to_string(), "division by zero at column 1");
+    assert_eq!(error("1/0").to_string(), "division by zero at column 2");
     assert_eq!(
         failure("exp(1000)"),
         (
@@ -564,7 +564,7 @@ fn non_finite_values() {
             Some(3)
         )
     );
-    assert_eq!(error("ln(0)").to_string(), "ln(0) is infinite at column 0");
+    assert_eq!(error("ln(0)").to_string(), "ln(0) is infinite at column 1");
     assert_eq!(
         failure("sqrt(-1)"),
         (
@@ -576,7 +576,7 @@ fn non_finite_values() {
     );
     assert_eq!(
         error("(-8)^0.5").to_string(),
-        "(-8)^0.5 is not a number at column 4"
+        "(-8)^0.5 is not a number at column 5"
     );
     assert_eq!(error("asin(2)").position(), Some(0));
     // Every step must be finite, even when the end result would not be.
@@ -659,12 +659,12 @@ fn failing_definitions_are_named() {
     let err = resolve(&[("m", "0.1"), ("c", "2*kk")], &()).unwrap_err();
     assert_eq!(err.name(), "c");
     assert_eq!(err.position(), Some(2));
-    assert_eq!(err.to_string(), "c: unknown name 'kk' at column 2");
+    assert_eq!(err.to_string(), "c: unknown name 'kk' at column 3");
 
     // The failing dependency is named, not the definition that needs it.
     let err = resolve(&[("c", "2*sqrt(k*m)"), ("k", "1/0"), ("m", "1")], &()).unwrap_err();
     assert_eq!(err.name(), "k");
-    assert_eq!(err.to_string(), "k: division by zero at column 1");
+    assert_eq!(err.to_string(), "k: division by zero at column 2");
 
     let err = resolve(&[("m", " ")], &()).unwrap_err();
     assert_eq!(

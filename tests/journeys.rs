@@ -39,7 +39,7 @@ fn a_bad_entry_keeps_the_last_good_value_and_says_why() {
         "the text stays for fixing"
     );
     assert!(
-        text.contains("✗ c: unknown name 'kk' at column 2"),
+        text.contains("✗ c: unknown name 'kk' at column 3"),
         "{text}"
     );
     assert!(text.contains("ζ = 0.125"), "{text}");

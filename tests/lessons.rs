@@ -299,7 +299,7 @@ fn an_example_lessons_errors_name_the_parameter_or_the_equivalent_quantity() {
     };
     let unknown = with(1, "2*ll");
     assert_eq!(unknown.name(), "l");
-    assert_eq!(unknown.to_string(), "l: unknown name 'll' at column 2");
+    assert_eq!(unknown.to_string(), "l: unknown name 'll' at column 3");
     let no_mass = with(0, "0");
     assert_eq!(no_mass.name(), "m_eq");
     assert_eq!(

@@ -177,14 +177,16 @@ impl ExprError {
     }
 }
 
-/// One line for a student, e.g. `unknown name 'kk' at column 3`.
+/// ` at column N` for the 0-based character `position`, N counted from 1 as
+/// editors and the docs count; nothing when the position is unknown.
+pub fn at_column(position: Option<usize>) -> String {
+    position.map_or_else(String::new, |column| format!(" at column {}", column + 1))
+}
+
+/// One line for a student, e.g. `unknown name 'kk' at column 4`.
 impl fmt::Display for ExprError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}", self.kind)?;
-        if let Some(column) = self.position {
-            write!(f, " at column {column}")?;
-        }
-        Ok(())
+        write!(f, "{}{}", self.kind, at_column(self.position))
     }
 }
 

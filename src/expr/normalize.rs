@@ -358,11 +358,11 @@ mod tests {
         assert_eq!(text("√x²"), "sqrt(x)^2");
         assert_eq!(
             text("√-1"),
-            "error: '√' needs a number, a name or '(' after it at column 0"
+            "error: '√' needs a number, a name or '(' after it at column 1"
         );
         assert_eq!(
             text("1+√"),
-            "error: '√' needs a number, a name or '(' after it at column 2"
+            "error: '√' needs a number, a name or '(' after it at column 3"
         );
     }
 

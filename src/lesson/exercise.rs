@@ -374,7 +374,7 @@ mod tests {
         assert_eq!(exercise.grade("4 N·s/m", &scope), Grade::Right);
         assert_eq!(
             exercise.grade("4 kk", &scope),
-            Grade::Invalid("missing operator (such as *) before 'kk' at column 2".to_string())
+            Grade::Invalid("missing operator (such as *) before 'kk' at column 3".to_string())
         );
         assert_eq!(
             exercise.grade("  ", &scope),
@@ -403,7 +403,7 @@ mod tests {
         );
         assert_eq!(
             exercise.grade("kk", &scope),
-            Grade::Invalid("unknown name 'kk' at column 0".to_string())
+            Grade::Invalid("unknown name 'kk' at column 1".to_string())
         );
         let widened = Exercise {
             given: vec!["m".to_string(), "omega_n".to_string()],

@@ -415,11 +415,7 @@ impl fmt::Display for SettingError {
             SettingError::Equivalent {
                 message, position, ..
             } => {
-                f.write_str(message)?;
-                match position {
-                    Some(column) => write!(f, " at column {column}"),
-                    None => Ok(()),
-                }
+                write!(f, "{message}{}", crate::expr::at_column(*position))
             }
             SettingError::Undefined { name, message } => write!(f, "{name}: {message}"),
             SettingError::Count { expected, found } => {
@@ -526,6 +522,6 @@ mod tests {
             Vec::new(),
         );
         let error = unknown.resolve(&["1".to_string()]).unwrap_err();
-        assert_eq!(error.to_string(), "k_eq: unknown name 'b' at column 0");
+        assert_eq!(error.to_string(), "k_eq: unknown name 'b' at column 1");
     }
 }

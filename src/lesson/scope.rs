@@ -339,11 +339,12 @@ impl From<ExprError> for EvalError {
 /// The message, then ` at column N` when the position is known.
 impl fmt::Display for EvalError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)?;
-        if let Some(column) = self.position {
-            write!(f, " at column {column}")?;
-        }
-        Ok(())
+        write!(
+            f,
+            "{}{}",
+            self.message,
+            crate::expr::at_column(self.position)
+        )
     }
 }
 
@@ -746,7 +747,7 @@ mod tests {
     fn unknown_names_keep_the_expression_error() {
         let s = scope_with_c(0.5);
         let error = eval(&s, "zetaa + 1").unwrap_err();
-        assert_eq!(error.to_string(), "unknown name 'zetaa' at column 0");
+        assert_eq!(error.to_string(), "unknown name 'zetaa' at column 1");
         assert_eq!(error.cause(), Cause::Expression);
         assert_eq!(
             eval(&s, "x(1, 2)").unwrap_err().message(),
