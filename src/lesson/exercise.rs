@@ -25,6 +25,7 @@ use super::sample;
 use super::scope::{Cause, EvalError, StepScope};
 use super::slips::{self, close};
 use super::source::Location;
+use super::units;
 
 /// One exercise of a step.
 #[derive(Debug, Clone, PartialEq)]
@@ -85,9 +86,19 @@ impl Exercise {
 
     /// Grades the student's `input`.
     pub fn grade(&self, input: &str, scope: &StepScope) -> Grade {
-        let typed = match Expr::parse(self.without_unit(input)) {
+        let parsed =
+            Expr::parse(self.without_unit(input)).or_else(|error| {
+                match units::split_unit(input, &self.unit, |value| Expr::parse(value).is_ok()) {
+                    Some(Ok(value)) => {
+                        Expr::parse(value).map_err(|e| EvalError::from(e).to_string())
+                    }
+                    Some(Err(why)) => Err(why),
+                    None => Err(EvalError::from(error).to_string()),
+                }
+            });
+        let typed = match parsed {
             Ok(typed) => typed,
-            Err(error) => return Grade::Invalid(EvalError::from(error).to_string()),
+            Err(why) => return Grade::Invalid(why),
         };
         let expected = match self.expected(scope) {
             Ok(value) => value,
@@ -372,6 +383,11 @@ mod tests {
         );
         assert_eq!(exercise.grade("2·√(k·m)", &scope), Grade::Right);
         assert_eq!(exercise.grade("4 N·s/m", &scope), Grade::Right);
+        assert_eq!(exercise.grade("4 kg/s", &scope), Grade::Right);
+        assert_eq!(
+            exercise.grade("0.8 kg", &scope),
+            Grade::Invalid("kg is not the unit of the answer (N·s/m)".to_string())
+        );
         assert_eq!(
             exercise.grade("4 kk", &scope),
             Grade::Invalid("missing operator (such as *) before 'kk' at column 3".to_string())

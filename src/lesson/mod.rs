@@ -58,6 +58,7 @@ pub mod slips;
 pub mod source;
 pub mod target;
 pub mod time_plot;
+mod units;
 pub mod validate;
 
 pub use assumption::Assumption;
