@@ -62,6 +62,104 @@ fn solve_json_names_every_regime() {
 }
 
 #[test]
+fn solve_at_the_critical_case_reports_one_real_double_root() {
+    for c in ["4", "2*sqrt(k*m)"] {
+        let json = solve_json(&["--c", c]);
+        let decay_rate = json["decay_rate"].as_f64().unwrap();
+        for root in json["roots"].as_array().unwrap() {
+            assert_eq!(root["re"].as_f64(), Some(-decay_rate), "c = {c}");
+            assert_eq!(root["im"], 0.0, "c = {c}");
+        }
+        let text = success(&["solve", "--c", c]);
+        for symbol in ["λ1", "λ2"] {
+            let line = text
+                .lines()
+                .find(|line| line.trim_start().starts_with(symbol))
+                .unwrap();
+            assert!(line.contains("= -20.000 1/s"), "c = {c}: {line}");
+        }
+    }
+}
+
+/// The figure row `label` of a text or Markdown report.
+fn figure_row<'a>(report: &'a str, label: &str) -> &'a str {
+    report
+        .lines()
+        .find(|line| {
+            line.trim_start()
+                .trim_start_matches("| ")
+                .starts_with(label)
+        })
+        .unwrap_or_else(|| panic!("no {label} row in {report}"))
+}
+
+#[test]
+fn solve_gives_the_reason_peak_and_overshoot_are_absent() {
+    let growing = "not defined (c < 0: the motion grows without bound)";
+    let cases: [(&[&str], &str, &str); 4] = [
+        (&["--c", "-0.5"], growing, growing),
+        (&["--c", "-8"], growing, growing),
+        (
+            &["--x0", "0", "--v0", "0"],
+            "none (at rest: x0 = v0 = 0)",
+            "none (at rest: x0 = v0 = 0)",
+        ),
+        (
+            &["--c", "8", "--v0", "0"],
+            "0.100 m at t = 0.000 s",
+            "none (x never crosses 0)",
+        ),
+    ];
+    for (args, peak, overshoot) in cases {
+        for format in ["text", "markdown"] {
+            let report = success(&[&["solve", "--format", format], args].concat());
+            assert!(
+                figure_row(&report, "peak").contains(peak),
+                "{args:?} {format}"
+            );
+            assert!(
+                figure_row(&report, "overshoot").contains(overshoot),
+                "{args:?} {format}"
+            );
+        }
+    }
+}
+
+#[test]
+fn render_help_says_parameters_default_to_the_lesson_values() {
+    let options = [
+        "--m <EXPR>",
+        "--c <EXPR>",
+        "--k <EXPR>",
+        "--x0 <EXPR>",
+        "--v0 <EXPR>",
+    ];
+    let option_line = |help: &str, option: &str| -> String {
+        let line = help
+            .lines()
+            .find(|line| line.trim_start().starts_with(option));
+        line.unwrap_or_else(|| panic!("no {option} in {help}"))
+            .to_string()
+    };
+    let render = success(&["render", "--help"]);
+    for option in options {
+        let line = option_line(&render, option);
+        assert!(line.ends_with("[default: the lesson's value]"), "{line}");
+    }
+    for command in ["solve", "response", "plot"] {
+        let help = success(&[command, "--help"]);
+        assert!(
+            option_line(&help, "--c <EXPR>").ends_with("[default: 0.5]"),
+            "{command}"
+        );
+        assert!(
+            option_line(&help, "--v0 <EXPR>").ends_with("[default: 10]"),
+            "{command}"
+        );
+    }
+}
+
+#[test]
 fn solve_report_shows_each_quantity_with_its_unit() {
     let output = zeta(&["solve"]);
     assert!(output.status.success());
@@ -200,7 +298,12 @@ fn expression_errors_say_where() {
     let output = zeta(&["solve", "--c", "2*sqrt(kk*m)"]);
     assert_eq!(
         stderr(&output).trim(),
-        "zeta: --c: unknown name 'kk' at column 7"
+        "zeta: --c: unknown name 'kk' at column 8"
+    );
+    let output = zeta(&["solve", "--c", "kk"]);
+    assert_eq!(
+        stderr(&output).trim(),
+        "zeta: --c: unknown name 'kk' at column 1"
     );
 }
 

@@ -70,11 +70,12 @@ impl From<ExprError> for EvalError {
 /// The message, then ` at column N` when the position is known.
 impl fmt::Display for EvalError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)?;
-        if let Some(column) = self.position {
-            write!(f, " at column {column}")?;
-        }
-        Ok(())
+        write!(
+            f,
+            "{}{}",
+            self.message,
+            crate::expr::at_column(self.position)
+        )
     }
 }
 

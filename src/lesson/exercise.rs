@@ -29,6 +29,7 @@ use super::step_scope::StepScope;
 
 /// How close (relative) a wrong value is told it is "close".
 const CLOSE: f64 = 0.1;
+use super::units;
 
 /// One exercise of a step.
 #[derive(Debug, Clone, PartialEq)]
@@ -108,9 +109,19 @@ impl Exercise {
 
     /// Grades the student's `input`.
     pub fn grade(&self, input: &str, scope: &StepScope) -> Grade {
-        let typed = match Expr::parse(self.without_unit(input)) {
+        let parsed =
+            Expr::parse(self.without_unit(input)).or_else(|error| {
+                match units::split_unit(input, &self.unit, |value| Expr::parse(value).is_ok()) {
+                    Some(Ok(value)) => {
+                        Expr::parse(value).map_err(|e| EvalError::from(e).to_string())
+                    }
+                    Some(Err(why)) => Err(why),
+                    None => Err(EvalError::from(error).to_string()),
+                }
+            });
+        let typed = match parsed {
             Ok(typed) => typed,
-            Err(error) => return Grade::Invalid(EvalError::from(error).to_string()),
+            Err(why) => return Grade::Invalid(why),
         };
         let expected = match self.expected(scope) {
             Ok(value) => value,
@@ -387,9 +398,14 @@ mod tests {
         );
         assert_eq!(exercise.grade("2·√(k·m)", &scope), Grade::Right);
         assert_eq!(exercise.grade("4 N·s/m", &scope), Grade::Right);
+        assert_eq!(exercise.grade("4 kg/s", &scope), Grade::Right);
+        assert_eq!(
+            exercise.grade("0.8 kg", &scope),
+            Grade::Invalid("kg is not the unit of the answer (N·s/m)".to_string())
+        );
         assert_eq!(
             exercise.grade("4 kk", &scope),
-            Grade::Invalid("missing operator (such as *) before 'kk' at column 2".to_string())
+            Grade::Invalid("missing operator (such as *) before 'kk' at column 3".to_string())
         );
         assert_eq!(
             exercise.grade("  ", &scope),
@@ -442,7 +458,7 @@ mod tests {
         );
         assert_eq!(
             exercise.grade("kk", &scope),
-            Grade::Invalid("unknown name 'kk' at column 0".to_string())
+            Grade::Invalid("unknown name 'kk' at column 1".to_string())
         );
         let widened = Exercise {
             given: vec!["m".to_string(), "omega_n".to_string()],

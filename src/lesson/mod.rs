@@ -75,6 +75,7 @@ pub mod source;
 pub mod step_scope;
 pub mod target;
 pub mod time_plot;
+mod units;
 pub mod validate;
 
 use std::sync::Arc;

@@ -512,6 +512,6 @@ mod tests {
             Vec::new(),
         );
         let error = unknown.resolve(&["1".to_string()]).unwrap_err();
-        assert_eq!(error.to_string(), "k_eq: unknown name 'b' at column 0");
+        assert_eq!(error.to_string(), "k_eq: unknown name 'b' at column 1");
     }
 }

@@ -311,11 +311,7 @@ impl fmt::Display for SettingError {
             SettingError::Equivalent {
                 message, position, ..
             } => {
-                f.write_str(message)?;
-                match position {
-                    Some(column) => write!(f, " at column {column}"),
-                    None => Ok(()),
-                }
+                write!(f, "{message}{}", crate::expr::at_column(*position))
             }
             SettingError::Undefined { name, message } => write!(f, "{name}: {message}"),
             SettingError::Count { expected, found } => {

@@ -175,7 +175,7 @@ mod tests {
     fn unknown_names_keep_the_expression_error() {
         let s = reference_with_damping(0.5);
         let error = eval(&s, "zetaa + 1").unwrap_err();
-        assert_eq!(error.to_string(), "unknown name 'zetaa' at column 0");
+        assert_eq!(error.to_string(), "unknown name 'zetaa' at column 1");
         assert_eq!(error.cause(), Cause::Expression);
         assert_eq!(
             eval(&s, "x(1, 2)").unwrap_err().message(),
