@@ -1286,3 +1286,15 @@ fn the_pendulums_readouts_show_the_dampers_critical_coefficient() {
     assert!(text.contains("c_cr 4.703 N·m·s/rad (equivalent)"), "{text}");
     assert!(text.contains("75.251 N·s/m (damper)"), "{text}");
 }
+
+#[test]
+fn the_caption_step_says_when_the_plot_is_not_the_tutorials_curve() {
+    let mut m = model_at("underdamped", 2);
+    assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
+    play(&mut m, "<tab><enter><c-u>8<enter><esc>", W, H);
+    assert_eq!(m.setting().value("c"), Some(8.0));
+    let text = play(&mut m, "", 120, 60);
+    assert!(text.contains("This step assumes 0 < ζ < 1"), "{text}");
+    play(&mut m, "1", W, H);
+    assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
+}

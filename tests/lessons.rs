@@ -1036,3 +1036,52 @@ fn the_wheels_messages_name_its_coordinate_y() {
         ))
     );
 }
+
+/// A substituted line or a value as typed: `−` as `-`, `·` as `*`, `e−4` as `e-4`.
+fn typed(shown: &str) -> String {
+    shown.replace('−', "-").replace('·', "*")
+}
+
+#[test]
+fn every_substituted_line_of_the_built_in_lessons_gives_the_value_beside_it() {
+    let lessons =
+        loader::load_embedded().unwrap_or_else(|problems| panic!("{}", listed(&problems)));
+    let mut checked = 0;
+    for lesson in &lessons {
+        for step in &lesson.steps {
+            for formula in step.render(&lesson.start) {
+                let (Some(substituted), Ok(value)) = (&formula.substituted, &formula.value) else {
+                    continue;
+                };
+                // Only plain arithmetic on numbers: a line with a function,
+                // a ± term or a name left in is read by the student, not here.
+                let Ok(line) = Expr::parse(&typed(substituted)) else {
+                    continue;
+                };
+                let Ok(from_line) = line.eval(&Vec::<(String, f64)>::new().as_slice()) else {
+                    continue;
+                };
+                let number = typed(value.split(' ').next().unwrap());
+                let Ok(shown) = number.parse::<f64>() else {
+                    continue;
+                };
+                // Half a unit of the last digit shown (4 significant digits
+                // in e-notation), and the substituted values' own rounding.
+                let last_digit = match number.split_once('e') {
+                    Some(_) => 1e-3 * shown.abs(),
+                    None => {
+                        10f64.powi(-(number.split_once('.').map_or(0, |(_, d)| d.len()) as i32))
+                    }
+                };
+                assert!(
+                    (from_line - shown).abs() <= 0.5 * last_digit + 1e-3 * from_line.abs(),
+                    "{}: {} = {substituted} = {from_line}, shown as {value}",
+                    lesson.id,
+                    formula.symbolic
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 50, "only {checked} lines checked");
+}

@@ -58,6 +58,11 @@ pub struct FormulaError {
     pub error: EvalError,
 }
 
+/// How far off its value a substituted line may come, relative, from the
+/// rounding of the values substituted into it: a student checking by hand
+/// agrees to about 3 digits.
+const ROUNDING_SHOWN: f64 = 1e-3;
+
 /// The value of a formula: its expression and its `±` term.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FormulaValue {
@@ -191,7 +196,7 @@ impl Formula {
             || self.plus_minus.as_ref().is_some_and(pretty::has_variables);
         let substituted = if only_leaves || !has_variables {
             None
-        } else if self.cancels(value, &lookup) {
+        } else if self.cancels(value, &lookup) || self.rounding_shows(value, &lookup) {
             self.right_side(Style::InFull(&lookup))
         } else {
             self.right_side(Style::Substituted(&lookup))
@@ -232,6 +237,39 @@ impl Formula {
             .filter_map(|name| lookup(name))
             .fold(0.0, |max: f64, v| max.max(v.abs()));
         value.plus_minus.is_none() && value.center.abs() < 1e-3 * largest
+    }
+
+    /// Whether the line with each value as substituted (to 3 decimals)
+    /// gives a value more than [`ROUNDING_SHOWN`] off the one shown
+    /// (`1000·(0.294 − 0.25)` is 44.000, not 43.552): then the values are
+    /// substituted in full.
+    fn rounding_shows(
+        &self,
+        value: &Result<FormulaValue, FormulaError>,
+        lookup: &dyn Fn(&str) -> Option<f64>,
+    ) -> bool {
+        let Ok(FormulaValue {
+            center,
+            plus_minus: None,
+        }) = value
+        else {
+            return false;
+        };
+        let rounded: Option<Vec<(String, f64)>> = self
+            .expr
+            .variables()
+            .into_iter()
+            .filter(|name| crate::expr::builtin_constant(name).is_none())
+            .map(|name| {
+                let shown = format::compact(lookup(&name)?).parse().ok()?;
+                Some((name, shown))
+            })
+            .collect();
+        rounded.is_some_and(|rounded| {
+            self.expr
+                .eval(&rounded.as_slice())
+                .is_ok_and(|from_line| (from_line - center).abs() > ROUNDING_SHOWN * center.abs())
+        })
     }
 
     fn right_side(&self, style: Style) -> Option<String> {
