@@ -73,7 +73,7 @@ fn every_plot_kind_is_a_well_formed_svg_with_title_axes_and_legend() {
             );
         }
         assert!(
-            texts[0].starts_with(zeta::ui::plot::title(kind)),
+            texts[0].starts_with(&zeta::ui::plot::title(kind, None)),
             "{name}: {texts:?}"
         );
     }

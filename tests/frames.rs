@@ -188,7 +188,7 @@ fn the_plot_tab_strip_never_cuts_a_name() {
     assert_eq!(plots.len(), 7);
     for (place, &kind) in plots.iter().enumerate() {
         model.plot = kind;
-        let name = zeta::ui::plot::title(kind);
+        let name = zeta::ui::plot::title(kind, model.lesson().inputs.kind());
         let wanted = format!(" g: ‹ {name} › {}/7 ", place + 1);
         for width in [100, 80, 60] {
             let strip = tab_strip(&render::text(
@@ -196,9 +196,10 @@ fn the_plot_tab_strip_never_cuts_a_name() {
             ));
             assert!(strip.starts_with(&wanted), "{width}: {strip:?}");
         }
-        let ascii = render::frame(&model, &Theme::new(false, true), 100, 24).0;
+        let ascii_theme = Theme::new(false, true);
+        let ascii = render::frame(&model, &ascii_theme, 100, 24).0;
         let strip = tab_strip(&render::text(&ascii));
-        let wanted = format!(" g: < {name} > {}/7 ", place + 1);
+        let wanted = format!(" g: < {} > {}/7 ", ascii_theme.text(&name), place + 1);
         assert!(strip.starts_with(&wanted), "{strip:?}");
     }
     // Zoomed, the plot pane is wide enough for every name.
@@ -206,7 +207,8 @@ fn the_plot_tab_strip_never_cuts_a_name() {
     model.zoomed = true;
     let strip = tab_strip(&render::text(&render::frame(&model, &colour(), 120, 24).0));
     for &kind in &plots {
-        assert!(strip.contains(zeta::ui::plot::title(kind)), "{strip:?}");
+        let name = zeta::ui::plot::title(kind, model.lesson().inputs.kind());
+        assert!(strip.contains(&name), "{strip:?}");
     }
     assert!(!strip.contains('‹'), "{strip:?}");
 }
@@ -221,10 +223,11 @@ fn every_plot_name_in_the_strip_is_whole_at_every_width() {
             let strip = tab_strip(&render::text(
                 &render::frame(&model, &colour(), width, 24).0,
             ));
-            let current = zeta::ui::plot::title(model.plot);
+            let coordinate = model.lesson().inputs.kind();
+            let current = zeta::ui::plot::title(model.plot, coordinate);
             let all = plots
                 .iter()
-                .all(|&k| strip.contains(zeta::ui::plot::title(k)));
+                .all(|&k| strip.contains(&zeta::ui::plot::title(k, coordinate)));
             let one = strip.contains(&format!("‹ {current} ›"));
             assert!(all || one, "lesson {lesson} at {width}: {strip:?}");
             // The full list marks the current plot; the short form says

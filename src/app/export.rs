@@ -57,7 +57,7 @@ fn title(model: &Model) -> [String; 2] {
         model.step_index() + 1,
         lesson.steps.len(),
         model.step().title,
-        plot::title(model.plot)
+        plot::title(model.plot, lesson.inputs.kind())
     );
     let setting = model.setting();
     let named: Vec<(String, f64, &str)> = model

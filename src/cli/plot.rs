@@ -191,7 +191,7 @@ fn picture(kind: PlotKind, params: &Params, t_end: f64) -> Result<String, CliErr
     };
     let figure = kinds::figure(kind, &input, export::SAMPLES);
     let title = [
-        format!("{} of m·ẍ + c·ẋ + k·x = 0", plots::title(kind)),
+        format!("{} of m·ẍ + c·ẋ + k·x = 0", plots::title(kind, None)),
         export::theory_parameters_line(params),
     ];
     svg::svg(&figure, &title).map_err(CliError::failure)

@@ -17,11 +17,12 @@ use super::wrap::width;
 
 pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let focused = model.focus == Focus::Plot && model.mode == Mode::Browse;
-    let block = panel::block(theme, plot::title(model.plot), focused).title_bottom(tabs(
-        model,
+    let block = panel::block(
         theme,
-        strip_room(area),
-    ));
+        &plot::title(model.plot, model.lesson().inputs.kind()),
+        focused,
+    )
+    .title_bottom(tabs(model, theme, strip_room(area)));
     let inner = block.inner(area);
     block.render(area, buf);
     let view = PlotView {
@@ -55,7 +56,11 @@ pub type Piece = (String, Role, Option<Tab>);
 /// place, ` g: ‹ x(t) › 3/7 ` (ASCII: `<` `>`), so no name is ever cut.
 pub fn tab_strip(model: &Model, theme: &Theme, room: usize) -> Vec<Piece> {
     let plots = model.plots();
-    let name = |kind: PlotKind| theme.text(plot::title(kind)).into_owned();
+    let name = |kind: PlotKind| {
+        theme
+            .text(&plot::title(kind, model.lesson().inputs.kind()))
+            .into_owned()
+    };
     let mut all: Vec<Piece> = vec![(" g:".into(), Role::Key, None)];
     for &kind in &plots {
         all.push((" ".into(), Role::Muted, None));

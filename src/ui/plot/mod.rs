@@ -31,17 +31,20 @@ pub const KINDS: [PlotKind; 5] = PlotKind::ALL;
 /// Points sampled per dot across, enough for a smooth line.
 pub const SAMPLES_PER_DOT: usize = 4;
 
-/// The name of a plot, for the panel's title and the `g` hint.
-pub fn title(kind: PlotKind) -> &'static str {
+/// The name of a plot, for the panel's title and the `g` hint, in the
+/// coordinate of `model` (`x(t)`, `y(t)` for the wheel, `θ(t)` for the
+/// pendulum; `phase (x, v)`).
+pub fn title(kind: PlotKind, model: Option<Example>) -> String {
+    let coordinate = kinds::Coordinate::of(model);
     match kind {
-        PlotKind::Response => "x(t)",
-        PlotKind::Overlay => "overlay",
-        PlotKind::Phase => "phase (x, v)",
-        PlotKind::Roots => "roots",
-        PlotKind::Energy => "energy",
-        PlotKind::Simulation => "simulation",
-        PlotKind::Animation => "animation",
-        PlotKind::Record => "record",
+        PlotKind::Response => coordinate.of_time(),
+        PlotKind::Overlay => "overlay".to_string(),
+        PlotKind::Phase => format!("phase ({}, {})", coordinate.name, coordinate.rate),
+        PlotKind::Roots => "roots".to_string(),
+        PlotKind::Energy => "energy".to_string(),
+        PlotKind::Simulation => "simulation".to_string(),
+        PlotKind::Animation => "animation".to_string(),
+        PlotKind::Record => "record".to_string(),
     }
 }
 
@@ -105,12 +108,22 @@ mod tests {
 
     #[test]
     fn g_cycles_through_every_kind_once() {
-        let mut titles: Vec<&str> = KINDS.iter().map(|&k| title(k)).collect();
+        let mut titles: Vec<String> = KINDS.iter().map(|&k| title(k, None)).collect();
         assert_eq!(
             titles,
             ["x(t)", "overlay", "phase (x, v)", "roots", "energy"]
         );
         titles.dedup();
         assert_eq!(titles.len(), 5);
+    }
+
+    #[test]
+    fn titles_name_the_models_coordinate() {
+        let wheel = Some(ModelKind::BicycleSuspension);
+        assert_eq!(title(PlotKind::Response, wheel), "y(t)");
+        assert_eq!(title(PlotKind::Phase, wheel), "phase (y, v)");
+        let pendulum = Some(ModelKind::SpringPendulum);
+        assert_eq!(title(PlotKind::Response, pendulum), "θ(t)");
+        assert_eq!(title(PlotKind::Phase, pendulum), "phase (θ, ω)");
     }
 }
