@@ -306,7 +306,7 @@ fn each_plot_shows_its_axes_with_units_and_its_legend() {
             assert!(
                 screen.contains(label),
                 "{}: no {label:?} in\n{screen}",
-                title(kind)
+                title(kind, None)
             );
         }
         let ascii = text(&render(kind, &Params::REFERENCE, &ASCII, 80, 20));
@@ -315,7 +315,7 @@ fn each_plot_shows_its_axes_with_units_and_its_legend() {
             assert!(
                 ascii.contains(spelled.as_ref()),
                 "{}: no {spelled:?} in\n{ascii}",
-                title(kind)
+                title(kind, None)
             );
         }
     }
@@ -359,7 +359,7 @@ fn ascii_mode_writes_only_ascii() {
                 assert!(
                     screen.is_ascii(),
                     "{} {width}x{height} {params:?}:\n{screen}",
-                    title(kind)
+                    title(kind, None)
                 );
             }
         }
@@ -374,7 +374,7 @@ fn without_colour_nothing_is_coloured_and_curves_differ_by_stroke() {
             assert!(
                 matches!(cell.fg, ratatui::style::Color::Reset),
                 "{}: {:?}",
-                title(kind),
+                title(kind, None),
                 cell
             );
         }
@@ -509,7 +509,7 @@ fn nothing_is_written_outside_the_area() {
                                     buf[(x, y)].symbol(),
                                     "@",
                                     "{} in {area:?} wrote ({x}, {y})",
-                                    title(kind)
+                                    title(kind, None)
                                 );
                             }
                         }
@@ -659,7 +659,7 @@ fn example_plots_show_their_coordinate_readouts_and_captions() {
         for (theme, ascii) in [(UNICODE, false), (ASCII, true)] {
             let buf = render_view(&view(kind, example, time, &theme), 100, 24);
             for label in labels {
-                assert_shows(&buf, label, ascii, title(kind));
+                assert_shows(&buf, label, ascii, &title(kind, None));
             }
         }
     }
@@ -729,7 +729,7 @@ fn example_plots_in_ascii_write_only_ascii_and_without_colour_no_colour() {
                 assert!(
                     screen.is_ascii(),
                     "{} {width}x{height}:\n{screen}",
-                    title(kind)
+                    title(kind, None)
                 );
             }
             let buf = render_view(&view(kind, &example, 0.7, &NO_COLOR), 80, 20);
@@ -737,7 +737,7 @@ fn example_plots_in_ascii_write_only_ascii_and_without_colour_no_colour() {
                 assert!(
                     matches!(cell.fg, ratatui::style::Color::Reset),
                     "{}: {cell:?}",
-                    title(kind)
+                    title(kind, None)
                 );
             }
         }
@@ -854,13 +854,18 @@ fn awkward_model_values_never_panic_nor_write_outside_the_area() {
                     for y in 0..outer.height {
                         for x in 0..outer.width {
                             if !area.contains(ratatui::layout::Position { x, y }) {
-                                assert_eq!(buf[(x, y)].symbol(), "@", "{} {values:?}", title(kind));
+                                assert_eq!(
+                                    buf[(x, y)].symbol(),
+                                    "@",
+                                    "{} {values:?}",
+                                    title(kind, None)
+                                );
                             }
                         }
                     }
                     if theme.ascii {
                         let screen: String = buf.content().iter().map(|c| c.symbol()).collect();
-                        assert!(screen.is_ascii(), "{} {values:?}", title(kind));
+                        assert!(screen.is_ascii(), "{} {values:?}", title(kind, None));
                     }
                 }
             }
