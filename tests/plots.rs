@@ -440,7 +440,7 @@ fn every_size_up_to_40_by_20_renders() {
             for width in 0..=40 {
                 for height in 0..=20 {
                     let buf = render(kind, &Params::REFERENCE, &theme, width, height);
-                    assert_fits(&buf, width, height, title(kind));
+                    assert_fits(&buf, width, height, &title(kind, None));
                 }
             }
         }
@@ -526,7 +526,7 @@ fn awkward_parameters_never_panic() {
         for kind in KINDS {
             for theme in [UNICODE, ASCII] {
                 let buf = render(kind, &params, &theme, 70, 22);
-                assert_fits(&buf, 70, 22, &format!("{} {params:?}", title(kind)));
+                assert_fits(&buf, 70, 22, &format!("{} {params:?}", title(kind, None)));
             }
         }
     }
@@ -756,7 +756,7 @@ fn every_size_up_to_40_by_20_renders_the_example_plots() {
                 for width in 0..=40 {
                     for height in 0..=20 {
                         let buf = render_view(&view(kind, &example, 1.0, &theme), width, height);
-                        assert_fits(&buf, width, height, title(kind));
+                        assert_fits(&buf, width, height, &title(kind, None));
                     }
                 }
             }

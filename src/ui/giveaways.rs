@@ -23,7 +23,7 @@ const WIDTH: u16 = 160;
 const HEIGHT: u16 = 120;
 
 /// A frame drawn with one plot: the plot's name and the frame's text.
-type PlotFrame = (&'static str, String);
+type PlotFrame = (String, String);
 
 /// One way a step is set up: its starting parameters or one of its presets.
 struct Setup {
@@ -76,7 +76,10 @@ pub fn check(lessons: &[Lesson]) -> Vec<Problem> {
                     .map(|kind| {
                         update(&mut model, Action::ShowPlot(kind));
                         let (buf, _) = render::frame(&model, &theme, WIDTH, HEIGHT);
-                        (plot::title(kind), render::text(&buf))
+                        (
+                            plot::title(kind, model.lesson().inputs.kind()),
+                            render::text(&buf),
+                        )
                     })
                     .collect();
                 frames.push((s, setup.said, plots));

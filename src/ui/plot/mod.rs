@@ -119,10 +119,10 @@ mod tests {
 
     #[test]
     fn titles_name_the_models_coordinate() {
-        let wheel = Some(ModelKind::BicycleSuspension);
+        let wheel = Some(Example::BicycleSuspension);
         assert_eq!(title(PlotKind::Response, wheel), "y(t)");
         assert_eq!(title(PlotKind::Phase, wheel), "phase (y, v)");
-        let pendulum = Some(ModelKind::SpringPendulum);
+        let pendulum = Some(Example::SpringPendulum);
         assert_eq!(title(PlotKind::Response, pendulum), "θ(t)");
         assert_eq!(title(PlotKind::Phase, pendulum), "phase (θ, ω)");
     }
