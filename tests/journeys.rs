@@ -1240,7 +1240,7 @@ fn values_that_make_the_answer_zero_are_not_graded() {
     play(&mut m, "<tab><enter><c-u>0<enter><tab><tab>", W, H);
     assert_eq!(m.params().c, 0.0);
     play(&mut m, "a0<enter>", W, H);
-    assert_eq!(verdict(&m), zeta::app::update::TRIVIAL);
+    assert_eq!(verdict(&m), zeta::app::update::trivial(0.0));
     assert!(
         !m.is_solved() && m.is_editing(),
         "the answer stays for later"
@@ -1258,10 +1258,31 @@ fn values_that_make_the_answer_zero_are_not_graded() {
     texts[4] = "0".to_string();
     m.set_texts(texts).expect("valid");
     play(&mut m, "a0<enter>", W, H);
-    assert_eq!(verdict(&m), zeta::app::update::TRIVIAL);
+    assert_eq!(verdict(&m), zeta::app::update::trivial(0.0));
     // Back at the lesson's values the question is graded again.
     play(&mut m, "<esc><tab>r<tab><tab>a<c-u>0<enter>", W, H);
     assert!(verdict(&m).starts_with("too low"), "{}", verdict(&m));
+    // Without the damper c1 the rebound reaches the whole first
+    // compression: the fraction is 1, a guess, not a computation.
+    let mut m = model_at("bicycle-suspension", 1);
+    let step = m
+        .lesson()
+        .steps
+        .iter()
+        .position(|s| s.exercise.as_ref().and_then(|e| e.id.as_deref()) == Some("rebound"))
+        .expect("the rebound exercise");
+    m.open(m.lesson_index(), step);
+    let c1 = m
+        .parameters()
+        .iter()
+        .position(|p| p.name == "c1")
+        .expect("c1");
+    let mut texts = m.texts().to_vec();
+    texts[c1] = "0".to_string();
+    m.set_texts(texts).expect("valid");
+    play(&mut m, "a1<enter>", W, H);
+    assert_eq!(verdict(&m), zeta::app::update::trivial(1.0));
+    assert!(!m.is_solved());
 }
 
 #[test]

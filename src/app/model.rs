@@ -15,6 +15,8 @@ use crate::ui::plot::kinds::RecordPlot;
 use super::editor::LineEditor;
 use super::lab::Lab;
 
+/// The answers a student could guess without working: 0, 1 and −1.
+const GUESSES: [f64; 3] = [0.0, 1.0, -1.0];
 /// The panel keys go to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Focus {
@@ -383,19 +385,26 @@ impl Model {
         }
     }
 
-    /// Whether the live parameters make the current step's value exercise
-    /// trivial: its answer is 0 here but not at the lesson's starting
-    /// parameters (c = 0 for "the new ζ?", v0 = 0 for "the kinetic share?").
-    pub fn answer_is_trivial_here(&self) -> bool {
+    /// The guess the live parameters make the current step's value
+    /// exercise: its answer is 0, 1 or −1 here (within its tolerance) but
+    /// not that at the lesson's starting parameters (c = 0 for "the new
+    /// ζ?", v0 = 0 for "the kinetic share?", c1 = 0 for "the rebound's
+    /// fraction?", which is then 1).
+    pub fn trivial_answer_here(&self) -> Option<f64> {
         let step = self.step();
-        let Some(exercise) = &step.exercise else {
-            return false;
-        };
+        let exercise = step.exercise.as_ref()?;
+        if exercise.formula || exercise.at_start {
+            return None;
+        }
         let at = |setting: &Setting| exercise.expected(&step.scope(setting)).ok();
-        !exercise.formula
-            && !exercise.at_start
-            && at(&self.setting) == Some(0.0)
-            && at(&self.lesson().start).is_some_and(|start| start != 0.0)
+        let guess = |value: f64| {
+            GUESSES
+                .into_iter()
+                .find(|&g| (value - g).abs() <= exercise.tolerance * g.abs())
+        };
+        let here = guess(at(&self.setting)?)?;
+        let start = at(&self.lesson().start).and_then(guess);
+        (start != Some(here)).then_some(here)
     }
 
     /// What `step`'s exercise hides while it is open. A formula

@@ -258,14 +258,19 @@ fn commit_param(model: &mut Model, index: usize, text: &str) -> Result<(), Strin
 }
 
 /// Why an answer is not graded at parameters that make it trivial.
-pub const TRIVIAL: &str = "your values make the answer 0, which shows nothing: change them first (r in Parameters resets the lesson's values)";
+/// Why an answer is not graded at values that make it `guess` (0, 1 or −1).
+pub fn trivial(guess: f64) -> String {
+    format!(
+        "your values make the answer {guess}, which shows nothing: change them first (r in Parameters resets the lesson's values)"
+    )
+}
 
 fn commit_answer(model: &mut Model, text: &str) -> Result<(), String> {
     let Some(exercise) = model.step().exercise.clone() else {
         return Ok(());
     };
-    if model.answer_is_trivial_here() {
-        return Err(TRIVIAL.to_string());
+    if let Some(guess) = model.trivial_answer_here() {
+        return Err(trivial(guess));
     }
     let scope = model.step().scope(model.graded_setting(model.step()));
     let mut attempt = model.attempt();
