@@ -1319,3 +1319,19 @@ fn the_caption_step_says_when_the_plot_is_not_the_tutorials_curve() {
     play(&mut m, "1", W, H);
     assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
 }
+
+#[test]
+fn negative_damping_breaks_the_complex_pair_steps_assumption() {
+    // "The real part, negative, will make the motion decay" fails for c < 0.
+    let mut m = model_at("roots", 2);
+    assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
+    for (c, yours) in [("-8", "ζ = -2.000"), ("-0.5", "ζ = -0.125")] {
+        play(&mut m, &format!("<tab><enter><c-u>{c}<enter><esc>"), W, H);
+        let text = play(&mut m, "", 120, 60);
+        assert!(text.contains("This step assumes 0 ≤ ζ < 1"), "{text}");
+        assert!(text.contains(&format!("yours is {yours}")), "{text}");
+    }
+    play(&mut m, "1", W, H);
+    assert_eq!(m.params().c, 0.0);
+    assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
+}

@@ -1,6 +1,7 @@
 //! What a step's prose assumes: a regime (`assumes = "critically damped"`)
-//! or a comparison (`assumes = "zeta > 1"`, `"c >= 0"`, `"x0 = 0"`), and
-//! the one line the lesson pane shows when the live parameters break it.
+//! or a comparison (`assumes = "zeta > 1"`, `"c >= 0"`, `"x0 = 0"`), possibly
+//! chained (`"0 <= zeta < 1"`: every neighbouring pair holds), and the one
+//! line the lesson pane shows when the live parameters break it.
 
 use crate::expr::Expr;
 use crate::format::{damping_ratio, number};
@@ -19,7 +20,8 @@ const EQUAL: f64 = 1e-9;
 #[derive(Debug, Clone, PartialEq)]
 pub enum Assumption {
     Regime(Regime),
-    Compare { lhs: Expr, op: Op, rhs: Expr },
+    /// `sides[0] ops[0] sides[1] ops[1] sides[2] …`, one more side than operators.
+    Compare { sides: Vec<Expr>, ops: Vec<Op> },
 }
 
 /// A comparison operator.
@@ -75,18 +77,15 @@ const REGIMES: [(Regime, &str); 5] = [
 ];
 
 impl Assumption {
-    /// A regime's name, or `lhs op rhs` over the lesson's names; the
+    /// A regime's name, or `lhs op rhs` (chained: `0 <= zeta < 1`) over the lesson's names; the
     /// error says what is wrong, with the character column when known.
     pub fn parse(text: &str) -> Result<Assumption, (String, Option<usize>)> {
         let trimmed = text.trim();
         if let Some(&(regime, _)) = REGIMES.iter().find(|(r, _)| r.name() == trimmed) {
             return Ok(Assumption::Regime(regime));
         }
-        let Some((at, written, op)) = Op::WRITTEN
-            .iter()
-            .filter_map(|&(written, op)| Some((text.find(written)?, written, op)))
-            .min_by_key(|&(at, written, _)| (at, usize::MAX - written.len()))
-        else {
+        let operators = operators(text);
+        if operators.is_empty() {
             let regimes: Vec<&str> = REGIMES.iter().map(|(r, _)| r.name()).collect();
             return Err((
                 format!(
@@ -95,17 +94,21 @@ impl Assumption {
                 ),
                 None,
             ));
-        };
-        let side = |part: &str, offset: usize| {
-            Expr::parse(part).map_err(|e| (e.kind().to_string(), e.position().map(|p| p + offset)))
-        };
-        let after = at + written.len();
+        }
         let columns = |bytes: usize| text[..bytes].chars().count();
-        Ok(Assumption::Compare {
-            lhs: side(&text[..at], 0)?,
-            op,
-            rhs: side(&text[after..], columns(after))?,
-        })
+        let side = |from: usize, to: usize| {
+            Expr::parse(&text[from..to])
+                .map_err(|e| (e.kind().to_string(), e.position().map(|p| p + columns(from))))
+        };
+        let mut sides = Vec::with_capacity(operators.len() + 1);
+        let mut from = 0;
+        for &(at, written, _) in &operators {
+            sides.push(side(from, at)?);
+            from = at + written.len();
+        }
+        sides.push(side(from, text.len())?);
+        let ops = operators.iter().map(|&(_, _, op)| op).collect();
+        Ok(Assumption::Compare { sides, ops })
     }
 
     /// The condition for people: `ζ = 1 (critically damped)`, `ζ > 1`.
@@ -118,8 +121,12 @@ impl Assumption {
                     .map_or("", |c| c.1);
                 format!("{condition} ({})", regime.name())
             }
-            Assumption::Compare { lhs, op, rhs } => {
-                format!("{} {} {}", symbolic(lhs), op.symbol(), symbolic(rhs))
+            Assumption::Compare { sides, ops } => {
+                let mut written = symbolic(&sides[0]);
+                for (op, side) in ops.iter().zip(&sides[1..]) {
+                    written.push_str(&format!(" {} {}", op.symbol(), symbolic(side)));
+                }
+                written
             }
         }
     }
@@ -133,19 +140,48 @@ impl Assumption {
                 (physics.regime() != *regime)
                     .then(|| format!("ζ = {}", damping_ratio(physics.derived().zeta)))
             }
-            Assumption::Compare { lhs, op, rhs } => {
-                let left = scope.evaluate(lhs);
-                let holds = match (&left, scope.evaluate(rhs)) {
-                    (Ok(l), Ok(r)) => op.holds(*l, r),
-                    _ => false,
-                };
-                (!holds).then(|| match left {
-                    Ok(value) => format!("{} = {}", symbolic(lhs), number(value)),
+            Assumption::Compare { sides, ops } => {
+                let values: Vec<_> = sides.iter().map(|side| scope.evaluate(side)).collect();
+                let holds = ops.iter().enumerate().all(|(i, op)| {
+                    matches!((&values[i], &values[i + 1]), (Ok(l), Ok(r)) if op.holds(*l, *r))
+                });
+                // The side the condition is about: the first that is not a bare number.
+                let about = sides
+                    .iter()
+                    .position(|side| side.source().trim().parse::<f64>().is_err())
+                    .unwrap_or(0);
+                (!holds).then(|| match &values[about] {
+                    Ok(value) => format!("{} = {}", symbolic(&sides[about]), number(*value)),
                     Err(error) => error.message().to_string(),
                 })
             }
         }
     }
+}
+
+/// The comparison operators in `text`, left to right (`<=` before `<`
+/// where both start; one right after another is not): byte position,
+/// as written, operator.
+fn operators(text: &str) -> Vec<(usize, &'static str, Op)> {
+    let mut found: Vec<(usize, &'static str, Op)> = Vec::new();
+    let mut at = 0;
+    while at < text.len() {
+        match Op::WRITTEN
+            .iter()
+            .find(|(written, _)| text[at..].starts_with(written))
+        {
+            // An operator right after another (`>>`) is left to its side, whose
+            // parse says it is unexpected there.
+            Some(&(written, op)) => {
+                if found.last().is_none_or(|&(before, w, _)| before + w.len() != at) {
+                    found.push((at, written, op));
+                }
+                at += written.len();
+            }
+            None => at += text[at..].chars().next().map_or(1, char::len_utf8),
+        }
+    }
+    found
 }
 
 /// `expr` as symbols (`ζ`, `c/c_cr`), or as written.
@@ -190,6 +226,27 @@ mod tests {
                 .broken(&StepScope::new(&reference_with_damping(1.0))),
             None
         );
+    }
+
+    #[test]
+    fn a_chained_comparison_needs_every_pair_and_says_the_named_side() {
+        let light = Assumption::parse("0 <= zeta < 1").unwrap();
+        assert_eq!(light.describe(), "0 ≤ ζ < 1");
+        for holding in [0.0, 0.5, 3.9] {
+            assert_eq!(
+                light.broken(&StepScope::new(&reference_with_damping(holding))),
+                None
+            );
+        }
+        assert_eq!(
+            light.broken(&StepScope::new(&reference_with_damping(-8.0))),
+            Some("ζ = -2.000".to_string())
+        );
+        assert_eq!(
+            light.broken(&StepScope::new(&reference_with_damping(8.0))),
+            Some("ζ = 2.000".to_string())
+        );
+        assert_eq!(Assumption::parse("0 <= zeta < 1 +").unwrap_err().1, Some(14));
     }
 
     #[test]
