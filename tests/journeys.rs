@@ -1335,3 +1335,23 @@ fn negative_damping_breaks_the_complex_pair_steps_assumption() {
     assert_eq!(m.params().c, 0.0);
     assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
 }
+
+#[test]
+fn the_banner_names_a_preset_only_if_it_restores_the_assumption() {
+    // Overdamped step 3's presets set only v0: from c = 1 (ζ = 0.25) none
+    // restores ζ > 1, so the banner points to the lesson's values.
+    let mut m = model_at("overdamped", 3);
+    play(&mut m, "<tab><enter><c-u>1<enter><esc>", W, H);
+    let text = play(&mut m, "", 120, 60);
+    assert!(text.contains("yours is ζ = 0.250"), "{text}");
+    assert!(text.contains("r in Parameters resets the lesson's"), "{text}");
+    assert!(!text.contains("· press"), "{text}");
+    play(&mut m, "<tab>r<esc>", W, H);
+    assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
+    // The complex-pair step at c = 8: the first preset (c = 0) restores it.
+    let mut m = model_at("roots", 2);
+    play(&mut m, "<tab><enter><c-u>8<enter><esc>", W, H);
+    let text = play(&mut m, "", 120, 60);
+    assert!(text.contains("yours is ζ = 2.000 · press 1"), "{text}");
+    assert!(text.contains("for “no damping (c = 0)”"), "{text}");
+}

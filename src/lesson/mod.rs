@@ -187,6 +187,22 @@ impl Step {
         Some((assumption.describe(), yours))
     }
 
+    /// The first preset (numbered from 1) that, applied to `setting`, makes
+    /// the step's assumption hold; `None` when none does (a preset that sets
+    /// only v0 cannot restore ζ) or nothing is broken.
+    pub fn restoring_preset(&self, inputs: &Inputs, setting: &Setting) -> Option<(usize, &Preset)> {
+        self.broken_assumption(setting)?;
+        self.presets
+            .iter()
+            .enumerate()
+            .find(|(_, preset)| {
+                preset
+                    .apply(inputs, setting)
+                    .is_ok_and(|restored| self.broken_assumption(&restored).is_none())
+            })
+            .map(|(index, preset)| (index + 1, preset))
+    }
+
     /// The step's options for its time plots, evaluated in `setting`.
     pub fn time_plot(&self, setting: &Setting) -> TimePlot {
         self.plot_options.evaluate(&self.scope(setting))

@@ -119,8 +119,9 @@ pub fn lines(model: &Model, theme: &Theme, columns: usize) -> Vec<Line<'static>>
     let setting = model.setting();
     let broken = step.broken_assumption(setting);
     if let Some((assumed, yours)) = &broken {
-        let restore = match step.presets.first() {
-            Some(preset) => format!("press 1 for “{}”", preset.name),
+        // The lesson's starting values satisfy every assumption (check-lessons).
+        let restore = match step.restoring_preset(&model.lesson().inputs, setting) {
+            Some((number, preset)) => format!("press {number} for “{}”", preset.name),
             None => "r in Parameters resets the lesson's values".to_string(),
         };
         let banner = format!("This step assumes {assumed}; yours is {yours} · {restore}");
