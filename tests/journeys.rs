@@ -1355,3 +1355,17 @@ fn the_banner_names_a_preset_only_if_it_restores_the_assumption() {
     assert!(text.contains("yours is ζ = 2.000 · press 1"), "{text}");
     assert!(text.contains("for “no damping (c = 0)”"), "{text}");
 }
+
+#[test]
+fn the_settling_marker_is_defined_where_it_first_appears() {
+    let mut m = model_at("viscous-damping", 1);
+    let text = play(&mut m, "", 120, 60);
+    assert!(text.contains("ts 2%"), "{text}");
+    assert!(
+        m.step()
+            .text
+            .contains("ts 2% is the 2 % settling time: the time after which |x| stays within 2 % of its peak |x|"),
+        "{}",
+        m.step().text
+    );
+}
