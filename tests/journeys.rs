@@ -1369,3 +1369,67 @@ fn the_settling_marker_is_defined_where_it_first_appears() {
         m.step().text
     );
 }
+
+/// `name` evaluated at the model's live values.
+fn live(m: &Model, name: &str) -> f64 {
+    zeta::lesson::StepScope::new(m.setting())
+        .evaluate_str(name)
+        .unwrap_or_else(|e| panic!("{name}: {}", e.message()))
+}
+
+#[test]
+fn the_bicycles_just_below_preset_and_its_rebound_hold_for_other_data() {
+    // "At the preset's 0.99868·c1_min … about 3e−27 of the compression,
+    // whatever m and k1": a heavier wheel moves c1_min, not the fraction.
+    let mut m = model_at("bicycle-suspension", 5);
+    let preset = m
+        .step()
+        .presets
+        .iter()
+        .position(|p| p.name.starts_with("just below"))
+        .expect("the just-below preset");
+    for mass in ["3", "4"] {
+        let mass_at = m.parameters().iter().position(|p| p.name == "m").expect("m");
+        let mut texts = m.texts().to_vec();
+        texts[mass_at] = mass.to_string();
+        m.set_texts(texts).expect("valid");
+        play(&mut m, &(preset + 1).to_string(), W, H);
+        let zeta = live(&m, "zeta");
+        assert!(zeta < 1.0 && zeta > 0.998, "m = {mass}: ζ = {zeta}");
+        let rebound = live(&m, "overshoot");
+        assert!((2.5e-27..3.5e-27).contains(&rebound), "m = {mass}: {rebound}");
+    }
+}
+
+#[test]
+fn the_bicycles_simulation_difference_is_of_the_order_the_step_says() {
+    // "of the order of 1e−12 m or less", down to no damper at all.
+    let mut m = model_at("bicycle-suspension", 4);
+    let c1 = m.parameters().iter().position(|p| p.name == "c1").expect("c1");
+    let mut texts = m.texts().to_vec();
+    texts[c1] = "0".to_string();
+    m.set_texts(texts).expect("valid");
+    let text = play(&mut m, "", 120, 40);
+    let readout = text
+        .split("max |Δy| = ")
+        .nth(1)
+        .and_then(|rest| rest.split(" m").next())
+        .unwrap_or_else(|| panic!("{text}"));
+    let difference: f64 = readout.parse().expect("a number");
+    assert!(difference < 1e-11, "{difference}");
+    assert!(m.step().text.contains("of the order of 1e−12 m or less"));
+}
+
+#[test]
+fn the_worked_examples_problems_give_their_numbers_as_the_tutorials() {
+    // The panel changes m, l, k1 …: the problem statement quotes the source.
+    for (lesson, quoted) in [
+        ("spring-pendulum", "in the tutorial's data a 2 kg bob"),
+        ("spring-pendulum", "the tutorial's k = 20 N/m"),
+        ("bicycle-suspension", "the tutorial's ≈ 3 kg"),
+        ("bicycle-suspension", "In the tutorial's data each spring has k1 = 50000 N/m"),
+    ] {
+        let m = model_at(lesson, 1);
+        assert!(m.step().text.contains(quoted), "{lesson}: {}", m.step().text);
+    }
+}
