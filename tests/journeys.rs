@@ -1344,7 +1344,10 @@ fn the_banner_names_a_preset_only_if_it_restores_the_assumption() {
     play(&mut m, "<tab><enter><c-u>1<enter><esc>", W, H);
     let text = play(&mut m, "", 120, 60);
     assert!(text.contains("yours is ζ = 0.250"), "{text}");
-    assert!(text.contains("r in Parameters resets the lesson's"), "{text}");
+    assert!(
+        text.contains("r in Parameters resets the lesson's"),
+        "{text}"
+    );
     assert!(!text.contains("· press"), "{text}");
     play(&mut m, "<tab>r<esc>", W, H);
     assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
@@ -1389,7 +1392,11 @@ fn the_bicycles_just_below_preset_and_its_rebound_hold_for_other_data() {
         .position(|p| p.name.starts_with("just below"))
         .expect("the just-below preset");
     for mass in ["3", "4"] {
-        let mass_at = m.parameters().iter().position(|p| p.name == "m").expect("m");
+        let mass_at = m
+            .parameters()
+            .iter()
+            .position(|p| p.name == "m")
+            .expect("m");
         let mut texts = m.texts().to_vec();
         texts[mass_at] = mass.to_string();
         m.set_texts(texts).expect("valid");
@@ -1397,7 +1404,10 @@ fn the_bicycles_just_below_preset_and_its_rebound_hold_for_other_data() {
         let zeta = live(&m, "zeta");
         assert!(zeta < 1.0 && zeta > 0.998, "m = {mass}: ζ = {zeta}");
         let rebound = live(&m, "overshoot");
-        assert!((2.5e-27..3.5e-27).contains(&rebound), "m = {mass}: {rebound}");
+        assert!(
+            (2.5e-27..3.5e-27).contains(&rebound),
+            "m = {mass}: {rebound}"
+        );
     }
 }
 
@@ -1405,7 +1415,11 @@ fn the_bicycles_just_below_preset_and_its_rebound_hold_for_other_data() {
 fn the_bicycles_simulation_difference_is_of_the_order_the_step_says() {
     // "of the order of 1e−12 m or less", down to no damper at all.
     let mut m = model_at("bicycle-suspension", 4);
-    let c1 = m.parameters().iter().position(|p| p.name == "c1").expect("c1");
+    let c1 = m
+        .parameters()
+        .iter()
+        .position(|p| p.name == "c1")
+        .expect("c1");
     let mut texts = m.texts().to_vec();
     texts[c1] = "0".to_string();
     m.set_texts(texts).expect("valid");
@@ -1427,9 +1441,16 @@ fn the_worked_examples_problems_give_their_numbers_as_the_tutorials() {
         ("spring-pendulum", "in the tutorial's data a 2 kg bob"),
         ("spring-pendulum", "the tutorial's k = 20 N/m"),
         ("bicycle-suspension", "the tutorial's ≈ 3 kg"),
-        ("bicycle-suspension", "In the tutorial's data each spring has k1 = 50000 N/m"),
+        (
+            "bicycle-suspension",
+            "In the tutorial's data each spring has k1 = 50000 N/m",
+        ),
     ] {
         let m = model_at(lesson, 1);
-        assert!(m.step().text.contains(quoted), "{lesson}: {}", m.step().text);
+        assert!(
+            m.step().text.contains(quoted),
+            "{lesson}: {}",
+            m.step().text
+        );
     }
 }

@@ -21,7 +21,10 @@ const EQUAL: f64 = 1e-9;
 pub enum Assumption {
     Regime(Regime),
     /// `sides[0] ops[0] sides[1] ops[1] sides[2] …`, one more side than operators.
-    Compare { sides: Vec<Expr>, ops: Vec<Op> },
+    Compare {
+        sides: Vec<Expr>,
+        ops: Vec<Op>,
+    },
 }
 
 /// A comparison operator.
@@ -97,8 +100,12 @@ impl Assumption {
         }
         let columns = |bytes: usize| text[..bytes].chars().count();
         let side = |from: usize, to: usize| {
-            Expr::parse(&text[from..to])
-                .map_err(|e| (e.kind().to_string(), e.position().map(|p| p + columns(from))))
+            Expr::parse(&text[from..to]).map_err(|e| {
+                (
+                    e.kind().to_string(),
+                    e.position().map(|p| p + columns(from)),
+                )
+            })
         };
         let mut sides = Vec::with_capacity(operators.len() + 1);
         let mut from = 0;
@@ -173,7 +180,10 @@ fn operators(text: &str) -> Vec<(usize, &'static str, Op)> {
             // An operator right after another (`>>`) is left to its side, whose
             // parse says it is unexpected there.
             Some(&(written, op)) => {
-                if found.last().is_none_or(|&(before, w, _)| before + w.len() != at) {
+                if found
+                    .last()
+                    .is_none_or(|&(before, w, _)| before + w.len() != at)
+                {
                     found.push((at, written, op));
                 }
                 at += written.len();
@@ -246,7 +256,10 @@ mod tests {
             light.broken(&StepScope::new(&reference_with_damping(8.0))),
             Some("ζ = 2.000".to_string())
         );
-        assert_eq!(Assumption::parse("0 <= zeta < 1 +").unwrap_err().1, Some(14));
+        assert_eq!(
+            Assumption::parse("0 <= zeta < 1 +").unwrap_err().1,
+            Some(14)
+        );
     }
 
     #[test]
