@@ -141,7 +141,7 @@ fn documented_exercise_fields_grade_as_documented() {
         .unwrap();
     assert_eq!(
         second.broken_assumption(&critical),
-        Some(("ζ < 1".to_string(), "ζ = 1.000".to_string()))
+        Some(("0 ≤ ζ < 1".to_string(), "ζ = 1.000".to_string()))
     );
 }
 
