@@ -1308,13 +1308,30 @@ fn the_pendulums_readouts_show_the_dampers_critical_coefficient() {
     assert!(text.contains("75.251 N·s/m (damper)"), "{text}");
 }
 
+/// Types `c` in the parameter panel and leaves it; the frame at 120×60 after.
+fn with_c(m: &mut Model, c: &str) -> String {
+    play(m, &format!("<tab><enter><c-u>{c}<enter><esc>"), W, H);
+    play(m, "", 120, 60)
+}
+
+/// Sets the model parameter `name` to `text`, as the panel would.
+fn set_parameter(m: &mut Model, name: &str, text: &str) {
+    let at = m
+        .parameters()
+        .iter()
+        .position(|p| p.name == name)
+        .expect(name);
+    let mut texts = m.texts().to_vec();
+    texts[at] = text.to_string();
+    m.set_texts(texts).expect("valid");
+}
+
 #[test]
 fn the_caption_step_says_when_the_plot_is_not_the_tutorials_curve() {
     let mut m = model_at("underdamped", 2);
     assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
-    play(&mut m, "<tab><enter><c-u>8<enter><esc>", W, H);
+    let text = with_c(&mut m, "8");
     assert_eq!(m.setting().value("c"), Some(8.0));
-    let text = play(&mut m, "", 120, 60);
     assert!(text.contains("This step assumes 0 < ζ < 1"), "{text}");
     play(&mut m, "1", W, H);
     assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
@@ -1326,8 +1343,7 @@ fn negative_damping_breaks_the_complex_pair_steps_assumption() {
     let mut m = model_at("roots", 2);
     assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
     for (c, yours) in [("-8", "ζ = -2.000"), ("-0.5", "ζ = -0.125")] {
-        play(&mut m, &format!("<tab><enter><c-u>{c}<enter><esc>"), W, H);
-        let text = play(&mut m, "", 120, 60);
+        let text = with_c(&mut m, c);
         assert!(text.contains("This step assumes 0 ≤ ζ < 1"), "{text}");
         assert!(text.contains(&format!("yours is {yours}")), "{text}");
     }
@@ -1341,8 +1357,7 @@ fn the_banner_names_a_preset_only_if_it_restores_the_assumption() {
     // Overdamped step 3's presets set only v0: from c = 1 (ζ = 0.25) none
     // restores ζ > 1, so the banner points to the lesson's values.
     let mut m = model_at("overdamped", 3);
-    play(&mut m, "<tab><enter><c-u>1<enter><esc>", W, H);
-    let text = play(&mut m, "", 120, 60);
+    let text = with_c(&mut m, "1");
     assert!(text.contains("yours is ζ = 0.250"), "{text}");
     assert!(
         text.contains("r in Parameters resets the lesson's"),
@@ -1353,8 +1368,7 @@ fn the_banner_names_a_preset_only_if_it_restores_the_assumption() {
     assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
     // The complex-pair step at c = 8: the first preset (c = 0) restores it.
     let mut m = model_at("roots", 2);
-    play(&mut m, "<tab><enter><c-u>8<enter><esc>", W, H);
-    let text = play(&mut m, "", 120, 60);
+    let text = with_c(&mut m, "8");
     assert!(text.contains("yours is ζ = 2.000 · press 1"), "{text}");
     assert!(text.contains("for “no damping (c = 0)”"), "{text}");
 }
@@ -1392,14 +1406,7 @@ fn the_bicycles_just_below_preset_and_its_rebound_hold_for_other_data() {
         .position(|p| p.name.starts_with("just below"))
         .expect("the just-below preset");
     for mass in ["3", "4"] {
-        let mass_at = m
-            .parameters()
-            .iter()
-            .position(|p| p.name == "m")
-            .expect("m");
-        let mut texts = m.texts().to_vec();
-        texts[mass_at] = mass.to_string();
-        m.set_texts(texts).expect("valid");
+        set_parameter(&mut m, "m", mass);
         play(&mut m, &(preset + 1).to_string(), W, H);
         let zeta = live(&m, "zeta");
         assert!(zeta < 1.0 && zeta > 0.998, "m = {mass}: ζ = {zeta}");
@@ -1415,14 +1422,7 @@ fn the_bicycles_just_below_preset_and_its_rebound_hold_for_other_data() {
 fn the_bicycles_simulation_difference_is_of_the_order_the_step_says() {
     // "of the order of 1e−12 m or less", down to no damper at all.
     let mut m = model_at("bicycle-suspension", 4);
-    let c1 = m
-        .parameters()
-        .iter()
-        .position(|p| p.name == "c1")
-        .expect("c1");
-    let mut texts = m.texts().to_vec();
-    texts[c1] = "0".to_string();
-    m.set_texts(texts).expect("valid");
+    set_parameter(&mut m, "c1", "0");
     let text = play(&mut m, "", 120, 40);
     let readout = text
         .split("max |Δy| = ")
