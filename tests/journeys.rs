@@ -1308,14 +1308,149 @@ fn the_pendulums_readouts_show_the_dampers_critical_coefficient() {
     assert!(text.contains("75.251 N·s/m (damper)"), "{text}");
 }
 
+/// Types `c` in the parameter panel and leaves it; the frame at 120×60 after.
+fn with_c(m: &mut Model, c: &str) -> String {
+    play(m, &format!("<tab><enter><c-u>{c}<enter><esc>"), W, H);
+    play(m, "", 120, 60)
+}
+
+/// Sets the model parameter `name` to `text`, as the panel would.
+fn set_parameter(m: &mut Model, name: &str, text: &str) {
+    let at = m
+        .parameters()
+        .iter()
+        .position(|p| p.name == name)
+        .expect(name);
+    let mut texts = m.texts().to_vec();
+    texts[at] = text.to_string();
+    m.set_texts(texts).expect("valid");
+}
+
 #[test]
 fn the_caption_step_says_when_the_plot_is_not_the_tutorials_curve() {
     let mut m = model_at("underdamped", 2);
     assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
-    play(&mut m, "<tab><enter><c-u>8<enter><esc>", W, H);
+    let text = with_c(&mut m, "8");
     assert_eq!(m.setting().value("c"), Some(8.0));
-    let text = play(&mut m, "", 120, 60);
     assert!(text.contains("This step assumes 0 < ζ < 1"), "{text}");
     play(&mut m, "1", W, H);
     assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
+}
+
+#[test]
+fn negative_damping_breaks_the_complex_pair_steps_assumption() {
+    // "The real part, negative, will make the motion decay" fails for c < 0.
+    let mut m = model_at("roots", 2);
+    assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
+    for (c, yours) in [("-8", "ζ = -2.000"), ("-0.5", "ζ = -0.125")] {
+        let text = with_c(&mut m, c);
+        assert!(text.contains("This step assumes 0 ≤ ζ < 1"), "{text}");
+        assert!(text.contains(&format!("yours is {yours}")), "{text}");
+    }
+    play(&mut m, "1", W, H);
+    assert_eq!(m.params().c, 0.0);
+    assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
+}
+
+#[test]
+fn the_banner_names_a_preset_only_if_it_restores_the_assumption() {
+    // Overdamped step 3's presets set only v0: from c = 1 (ζ = 0.25) none
+    // restores ζ > 1, so the banner points to the lesson's values.
+    let mut m = model_at("overdamped", 3);
+    let text = with_c(&mut m, "1");
+    assert!(text.contains("yours is ζ = 0.250"), "{text}");
+    assert!(
+        text.contains("r in Parameters resets the lesson's"),
+        "{text}"
+    );
+    assert!(!text.contains("· press"), "{text}");
+    play(&mut m, "<tab>r<esc>", W, H);
+    assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
+    // The complex-pair step at c = 8: the first preset (c = 0) restores it.
+    let mut m = model_at("roots", 2);
+    let text = with_c(&mut m, "8");
+    assert!(text.contains("yours is ζ = 2.000 · press 1"), "{text}");
+    assert!(text.contains("for “no damping (c = 0)”"), "{text}");
+}
+
+#[test]
+fn the_settling_marker_is_defined_where_it_first_appears() {
+    let mut m = model_at("viscous-damping", 1);
+    let text = play(&mut m, "", 120, 60);
+    assert!(text.contains("ts 2%"), "{text}");
+    assert!(
+        m.step()
+            .text
+            .contains("ts 2% is the 2 % settling time: the time after which |x| stays within 2 % of its peak |x|"),
+        "{}",
+        m.step().text
+    );
+}
+
+/// `name` evaluated at the model's live values.
+fn live(m: &Model, name: &str) -> f64 {
+    zeta::lesson::StepScope::new(m.setting())
+        .evaluate_str(name)
+        .unwrap_or_else(|e| panic!("{name}: {}", e.message()))
+}
+
+#[test]
+fn the_bicycles_just_below_preset_and_its_rebound_hold_for_other_data() {
+    // "At the preset's 0.99868·c1_min … about 3e−27 of the compression,
+    // whatever m and k1": a heavier wheel moves c1_min, not the fraction.
+    let mut m = model_at("bicycle-suspension", 5);
+    let preset = m
+        .step()
+        .presets
+        .iter()
+        .position(|p| p.name.starts_with("just below"))
+        .expect("the just-below preset");
+    for mass in ["3", "4"] {
+        set_parameter(&mut m, "m", mass);
+        play(&mut m, &(preset + 1).to_string(), W, H);
+        let zeta = live(&m, "zeta");
+        assert!(zeta < 1.0 && zeta > 0.998, "m = {mass}: ζ = {zeta}");
+        let rebound = live(&m, "overshoot");
+        assert!(
+            (2.5e-27..3.5e-27).contains(&rebound),
+            "m = {mass}: {rebound}"
+        );
+    }
+}
+
+#[test]
+fn the_bicycles_simulation_difference_is_of_the_order_the_step_says() {
+    // "of the order of 1e−12 m or less", down to no damper at all.
+    let mut m = model_at("bicycle-suspension", 4);
+    set_parameter(&mut m, "c1", "0");
+    let text = play(&mut m, "", 120, 40);
+    let readout = text
+        .split("max |Δy| = ")
+        .nth(1)
+        .and_then(|rest| rest.split(" m").next())
+        .unwrap_or_else(|| panic!("{text}"));
+    let difference: f64 = readout.parse().expect("a number");
+    assert!(difference < 1e-11, "{difference}");
+    assert!(m.step().text.contains("of the order of 1e−12 m or less"));
+}
+
+#[test]
+fn the_worked_examples_problems_give_their_numbers_as_the_tutorials() {
+    // The panel changes m, l, k1 …: the problem statement quotes the source.
+    for (lesson, quoted) in [
+        ("spring-pendulum", "in the tutorial's data a 2 kg bob"),
+        ("spring-pendulum", "the tutorial's k = 20 N/m"),
+        ("bicycle-suspension", "the tutorial's ≈ 3 kg"),
+        (
+            "bicycle-suspension",
+            "In the tutorial's data each spring has k1 = 50000 N/m",
+        ),
+    ] {
+        let m = model_at(lesson, 1);
+        assert!(
+            m.step().text.contains(quoted),
+            "{lesson}: {}",
+            m.step().text
+        );
+    }
 }
