@@ -1085,3 +1085,39 @@ fn every_substituted_line_of_the_built_in_lessons_gives_the_value_beside_it() {
     }
     assert!(checked > 50, "only {checked} lines checked");
 }
+
+/// The text of `zeta render` for `lesson`'s step `step`.
+fn rendered_step(lesson: &str, step: &str) -> String {
+    let output = zeta(&[
+        "render", "--lesson", lesson, "--step", step, "--width", "120", "--height", "60",
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    text(&output.stdout)
+}
+
+#[test]
+fn the_wheels_checks_and_animation_name_its_coordinate_y() {
+    let checks = rendered_step("bicycle-suspension", "2");
+    assert!(checks.contains("✓ m·ÿ + c·ẏ + k·y = 0"), "{checks}");
+    assert!(checks.contains("✓ y(0) = y0, ẏ(0) = v0"), "{checks}");
+    let animation = rendered_step("bicycle-suspension", "6");
+    assert!(animation.contains("height [m]"), "{animation}");
+    for frame in [&checks, &animation] {
+        for x in ["ẍ", "ẋ", "x(0)", "x [m]"] {
+            assert!(!frame.contains(x), "{x} in\n{frame}");
+        }
+    }
+}
+
+#[test]
+fn the_pendulums_checks_name_its_coordinate_theta() {
+    let checks = rendered_step("spring-pendulum", "4");
+    assert!(checks.contains("✓ m·θ̈ + c·θ̇ + k·θ = 0"), "{checks}");
+    assert!(checks.contains("✓ θ(0) = θ0, θ̇(0) = θ̇0"), "{checks}");
+    let marked = checks
+        .lines()
+        .filter(|line| line.contains('✓') || line.contains('✗'));
+    for line in marked {
+        assert!(!line.contains("ẍ") && !line.contains("x(0)"), "{line}");
+    }
+}

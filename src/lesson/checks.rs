@@ -9,9 +9,11 @@ use nalgebra::Complex;
 
 use crate::format;
 use crate::physics::closed_form::ClosedForm;
+use crate::physics::examples::Example;
 
 use super::physics_scope::PhysicsScope;
 use super::schema::CheckKind;
+use super::setting::Setting;
 
 /// The largest relative residual that passes: 1e-9, far above rounding
 /// (~1e-15) and far below any mistake in the algebra.
@@ -59,13 +61,44 @@ impl CheckResult {
     }
 }
 
-/// Evaluates check `kind` at the parameters of `physics`.
-pub fn run(kind: CheckKind, physics: &PhysicsScope) -> CheckResult {
+/// Evaluates check `kind` at the parameters of `setting`, labelled in the
+/// coordinate of its model.
+pub fn run(kind: CheckKind, setting: &Setting) -> CheckResult {
+    let physics = setting.physics();
+    let labels = MotionLabels::of(setting.kind());
     match kind {
         CheckKind::CharacteristicEquation => characteristic_equation(physics),
-        CheckKind::EquationOfMotion => equation_of_motion(physics),
-        CheckKind::InitialConditions => initial_conditions(physics),
+        CheckKind::EquationOfMotion => equation_of_motion(physics, labels),
+        CheckKind::InitialConditions => initial_conditions(physics, labels),
         CheckKind::Constants => constants(physics),
+    }
+}
+
+/// The equation of motion and the initial conditions as the model names
+/// its coordinate: x of the spring-mass system, the pendulum's θ (starting
+/// at θ0, θ̇0), the wheel's y (starting at y0, v0).
+#[derive(Debug, Clone, Copy)]
+struct MotionLabels {
+    equation: &'static str,
+    start: &'static str,
+}
+
+impl MotionLabels {
+    fn of(model: Option<Example>) -> MotionLabels {
+        match model {
+            None => MotionLabels {
+                equation: "m·ẍ + c·ẋ + k·x = 0",
+                start: "x(0) = x0, ẋ(0) = v0",
+            },
+            Some(Example::SpringPendulum) => MotionLabels {
+                equation: "m·θ̈ + c·θ̇ + k·θ = 0",
+                start: "θ(0) = θ0, θ̇(0) = θ̇0",
+            },
+            Some(Example::BicycleSuspension) => MotionLabels {
+                equation: "m·ÿ + c·ẏ + k·y = 0",
+                start: "y(0) = y0, ẏ(0) = v0",
+            },
+        }
     }
 }
 
@@ -90,7 +123,7 @@ fn characteristic_equation(physics: &PhysicsScope) -> CheckResult {
 
 /// |m·a + c·v + k·x| / (m·|a| + |c|·|v| + k·|x|), the largest over
 /// [`EQUATION_SAMPLES`] times across the natural span.
-fn equation_of_motion(physics: &PhysicsScope) -> CheckResult {
+fn equation_of_motion(physics: &PhysicsScope, labels: MotionLabels) -> CheckResult {
     let p = physics.params();
     let span = physics.figures().natural_span;
     let last = (EQUATION_SAMPLES - 1) as f64;
@@ -101,17 +134,13 @@ fn equation_of_motion(physics: &PhysicsScope) -> CheckResult {
             relative((p.m * s.a + p.c * s.v + p.k * s.x).abs(), scale)
         })
         .fold(0.0, f64::max);
-    CheckResult::new(CheckKind::EquationOfMotion, "m·ẍ + c·ẋ + k·x = 0", residual)
+    CheckResult::new(CheckKind::EquationOfMotion, labels.equation, residual)
 }
 
-fn initial_conditions(physics: &PhysicsScope) -> CheckResult {
+fn initial_conditions(physics: &PhysicsScope, labels: MotionLabels) -> CheckResult {
     let start = physics.response().state(0.0);
     let residual = start_residual(physics, start.x, start.v);
-    CheckResult::new(
-        CheckKind::InitialConditions,
-        "x(0) = x0, ẋ(0) = v0",
-        residual,
-    )
+    CheckResult::new(CheckKind::InitialConditions, labels.start, residual)
 }
 
 /// The textbook constants put into the textbook form at t = 0.
@@ -146,7 +175,7 @@ mod tests {
     use crate::physics::Params;
 
     fn all_checks(params: Params) -> Vec<CheckResult> {
-        let physics = PhysicsScope::new(&params).unwrap();
+        let setting = Setting::theory(&params).unwrap();
         [
             CheckKind::CharacteristicEquation,
             CheckKind::EquationOfMotion,
@@ -154,7 +183,7 @@ mod tests {
             CheckKind::Constants,
         ]
         .into_iter()
-        .map(|kind| run(kind, &physics))
+        .map(|kind| run(kind, &setting))
         .collect()
     }
 

@@ -162,7 +162,7 @@ impl Step {
     pub fn run_checks(&self, setting: &Setting) -> Vec<CheckResult> {
         self.checks
             .iter()
-            .map(|&kind| checks::run(kind, setting.physics()))
+            .map(|&kind| checks::run(kind, setting))
             .collect()
     }
 

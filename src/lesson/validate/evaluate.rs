@@ -34,7 +34,7 @@ impl Checker<'_> {
         let failed_at_start = self.evaluate(step, spans, start, At::Start);
         self.assumption_holds(step, spans, start, "at the starting parameters");
         for (kind, span) in step.checks.iter().zip(&spans.checks) {
-            let result = checks::run(*kind, start.physics());
+            let result = checks::run(*kind, start);
             if !result.passed {
                 self.at(
                     span.start,

@@ -97,7 +97,7 @@ pub fn figure(bicycle: &Bicycle, frame: &Frame) -> Figure {
         Curve::new("", Series::Guide, Stroke::Solid, frame_line),
     ];
     Figure {
-        x_axis: Axis::new("x", "m", x),
+        x_axis: Axis::new("width", "m", x),
         y_axis: Axis::new("height", "m", y),
         curves,
         guides: Vec::new(),
