@@ -1121,3 +1121,20 @@ fn the_pendulums_checks_name_its_coordinate_theta() {
         assert!(!line.contains("ẍ") && !line.contains("x(0)"), "{line}");
     }
 }
+
+#[test]
+fn the_wheels_y_is_the_exact_response_and_its_formulas_use_it() {
+    let wheel = built_in("bicycle-suspension");
+    let scope = wheel.steps[0].scope(&wheel.start);
+    let y = scope.evaluate_str("y(0.004)").unwrap();
+    assert_eq!(y, scope.evaluate_str("x(0.004)").unwrap());
+    assert!(y < 0.0, "the wheel starts by compressing: {y}");
+    let theory = built_in("underdamped");
+    let theory_scope = theory.steps[0].scope(&theory.start);
+    assert!(theory_scope.evaluate_str("y(0.004)").is_err());
+    for step in ["4", "5"] {
+        let frame = rendered_step("bicycle-suspension", step);
+        assert!(frame.contains("y(t_p)"), "{frame}");
+        assert!(!frame.contains("x(t"), "{frame}");
+    }
+}

@@ -172,11 +172,17 @@ impl Setting {
     }
 
     /// The value of lesson function `name` at `args`: a physics function
-    /// (`x`, `env`, …) or one of the model's simulation (`theta_nl`, …);
-    /// `None` for a function the lesson does not know.
+    /// (`x`, `env`, …; in a bicycle-suspension lesson also `y`, the wheel's
+    /// exact response, which is x of its equivalent system) or one of the
+    /// model's simulation (`theta_nl`, …); `None` for a function the lesson
+    /// does not know.
     pub fn call(&self, name: &str, args: &[f64]) -> Option<Result<f64, CallError>> {
+        let physics_name = match (name, self.kind()) {
+            ("y", Some(Example::BicycleSuspension)) => "x",
+            _ => name,
+        };
         self.physics
-            .function(name, args)
+            .function(physics_name, args)
             .or_else(|| self.simulated.as_ref()?.call(name, args))
     }
 
