@@ -9,7 +9,7 @@ use ratatui::widgets::Widget;
 use zeta::lesson::schema::PlotKind;
 use zeta::lesson::{Lesson, Setting, Source, TimePlot, loader};
 use zeta::physics::Params;
-use zeta::physics::examples::Example as ModelKind;
+use zeta::physics::examples::Example;
 use zeta::physics::examples::{Bicycle, SpringPendulum};
 use zeta::ui::plot::{KINDS, PlotInput, PlotView, kinds, render as draw, title};
 use zeta::ui::theme::Theme;
@@ -139,21 +139,21 @@ fn setting_with(lesson: &Lesson, name: &str, value: f64) -> Setting {
     lesson.inputs.resolve(&texts).unwrap()
 }
 
-struct Example {
-    model: ModelKind,
+struct ExampleCase {
+    model: Example,
     setting: Setting,
     options: TimePlot,
 }
 
-fn examples() -> [Example; 2] {
+fn examples() -> [ExampleCase; 2] {
     [
-        Example {
-            model: ModelKind::SpringPendulum,
+        ExampleCase {
+            model: Example::SpringPendulum,
             setting: pendulum_lesson().start,
             options: TUTORIAL_OPTIONS,
         },
-        Example {
-            model: ModelKind::BicycleSuspension,
+        ExampleCase {
+            model: Example::BicycleSuspension,
             setting: bicycle_lesson().start,
             options: TimePlot::default(),
         },
@@ -161,7 +161,7 @@ fn examples() -> [Example; 2] {
 }
 
 /// The view a worked example's step builds.
-fn view<'a>(kind: PlotKind, example: &'a Example, time: f64, theme: &'a Theme) -> PlotView<'a> {
+fn view<'a>(kind: PlotKind, example: &'a ExampleCase, time: f64, theme: &'a Theme) -> PlotView<'a> {
     PlotView {
         kind,
         setting: &example.setting,
@@ -598,7 +598,7 @@ fn assert_shows(buf: &Buffer, label: &str, ascii: bool, what: &str) {
 #[test]
 fn example_plots_show_their_coordinate_readouts_and_captions() {
     let [pendulum, bicycle] = examples();
-    let expected: [(&Example, PlotKind, &[&str]); 6] = [
+    let expected: [(&ExampleCase, PlotKind, &[&str]); 6] = [
         (
             &pendulum,
             PlotKind::Response,
@@ -651,7 +651,7 @@ fn example_plots_show_their_coordinate_readouts_and_captions() {
     for (example, kind, labels) in expected {
         // The clock loops: 5.25 s is 1.25 s into the pendulum's 4 s,
         // 0.25 s is 0.05 s into the wheel's 0.2 s.
-        let time = if example.model == ModelKind::SpringPendulum {
+        let time = if example.model == Example::SpringPendulum {
             5.25
         } else {
             0.25
@@ -769,7 +769,7 @@ type Values = Vec<(String, f64)>;
 
 /// Model values a lesson would refuse, and clocks no lesson sets: the
 /// mechanism plots must survive them.
-fn awkward_examples() -> Vec<(ModelKind, Values, f64)> {
+fn awkward_examples() -> Vec<(Example, Values, f64)> {
     let named = |pairs: &[(&str, f64)]| -> Values {
         pairs.iter().map(|&(n, v)| (n.to_string(), v)).collect()
     };
@@ -785,45 +785,29 @@ fn awkward_examples() -> Vec<(ModelKind, Values, f64)> {
         named(&changed)
     };
     vec![
-        (ModelKind::SpringPendulum, named(&pendulum), f64::NAN),
-        (ModelKind::SpringPendulum, named(&pendulum), -3.0),
-        (ModelKind::SpringPendulum, named(&pendulum), 1e300),
+        (Example::SpringPendulum, named(&pendulum), f64::NAN),
+        (Example::SpringPendulum, named(&pendulum), -3.0),
+        (Example::SpringPendulum, named(&pendulum), 1e300),
+        (Example::SpringPendulum, with(&pendulum, "c", f64::NAN), 1.0),
+        (Example::SpringPendulum, with(&pendulum, "m", -2.0), 1.0),
+        (Example::SpringPendulum, with(&pendulum, "theta0", 3.0), 1.0),
         (
-            ModelKind::SpringPendulum,
-            with(&pendulum, "c", f64::NAN),
-            1.0,
-        ),
-        (ModelKind::SpringPendulum, with(&pendulum, "m", -2.0), 1.0),
-        (
-            ModelKind::SpringPendulum,
-            with(&pendulum, "theta0", 3.0),
-            1.0,
-        ),
-        (
-            ModelKind::SpringPendulum,
+            Example::SpringPendulum,
             with(&pendulum, "theta_dot0", 1e6),
             1.0,
         ),
-        (ModelKind::SpringPendulum, with(&pendulum, "k", 1e40), 1.0),
-        (ModelKind::SpringPendulum, with(&pendulum, "l", 1e-40), 1.0),
-        (ModelKind::SpringPendulum, named(&bicycle), 1.0),
+        (Example::SpringPendulum, with(&pendulum, "k", 1e40), 1.0),
+        (Example::SpringPendulum, with(&pendulum, "l", 1e-40), 1.0),
+        (Example::SpringPendulum, named(&bicycle), 1.0),
+        (Example::BicycleSuspension, with(&bicycle, "k1", 1e40), 0.1),
+        (Example::BicycleSuspension, with(&bicycle, "c1", 0.0), 0.1),
+        (Example::BicycleSuspension, with(&bicycle, "v0", -1e30), 0.1),
         (
-            ModelKind::BicycleSuspension,
-            with(&bicycle, "k1", 1e40),
-            0.1,
-        ),
-        (ModelKind::BicycleSuspension, with(&bicycle, "c1", 0.0), 0.1),
-        (
-            ModelKind::BicycleSuspension,
-            with(&bicycle, "v0", -1e30),
-            0.1,
-        ),
-        (
-            ModelKind::BicycleSuspension,
+            Example::BicycleSuspension,
             with(&bicycle, "m", f64::INFINITY),
             0.1,
         ),
-        (ModelKind::BicycleSuspension, Vec::new(), 0.1),
+        (Example::BicycleSuspension, Vec::new(), 0.1),
     ]
 }
 
@@ -882,7 +866,7 @@ fn a_model_that_cannot_be_simulated_says_why() {
         .collect();
     let input = PlotInput {
         values: &values,
-        model: Some(ModelKind::SpringPendulum),
+        model: Some(Example::SpringPendulum),
         ..PlotInput::theory(&Params::REFERENCE)
     };
     let screen = text(&render_input(
