@@ -1,6 +1,9 @@
 //! The two worked examples against the tutorial's numbers (DESIGN.md,
 //! "Reference numbers"), and the nonlinear pendulum against its linearisation.
 
+mod common;
+
+use common::envelope_search;
 use zeta::physics::examples::design::{
     self, DESIGN_TOLERANCE, EnvelopeGoal, SEARCH_TOLERANCES, linear_envelope, nonlinear_envelope,
 };
@@ -125,7 +128,8 @@ fn the_nonlinear_design_damping_is_slightly_higher() {
     // swings are damped less than the linearisation says: the nonlinear
     // model needs 21.0994822 N·s/m, 8.2e-4 more than the linear 21.0820942.
     let linear = linear_envelope_damping(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
-    let nonlinear = design::nonlinear_envelope_damping(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
+    let nonlinear =
+        envelope_search::nonlinear_envelope_damping(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
     assert!((nonlinear - 21.0994822).abs() < 5e-8, "{nonlinear}");
     let shift = (nonlinear - linear) / linear;
     assert!((8.0e-4..8.5e-4).contains(&shift), "{shift}");
@@ -163,7 +167,8 @@ fn the_nonlinear_design_does_not_depend_on_the_integrator_at_1e_12() {
     )
     .unwrap()
     .x;
-    let searched = design::nonlinear_envelope_damping(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
+    let searched =
+        envelope_search::nonlinear_envelope_damping(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
     assert!(
         relative_error(searched, reference) < 1e-12,
         "{searched} vs {reference}"
@@ -189,7 +194,7 @@ fn an_unreachable_goal_is_an_error_not_a_number() {
         };
         for result in [
             linear_envelope_damping(&PENDULUM, goal),
-            design::nonlinear_envelope_damping(&PENDULUM, goal),
+            envelope_search::nonlinear_envelope_damping(&PENDULUM, goal),
         ] {
             let error = result.unwrap_err();
             assert!(

@@ -2,6 +2,9 @@
 //! examples (a theory lesson and a model with goals) and tables, broken
 //! fixtures and their `file:line:column` messages.
 
+mod common;
+
+use common::envelope_search;
 use std::path::Path;
 
 use zeta::expr::Expr;
@@ -404,9 +407,11 @@ fn the_nonlinear_goal_is_the_physics_cores_nonlinear_design() {
             .unwrap()
     };
     let c_nonlinear = goal("c_nonlinear");
-    let core =
-        design::nonlinear_envelope_damping(&pendulum_of(&lesson.start), EnvelopeGoal::TUTORIAL)
-            .unwrap();
+    let core = envelope_search::nonlinear_envelope_damping(
+        &pendulum_of(&lesson.start),
+        EnvelopeGoal::TUTORIAL,
+    )
+    .unwrap();
     assert!(close(c_nonlinear, core, 1e-8), "{c_nonlinear} vs {core}");
     assert!(close(core, 21.0994822, 1e-8), "{core}");
 

@@ -204,7 +204,6 @@ mod tests {
     use crate::lesson::parameters::{Equivalent, Inputs, ParameterSpec};
     use crate::lesson::scope::{BICYCLE_SIMULATION, PENDULUM_SIMULATION};
     use crate::lesson::{Goal, Setting, StepScope};
-    use crate::physics::examples::design::{EnvelopeGoal, nonlinear_envelope_damping};
     use crate::physics::examples::{DEFAULT_TOLERANCES, Example};
 
     const P: SpringPendulum = SpringPendulum::TUTORIAL;
@@ -361,41 +360,5 @@ mod tests {
             (error.position(), error.cause()),
             (Some(4), Cause::Expression)
         );
-    }
-
-    fn spec(name: &str, start: f64) -> ParameterSpec {
-        ParameterSpec {
-            name: name.to_string(),
-            unit: String::new(),
-            meaning: String::new(),
-            start: start.to_string(),
-        }
-    }
-
-    /// The tutorial's pendulum as a lesson's model, with `goals`.
-    fn pendulum_inputs(goals: Vec<Goal>) -> Inputs {
-        let parameters = P.named().iter().map(|&(n, v)| spec(n, v)).collect();
-        let mapping = [
-            "m*l^2",
-            "c*(l/2)^2",
-            "k*(l/2)^2 + m*g*l",
-            "theta0",
-            "theta_dot0",
-        ];
-        let equivalent = Equivalent::new(mapping.map(|text| Expr::parse(text).unwrap()));
-        Inputs::model(parameters, equivalent, Some(Example::SpringPendulum), goals)
-    }
-
-    #[test]
-    fn a_goal_on_the_nonlinear_envelope_is_the_physics_cores_nonlinear_design() {
-        let goal = Goal::new("c_nl", "c", "env_nl(3) = 0.0035", [1.0, 70.0], "N·s/m", "").unwrap();
-        let inputs = pendulum_inputs(vec![goal]);
-        let setting = inputs.resolve(&inputs.start_texts()).unwrap();
-        assert_eq!(setting.kind(), Some(Example::SpringPendulum));
-        let solved = setting.goals()[0].value.clone().unwrap();
-        let core = nonlinear_envelope_damping(&P, EnvelopeGoal::TUTORIAL).unwrap();
-        assert!(((solved - core) / core).abs() <= 1e-8, "{solved} vs {core}");
-        // The lesson's cross-check quotes it to 9 digits.
-        assert!((solved - 21.0994822).abs() <= 0.5e-7, "{solved}");
     }
 }

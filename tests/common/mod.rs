@@ -1,11 +1,14 @@
 //! What the tests share. Here, for the frame and journey tests: the
 //! shipped lessons in a Model, key scripts played through the real keymap,
 //! frames as text with their styles summarised. In [`cli`], for the command
-//! line's tests: the `zeta` binary run as scripts run it.
+//! line's tests: the `zeta` binary run as scripts run it. In
+//! [`envelope_search`], the nonlinear pendulum's design search, the oracle
+//! of the physics and lesson tests.
 
 #![allow(dead_code)]
 
 pub mod cli;
+pub mod envelope_search;
 
 use ratatui::crossterm::event::KeyEvent;
 use std::sync::OnceLock;

@@ -164,21 +164,6 @@ pub fn require_envelope(pendulum: &SpringPendulum) -> Result<(), DesignError> {
     }
 }
 
-/// The damper coefficient c at which the nonlinear pendulum's envelope
-/// ([`nonlinear_envelope`], simulated at [`SEARCH_TOLERANCES`]) equals the goal.
-///
-/// For the tutorial's pendulum and goal this is 21.0994822 N·s/m, 8.2e-4
-/// above the linear 21.0820942: away from θ = 0 the damper's lever arm is
-/// shorter than l/2, so the large early swings are damped less.
-pub fn nonlinear_envelope_damping(
-    pendulum: &SpringPendulum,
-    goal: EnvelopeGoal,
-) -> Result<f64, DesignError> {
-    envelope_damping(pendulum, goal, |candidate| {
-        nonlinear_envelope(candidate, goal.time, SEARCH_TOLERANCES)
-    })
-}
-
 /// The interval of damper coefficients an envelope search looks in: from 0
 /// to the c at which the linearised envelope of a release from rest is
 /// smallest at the goal time. For θ̇0 = 0, A·e^(−σt) = θ0·e^(−ζωn·t)/√(1 − ζ²)
