@@ -199,11 +199,9 @@ pub fn elsewhere(name: &str, kind: Option<Example>) -> Option<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::expr::Expr;
     use crate::lesson::eval_error::Cause;
-    use crate::lesson::parameters::{Equivalent, Inputs, ParameterSpec};
     use crate::lesson::scope::{BICYCLE_SIMULATION, PENDULUM_SIMULATION};
-    use crate::lesson::{Goal, Setting, StepScope};
+    use crate::lesson::{Setting, StepScope};
     use crate::physics::examples::{DEFAULT_TOLERANCES, Example};
 
     const P: SpringPendulum = SpringPendulum::TUTORIAL;
