@@ -2,6 +2,9 @@
 //! examples (a theory lesson and a model with goals) and tables, broken
 //! fixtures and their `file:line:column` messages.
 
+mod common;
+
+use common::envelope_search;
 use std::path::Path;
 
 use zeta::expr::Expr;
@@ -404,9 +407,11 @@ fn the_nonlinear_goal_is_the_physics_cores_nonlinear_design() {
             .unwrap()
     };
     let c_nonlinear = goal("c_nonlinear");
-    let core =
-        design::nonlinear_envelope_damping(&pendulum_of(&lesson.start), EnvelopeGoal::TUTORIAL)
-            .unwrap();
+    let core = envelope_search::nonlinear_envelope_damping(
+        &pendulum_of(&lesson.start),
+        EnvelopeGoal::TUTORIAL,
+    )
+    .unwrap();
     assert!(close(c_nonlinear, core, 1e-8), "{c_nonlinear} vs {core}");
     assert!(close(core, 21.0994822, 1e-8), "{core}");
 
@@ -1084,4 +1089,57 @@ fn every_substituted_line_of_the_built_in_lessons_gives_the_value_beside_it() {
         }
     }
     assert!(checked > 50, "only {checked} lines checked");
+}
+
+/// The text of `zeta render` for `lesson`'s step `step`.
+fn rendered_step(lesson: &str, step: &str) -> String {
+    let output = zeta(&[
+        "render", "--lesson", lesson, "--step", step, "--width", "120", "--height", "60",
+    ]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    text(&output.stdout)
+}
+
+#[test]
+fn the_wheels_checks_and_animation_name_its_coordinate_y() {
+    let checks = rendered_step("bicycle-suspension", "2");
+    assert!(checks.contains("✓ m·ÿ + c·ẏ + k·y = 0"), "{checks}");
+    assert!(checks.contains("✓ y(0) = y0, ẏ(0) = v0"), "{checks}");
+    let animation = rendered_step("bicycle-suspension", "6");
+    assert!(animation.contains("height [m]"), "{animation}");
+    for frame in [&checks, &animation] {
+        for x in ["ẍ", "ẋ", "x(0)", "x [m]"] {
+            assert!(!frame.contains(x), "{x} in\n{frame}");
+        }
+    }
+}
+
+#[test]
+fn the_pendulums_checks_name_its_coordinate_theta() {
+    let checks = rendered_step("spring-pendulum", "4");
+    assert!(checks.contains("✓ m·θ̈ + c·θ̇ + k·θ = 0"), "{checks}");
+    assert!(checks.contains("✓ θ(0) = θ0, θ̇(0) = θ̇0"), "{checks}");
+    let marked = checks
+        .lines()
+        .filter(|line| line.contains('✓') || line.contains('✗'));
+    for line in marked {
+        assert!(!line.contains("ẍ") && !line.contains("x(0)"), "{line}");
+    }
+}
+
+#[test]
+fn the_wheels_y_is_the_exact_response_and_its_formulas_use_it() {
+    let wheel = built_in("bicycle-suspension");
+    let scope = wheel.steps[0].scope(&wheel.start);
+    let y = scope.evaluate_str("y(0.004)").unwrap();
+    assert_eq!(y, scope.evaluate_str("x(0.004)").unwrap());
+    assert!(y < 0.0, "the wheel starts by compressing: {y}");
+    let theory = built_in("underdamped");
+    let theory_scope = theory.steps[0].scope(&theory.start);
+    assert!(theory_scope.evaluate_str("y(0.004)").is_err());
+    for step in ["4", "5"] {
+        let frame = rendered_step("bicycle-suspension", step);
+        assert!(frame.contains("y(t_p)"), "{frame}");
+        assert!(!frame.contains("x(t"), "{frame}");
+    }
 }
