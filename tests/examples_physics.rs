@@ -3,10 +3,11 @@
 
 mod common;
 
-use common::envelope_search;
-use zeta::physics::examples::design::{
-    self, DESIGN_TOLERANCE, EnvelopeGoal, SEARCH_TOLERANCES, linear_envelope, nonlinear_envelope,
+use common::envelope_search::{
+    self, DESIGN_TOLERANCE, EnvelopeGoal, SEARCH_TOLERANCES, SearchError, envelope_damping,
+    envelope_search_bracket,
 };
+use zeta::physics::examples::design::{linear_envelope, nonlinear_envelope};
 use zeta::physics::examples::{
     Bicycle, DEFAULT_TOLERANCES, DesignError, Simulation, SpringPendulum,
 };
@@ -22,10 +23,10 @@ const BICYCLE: Bicycle = Bicycle::TUTORIAL;
 fn linear_envelope_damping(
     pendulum: &SpringPendulum,
     goal: EnvelopeGoal,
-) -> Result<f64, DesignError> {
-    design::envelope_damping(pendulum, goal, |candidate| {
+) -> Result<f64, SearchError> {
+    envelope_damping(pendulum, goal, |candidate| {
         let zeta = Derived::new(&candidate.linearized()).zeta;
-        linear_envelope(candidate, goal.time).ok_or(DesignError::NoEnvelope { zeta })
+        Ok(linear_envelope(candidate, goal.time).ok_or(DesignError::NoEnvelope { zeta })?)
     })
 }
 
@@ -157,7 +158,7 @@ fn the_nonlinear_design_does_not_depend_on_the_integrator_at_1e_12() {
         let pendulum = SpringPendulum { c, ..PENDULUM };
         nonlinear_envelope(&pendulum, 3.0, tighter).unwrap() - 0.0035
     };
-    let [low, high] = design::envelope_search_bracket(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
+    let [low, high] = envelope_search_bracket(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
     let reference = roots::brent(
         miss,
         low,
@@ -198,7 +199,7 @@ fn an_unreachable_goal_is_an_error_not_a_number() {
         ] {
             let error = result.unwrap_err();
             assert!(
-                matches!(error, DesignError::Unreachable { goal, .. } if goal == amplitude),
+                matches!(error, SearchError::Unreachable { goal, .. } if goal == amplitude),
                 "{error:?}"
             );
             let message = error.to_string();
@@ -316,4 +317,12 @@ fn the_bicycle_simulation_is_its_exact_response() {
             assert!((a - s.a).abs() < 1e-8 * largest_a, "c1 = {c1}, t = {t}");
         }
     }
+}
+
+#[test]
+fn the_search_bracket_ends_below_critical_damping() {
+    let [low, high] = envelope_search_bracket(&PENDULUM, EnvelopeGoal::TUTORIAL).unwrap();
+    let critical = 75.251_046_51;
+    assert_eq!(low, 0.0);
+    assert!(high > 0.9 * critical && high < critical, "{high}");
 }

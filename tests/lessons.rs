@@ -7,6 +7,7 @@ mod common;
 use common::envelope_search;
 use std::path::Path;
 
+use common::envelope_search::EnvelopeGoal;
 use zeta::expr::Expr;
 use zeta::format;
 use zeta::lesson::Setting;
@@ -18,7 +19,7 @@ use zeta::lesson::{
     Exercise, GoalError, Grade, Lesson, PhysicsScope, PlotKind, Problem, Source, loader,
 };
 use zeta::physics::Params;
-use zeta::physics::examples::design::{self, EnvelopeGoal};
+use zeta::physics::examples::design;
 use zeta::physics::examples::{
     Bicycle, DEFAULT_TOLERANCES, Dynamics, Example, Simulation, SpringPendulum,
 };

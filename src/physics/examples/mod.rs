@@ -26,7 +26,7 @@ pub mod spring_pendulum;
 mod validation;
 
 pub use bicycle::{Bicycle, BicycleGeometry};
-pub use design::{DesignError, EnvelopeGoal};
+pub use design::DesignError;
 pub use simulation::{DEFAULT_TOLERANCES, Dynamics, Sample, Simulation, SimulationSamples};
 pub use spring_pendulum::{PendulumGeometry, SpringPendulum};
 pub use validation::ModelError;
