@@ -6,6 +6,7 @@
 //! command line and the terminal UI.
 
 pub mod app;
+pub mod bounded_read;
 pub mod cli;
 pub mod export;
 pub mod expr;
@@ -16,5 +17,6 @@ pub mod keymap;
 pub mod lesson;
 pub mod physics;
 pub mod progress;
+pub mod sanitize;
 pub mod tui;
 pub mod ui;
