@@ -69,6 +69,62 @@ impl From<io::Error> for ReadError {
 /// followed), at most `cap` of them. The file is opened without blocking,
 /// so a FIFO is refused instead of waiting for a writer.
 pub fn regular_file(path: &Path, cap: u64) -> Result<Vec<u8>, ReadError> {
+    let (file, length) = open_regular(path, cap)?;
+    let capacity = usize::try_from(length).unwrap_or(0);
+    capped(file, cap, capacity)
+}
+
+/// The regular file at `path`, opened as [`regular_file`] opens it, as a
+/// reader for reading it piece by piece: a read past `cap` bytes fails with
+/// an `io::Error` that carries [`ReadError::TooLarge`] (and
+/// [`Capped::exceeded`] says so afterwards).
+pub fn regular_file_reader(path: &Path, cap: u64) -> Result<Capped<File>, ReadError> {
+    Ok(capped_reader(open_regular(path, cap)?.0, cap))
+}
+
+/// `reader` (stdin, say) for reading piece by piece, at most `cap` bytes:
+/// a read past them fails as [`regular_file_reader`]'s does.
+pub fn capped_reader<R: Read>(reader: R, cap: u64) -> Capped<R> {
+    Capped {
+        inner: reader.take(cap.saturating_add(1)),
+        cap,
+        given: 0,
+    }
+}
+
+/// A reader that refuses to give more than its cap.
+#[derive(Debug)]
+pub struct Capped<R> {
+    inner: io::Take<R>,
+    cap: u64,
+    given: u64,
+}
+
+impl<R> Capped<R> {
+    /// Whether a read went past the cap (and so failed).
+    pub fn exceeded(&self) -> bool {
+        self.given > self.cap
+    }
+
+    /// [`ReadError::TooLarge`] for this reader's cap.
+    pub fn too_large(&self) -> ReadError {
+        ReadError::TooLarge { cap: self.cap }
+    }
+}
+
+impl<R: Read> Read for Capped<R> {
+    fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.given += n as u64;
+        if self.given > self.cap {
+            return Err(io::Error::other(self.too_large()));
+        }
+        Ok(n)
+    }
+}
+
+/// The regular file at `path`, opened without blocking, and its length.
+fn open_regular(path: &Path, cap: u64) -> Result<(File, u64), ReadError> {
     let file = open_nonblocking(path)?;
     let metadata = file.metadata()?;
     if metadata.is_dir() {
@@ -80,8 +136,7 @@ pub fn regular_file(path: &Path, cap: u64) -> Result<Vec<u8>, ReadError> {
     if metadata.len() > cap {
         return Err(ReadError::TooLarge { cap });
     }
-    let capacity = usize::try_from(metadata.len()).unwrap_or(0);
-    capped(file, cap, capacity)
+    Ok((file, metadata.len()))
 }
 
 /// Everything `reader` gives (stdin, say), at most `cap` bytes: reading
@@ -199,6 +254,34 @@ mod tests {
         assert!(matches!(error, ReadError::TooLarge { cap: 1000 }));
         let mut short: &[u8] = b"0,1\n";
         assert_eq!(stream(&mut short, 1000).unwrap(), b"0,1\n");
+    }
+
+    #[test]
+    fn a_reader_fails_past_its_cap() {
+        let mut zeros = capped_reader(io::repeat(0), 1000);
+        assert!(io::copy(&mut zeros, &mut io::sink()).is_err());
+        assert!(zeros.exceeded());
+        assert_eq!(
+            zeros.too_large().to_string(),
+            "is larger than 1000 bytes, the most zeta reads"
+        );
+        let mut short = capped_reader(&b"0,1\n"[..], 4);
+        let mut text = String::new();
+        short.read_to_string(&mut text).unwrap();
+        assert_eq!(text, "0,1\n");
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a.csv");
+        std::fs::write(&path, "t,x\n0,1\n").unwrap();
+        let mut text = String::new();
+        regular_file_reader(&path, 100)
+            .unwrap()
+            .read_to_string(&mut text)
+            .unwrap();
+        assert_eq!(text, "t,x\n0,1\n");
+        assert!(matches!(
+            regular_file_reader(Path::new("/dev/zero"), 100),
+            Err(ReadError::NotRegular)
+        ));
     }
 
     #[test]

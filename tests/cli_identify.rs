@@ -319,10 +319,7 @@ fn bad_records_fail_with_one_line() {
         .unwrap()
         .to_string();
     let line = bad(&["identify", &missing]);
-    assert!(
-        line.starts_with(&format!("zeta: {missing}: cannot read it")),
-        "{line}"
-    );
+    assert_eq!(line, format!("zeta: {missing} does not exist"));
     let cases: [(&str, &str, &str); 7] = [
         ("empty.csv", "", "the file is empty"),
         ("comments.csv", "# nothing\n# yet\n", "no rows of numbers"),
@@ -446,4 +443,153 @@ fn the_example_record_gives_back_its_hidden_parameters() {
         row.contains("= 0.0200") || row.contains("= 0.0199") || row.contains("= 0.0201"),
         "{row}"
     );
+}
+
+/// `zeta identify ARGS` with stdin read from `file`.
+fn with_stdin_from(args: &[&str], file: &str) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_zeta"))
+        .arg("identify")
+        .args(args)
+        .stdin(std::fs::File::open(file).expect("the input opens"))
+        .output()
+        .expect("zeta runs")
+}
+
+#[cfg(unix)]
+#[test]
+fn devices_fifos_and_endless_streams_are_refused_with_one_line() {
+    assert_eq!(
+        bad(&["identify", "/dev/zero"]),
+        "zeta: /dev/zero is not a regular file (a FIFO, socket or device), so it is not read"
+    );
+    assert!(bad(&["identify", "/dev/urandom"]).contains("not a regular file"));
+    let files = Files::new();
+    let fifo = files.0.path().join("pipe");
+    let made = Command::new("mkfifo").arg(&fifo).status().unwrap();
+    assert!(made.success());
+    let fifo = fifo.to_str().unwrap();
+    assert!(bad(&["identify", fifo]).contains("not a regular file"));
+    // On stdin, a stream of zero bytes or of random bytes is not a table:
+    // refused at its first line, not read until memory runs out.
+    for device in ["/dev/zero", "/dev/urandom"] {
+        let output = with_stdin_from(&["-"], device);
+        assert_eq!(output.status.code(), Some(2), "{device}");
+        let line = stderr(&output);
+        assert!(
+            line.starts_with("zeta: stdin: not a text file") && line.lines().count() == 1,
+            "{device}: {line}"
+        );
+        assert_eq!(stdout(&output), "");
+    }
+}
+
+/// Decay::PLAIN as a German Excel export: `;`, decimal commas, a header
+/// naming µm, CR LF line ends.
+fn german_export() -> String {
+    let (time, signal) = Decay::PLAIN.record();
+    let mut text = String::from("Zeit (s);Weg (µm)\r\n");
+    for (t, x) in time.iter().zip(&signal) {
+        text.push_str(&format!("{t};{x}\r\n").replace('.', ","));
+    }
+    text
+}
+
+#[test]
+fn windows_1252_and_utf16_exports_are_read() {
+    let files = Files::new();
+    let utf8 = german_export();
+    let reference = json(&[&files.write("utf8.csv", &utf8)]);
+    let cp1252: Vec<u8> = utf8
+        .chars()
+        .map(|c| if c == 'µ' { 0xb5 } else { c as u8 })
+        .collect();
+    let utf16: Vec<u8> = [0xff, 0xfe]
+        .into_iter()
+        .chain(utf8.encode_utf16().flat_map(u16::to_le_bytes))
+        .collect();
+    for (name, bytes) in [("cp1252.csv", cp1252), ("utf16.txt", utf16)] {
+        let path = files.write(name, "");
+        std::fs::write(&path, bytes).unwrap();
+        assert_eq!(json(&[&path]), reference, "{name}");
+        let text = success(&["identify", &path]);
+        assert!(text.starts_with("free decay of Weg (µm) in "), "{text}");
+        assert!(text.contains(" µm "), "the unit from the header: {text}");
+    }
+}
+
+#[test]
+fn echoed_cells_are_cut_to_a_readable_length() {
+    let files = Files::new();
+    let cell = "9".repeat(1_000_064);
+    let path = files.write("huge.csv", &format!("t,x\n0,1\n1,{cell}x\n"));
+    let line = bad(&["identify", &path]);
+    assert!(line.len() < 200 + path.len(), "{} bytes", line.len());
+    assert!(line.contains("(1000065 characters)"), "{line}");
+    // 2e308, 309 digits: beyond the largest f64.
+    let digits = format!("2{}", "0".repeat(308));
+    let path = files.write("digits.csv", &format!("t,x\n0,1\n1,{digits}\n"));
+    let line = bad(&["identify", &path]);
+    assert!(line.len() < 200 + path.len(), "{line}");
+    assert!(line.contains("is not a finite number"), "{line}");
+    let path = files.write("decay.csv", &Decay::PLAIN.csv());
+    let line = bad(&["identify", &path, "--signal", &"y".repeat(5000)]);
+    assert!(line.len() < 300, "{line}");
+}
+
+#[test]
+fn mass_stiffness_and_rate_have_the_limits_of_solve() {
+    let files = Files::new();
+    let path = files.write("decay.csv", &Decay::PLAIN.csv());
+    assert_eq!(
+        bad(&["identify", &path, "--m", "1e308"]),
+        "zeta: --m: 1e308 kg is outside the masses zeta accepts, 1e-50 to 1e50 kg"
+    );
+    assert!(bad(&["identify", &path, "--k", "1e-60"]).contains("--k: 1e-60 N/m is outside"));
+    let samples = files.write("samples.txt", &signal_only());
+    assert_eq!(
+        bad(&["identify", &samples, "--rate", "1e-320"]),
+        "zeta: --rate: 1e-320 Hz is outside the rates zeta accepts, 1e-50 to 1e50 Hz"
+    );
+    // At the limits every figure is still a number.
+    let json = json(&[&path, "--m", "1e50"]);
+    for key in ["k", "c", "c_cr"] {
+        assert!(number(&json, key).is_finite(), "{key}: {json}");
+    }
+}
+
+#[test]
+fn format_json_is_json() {
+    let files = Files::new();
+    let path = files.write("decay.csv", &Decay::PLAIN.csv());
+    let by_format: Value =
+        serde_json::from_str(&success(&["identify", &path, "--format", "json"])).unwrap();
+    assert_eq!(by_format, json(&[&path]));
+    let text = success(&["identify", &path, "--format", "text"]);
+    assert_eq!(text, success(&["identify", &path]));
+    assert!(bad(&["identify", &path, "--format", "json", "--plot"]).contains("--plot"));
+    assert!(bad(&["identify", &path, "--format", "yaml"]).contains("--format"));
+}
+
+/// The lab lesson's record (lessons/data/lab-decay.csv).
+const LAB_RECORD: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/lessons/data/lab-decay.csv");
+
+#[test]
+fn the_first_and_last_decrement_of_the_shipped_record_agrees_with_the_fit() {
+    let json = json(&[LAB_RECORD]);
+    let fit = number(&json, "log_decrement");
+    let peaks = &json["from_peaks"];
+    let first_last = peaks["log_decrement_first_last"].as_f64().unwrap();
+    // It was 0.7142 (42 % off): the last trough's parabola spanned the whole
+    // tail of the record after it, and came out at −0.025 for −0.17 mm.
+    assert!(
+        (first_last / fit - 1.0).abs() < 0.02,
+        "{first_last} against the fit's {fit}"
+    );
+    let last = peaks["peaks"].as_array().unwrap().last().unwrap().clone();
+    let height = last["height"].as_f64().unwrap();
+    // The record reads about 12.33 mm there, 0.17 below the rest value.
+    assert!((height + 0.17).abs() < 0.02, "{last}");
+    let text = success(&["identify", LAB_RECORD]);
+    let row = text.lines().find(|l| l.contains("first and last")).unwrap();
+    assert!(row.contains("= 0.50"), "{row}");
 }

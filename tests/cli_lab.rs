@@ -20,7 +20,7 @@ fn a_bad_data_file_is_refused_before_the_workbook_starts() {
     .unwrap();
     fs::write(path("short.csv"), "0,1\n1,2\n").unwrap();
     let missing = bad(&["--data", &path("none.csv")]);
-    assert!(missing.contains("none.csv: cannot read it"), "{missing}");
+    assert!(missing.contains("none.csv does not exist"), "{missing}");
     let cell = bad(&["--data", &path("cell.csv")]);
     assert!(cell.contains("cell.csv:2:"), "{cell}");
     let flat = bad(&["--data", &path("flat.csv")]);

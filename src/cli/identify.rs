@@ -3,18 +3,20 @@
 
 use std::fmt::Write as _;
 use std::io::Read;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-use clap::Args;
+use clap::{Args, ValueEnum};
 use serde_json::{Map, Value, json};
 use textplots::{Chart, LabelBuilder, LabelFormat, Plot, Shape};
 use unicode_width::UnicodeWidthStr;
 
 use super::CliError;
+use crate::bounded_read::{self, MAX_RECORD_BYTES};
 use crate::format::{compact, number, with_unit};
 use crate::identify::estimate::{Estimate, Known, Physical};
 use crate::identify::table::{self, Column, Layout};
 use crate::identify::{self, Identification, IdentifyError, Options, Record};
+use crate::physics::Params;
 
 /// Chart size in textplots dots (2 a column, 4 a row): 80 columns, 20 rows.
 const CHART_WIDTH: u32 = 158;
@@ -59,7 +61,10 @@ pub struct IdentifyArgs {
     /// The stiffness in N/m: gives m, c and c_cr
     #[arg(long, value_name = "N/M", allow_hyphen_values = true)]
     pub k: Option<f64>,
-    /// Print one JSON object instead of the report
+    /// The report to read (text) or one JSON object (json)
+    #[arg(long, value_enum, default_value_t = IdentifyFormat::Text)]
+    pub format: IdentifyFormat,
+    /// The same as --format json
     #[arg(long, conflicts_with = "plot")]
     pub json: bool,
     /// Add a chart of the record with the fitted curve and its envelope
@@ -67,17 +72,29 @@ pub struct IdentifyArgs {
     pub plot: bool,
 }
 
+/// What `zeta identify` prints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum IdentifyFormat {
+    Text,
+    Json,
+}
+
 /// Runs the command on the file named, or on `stdin` for `-`.
 pub fn run(args: &IdentifyArgs, stdin: &mut dyn Read) -> Result<String, CliError> {
+    let json = args.json || args.format == IdentifyFormat::Json;
+    if json && args.plot {
+        return Err(CliError::option(
+            "plot",
+            "draws a chart beside the report: it cannot go with --format json",
+        ));
+    }
     let known = known(args)?;
-    let (text, source) = read_text(&args.file, stdin)?;
     let layout = Layout {
         time: args.time.as_deref().map(Column::parse),
         signal: args.signal.as_deref().map(Column::parse),
         rate: args.rate,
     };
-    let record =
-        table::read(&text, &source, &layout).map_err(|e| CliError::input(e.to_string()))?;
+    let (record, source) = read_record(&args.file, stdin, &layout)?;
     let options = Options {
         from: args.from,
         to: args.to,
@@ -87,7 +104,7 @@ pub fn run(args: &IdentifyArgs, stdin: &mut dyn Read) -> Result<String, CliError
         _ => CliError::input(format!("{source}: {error}")),
     })?;
     let physical = known.map(|known| (known, Physical::new(&found.fit, known)));
-    if args.json {
+    if json {
         let given = physical.as_ref().map(|(_, p)| p);
         let mut text = serde_json::to_string_pretty(&to_json(&found, given))
             .map_err(|error| CliError::failure(error.to_string()))?;
@@ -102,16 +119,29 @@ pub fn run(args: &IdentifyArgs, stdin: &mut dyn Read) -> Result<String, CliError
     Ok(out)
 }
 
-/// `--m` or `--k`, which must be positive numbers.
+/// `--m` or `--k`: positive numbers within the limits `zeta solve` puts on
+/// m and k (1e-50 … 1e50), so that k, m, c and c_cr come out as numbers.
 fn known(args: &IdentifyArgs) -> Result<Option<Known>, CliError> {
     let positive = |name: &str, what: &str, unit: &str, value: f64| {
-        if value.is_finite() && value > 0.0 {
-            Ok(value)
-        } else {
+        if !(value.is_finite() && value > 0.0) {
             Err(CliError::option(
                 name,
-                format!("the {what} must be a positive number of {unit}, not {value}"),
+                format!(
+                    "the {what} must be a positive number of {unit}, not {}",
+                    table::short_number(value)
+                ),
             ))
+        } else if !(1.0 / Params::LIMIT..=Params::LIMIT).contains(&value) {
+            Err(CliError::option(
+                name,
+                format!(
+                    "{value:e} {unit} is outside the {what}es zeta accepts, 1e-{exponent} to \
+                     1e{exponent} {unit}",
+                    exponent = Params::LIMIT.log10()
+                ),
+            ))
+        } else {
+            Ok(value)
         }
     };
     Ok(match (args.m, args.k) {
@@ -121,24 +151,64 @@ fn known(args: &IdentifyArgs) -> Result<Option<Known>, CliError> {
     })
 }
 
-/// The text of the record and its name for messages.
-pub(super) fn read_text(
-    path: &PathBuf,
-    stdin: &mut dyn Read,
-) -> Result<(String, String), CliError> {
-    let from_stdin = path.as_os_str() == "-";
-    let source = if from_stdin {
+/// How messages name the record at `path` (`-` is stdin).
+fn source_name(path: &Path) -> String {
+    if path.as_os_str() == "-" {
         "stdin".to_string()
     } else {
         path.display().to_string()
-    };
-    let mut bytes = Vec::new();
-    let read = if from_stdin {
-        stdin.read_to_end(&mut bytes).map(drop)
+    }
+}
+
+/// The record at `path` (stdin for `-`), read a row at a time through
+/// [`bounded_read`]: a regular file only, at most [`MAX_RECORD_BYTES`];
+/// and its name for messages.
+pub(super) fn read_record(
+    path: &Path,
+    stdin: &mut dyn Read,
+    layout: &Layout,
+) -> Result<(Record, String), CliError> {
+    let source = source_name(path);
+    let refused = |error: bounded_read::ReadError| CliError::input(format!("{source} {error}"));
+    let record = if path.as_os_str() == "-" {
+        read_capped(
+            bounded_read::capped_reader(stdin, MAX_RECORD_BYTES),
+            &source,
+            layout,
+        )
     } else {
-        std::fs::read(path).map(|b| bytes = b)
+        let reader = bounded_read::regular_file_reader(path, MAX_RECORD_BYTES).map_err(refused)?;
+        read_capped(reader, &source, layout)
     };
-    read.map_err(|error| CliError::input(format!("{source}: cannot read it: {error}")))?;
+    Ok((record?, source))
+}
+
+/// The table `reader` gives; past the cap, the refusal says so.
+fn read_capped<R: Read>(
+    mut reader: bounded_read::Capped<R>,
+    source: &str,
+    layout: &Layout,
+) -> Result<Record, CliError> {
+    table::read_from(&mut reader, source, layout).map_err(|error| {
+        if reader.exceeded() {
+            CliError::input(format!("{source} {}", reader.too_large()))
+        } else {
+            CliError::input(error.to_string())
+        }
+    })
+}
+
+/// The text of the record at `path` (read as [`read_record`] reads it) and
+/// its name for messages.
+pub(super) fn read_text(path: &Path, stdin: &mut dyn Read) -> Result<(String, String), CliError> {
+    let source = source_name(path);
+    let refused = |error: bounded_read::ReadError| CliError::input(format!("{source} {error}"));
+    let bytes = if path.as_os_str() == "-" {
+        bounded_read::stream(stdin, MAX_RECORD_BYTES)
+    } else {
+        bounded_read::regular_file(path, MAX_RECORD_BYTES)
+    }
+    .map_err(refused)?;
     let text = String::from_utf8(bytes).map_err(|error| {
         CliError::input(format!(
             "{source}: not a text file (invalid UTF-8 at byte {})",
@@ -291,11 +361,21 @@ fn report(
     rows(
         &mut out,
         &[
-            (
-                "δ",
-                four_digits(peaks.decrement_first_last),
-                format!("2·ln(|x1|/|x{count}|)/{halves}: first and last"),
-            ),
+            match peaks.decrement_first_last {
+                Some(delta) => (
+                    "δ",
+                    four_digits(delta),
+                    format!("2·ln(|x1|/|x{count}|)/{halves}: first and last"),
+                ),
+                None => (
+                    "δ",
+                    "—".into(),
+                    format!(
+                        "first and last: x{count} is within the noise (|x{count}| < 5·rms), \
+                         so its ratio would measure the noise"
+                    ),
+                ),
+            },
             (
                 "δ",
                 four_digits(peaks.decrement_fitted),

@@ -92,7 +92,7 @@ fn lab_record(args: &WorkbookArgs<'_>) -> Result<Option<(Record, String)>, CliEr
             "draws the lab lesson's record: give either --data or --seed",
         )),
         (Some(path), None) => {
-            let (text, source) = super::identify::read_text(&path.to_path_buf(), &mut io::empty())?;
+            let (text, source) = super::identify::read_text(path, &mut io::empty())?;
             let record = record::from_text(&text, &source).map_err(CliError::input)?;
             Ok(Some((record, source)))
         }

@@ -268,5 +268,6 @@ fn peaks_above_noise(time: &[f64], x: &[f64], fit: &Fit) -> Result<FromPeaks, Id
     let used = 1 + turning.windows(2).take_while(|w| regular(w)).count();
     let peaks: Vec<Extremum> = turning.into_iter().take(used).collect();
     let found = peaks.len();
-    FromPeaks::new(peaks).ok_or(IdentifyError::TooFewPeaks { found, threshold })
+    FromPeaks::new(peaks, HYSTERESIS_NOISE_FACTOR * fit.residual_rms)
+        .ok_or(IdentifyError::TooFewPeaks { found, threshold })
 }

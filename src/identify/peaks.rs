@@ -22,6 +22,8 @@ pub fn extrema(time: &[f64], y: &[f64], threshold: f64) -> Vec<Extremum> {
     let mut found = Vec::new();
     // The current excursion: its sign, first sample and largest sample.
     let mut current: Option<(bool, usize, usize)> = None;
+    // Samples from one excursion's start to the next's: half a period.
+    let mut spacing: Option<usize> = None;
     for (i, &value) in y.iter().enumerate() {
         if value.abs() <= threshold {
             continue;
@@ -35,32 +37,41 @@ pub fn extrema(time: &[f64], y: &[f64], threshold: f64) -> Vec<Extremum> {
             }
             previous => {
                 if let Some((_, first, best)) = previous {
-                    found.extend(refine(time, y, first, i, best));
+                    spacing = Some(i - first);
+                    found.extend(refine(time, y, reach(i - first), best));
                 }
                 current = Some((above, i, i));
             }
         }
     }
-    if let Some((_, first, best)) = current {
-        let returned = y[best + 1..].iter().any(|v| v.abs() <= threshold);
-        if returned {
-            found.extend(refine(time, y, first, y.len(), best));
-        }
+    if let Some((_, first, best)) = current
+        && let Some(back) = y[best + 1..].iter().position(|v| v.abs() <= threshold)
+    {
+        // The last excursion has no next one to end it: it is as long as
+        // the one before (the end of the record may be far away), or,
+        // alone, twice its way back from the largest sample.
+        let length = spacing.unwrap_or(2 * (best + 1 + back - first));
+        found.extend(refine(time, y, reach(length), best));
     }
     found
 }
 
-/// The turning point near sample `best` of the excursion `first..end`: the
-/// vertex of the least-squares parabola through the samples within a
-/// quarter of the excursion's length (about an eighth of a period) on
-/// either side, at least one. A window that wide averages the noise out of
-/// the height; its small bias (the x⁴ term of the cosine) is the same
-/// fraction for every peak, so it cancels in their ratios.
-fn refine(time: &[f64], y: &[f64], first: usize, end: usize, best: usize) -> Option<Extremum> {
+/// Samples on either side of the largest one that the parabola takes: a
+/// quarter of the excursion's length (about an eighth of a period), at
+/// least one.
+fn reach(length: usize) -> usize {
+    (length / 4).max(1)
+}
+
+/// The turning point near sample `best`: the vertex of the least-squares
+/// parabola through the samples within `reach` of it. A window of about an
+/// eighth of a period on either side averages the noise out of the height;
+/// its small bias (the x⁴ term of the cosine) is the same fraction for
+/// every peak, so it cancels in their ratios.
+fn refine(time: &[f64], y: &[f64], reach: usize, best: usize) -> Option<Extremum> {
     if best == 0 || best + 1 >= y.len() {
         return None;
     }
-    let reach = ((end - first) / 4).max(1);
     let window = best.saturating_sub(reach)..(best + reach + 1).min(y.len());
     let t0 = time[best];
     let scale = (time[window.end - 1] - time[window.start]).max(f64::MIN_POSITIVE);
@@ -102,8 +113,11 @@ pub fn zeta_from_decrement(delta: f64) -> f64 {
 pub struct FromPeaks {
     /// The turning points used, in time order, alternating in sign.
     pub peaks: Vec<Extremum>,
-    /// δ = 2·ln(|x_1| / |x_N|) / (N − 1), from the first and the last.
-    pub decrement_first_last: f64,
+    /// δ = 2·ln(|x_1| / |x_N|) / (N − 1), from the first and the last;
+    /// `None` when the last one's height is within the noise (below the
+    /// floor [`FromPeaks::new`] is given), where the ratio would measure
+    /// the noise rather than the decay.
+    pub decrement_first_last: Option<f64>,
     /// δ = σ·Td from the least-squares line ln|x_k| = α − σ·t_k (weighted
     /// by x_k², as the noise on ln|x_k| is about noise/|x_k|).
     pub decrement_fitted: f64,
@@ -115,8 +129,9 @@ pub struct FromPeaks {
 
 impl FromPeaks {
     /// The estimate from `peaks` (alternating turning points in time
-    /// order); `None` with fewer than two.
-    pub fn new(peaks: Vec<Extremum>) -> Option<FromPeaks> {
+    /// order) whose heights are trusted above `noise_floor`; `None` with
+    /// fewer than two.
+    pub fn new(peaks: Vec<Extremum>, noise_floor: f64) -> Option<FromPeaks> {
         let (first, last) = (*peaks.first()?, *peaks.last()?);
         let halves = (peaks.len() - 1) as f64;
         if halves < 1.0 || peaks.iter().any(|p| p.value == 0.0) {
@@ -124,7 +139,8 @@ impl FromPeaks {
         }
         let period = 2.0 * (last.time - first.time) / halves;
         Some(FromPeaks {
-            decrement_first_last: 2.0 * (first.value / last.value).abs().ln() / halves,
+            decrement_first_last: (last.value.abs() >= noise_floor)
+                .then(|| 2.0 * (first.value / last.value).abs().ln() / halves),
             decrement_fitted: -log_slope(&peaks) * period,
             zeta: zeta_from_decrement(-log_slope(&peaks) * period),
             omega_d: 2.0 * PI / period,
@@ -194,6 +210,22 @@ mod tests {
     }
 
     #[test]
+    fn the_last_turning_point_is_refined_over_its_own_swing() {
+        // Two periods of a cosine, then a long flat tail: the last trough's
+        // parabola must not reach into the tail (it used to span it all).
+        let (time, mut y) = decay(0.0, 2.0 * PI, 40, 6);
+        for (t, v) in time.iter().zip(y.iter_mut()) {
+            if *t > 2.7 {
+                *v = 0.0;
+            }
+        }
+        let found = extrema(&time, &y, 0.1);
+        let last = found.last().unwrap();
+        assert!((last.time - 2.5).abs() < 2e-3, "{found:?}");
+        assert!((last.value + 0.997).abs() < 2e-3, "{found:?}");
+    }
+
+    #[test]
     fn noise_below_the_threshold_makes_no_peak() {
         let time: Vec<f64> = (0..200).map(f64::from).collect();
         let y: Vec<f64> = (0..200)
@@ -206,15 +238,18 @@ mod tests {
     fn decrement_of_an_exact_decay() {
         let (sigma, omega) = (0.3, 2.0 * PI);
         let (time, y) = decay(sigma, omega, 400, 6);
-        let estimate = FromPeaks::new(extrema(&time, &y, 1e-3)).unwrap();
+        let estimate = FromPeaks::new(extrema(&time, &y, 1e-3), 0.0).unwrap();
         // Turning points at 0.5, 1, …, 5.5 periods (the last is cut short).
         assert_eq!(estimate.periods(), 5.0);
         // Turning points of e^(−σt) cos(ωt) lie π/ω apart: δ = σ·2π/ω exactly.
         let delta = sigma * 2.0 * PI / omega;
-        assert!(
-            (estimate.decrement_first_last - delta).abs() < 1e-6,
-            "{estimate:?}"
-        );
+        let first_last = estimate.decrement_first_last.unwrap();
+        assert!((first_last - delta).abs() < 1e-6, "{estimate:?}");
+        // A last turning point below the floor gives no first-and-last decrement.
+        let last = estimate.peaks.last().unwrap().value.abs();
+        let floored = FromPeaks::new(estimate.peaks.clone(), 1.01 * last).unwrap();
+        assert_eq!(floored.decrement_first_last, None);
+        assert_eq!(floored.decrement_fitted, estimate.decrement_fitted);
         assert!(
             (estimate.decrement_fitted - delta).abs() < 1e-6,
             "{estimate:?}"
@@ -237,7 +272,7 @@ mod tests {
             time: 1.0,
             value: 1.0,
         };
-        assert!(FromPeaks::new(vec![peak]).is_none());
-        assert!(FromPeaks::new(vec![]).is_none());
+        assert!(FromPeaks::new(vec![peak], 0.0).is_none());
+        assert!(FromPeaks::new(vec![], 0.0).is_none());
     }
 }
