@@ -593,3 +593,30 @@ fn the_first_and_last_decrement_of_the_shipped_record_agrees_with_the_fit() {
     let row = text.lines().find(|l| l.contains("first and last")).unwrap();
     assert!(row.contains("= 0.50"), "{row}");
 }
+
+#[test]
+fn turning_points_within_the_noise_are_left_out_and_the_report_says_so() {
+    let files = Files::new();
+    // A decay that sinks into a long noise tail: its last excursions beyond
+    // 5 × the noise are lifted there by the noise itself.
+    let decay = Decay {
+        after: 20.0,
+        snr_db: 30.0,
+        seed: 4,
+        ..Decay::PLAIN
+    };
+    let path = files.write("tail.csv", &decay.csv());
+    let json = json(&[&path]);
+    let floor = 5.0 * number(&json, "residual_rms");
+    let peaks = &json["from_peaks"];
+    for peak in peaks["peaks"].as_array().unwrap() {
+        assert!(peak["height"].as_f64().unwrap().abs() >= floor, "{peak}");
+    }
+    let left_out = peaks["within_noise"].as_u64().unwrap();
+    assert!(left_out >= 1, "{peaks}");
+    let text = success(&["identify", &path]);
+    assert!(
+        text.contains(&format!("(the {left_out} after x")) && text.contains("within the noise"),
+        "{text}"
+    );
+}

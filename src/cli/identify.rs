@@ -357,25 +357,23 @@ fn report(
         "\nlog decrement from {count} peaks and troughs over {} periods (the textbook way)",
         compact(peaks.periods())
     );
+    if peaks.within_noise > 0 {
+        let _ = writeln!(
+            out,
+            "  (the {} after x{count} are within the noise, below 5 × rms from x̄: a ratio with \
+             them would measure the noise, so they are left out)",
+            peaks.within_noise
+        );
+    }
     let halves = count - 1;
     rows(
         &mut out,
         &[
-            match peaks.decrement_first_last {
-                Some(delta) => (
-                    "δ",
-                    four_digits(delta),
-                    format!("2·ln(|x1|/|x{count}|)/{halves}: first and last"),
-                ),
-                None => (
-                    "δ",
-                    "—".into(),
-                    format!(
-                        "first and last: x{count} is within the noise (|x{count}| < 5·rms), \
-                         so its ratio would measure the noise"
-                    ),
-                ),
-            },
+            (
+                "δ",
+                four_digits(peaks.decrement_first_last),
+                format!("2·ln(|x1|/|x{count}|)/{halves}: first and last"),
+            ),
             (
                 "δ",
                 four_digits(peaks.decrement_fitted),
@@ -513,6 +511,7 @@ fn to_json(found: &Identification, physical: Option<&Physical>) -> Value {
                 "zeta": peaks.zeta,
                 "omega_d": peaks.omega_d,
                 "periods": peaks.periods(),
+                "within_noise": peaks.within_noise,
                 "peaks": peaks.peaks.iter().map(|p| json!({"t": p.time, "height": p.value})).collect::<Vec<_>>(),
             }),
         ),

@@ -267,7 +267,7 @@ fn peaks_above_noise(time: &[f64], x: &[f64], fit: &Fit) -> Result<FromPeaks, Id
         |w: &[Extremum]| ((w[1].time - w[0].time) / half_period - 1.0).abs() <= SPACING_TOLERANCE;
     let used = 1 + turning.windows(2).take_while(|w| regular(w)).count();
     let peaks: Vec<Extremum> = turning.into_iter().take(used).collect();
-    let found = peaks.len();
-    FromPeaks::new(peaks, HYSTERESIS_NOISE_FACTOR * fit.residual_rms)
-        .ok_or(IdentifyError::TooFewPeaks { found, threshold })
+    let floor = HYSTERESIS_NOISE_FACTOR * fit.residual_rms;
+    let found = peaks.iter().take_while(|p| p.value.abs() >= floor).count();
+    FromPeaks::new(peaks, floor).ok_or(IdentifyError::TooFewPeaks { found, threshold })
 }

@@ -113,11 +113,8 @@ pub fn zeta_from_decrement(delta: f64) -> f64 {
 pub struct FromPeaks {
     /// The turning points used, in time order, alternating in sign.
     pub peaks: Vec<Extremum>,
-    /// δ = 2·ln(|x_1| / |x_N|) / (N − 1), from the first and the last;
-    /// `None` when the last one's height is within the noise (below the
-    /// floor [`FromPeaks::new`] is given), where the ratio would measure
-    /// the noise rather than the decay.
-    pub decrement_first_last: Option<f64>,
+    /// δ = 2·ln(|x_1| / |x_N|) / (N − 1), from the first and the last.
+    pub decrement_first_last: f64,
     /// δ = σ·Td from the least-squares line ln|x_k| = α − σ·t_k (weighted
     /// by x_k², as the noise on ln|x_k| is about noise/|x_k|).
     pub decrement_fitted: f64,
@@ -125,13 +122,23 @@ pub struct FromPeaks {
     pub zeta: f64,
     /// ωd = π·(N − 1) / (t_N − t_1).
     pub omega_d: f64,
+    /// Turning points after the last one used whose heights are within the
+    /// noise (below the floor [`FromPeaks::new`] was given): a ratio with
+    /// one of them would measure the noise, not the decay.
+    pub within_noise: usize,
 }
 
 impl FromPeaks {
     /// The estimate from `peaks` (alternating turning points in time
-    /// order) whose heights are trusted above `noise_floor`; `None` with
-    /// fewer than two.
-    pub fn new(peaks: Vec<Extremum>, noise_floor: f64) -> Option<FromPeaks> {
+    /// order) up to the first whose height is below `noise_floor`; `None`
+    /// with fewer than two above it.
+    pub fn new(mut peaks: Vec<Extremum>, noise_floor: f64) -> Option<FromPeaks> {
+        let clear = peaks
+            .iter()
+            .take_while(|p| p.value.abs() >= noise_floor)
+            .count();
+        let within_noise = peaks.len() - clear;
+        peaks.truncate(clear);
         let (first, last) = (*peaks.first()?, *peaks.last()?);
         let halves = (peaks.len() - 1) as f64;
         if halves < 1.0 || peaks.iter().any(|p| p.value == 0.0) {
@@ -139,12 +146,12 @@ impl FromPeaks {
         }
         let period = 2.0 * (last.time - first.time) / halves;
         Some(FromPeaks {
-            decrement_first_last: (last.value.abs() >= noise_floor)
-                .then(|| 2.0 * (first.value / last.value).abs().ln() / halves),
+            decrement_first_last: 2.0 * (first.value / last.value).abs().ln() / halves,
             decrement_fitted: -log_slope(&peaks) * period,
             zeta: zeta_from_decrement(-log_slope(&peaks) * period),
             omega_d: 2.0 * PI / period,
             peaks,
+            within_noise,
         })
     }
 
@@ -243,13 +250,17 @@ mod tests {
         assert_eq!(estimate.periods(), 5.0);
         // Turning points of e^(−σt) cos(ωt) lie π/ω apart: δ = σ·2π/ω exactly.
         let delta = sigma * 2.0 * PI / omega;
-        let first_last = estimate.decrement_first_last.unwrap();
-        assert!((first_last - delta).abs() < 1e-6, "{estimate:?}");
-        // A last turning point below the floor gives no first-and-last decrement.
+        assert!(
+            (estimate.decrement_first_last - delta).abs() < 1e-6,
+            "{estimate:?}"
+        );
+        assert_eq!(estimate.within_noise, 0);
+        // The last turning point below the floor is not used, and counted.
         let last = estimate.peaks.last().unwrap().value.abs();
         let floored = FromPeaks::new(estimate.peaks.clone(), 1.01 * last).unwrap();
-        assert_eq!(floored.decrement_first_last, None);
-        assert_eq!(floored.decrement_fitted, estimate.decrement_fitted);
+        assert_eq!(floored.peaks.len(), estimate.peaks.len() - 1);
+        assert_eq!(floored.within_noise, 1);
+        assert!((floored.decrement_first_last - delta).abs() < 1e-6);
         assert!(
             (estimate.decrement_fitted - delta).abs() < 1e-6,
             "{estimate:?}"
