@@ -1,22 +1,16 @@
 //! zeta: a terminal workbook that teaches the free vibration of a damped
 //! spring-mass system, m·ẍ + c·ẋ + k·x = 0.
 //!
-//! The crate is layered so that data flows one way:
-//! [`physics`] (pure maths) ← [`expr`] (user expressions) ← the lessons, the
-//! command line and the terminal UI.
+//! The workbook itself (physics, expressions, lessons, the app and its
+//! view) is the `zeta-core` crate, re-exported here under the same module
+//! paths (`zeta::lesson::…`); this crate adds what touches the platform:
+//! the command line, the terminal's event loop, the progress file.
 
-pub mod app;
+pub use zeta_core::{
+    app, export, expr, format, identify, inputs, keymap, lesson, physics, sanitize, ui,
+};
+
 pub mod bounded_read;
 pub mod cli;
-pub mod export;
-pub mod expr;
-pub mod format;
-pub mod identify;
-pub mod inputs;
-pub mod keymap;
-pub mod lesson;
-pub mod physics;
 pub mod progress;
-pub mod sanitize;
 pub mod tui;
-pub mod ui;

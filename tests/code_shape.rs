@@ -1,13 +1,13 @@
 //! The shape of the code, checked on its source.
 //!
-//! - The files of `src/lesson/` import each other in one direction only.
+//! - The files of the core's `lesson/` import each other in one direction only.
 //!   Every path a file writes from `super::` or `crate::lesson::` (in `use`
 //!   lines and in code, outside comments and its tests) is an edge from its
 //!   module to the module that path names; a `mod.rs` also depends on the
 //!   children it names (`formula::render_all`, `pub use goal::Goal`), and a
 //!   name it re-exports stands for the child it comes from. The graph must
 //!   have no cycle.
-//! - Outside `src/app/`, no code changes the model but through `update`:
+//! - Outside the core's `app/`, no code changes the model but through `update`:
 //!   none calls a `&mut self` method of `Model` or assigns to one of its
 //!   fields on a value named `model` (the name every function gives it).
 //! - Names that once collided mean one thing, no `pub use … as` gives a
@@ -20,13 +20,15 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
 use std::path::Path;
 
+/// The terminal crate's sources and the core's.
 const SRC: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src");
-const LESSON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/lesson");
+const CORE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/crates/zeta-core/src");
+const LESSON: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/crates/zeta-core/src/lesson");
 
 /// A module by its path: `lesson::validate::model`.
 type Module = String;
 
-/// Every module of `src/lesson/` with its code (comments and the tests
+/// Every module of the core's `lesson/` with its code (comments and the tests
 /// module left out).
 fn modules() -> BTreeMap<Module, String> {
     let mut found = BTreeMap::new();
@@ -35,7 +37,7 @@ fn modules() -> BTreeMap<Module, String> {
 }
 
 fn read_dir(dir: &Path, module: &str, found: &mut BTreeMap<Module, String>) {
-    for entry in fs::read_dir(dir).expect("src/lesson is readable") {
+    for entry in fs::read_dir(dir).expect("the lesson folder is readable") {
         let path = entry.expect("a directory entry").path();
         let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
         if path.is_dir() {
@@ -240,7 +242,7 @@ fn uses(edges: &BTreeMap<Module, BTreeSet<Module>>, from: &str, to: &str) -> boo
 #[test]
 fn the_lesson_files_import_each_other_in_one_direction() {
     let edges = graph(&modules());
-    assert_eq!(cycle(&edges), None, "an import cycle in src/lesson/");
+    assert_eq!(cycle(&edges), None, "an import cycle in the core's lesson/");
 }
 
 #[test]
@@ -275,9 +277,9 @@ fn a_cycle_is_found_when_one_is_written() {
     );
 }
 
-/// The `&mut self` methods and the fields of `Model`, from `src/app/model.rs`.
+/// The `&mut self` methods and the fields of `Model`, from the core's `app/model.rs`.
 fn model_mutators() -> (Vec<String>, Vec<String>) {
-    let text = fs::read_to_string(format!("{SRC}/app/model.rs")).expect("src/app/model.rs");
+    let text = fs::read_to_string(format!("{CORE}/app/model.rs")).expect("app/model.rs");
     let code = code(&text);
     let methods = code
         .split("fn ")
@@ -354,7 +356,8 @@ fn outside_the_app_only_update_changes_the_model() {
     );
     let mut files = Vec::new();
     rust_files(Path::new(SRC), &mut files);
-    let app = Path::new(SRC).join("app");
+    rust_files(Path::new(CORE), &mut files);
+    let app = Path::new(CORE).join("app");
     let mut changes = Vec::new();
     for file in files.iter().filter(|f| !f.starts_with(&app)) {
         let text = fs::read_to_string(file).expect("a readable source file");
@@ -384,10 +387,11 @@ fn a_direct_change_of_the_model_is_seen() {
     );
 }
 
-/// Every source file of the crate with its code (comments and tests left out).
+/// Every source file of both crates with its code (comments and tests left out).
 fn crate_sources() -> Vec<(std::path::PathBuf, String)> {
     let mut files = Vec::new();
     rust_files(Path::new(SRC), &mut files);
+    rust_files(Path::new(CORE), &mut files);
     files
         .into_iter()
         .map(|file| {
@@ -490,13 +494,20 @@ fn the_docs_stand_on_their_own_and_name_files_that_exist() {
         );
         for quoted in text.split('`').skip(1).step_by(2) {
             let path = quoted.trim_end_matches(['/', ',', '.']);
-            let in_repo = ["src/", "tests/", "docs/", "lessons/", "benches/"]
-                .iter()
-                .any(|dir| path.starts_with(dir));
+            let in_repo = [
+                "src/", "tests/", "docs/", "lessons/", "benches/", "crates/", "xtask/",
+            ]
+            .iter()
+            .any(|dir| path.starts_with(dir));
             if in_repo && !path.contains(['*', ' ', '<']) {
+                let core = Path::new("crates/zeta-core").join(path);
+                let moved = match root.join(&core).exists() {
+                    true => format!(" (the core's code is in {})", core.display()),
+                    false => String::new(),
+                };
                 assert!(
                     root.join(path).exists(),
-                    "{doc} names {path}, which is not there"
+                    "{doc} names {path}, which is not there{moved}"
                 );
             }
         }

@@ -6,7 +6,7 @@
 //! (m_eq = m·l², …), with design goals solved at every setting.
 //!
 //! ```
-//! use zeta::lesson::Inputs;
+//! use zeta_core::lesson::Inputs;
 //!
 //! let inputs = Inputs::theory(["0.1", "2*sqrt(k*m)", "40", "0.1", "10"].map(String::from));
 //! let setting = inputs.resolve(&inputs.start_texts()).unwrap();

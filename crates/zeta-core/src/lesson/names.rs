@@ -9,7 +9,7 @@ use crate::expr::symbol_for;
 /// comma: `lambda1_2` → λ1,2); otherwise the name as written (`c_cr`, `T_d`).
 ///
 /// ```
-/// use zeta::lesson::display_name;
+/// use zeta_core::lesson::display_name;
 /// assert_eq!(display_name("omega_d"), "ωd");
 /// assert_eq!(display_name("lambda1_2"), "λ1,2");
 /// assert_eq!(display_name("c_cr"), "c_cr");

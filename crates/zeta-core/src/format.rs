@@ -19,7 +19,7 @@ pub const DECIMALS: usize = 3;
 /// `19.843`, `0.125`, `1.250e-4`, `-3.000e6`. Never prints `-0`.
 ///
 /// ```
-/// use zeta::format::number;
+/// use zeta_core::format::number;
 /// assert_eq!(number(19.84313483298443), "19.843");
 /// assert_eq!(number(-0.000125), "-1.250e-4");
 /// assert_eq!(number(-0.0), "0.000");
@@ -47,7 +47,7 @@ pub fn fixed(value: f64, decimals: usize) -> String {
 /// substituted, where trailing zeros would only add noise.
 ///
 /// ```
-/// use zeta::format::compact;
+/// use zeta_core::format::compact;
 /// assert_eq!(compact(20.0), "20");
 /// assert_eq!(compact(0.1), "0.1");
 /// assert_eq!(compact(19.84313483298443), "19.843");
@@ -79,7 +79,7 @@ pub fn with_unit(text: String, unit: &str) -> String {
 /// value next to 1 from 1 itself (0.9999990, not 1.000).
 ///
 /// ```
-/// use zeta::format::damping_ratio;
+/// use zeta_core::format::damping_ratio;
 /// assert_eq!(damping_ratio(0.125), "0.125");
 /// assert_eq!(damping_ratio(1.0), "1.000");
 /// assert_eq!(damping_ratio(0.999999), "0.9999990");

@@ -256,7 +256,7 @@ mod tests {
     fn embedded_lessons_are_the_lessons_folder() {
         let names: Vec<String> = embedded_sources().into_iter().map(|s| s.name).collect();
         let mut on_disk: Vec<String> =
-            fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/lessons"))
+            fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../../lessons"))
                 .map(|entries| {
                     entries
                         .filter_map(|e| e.ok())

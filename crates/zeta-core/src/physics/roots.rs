@@ -154,11 +154,11 @@ impl std::error::Error for RootError {}
 /// evaluations of f.
 ///
 /// ```
-/// use zeta::physics::roots::{DEFAULT_MAX_ITERATIONS, Tolerance, brent};
+/// use zeta_core::physics::roots::{DEFAULT_MAX_ITERATIONS, Tolerance, brent};
 ///
 /// let root = brent(|x| x * x - 2.0, 0.0, 2.0, Tolerance::default(), DEFAULT_MAX_ITERATIONS)?;
 /// assert!((root.x - 2f64.sqrt()).abs() <= 1e-15);
-/// # Ok::<(), zeta::physics::roots::RootError>(())
+/// # Ok::<(), zeta_core::physics::roots::RootError>(())
 /// ```
 pub fn brent<F: FnMut(f64) -> f64>(
     mut f: F,

@@ -117,7 +117,7 @@ impl StateSpace {
     /// they line up with [`super::Derived::roots`].
     ///
     /// ```
-    /// use zeta::physics::{Params, StateSpace};
+    /// use zeta_core::physics::{Params, StateSpace};
     /// let roots = StateSpace::new(&Params::REFERENCE).eigenvalues();
     /// assert!((roots[0].re + 2.5).abs() < 1e-12); // −ζωn = −0.125·20
     /// ```

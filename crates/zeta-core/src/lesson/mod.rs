@@ -32,7 +32,7 @@
 //! Nothing here knows about the terminal: every result is plain text.
 //!
 //! ```
-//! use zeta::lesson::loader;
+//! use zeta_core::lesson::loader;
 //!
 //! let lessons = loader::load_embedded().expect("the shipped lessons are valid");
 //! let lesson = &lessons[0];

@@ -4,8 +4,8 @@
 //! (`19.843 rad/s`), or the reason there is none.
 //!
 //! ```
-//! use zeta::lesson::{Formula, Setting, StepScope};
-//! use zeta::physics::Params;
+//! use zeta_core::lesson::{Formula, Setting, StepScope};
+//! use zeta_core::physics::Params;
 //!
 //! let mut formula = Formula::parse("omega_d = omega_n*sqrt(1 - zeta^2)", None).unwrap();
 //! formula.unit = "rad/s".to_string();

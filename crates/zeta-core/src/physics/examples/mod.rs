@@ -4,8 +4,8 @@
 //! single-degree-of-freedom system, a simulation and its design question.
 //!
 //! ```
-//! use zeta::physics::Derived;
-//! use zeta::physics::examples::{Simulation, SpringPendulum};
+//! use zeta_core::physics::Derived;
+//! use zeta_core::physics::examples::{Simulation, SpringPendulum};
 //!
 //! let pendulum = SpringPendulum::TUTORIAL;
 //! let omega_n = Derived::new(&pendulum.linearized()).omega_n;
@@ -16,7 +16,7 @@
 //!     let (t, [theta, omega], alpha) = sample?;
 //!     assert!(t <= 4.0 && theta.abs() <= 0.175 && omega.is_finite() && alpha.is_finite());
 //! }
-//! # Ok::<(), zeta::physics::ode::OdeError>(())
+//! # Ok::<(), zeta_core::physics::ode::OdeError>(())
 //! ```
 
 pub mod bicycle;

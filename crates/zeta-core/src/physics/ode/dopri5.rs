@@ -25,7 +25,7 @@ pub const DEFAULT_MAX_STEPS: usize = 1_000_000;
 /// y(t1); [`Dopri5::samples`] streams y at N evenly spaced times.
 ///
 /// ```
-/// use zeta::physics::ode::{Dopri5, Tolerances};
+/// use zeta_core::physics::ode::{Dopri5, Tolerances};
 ///
 /// // The harmonic oscillator ẍ = −x as y = (x, ẋ): x(t) = cos t.
 /// let oscillator = |_t: f64, y: &[f64; 2], dy: &mut [f64; 2]| {
@@ -41,7 +41,7 @@ pub const DEFAULT_MAX_STEPS: usize = 1_000_000;
 ///     let (t, [x, _v]) = sample?;
 ///     assert!((x - t.cos()).abs() < 1e-8);
 /// }
-/// # Ok::<(), zeta::physics::ode::OdeError>(())
+/// # Ok::<(), zeta_core::physics::ode::OdeError>(())
 /// ```
 #[derive(Debug, Clone)]
 pub struct Dopri5<S> {

@@ -13,7 +13,7 @@ use std::borrow::Cow;
 /// `text` with every control character but `\n` and `\t` made visible.
 ///
 /// ```
-/// use zeta::sanitize::for_terminal;
+/// use zeta_core::sanitize::for_terminal;
 /// assert_eq!(for_terminal("x\u{1b}[2J (mm)"), "x^[[2J (mm)");
 /// assert_eq!(for_terminal("a\u{202e}vsc.b"), "a<U+202E>vsc.b");
 /// assert_eq!(for_terminal("line 1\nline 2"), "line 1\nline 2");

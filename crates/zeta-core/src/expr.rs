@@ -9,7 +9,7 @@
 //! parser means editing that one file.
 //!
 //! ```
-//! use zeta::expr::{eval_str, Expr};
+//! use zeta_core::expr::{eval_str, Expr};
 //!
 //! let k_m = [("k", 40.0), ("m", 0.1)];
 //! assert_eq!(eval_str("2·√(k·m)", &k_m), Ok(4.0));

@@ -1,4 +1,5 @@
-//! Embeds the lessons: every `lessons/*.toml` becomes an `include_str!` entry
+//! Embeds the lessons into the core: every `lessons/*.toml` (the top-level
+//! folder, two levels up from this crate) becomes an `include_str!` entry
 //! of `$OUT_DIR/embedded_lessons.rs`, and so does every `lessons/data/*.csv`
 //! (the records lessons name), so an installed `zeta` works anywhere and a
 //! teacher adding a file needs no change to the Rust code.
@@ -10,20 +11,20 @@ use std::path::{Path, PathBuf};
 
 fn main() -> io::Result<()> {
     let manifest = PathBuf::from(env::var_os("CARGO_MANIFEST_DIR").unwrap_or_default());
-    let lessons = manifest.join("lessons");
-    println!("cargo:rerun-if-changed=lessons");
+    let lessons = manifest.join("../../lessons");
+    println!("cargo:rerun-if-changed=../../lessons");
     let mut entries = String::new();
     // Paths relative to the manifest, so that the generated code does not
     // depend on where this checkout lies (a target directory shared by two
     // checkouts must not embed the other one's lessons).
     for name in files_ending(&lessons, "toml")? {
-        entries.push_str(&entry(&name, &format!("/lessons/{name}")));
+        entries.push_str(&entry(&name, &format!("/../../lessons/{name}")));
     }
     let mut records = String::new();
     for name in files_ending(&lessons.join("data"), "csv")? {
         records.push_str(&entry(
             &format!("data/{name}"),
-            &format!("/lessons/data/{name}"),
+            &format!("/../../lessons/data/{name}"),
         ));
     }
     let code = format!(

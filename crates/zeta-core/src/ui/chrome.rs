@@ -141,7 +141,7 @@ mod tests {
 
     /// A lesson of `steps` steps (the good fixture's step, repeated).
     fn model_of(steps: usize) -> Model {
-        let text = include_str!("../../tests/fixtures/lessons/good/a-first.toml");
+        let text = include_str!("../../../../tests/fixtures/lessons/good/a-first.toml");
         let at = text.find("[[steps]]").expect("a step");
         let source = Source {
             name: "many.toml".into(),
