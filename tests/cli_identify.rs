@@ -114,6 +114,12 @@ fn json_has_every_contracted_key_and_the_true_values() {
         "{first_peak}"
     );
     assert_eq!(json["release_found"], true);
+    assert_eq!(
+        json["warnings"],
+        serde_json::json!([]),
+        "a sound fit: {json}"
+    );
+    assert_eq!(json["checks"]["interval_widening"], 1.0);
     assert!((number(&json, "amplitude") / Decay::PLAIN.amplitude - 1.0).abs() < 0.05);
     for key in ["m", "k", "c", "c_cr"] {
         assert!(json.get(key).is_none(), "{key} without --m or --k");
@@ -616,7 +622,35 @@ fn turning_points_within_the_noise_are_left_out_and_the_report_says_so() {
     assert!(left_out >= 1, "{peaks}");
     let text = success(&["identify", &path]);
     assert!(
-        text.contains(&format!("(the {left_out} after x")) && text.contains("within the noise"),
+        text.contains(&format!(
+            "{left_out} more turning points after it are within the noise"
+        )),
         "{text}"
     );
+}
+
+#[test]
+fn a_failed_check_is_a_warning_and_the_intervals_are_not_called_trustworthy() {
+    let files = Files::new();
+    let clipped = Decay {
+        zeta: 0.03,
+        amplitude: 1.0,
+        snr_db: 57.0,
+        after: 6.0,
+        fault: identify_records::Fault::Clipped(0.6),
+        ..Decay::PLAIN
+    };
+    let path = files.write("clipped.csv", &clipped.csv());
+    let json = json(&[&path]);
+    let warnings = json["warnings"].as_array().unwrap();
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.as_str().unwrap().starts_with("the record is clipped")),
+        "{json}"
+    );
+    let text = success(&["identify", &path]);
+    assert!(text.contains("\nwarnings: "), "{text}");
+    assert!(text.contains("not trustworthy: see the warnings"), "{text}");
+    assert!(text.contains("--from "), "{text}");
 }

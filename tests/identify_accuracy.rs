@@ -120,6 +120,8 @@ fn random_decay(rng: &mut TestRng, seed: u64) -> Decay {
         jitter: 0.3 * rng.random::<f64>(),
         tap: rng.random::<f64>() < 0.3,
         seed,
+        noise_correlation: 0.0,
+        fault: identify_records::Fault::None,
     }
 }
 

@@ -306,11 +306,32 @@ fn report(
         compact(span.t_end),
         fit.samples,
     );
+    let checks = &found.checks;
+    if !checks.sound() {
+        out.push_str(
+            "\nwarnings: the fit failed these checks, so its ± intervals are NOT to be trusted\n",
+        );
+        for warning in &checks.warnings {
+            let _ = writeln!(out, "  - {warning}");
+        }
+    }
+    let trust = if checks.sound() {
+        "± 95 % interval"
+    } else {
+        "± 95 % interval, not trustworthy: see the warnings"
+    };
     let _ = writeln!(
         out,
-        "\nfit of x(t) = e^(−σ·τ)·(a·cos ωd·τ + b·sin ωd·τ) + x̄, τ = t − {} s (± 95 % interval)",
+        "\nfit of x(t) = e^(−σ·τ)·(a·cos ωd·τ + b·sin ωd·τ) + x̄, τ = t − {} s ({trust})",
         compact(span.t_start)
     );
+    if checks.widening > 1.0 {
+        let _ = writeln!(
+            out,
+            "  (the ± are widened ×{:.2}: the residuals are correlated, lag-1 ρ = {:.2})",
+            checks.widening, checks.lag1
+        );
+    }
     rows(
         &mut out,
         &[
@@ -347,7 +368,10 @@ fn report(
             (
                 "rms",
                 format!("{}{signal_unit}", number(fit.residual_rms)),
-                "residual RMS (the noise)".into(),
+                format!(
+                    "residual RMS ({} × the noise of the record's differences)",
+                    compact(checks.residual_to_noise)
+                ),
             ),
         ],
     );
@@ -358,11 +382,14 @@ fn report(
         compact(peaks.periods())
     );
     if peaks.within_noise > 0 {
+        let more = match peaks.within_noise {
+            1 => "1 more turning point after it is".to_string(),
+            n => format!("{n} more turning points after it are"),
+        };
         let _ = writeln!(
             out,
-            "  (the {} after x{count} are within the noise, below 5 × rms from x̄: a ratio with \
-             them would measure the noise, so they are left out)",
-            peaks.within_noise
+            "  (the last used is x{count}: {more} within the noise, below 5 × rms from x̄, \
+             where a ratio would measure the noise)"
         );
     }
     let halves = count - 1;
@@ -513,6 +540,22 @@ fn to_json(found: &Identification, physical: Option<&Physical>) -> Value {
                 "periods": peaks.periods(),
                 "within_noise": peaks.within_noise,
                 "peaks": peaks.peaks.iter().map(|p| json!({"t": p.time, "height": p.value})).collect::<Vec<_>>(),
+            }),
+        ),
+    ]);
+    let checks = &found.checks;
+    let warnings: Vec<String> = checks.warnings.iter().map(ToString::to_string).collect();
+    json.extend([
+        ("warnings".into(), json!(warnings)),
+        (
+            "checks".into(),
+            json!({
+                "noise": checks.noise,
+                "residual_to_noise": checks.residual_to_noise,
+                "lag1_correlation": checks.lag1,
+                "runs_z": checks.runs_z,
+                "samples_per_period": checks.samples_per_period,
+                "interval_widening": checks.widening,
             }),
         ),
     ]);

@@ -31,6 +31,29 @@ pub struct Decay {
     /// Tapped from rest (x0 = 0, v0 > 0) instead of released from x0.
     pub tap: bool,
     pub seed: u64,
+    /// The noise's lag-1 correlation: AR(1) noise e_i = ρ·e_(i−1) + √(1 − ρ²)·w_i
+    /// of the same RMS (0: white).
+    pub noise_correlation: f64,
+    /// What else happens to the record.
+    pub fault: Fault,
+}
+
+/// A way a record breaks the model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Fault {
+    None,
+    /// The sensor saturates at offset ± this fraction of the amplitude.
+    Clipped(f64),
+    /// The mass is struck again this long after the release, to this
+    /// fraction of the first amplitude.
+    Struck {
+        after: f64,
+        amplitude: f64,
+    },
+    /// The logger holds its last reading from this long after the release.
+    Frozen(f64),
+    /// The logger writes 0 from this long after the release.
+    Dead(f64),
 }
 
 impl Decay {
@@ -48,6 +71,8 @@ impl Decay {
         jitter: 0.0,
         tap: false,
         seed: 1,
+        noise_correlation: 0.0,
+        fault: Fault::None,
     };
 
     pub fn omega_n(&self) -> f64 {
@@ -58,19 +83,38 @@ impl Decay {
         self.amplitude / 2f64.sqrt() / 10f64.powf(self.snr_db / 20.0)
     }
 
-    /// The noiseless motion about the offset, t after the release.
+    /// The noiseless motion about the offset, t after the release (and a
+    /// second strike's, if the record has one).
     pub fn motion(&self, t: f64) -> f64 {
+        let first = self.free(t, self.amplitude);
+        match self.fault {
+            Fault::Struck { after, amplitude } if t >= after => {
+                first + self.free_tapped(t - after, amplitude * self.amplitude)
+            }
+            _ => first,
+        }
+    }
+
+    /// The free decay from the release (or the tap) at amplitude `amplitude`.
+    fn free(&self, t: f64, amplitude: f64) -> f64 {
+        if self.tap {
+            return self.free_tapped(t, amplitude);
+        }
         let wn = self.omega_n();
         let (sigma, wd) = (self.zeta * wn, wn * (1.0 - self.zeta * self.zeta).sqrt());
         if t < 0.0 {
-            return if self.tap { 0.0 } else { self.amplitude };
+            return amplitude;
         }
-        let decay = (-sigma * t).exp();
-        if self.tap {
-            self.amplitude * decay * (wd * t).sin()
-        } else {
-            self.amplitude * decay * ((wd * t).cos() + sigma / wd * (wd * t).sin())
+        amplitude * (-sigma * t).exp() * ((wd * t).cos() + sigma / wd * (wd * t).sin())
+    }
+
+    fn free_tapped(&self, t: f64, amplitude: f64) -> f64 {
+        let wn = self.omega_n();
+        let (sigma, wd) = (self.zeta * wn, wn * (1.0 - self.zeta * self.zeta).sqrt());
+        if t < 0.0 {
+            return 0.0;
         }
+        amplitude * (-sigma * t).exp() * (wd * t).sin()
     }
 
     /// Time stamps and signal.
@@ -81,16 +125,33 @@ impl Decay {
         let dt = 1.0 / (self.hz * self.samples_per_period);
         let count = ((self.held + self.after) / dt) as usize;
         let noise = self.noise_rms();
+        let rho = self.noise_correlation;
         let mut time = Vec::with_capacity(count);
         let mut signal = Vec::with_capacity(count);
+        let mut colour = 0.0;
         for i in 0..count {
             let t = (i as f64 + self.jitter * (rng.random::<f64>() - 0.5)) * dt;
-            let x = self.offset + self.motion(t - self.held) + noise * gaussian(&mut rng);
-            let x = if self.quantum > 0.0 {
-                (x / self.quantum).round() * self.quantum
+            let white = noise * gaussian(&mut rng);
+            // Stationary from the first sample on (and exactly white for ρ = 0).
+            colour = if i == 0 {
+                white
             } else {
-                x
+                rho * colour + (1.0 - rho * rho).sqrt() * white
             };
+            let mut x = self.offset + self.motion(t - self.held) + colour;
+            if self.quantum > 0.0 {
+                x = (x / self.quantum).round() * self.quantum;
+            }
+            let since = t - self.held;
+            match self.fault {
+                Fault::Clipped(level) => {
+                    let limit = level * self.amplitude;
+                    x = x.clamp(self.offset - limit, self.offset + limit);
+                }
+                Fault::Frozen(after) if since >= after => x = *signal.last().unwrap_or(&x),
+                Fault::Dead(after) if since >= after => x = 0.0,
+                _ => {}
+            }
             time.push(t);
             signal.push(x);
         }

@@ -199,6 +199,8 @@ mod tests {
             residual_rms: 0.0,
             samples: 100,
             iterations: 1,
+            residuals: Default::default(),
+            passes: 1,
         }
     }
 

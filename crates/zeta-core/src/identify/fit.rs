@@ -21,7 +21,7 @@ const MAX_ITERATIONS: usize = 200;
 /// this many), then polished on all: the thinned fit converges in the same
 /// number of steps at a fraction of the cost, and the full one then needs
 /// one or two.
-const THINNED_SAMPLES: usize = 20_000;
+pub const THINNED_SAMPLES: usize = 20_000;
 /// Converged when an accepted step lowers the RSS by less than this fraction.
 const RELATIVE_TOLERANCE: f64 = 1e-12;
 
@@ -126,6 +126,47 @@ pub struct Fit {
     pub residual_rms: f64,
     pub samples: usize,
     pub iterations: usize,
+    /// The residuals at the optimum, for the checks.
+    pub residuals: Residuals,
+    /// Passes over all the samples given (the thinned fit's not counted).
+    pub passes: usize,
+}
+
+/// What the residuals r_i = x_i − x(t_i) of a fit say besides their size:
+/// Σ r_i·r_(i−1) (their lag-1 autocorrelation), and their runs of one sign.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Residuals {
+    pub sum_squares: f64,
+    pub lag_product: f64,
+    pub positive: usize,
+    pub negative: usize,
+    /// Runs of residuals of one sign (zeros not counted).
+    pub runs: usize,
+}
+
+impl Residuals {
+    /// The lag-1 autocorrelation Σ r_i·r_(i−1) / Σ r_i².
+    pub fn lag1(&self) -> f64 {
+        if self.sum_squares > 0.0 {
+            self.lag_product / self.sum_squares
+        } else {
+            0.0
+        }
+    }
+
+    /// The runs test (Wald–Wolfowitz): (runs − expected)/standard deviation
+    /// for residuals of random signs; well below −3 when they come in long
+    /// stretches of one sign. 0 when there are too few of either sign.
+    pub fn runs_z(&self) -> f64 {
+        let (p, q) = (self.positive as f64, self.negative as f64);
+        let n = p + q;
+        if p < 2.0 || q < 2.0 {
+            return 0.0;
+        }
+        let expected = 2.0 * p * q / n + 1.0;
+        let variance = 2.0 * p * q * (2.0 * p * q - n) / (n * n * (n - 1.0));
+        (self.runs as f64 - expected) / variance.sqrt()
+    }
 }
 
 /// Why a fit has no answer.
@@ -137,22 +178,81 @@ pub enum FitError {
     NotFinite,
 }
 
-/// Σr², JᵀJ and Jᵀr of `model` over the samples.
+/// Σr², JᵀJ, Jᵀr and the residuals' statistics of `model` over the samples.
 struct Pass {
     rss: f64,
     normal: Matrix5<f64>,
     gradient: Vector5<f64>,
+    residuals: Residuals,
+}
+
+/// The signal as the fit sees it: (x − center)·scale, so that a record of
+/// 1e9 + 1e-6·decay or of amplitude 1e300 is fitted near 1 (its
+/// quantisation kept as residuals, nothing overflowing).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scaling {
+    pub center: f64,
+    /// 1 / the largest |x − center|.
+    pub scale: f64,
+}
+
+impl Scaling {
+    /// The scaling of `x`: about its first sample, to its largest departure.
+    pub fn of(x: &[f64]) -> Scaling {
+        let center = x.first().copied().unwrap_or(0.0);
+        let largest = x.iter().fold(0.0f64, |m, &v| m.max((v - center).abs()));
+        Scaling {
+            center,
+            scale: if largest > 0.0 && largest.is_finite() {
+                1.0 / largest
+            } else {
+                1.0
+            },
+        }
+    }
+
+    fn model_in(&self, model: &DampedSine) -> DampedSine {
+        DampedSine {
+            a: model.a * self.scale,
+            b: model.b * self.scale,
+            offset: (model.offset - self.center) * self.scale,
+            ..*model
+        }
+    }
+
+    fn model_out(&self, model: &DampedSine) -> DampedSine {
+        DampedSine {
+            a: model.a / self.scale,
+            b: model.b / self.scale,
+            offset: model.offset / self.scale + self.center,
+            ..*model
+        }
+    }
 }
 
 /// Plain arrays in the loop over the samples: it is the whole cost of a fit.
-fn pass(model: &DampedSine, time: &[f64], x: &[f64]) -> Pass {
+fn pass(model: &DampedSine, time: &[f64], x: &[f64], scaling: Scaling) -> Pass {
     let mut rss = 0.0;
     let mut normal = [[0.0; PARAMETERS]; PARAMETERS];
     let mut gradient = [0.0; PARAMETERS];
+    let mut residuals = Residuals::default();
+    let mut previous = 0.0f64;
     for (&t, &value) in time.iter().zip(x) {
         let (fitted, g) = model.value_and_gradient(t);
-        let r = value - fitted;
+        let r = (value - scaling.center) * scaling.scale - fitted;
         rss += r * r;
+        residuals.lag_product += r * previous;
+        if r != 0.0 {
+            if r > 0.0 {
+                residuals.positive += 1;
+            } else {
+                residuals.negative += 1;
+            }
+            if previous == 0.0 || (r > 0.0) != (previous > 0.0) {
+                residuals.runs += 1;
+            }
+        }
+        previous = r;
         for i in 0..PARAMETERS {
             gradient[i] += r * g[i];
             for j in 0..=i {
@@ -160,10 +260,12 @@ fn pass(model: &DampedSine, time: &[f64], x: &[f64]) -> Pass {
             }
         }
     }
+    residuals.sum_squares = rss;
     Pass {
         rss,
         normal: Matrix5::from_fn(|i, j| normal[i.max(j)][i.min(j)]),
         gradient: Vector5::from(gradient),
+        residuals,
     }
 }
 
@@ -179,8 +281,48 @@ fn scaled(normal: &Matrix5<f64>) -> Option<(Matrix5<f64>, Vector5<f64>)> {
     Some((d * normal * d, inverse_scale))
 }
 
+/// A fit on a thinned record: the model and its residual RMS.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Thinned {
+    pub model: DampedSine,
+    pub residual_rms: f64,
+}
+
+/// The fit of every k-th sample (at most about [`THINNED_SAMPLES`] of
+/// them; all of a shorter record): the model to polish on the whole record,
+/// at a fraction of its cost.
+pub fn thinned(
+    time: &[f64],
+    x: &[f64],
+    start: DampedSine,
+    scaling: Scaling,
+) -> Result<Thinned, FitError> {
+    let stride = (time.len() / THINNED_SAMPLES).max(1);
+    let fit = if stride > 1 {
+        let thin = |v: &[f64]| v.iter().step_by(stride).copied().collect::<Vec<f64>>();
+        fit_scaled(&thin(time), &thin(x), start, scaling)?
+    } else {
+        fit_scaled(time, x, start, scaling)?
+    };
+    Ok(Thinned {
+        model: fit.model,
+        residual_rms: fit.residual_rms,
+    })
+}
+
 /// Fits the samples (t, x), starting from `start`.
 pub fn fit(time: &[f64], x: &[f64], start: DampedSine) -> Result<Fit, FitError> {
+    fit_scaled(time, x, start, Scaling::of(x))
+}
+
+/// Fits the samples (t, x) as [`fit`] does, seeing x through `scaling`;
+/// the model and its covariance come back in the units of x.
+pub fn fit_scaled(
+    time: &[f64],
+    x: &[f64],
+    start: DampedSine,
+    scaling: Scaling,
+) -> Result<Fit, FitError> {
     let n = time.len().min(x.len());
     if n <= PARAMETERS {
         return Err(FitError::Degenerate);
@@ -188,11 +330,13 @@ pub fn fit(time: &[f64], x: &[f64], start: DampedSine) -> Result<Fit, FitError> 
     let mut model = if n > 2 * THINNED_SAMPLES {
         let stride = n / THINNED_SAMPLES;
         let thin = |v: &[f64]| v.iter().step_by(stride).copied().collect::<Vec<f64>>();
-        fit(&thin(time), &thin(x), start).map_or(start, |f| f.model)
+        fit_scaled(&thin(time), &thin(x), start, scaling)
+            .map_or(scaling.model_in(&start), |f| scaling.model_in(&f.model))
     } else {
-        start
+        scaling.model_in(&start)
     };
-    let mut current = pass(&model, time, x);
+    let mut current = pass(&model, time, x, scaling);
+    let mut passes = 1;
     if !current.rss.is_finite() {
         return Err(FitError::NotFinite);
     }
@@ -210,7 +354,8 @@ pub fn fit(time: &[f64], x: &[f64], start: DampedSine) -> Result<Fit, FitError> 
                     .solve(&scaled_gradient)
                     .component_mul(&inverse_scale);
                 let trial = model.with_parameters(&(model.parameters() + step));
-                let next = pass(&trial, time, x);
+                let next = pass(&trial, time, x, scaling);
+                passes += 1;
                 if next.rss.is_finite() && next.rss <= current.rss {
                     improved = Some((trial, next));
                     lambda = (lambda / 3.0).max(1e-12);
@@ -234,6 +379,16 @@ pub fn fit(time: &[f64], x: &[f64], start: DampedSine) -> Result<Fit, FitError> 
     let d = Matrix5::from_diagonal(&inverse_scale);
     let variance = current.rss / (n - PARAMETERS) as f64;
     let mut covariance = d * inverse * d * variance;
+    // Back to the units of x: a, b and x̄ were fitted multiplied by the scale.
+    let units = Vector5::new(
+        1.0,
+        1.0,
+        1.0 / scaling.scale,
+        1.0 / scaling.scale,
+        1.0 / scaling.scale,
+    );
+    covariance = Matrix5::from_diagonal(&units) * covariance * Matrix5::from_diagonal(&units);
+    let mut model = scaling.model_out(&model);
     // (−ωd, −b) is the same curve as (ωd, b): report ωd > 0, and turn the
     // covariances of both with the rest.
     if model.omega_d < 0.0 {
@@ -244,9 +399,11 @@ pub fn fit(time: &[f64], x: &[f64], start: DampedSine) -> Result<Fit, FitError> 
     Ok(Fit {
         model,
         covariance,
-        residual_rms: (current.rss / n as f64).sqrt(),
+        residual_rms: (current.rss / n as f64).sqrt() / scaling.scale,
         samples: n,
         iterations,
+        residuals: current.residuals,
+        passes,
     })
 }
 

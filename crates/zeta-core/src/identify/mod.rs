@@ -7,6 +7,7 @@
 //! sine ([`fit`]) and propagate its covariance ([`estimate`]). No UI or CLI
 //! type is used here.
 
+pub mod checks;
 pub mod estimate;
 pub mod fit;
 pub mod noise;
@@ -17,6 +18,7 @@ pub mod table;
 
 use std::fmt;
 
+use checks::{Checks, Evidence};
 use estimate::Modal;
 use fit::{DampedSine, Fit, FitError};
 use peaks::{Extremum, FromPeaks};
@@ -40,8 +42,13 @@ const HYSTERESIS_RANGE_FRACTION: f64 = 0.01;
 /// Turning points used for the log decrement follow each other half a
 /// period apart, within this fraction of the median spacing.
 const SPACING_TOLERANCE: f64 = 0.5;
-/// Times the fit is repeated as the end of the decay moves.
+/// Times the end of the decay is moved and the thinned fit repeated.
 const SPAN_ROUNDS: usize = 3;
+/// The samples the fit's start and its rest value are taken from (every
+/// k-th of a longer span).
+const START_SAMPLES: usize = 100_000;
+/// The samples of a thinned fit (see [`fit::thinned`]).
+pub use fit::THINNED_SAMPLES;
 
 /// The part of the record identified.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -64,6 +71,8 @@ pub struct Identification {
     pub fit: Fit,
     pub modal: Modal,
     pub from_peaks: FromPeaks,
+    /// The checks of the fit; with a warning its intervals are not to be trusted.
+    pub checks: Checks,
 }
 
 /// A span chosen by hand, in the record's time unit.
@@ -137,6 +146,13 @@ impl From<FitError> for IdentifyError {
 }
 
 /// Identifies the free decay in `record`.
+///
+/// The passes over the whole record are bounded whatever its length: the
+/// noise, the release, the turning points of the start and the end of the
+/// decay come first (each one pass without a fit); the span's end is then
+/// settled by fits on a thinned record (at most [`THINNED_SAMPLES`]); the
+/// fit on every sample of the span polishes the last of those, and the
+/// turning points of the textbook estimate take one pass more.
 pub fn identify(record: &Record, options: &Options) -> Result<Identification, IdentifyError> {
     let (time, signal) = (&record.time[..], &record.signal[..]);
     if time.len() < MIN_SAMPLES {
@@ -147,35 +163,68 @@ pub fn identify(record: &Record, options: &Options) -> Result<Identification, Id
     }
     let chosen = chosen_span(time, options)?;
     let noise = noise::rms(signal);
-    let mut end = chosen.end.unwrap_or(time.len());
+    // A frozen or dead logger's tail is no decay: the span ends before it.
+    let frozen = checks::frozen_run(signal).filter(|&first| first >= MIN_SAMPLES);
+    let mut limit = chosen.end.unwrap_or(frozen.unwrap_or(time.len()));
     let start = chosen
         .start
-        .unwrap_or_else(|| span::release(&signal[..end], noise));
-    if end - start < MIN_SAMPLES {
-        return Err(IdentifyError::TooFewSamples { found: end - start });
+        .unwrap_or_else(|| span::release(&signal[..limit], noise));
+    if limit - start < MIN_SAMPLES {
+        return Err(IdentifyError::TooFewSamples {
+            found: limit - start,
+        });
     }
-    let first_guess = start_model(&time[start..end], &signal[start..end], noise)?;
-    let mut fit = fit::fit(&time[start..end], &signal[start..end], first_guess)?;
+    let (first_guess, turning) = start_model(&time[start..limit], &signal[start..limit], noise)?;
+    // A swing that grows again is a second release: the span ends before it.
+    let second = checks::second_release(&turning, noise).filter(|_| chosen.end.is_none());
+    if let Some(checks::Warning::SecondRelease { after, .. }) = second {
+        limit = time
+            .partition_point(|&t| t <= after)
+            .max(start + MIN_SAMPLES);
+    }
+    let mut end = match chosen.end {
+        Some(end) => end,
+        None => start + span::decay_end(&first_guess, noise, &time[start..limit]),
+    }
+    .clamp(start + MIN_SAMPLES, limit);
+    let scaling = fit::Scaling::of(&signal[start..limit]);
+    let mut model = fit::thinned(&time[start..end], &signal[start..end], first_guess, scaling)?;
     let mut noise_floor_reached = false;
     for _ in 0..SPAN_ROUNDS {
         if chosen.end.is_some() {
             break;
         }
-        let new_end = start + span::decay_end(&fit.model, fit.residual_rms, &time[start..]);
-        let new_end = new_end.max(start + MIN_SAMPLES).min(time.len());
-        if new_end == end {
+        let residual = model.residual_rms;
+        let new_end = (start + span::decay_end(&model.model, residual, &time[start..limit]))
+            .clamp(start + MIN_SAMPLES, limit);
+        noise_floor_reached = new_end < time.len();
+        // A move of a sample or a few changes nothing the fit could tell.
+        if new_end.abs_diff(end) * 100 <= end - start {
             break;
         }
         end = new_end;
-        noise_floor_reached = end < time.len();
-        fit = fit::fit(&time[start..end], &signal[start..end], fit.model)?;
+        model = fit::thinned(&time[start..end], &signal[start..end], model.model, scaling)?;
     }
+    let mut fit = fit::fit_scaled(&time[start..end], &signal[start..end], model.model, scaling)?;
     if fit.model.decay_rate <= 0.0 {
         return Err(IdentifyError::NotDecaying {
             decay_rate: fit.model.decay_rate,
         });
     }
-    let from_peaks = peaks_above_noise(&time[start..end], &signal[start..end], &fit)?;
+    let (turning, from_peaks) = peaks_above_noise(&time[start..end], &signal[start..end], &fit)?;
+    let checks = checks::check(
+        &fit,
+        &Evidence {
+            time,
+            signal,
+            start,
+            end,
+            noise,
+            turning: &turning,
+            before_fit: second.into_iter().collect(),
+        },
+    );
+    fit.covariance *= checks.widening * checks.widening;
     Ok(Identification {
         span: Span {
             start,
@@ -188,6 +237,7 @@ pub fn identify(record: &Record, options: &Options) -> Result<Identification, Id
         modal: Modal::new(&fit),
         fit,
         from_peaks,
+        checks,
     })
 }
 
@@ -226,25 +276,24 @@ fn chosen_span(time: &[f64], options: &Options) -> Result<Chosen, IdentifyError>
 /// points about the median (half a period apart; a stray pair from noise
 /// does not move it), σ from the weighted line through their ln|y|, and a,
 /// b, x̄ solved for those.
-fn start_model(time: &[f64], x: &[f64], noise: f64) -> Result<DampedSine, IdentifyError> {
-    let offset = noise::median(&mut x.to_vec());
-    let y: Vec<f64> = x.iter().map(|v| v - offset).collect();
-    let turning = peaks::extrema(time, &y, swing_threshold(noise, &y));
+fn start_model(
+    time: &[f64],
+    x: &[f64],
+    noise: f64,
+) -> Result<(DampedSine, Vec<Extremum>), IdentifyError> {
+    let stride = (x.len() / START_SAMPLES).max(1);
+    let offset = noise::median(&mut x.iter().step_by(stride).copied().collect::<Vec<f64>>());
+    let largest = x.iter().fold(0.0f64, |m, v| m.max((v - offset).abs()));
+    let threshold = (HYSTERESIS_NOISE_FACTOR * noise).max(HYSTERESIS_RANGE_FRACTION * largest);
+    let turning = peaks::extrema_about(time, x, offset, threshold);
     if turning.len() < 2 {
         return Err(IdentifyError::NoOscillation);
     }
     let omega_d = std::f64::consts::PI / median_spacing(&turning);
     let decay_rate = (-peaks::log_slope(&turning)).max(0.0);
-    Ok(DampedSine::linear_start(
-        time, x, time[0], decay_rate, omega_d,
-    ))
-}
-
-/// How far y must swing from 0 to count: [`HYSTERESIS_NOISE_FACTOR`] ×
-/// the noise, and [`HYSTERESIS_RANGE_FRACTION`] of the largest |y|.
-fn swing_threshold(noise: f64, y: &[f64]) -> f64 {
-    let largest = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    (HYSTERESIS_NOISE_FACTOR * noise).max(HYSTERESIS_RANGE_FRACTION * largest)
+    let thin = |v: &[f64]| v.iter().step_by(stride).copied().collect::<Vec<f64>>();
+    let model = DampedSine::linear_start(&thin(time), &thin(x), time[0], decay_rate, omega_d);
+    Ok((model, turning))
 }
 
 /// The median time between successive turning points.
@@ -253,21 +302,29 @@ fn median_spacing(turning: &[Extremum]) -> f64 {
     noise::median(&mut spacings)
 }
 
-/// The textbook estimate from the turning points of x − x̄ (x̄ fitted) that
-/// stand [`HYSTERESIS_NOISE_FACTOR`] × the residual RMS away from x̄, from
-/// the first for as long as they follow each other half a period apart (a
-/// noise spike after the decay has sunk would not).
-fn peaks_above_noise(time: &[f64], x: &[f64], fit: &Fit) -> Result<FromPeaks, IdentifyError> {
+/// The turning points of x − x̄ (x̄ fitted) that stand
+/// [`HYSTERESIS_NOISE_FACTOR`] × the residual RMS away from x̄, and the
+/// textbook estimate from them, from the first for as long as they follow
+/// each other half a period apart (a noise spike after the decay has sunk
+/// would not).
+fn peaks_above_noise(
+    time: &[f64],
+    x: &[f64],
+    fit: &Fit,
+) -> Result<(Vec<Extremum>, FromPeaks), IdentifyError> {
     let offset = fit.model.offset;
-    let y: Vec<f64> = x.iter().map(|v| v - offset).collect();
-    let threshold = swing_threshold(fit.residual_rms, &y);
-    let turning = peaks::extrema(time, &y, threshold);
+    let largest = x.iter().fold(0.0f64, |m, v| m.max((v - offset).abs()));
+    let threshold =
+        (HYSTERESIS_NOISE_FACTOR * fit.residual_rms).max(HYSTERESIS_RANGE_FRACTION * largest);
+    let turning = peaks::extrema_about(time, x, offset, threshold);
     let half_period = std::f64::consts::PI / fit.model.omega_d;
     let regular =
         |w: &[Extremum]| ((w[1].time - w[0].time) / half_period - 1.0).abs() <= SPACING_TOLERANCE;
     let used = 1 + turning.windows(2).take_while(|w| regular(w)).count();
-    let peaks: Vec<Extremum> = turning.into_iter().take(used).collect();
+    let peaks: Vec<Extremum> = turning.iter().copied().take(used).collect();
     let floor = HYSTERESIS_NOISE_FACTOR * fit.residual_rms;
     let found = peaks.iter().take_while(|p| p.value.abs() >= floor).count();
-    FromPeaks::new(peaks, floor).ok_or(IdentifyError::TooFewPeaks { found, threshold })
+    let from_peaks =
+        FromPeaks::new(peaks, floor).ok_or(IdentifyError::TooFewPeaks { found, threshold })?;
+    Ok((turning, from_peaks))
 }

@@ -17,20 +17,31 @@ const MAX_WINDOWS: usize = 32;
 const MIN_WINDOW: usize = 64;
 const QUANTILE: f64 = 0.1;
 
-/// The estimated RMS of the noise on `signal` (0 for a noiseless record).
+/// The estimated RMS of the noise on `signal` (0 for a noiseless record),
+/// from its fourth differences in one pass (nothing is copied).
 pub fn rms(signal: &[f64]) -> f64 {
-    let fourth: Vec<f64> = signal
-        .windows(5)
-        .map(|w| w[0] - 4.0 * w[1] + 6.0 * w[2] - 4.0 * w[3] + w[4])
-        .collect();
-    if fourth.is_empty() {
+    quietest(signal, |window| {
+        let fourth = window
+            .windows(5)
+            .map(|w| w[0] - 4.0 * w[1] + 6.0 * w[2] - 4.0 * w[3] + w[4]);
+        let (sum, count) = fourth.fold((0.0, 0usize), |(s, n), d| (s + d * d, n + 1));
+        (sum / count.max(1) as f64 / 70.0).sqrt()
+    })
+}
+
+/// The [`QUANTILE`] of `measure` over up to [`MAX_WINDOWS`] windows of
+/// `signal` (0 for fewer than 5 samples).
+fn quietest(signal: &[f64], measure: impl Fn(&[f64]) -> f64) -> f64 {
+    let usable = signal.len().saturating_sub(4);
+    if usable == 0 {
         return 0.0;
     }
-    let windows = (fourth.len() / MIN_WINDOW).clamp(1, MAX_WINDOWS);
-    let size = fourth.len().div_ceil(windows);
-    let mut scales: Vec<f64> = fourth
-        .chunks(size)
-        .map(|chunk| (chunk.iter().map(|d| d * d).sum::<f64>() / chunk.len() as f64 / 70.0).sqrt())
+    let windows = (usable / MIN_WINDOW).clamp(1, MAX_WINDOWS);
+    let size = usable.div_ceil(windows);
+    let mut scales: Vec<f64> = (0..windows)
+        .map(|w| w * size)
+        .filter(|&first| first < usable)
+        .map(|first| measure(&signal[first..(first + size + 4).min(signal.len())]))
         .collect();
     scales.sort_by(f64::total_cmp);
     scales[((scales.len() - 1) as f64 * QUANTILE).round() as usize]

@@ -19,41 +19,60 @@ pub struct Extremum {
 /// alternating in sign. An excursion whose largest sample is the first or
 /// the last one is left out: its turning point may lie outside the record.
 pub fn extrema(time: &[f64], y: &[f64], threshold: f64) -> Vec<Extremum> {
+    extrema_about(time, y, 0.0, threshold)
+}
+
+/// [`extrema`] of y = x − `rest`, without a copy of the record.
+pub fn extrema_about(time: &[f64], x: &[f64], rest: f64, threshold: f64) -> Vec<Extremum> {
+    let y = Shifted { x, rest };
     let mut found = Vec::new();
     // The current excursion: its sign, first sample and largest sample.
     let mut current: Option<(bool, usize, usize)> = None;
     // Samples from one excursion's start to the next's: half a period.
     let mut spacing: Option<usize> = None;
-    for (i, &value) in y.iter().enumerate() {
+    for i in 0..x.len() {
+        let value = y.at(i);
         if value.abs() <= threshold {
             continue;
         }
         let above = value > 0.0;
         match current {
             Some((sign, first, best)) if sign == above => {
-                if value.abs() > y[best].abs() {
+                if value.abs() > y.at(best).abs() {
                     current = Some((sign, first, i));
                 }
             }
             previous => {
                 if let Some((_, first, best)) = previous {
                     spacing = Some(i - first);
-                    found.extend(refine(time, y, reach(i - first), best));
+                    found.extend(refine(time, &y, reach(i - first), best));
                 }
                 current = Some((above, i, i));
             }
         }
     }
     if let Some((_, first, best)) = current
-        && let Some(back) = y[best + 1..].iter().position(|v| v.abs() <= threshold)
+        && let Some(back) = (best + 1..x.len()).position(|i| y.at(i).abs() <= threshold)
     {
         // The last excursion has no next one to end it: it is as long as
         // the one before (the end of the record may be far away), or,
         // alone, twice its way back from the largest sample.
         let length = spacing.unwrap_or(2 * (best + 1 + back - first));
-        found.extend(refine(time, y, reach(length), best));
+        found.extend(refine(time, &y, reach(length), best));
     }
     found
+}
+
+/// The record seen about its rest value.
+struct Shifted<'a> {
+    x: &'a [f64],
+    rest: f64,
+}
+
+impl Shifted<'_> {
+    fn at(&self, i: usize) -> f64 {
+        self.x[i] - self.rest
+    }
 }
 
 /// Samples on either side of the largest one that the parabola takes: a
@@ -68,11 +87,12 @@ fn reach(length: usize) -> usize {
 /// eighth of a period on either side averages the noise out of the height;
 /// its small bias (the x⁴ term of the cosine) is the same fraction for
 /// every peak, so it cancels in their ratios.
-fn refine(time: &[f64], y: &[f64], reach: usize, best: usize) -> Option<Extremum> {
-    if best == 0 || best + 1 >= y.len() {
+fn refine(time: &[f64], y: &Shifted<'_>, reach: usize, best: usize) -> Option<Extremum> {
+    let len = y.x.len();
+    if best == 0 || best + 1 >= len {
         return None;
     }
-    let window = best.saturating_sub(reach)..(best + reach + 1).min(y.len());
+    let window = best.saturating_sub(reach)..(best + reach + 1).min(len);
     let t0 = time[best];
     let scale = (time[window.end - 1] - time[window.start]).max(f64::MIN_POSITIVE);
     let (mut normal, mut right) = (Matrix3::zeros(), Vector3::zeros());
@@ -80,17 +100,17 @@ fn refine(time: &[f64], y: &[f64], reach: usize, best: usize) -> Option<Extremum
         let u = (time[i] - t0) / scale;
         let basis = Vector3::new(1.0, u, u * u);
         normal += basis * basis.transpose();
-        right += basis * y[i];
+        right += basis * y.at(i);
     }
     let sample = Extremum {
         time: t0,
-        value: y[best],
+        value: y.at(best),
     };
     let Some([c0, c1, c2]) = normal.lu().solve(&right).map(|c| [c[0], c[1], c[2]]) else {
         return Some(sample);
     };
     let vertex = -c1 / (2.0 * c2);
-    let curved_right_way = c2 * y[best] < 0.0;
+    let curved_right_way = c2 * y.at(best) < 0.0;
     Some(if curved_right_way && vertex.abs() <= 0.5 {
         Extremum {
             time: t0 + vertex * scale,
