@@ -16,7 +16,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 pub use file::{FORMAT_VERSION, LoadError, Saved, parse, to_text};
-pub use store::{Current, Refusal, STALE_AFTER, SetAside, Store};
+pub use store::{Current, MAX_BYTES, Refusal, STALE_AFTER, SetAside, Store};
 
 use crate::app::{Action, Model, update};
 

@@ -20,7 +20,7 @@ fn a_bad_data_file_is_refused_before_the_workbook_starts() {
     .unwrap();
     fs::write(path("short.csv"), "0,1\n1,2\n").unwrap();
     let missing = bad(&["--data", &path("none.csv")]);
-    assert!(missing.contains("none.csv: cannot read it"), "{missing}");
+    assert!(missing.contains("none.csv does not exist"), "{missing}");
     let cell = bad(&["--data", &path("cell.csv")]);
     assert!(cell.contains("cell.csv:2:"), "{cell}");
     let flat = bad(&["--data", &path("flat.csv")]);
@@ -64,4 +64,26 @@ fn seed_is_a_number_and_takes_neither_data_nor_lesson() {
     assert!(word.contains("--seed"), "{word}");
     let command = bad(&["--seed", "7", "solve"]);
     assert!(command.contains("--seed"), "{command}");
+}
+
+#[cfg(unix)]
+#[test]
+fn a_data_file_that_is_a_device_or_a_fifo_is_refused_unread() {
+    let zero = bad(&["--data", "/dev/zero"]);
+    assert_eq!(
+        zero,
+        "zeta: --data: /dev/zero is not a regular file (a FIFO, socket or device), so it is not read"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("pipe.csv");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    assert!(made.unwrap().success());
+    // Without a writer, opening a FIFO to read would wait forever.
+    let line = bad(&["--data", &fifo.display().to_string()]);
+    assert!(
+        line.ends_with(
+            "pipe.csv is not a regular file (a FIFO, socket or device), so it is not read"
+        ),
+        "{line}"
+    );
 }

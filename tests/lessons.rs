@@ -1144,3 +1144,66 @@ fn the_wheels_y_is_the_exact_response_and_its_formulas_use_it() {
         assert!(!frame.contains("x(t"), "{frame}");
     }
 }
+
+/// A lesson folder whose lesson shows the record `data/rec.csv`, made by
+/// `make` (given the path it must create), and what check-lessons says.
+#[cfg(unix)]
+fn check_record(make: impl FnOnce(&Path, &Path)) -> (Option<i32>, Vec<String>) {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let lessons = dir.path().join("lessons");
+    std::fs::create_dir_all(lessons.join("data")).expect("a data folder");
+    let lesson = std::fs::read_to_string(Path::new(FIXTURES).join("broken/record-missing.toml"))
+        .expect("the fixture")
+        .replace("data/none.csv", "data/rec.csv")
+        .replace("record-missing", "record-here");
+    std::fs::write(lessons.join("lab.toml"), lesson).expect("written");
+    make(&lessons.join("data/rec.csv"), dir.path());
+    check_lessons_in(&lessons)
+}
+
+#[cfg(unix)]
+fn decay_rows() -> String {
+    (0..400)
+        .map(|i| {
+            let t = f64::from(i) / 50.0;
+            format!("{t},{}\n", (-0.1 * t).exp() * (5.0 * t).cos())
+        })
+        .collect()
+}
+
+#[cfg(unix)]
+#[test]
+fn a_record_that_is_a_device_a_fifo_or_a_link_out_of_the_folder_is_refused_unread() {
+    use std::os::unix::fs::symlink;
+    let (status, lines) = check_record(|rec, _| symlink("/dev/zero", rec).expect("a link"));
+    assert_eq!(status, Some(2));
+    assert_eq!(
+        lines[0],
+        "lab.toml:4:10: the record data/rec.csv is a symbolic link that leads outside the lesson folder; copy the file into the folder"
+    );
+    let (status, lines) = check_record(|rec, _| {
+        let made = std::process::Command::new("mkfifo").arg(rec).status();
+        assert!(made.expect("mkfifo runs").success());
+    });
+    assert_eq!(status, Some(2));
+    assert_eq!(
+        lines[0],
+        "lab.toml:4:10: the record data/rec.csv is not a regular file (a FIFO, socket or device), so it is not read"
+    );
+    let (status, lines) = check_record(|rec, outside| {
+        std::fs::write(outside.join("secret.csv"), decay_rows()).expect("written");
+        symlink(outside.join("secret.csv"), rec).expect("a link");
+    });
+    assert_eq!(status, Some(2));
+    assert!(
+        lines[0].contains("leads outside the lesson folder"),
+        "{lines:?}"
+    );
+    // A link that stays inside the folder is read.
+    let (status, lines) = check_record(|rec, _| {
+        let real = rec.with_file_name("real.csv");
+        std::fs::write(&real, decay_rows()).expect("written");
+        symlink(&real, rec).expect("a link");
+    });
+    assert_eq!(status, Some(0), "{lines:?}");
+}

@@ -4,6 +4,8 @@
 //! file is kept as a backup, a newer or unreadable one is never written.
 
 use std::fs;
+#[cfg(unix)]
+use std::os::unix::fs::FileTypeExt;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::thread;
@@ -359,6 +361,44 @@ fn an_unreadable_file_is_not_clobbered() {
     model.open(1, 0);
     autosave.after_update(&mut model);
     assert!(store.path().join("keep").exists(), "the file is untouched");
+}
+
+#[cfg(unix)]
+#[test]
+fn a_progress_file_that_is_a_fifo_or_too_large_is_left_alone_unread() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    let made = Command::new("mkfifo").arg(store.path()).status();
+    assert!(made.expect("mkfifo runs").success());
+    // Without a writer, opening the FIFO to read would wait forever.
+    let mut fifo = model();
+    let mut autosave = Autosave::start(&mut fifo, Some(store.clone()), Place::Resume);
+    let notice = fifo.notice.clone().unwrap_or_default();
+    assert!(
+        notice.contains("is not saved")
+            && notice.contains("it is not a regular file (a FIFO, socket or device)"),
+        "{notice:?}"
+    );
+    fifo.open(1, 0);
+    autosave.after_update(&mut fifo);
+    assert!(fs::symlink_metadata(store.path()).is_ok_and(|m| m.file_type().is_fifo()));
+
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    let file = fs::File::create(store.path()).expect("created");
+    file.set_len(zeta::progress::MAX_BYTES + 1)
+        .expect("a large file");
+    let mut large = model();
+    Autosave::start(&mut large, Some(store.clone()), Place::Resume);
+    let notice = large.notice.clone().unwrap_or_default();
+    assert!(
+        notice.contains("is not saved") && notice.contains("it is larger than 16 MiB"),
+        "{notice:?}"
+    );
+    assert_eq!(
+        fs::metadata(store.path()).map(|m| m.len()).ok(),
+        Some(zeta::progress::MAX_BYTES + 1)
+    );
 }
 
 #[test]

@@ -5,7 +5,7 @@
 //! fails with every problem found, each naming `file:line:column`.
 
 use std::fs;
-use std::io::{self, Read};
+use std::io;
 use std::path::Path;
 
 use serde::Deserialize;
@@ -15,6 +15,7 @@ use super::Lesson;
 use super::schema::LessonFile;
 use super::source::{self, MAX_BYTES, Problem, Source};
 use super::validate::{self, Compiled, Depth};
+use crate::bounded_read::{self, ReadError};
 
 include!(concat!(env!("OUT_DIR"), "/embedded_lessons.rs"));
 
@@ -90,7 +91,8 @@ pub fn read_dir(dir: &Path) -> Result<Vec<Source>, Vec<Problem>> {
 }
 
 /// The lesson file at `path`, if it is a regular file (or a link to one)
-/// of UTF-8 text within the size cap; anything else is never opened.
+/// of UTF-8 text within the size cap, read by [`bounded_read`]: a FIFO or
+/// a device is refused without waiting on it.
 fn read_file(path: &Path) -> Result<Source, Problem> {
     let name = path.display().to_string();
     let problem = |message: String| Problem {
@@ -98,22 +100,17 @@ fn read_file(path: &Path) -> Result<Source, Problem> {
         location: None,
         message,
     };
-    let metadata = fs::metadata(path).map_err(|e| problem(unfollowable(path, &e)))?;
-    if metadata.is_dir() {
-        return Err(problem("is a folder, not a lesson file".into()));
-    }
-    if !metadata.is_file() {
-        return Err(problem(
-            "is not a regular file (a FIFO, socket or device), so it is not read".into(),
-        ));
-    }
-    if metadata.len() > MAX_BYTES {
-        return Err(problem(source::too_large(metadata.len())));
-    }
-    let mut bytes = Vec::new();
-    fs::File::open(path)
-        .and_then(|file| file.take(MAX_BYTES + 1).read_to_end(&mut bytes))
-        .map_err(|e| problem(format!("cannot read the file: {e}")))?;
+    let bytes = bounded_read::regular_file(path, MAX_BYTES).map_err(|error| {
+        problem(match error {
+            ReadError::Folder => "is a folder, not a lesson file".into(),
+            ReadError::TooLarge { .. } => {
+                source::too_large(fs::metadata(path).map_or(MAX_BYTES + 1, |m| m.len()))
+            }
+            ReadError::NotRegular => error.to_string(),
+            ReadError::NotFound => unfollowable(path, &io::ErrorKind::NotFound.into()),
+            ReadError::Io(error) => unfollowable(path, &error),
+        })
+    })?;
     Source::from_bytes(name.clone(), bytes)
 }
 

@@ -6,6 +6,7 @@ use std::fs;
 use std::path::{Component, Path};
 use std::sync::Arc;
 
+use crate::bounded_read::{self, ReadError};
 use crate::identify::table::{self, Layout};
 use crate::identify::{MIN_SAMPLES, Record};
 
@@ -69,23 +70,45 @@ pub fn from_text(text: &str, name: &str) -> Result<Record, String> {
     Ok(record)
 }
 
-/// The text of `path` in the folder of the lesson file `source`.
+/// The text of `path` in the folder of the lesson file `source`, read by
+/// [`bounded_read`] (a regular file of at most [`MAX_BYTES`]). A record
+/// that resolves outside the folder, through a symbolic link, is refused
+/// as one written `../` would be.
 fn read_beside(source: &Source, path: &Path) -> Result<String, String> {
     let folder = Path::new(&source.name).parent().unwrap_or(Path::new(""));
     let file = folder.join(path);
     let shown = file.display();
-    let size = fs::metadata(&file)
-        .map_err(|e| match e.kind() {
-            std::io::ErrorKind::NotFound => format!("the record {shown} does not exist"),
-            _ => format!("cannot read the record {shown}: {e}"),
-        })?
-        .len();
-    if size > MAX_BYTES {
+    let error = |error: ReadError| match error {
+        ReadError::TooLarge { .. } => format!(
+            "the record {shown} has more than the {MAX_BYTES} bytes a lesson's record may have"
+        ),
+        error => format!("the record {shown} {error}"),
+    };
+    let inside = fs::canonicalize(&file)
+        .and_then(|real| Ok((real, fs::canonicalize(anchor(folder))?)))
+        .map_err(|e| error(e.into()))
+        .map(|(real, folder)| real.starts_with(folder))?;
+    if !inside {
         return Err(format!(
-            "the record {shown} has {size} bytes, more than the {MAX_BYTES} a lesson's record may have"
+            "the record {shown} is a symbolic link that leads outside the lesson folder; copy the file into the folder"
         ));
     }
-    fs::read_to_string(&file).map_err(|e| format!("cannot read the record {shown}: {e}"))
+    let bytes = bounded_read::regular_file(&file, MAX_BYTES).map_err(error)?;
+    String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "the record {shown} is not UTF-8 text (invalid at byte {}); save it as UTF-8",
+            e.utf8_error().valid_up_to()
+        )
+    })
+}
+
+/// `folder`, or `.` for the empty path (a lesson file named without one).
+fn anchor(folder: &Path) -> &Path {
+    if folder.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        folder
+    }
 }
 
 #[cfg(test)]

@@ -9,11 +9,11 @@
 
 use std::collections::BTreeSet;
 use std::fmt;
-use std::io;
 
 use serde_json::{Map, Value};
 
 use super::Progress;
+use crate::bounded_read::ReadError;
 
 /// The version of the file format this build reads and writes.
 pub const FORMAT_VERSION: u64 = 1;
@@ -37,7 +37,8 @@ pub struct Saved {
 /// Why a progress file cannot be used.
 #[derive(Debug)]
 pub enum LoadError {
-    Unreadable(io::Error),
+    /// It cannot be read: not a regular file, too large, or the system refused.
+    Unreadable(ReadError),
     Empty,
     /// Not UTF-8, not JSON, truncated, not an object, or no usable
     /// `format_version`.
@@ -57,7 +58,7 @@ impl LoadError {
 impl fmt::Display for LoadError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            LoadError::Unreadable(error) => write!(f, "{error}"),
+            LoadError::Unreadable(error) => write!(f, "it {error}"),
             LoadError::Empty => f.write_str("the file is empty"),
             LoadError::Malformed(detail) => write!(f, "{detail}"),
             LoadError::Newer(found) => write!(

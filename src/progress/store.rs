@@ -20,6 +20,12 @@ use std::time::{Duration, SystemTime};
 
 use super::Progress;
 use super::file::{self, LoadError, Saved};
+use crate::bounded_read::{self, ReadError};
+
+/// The largest progress file zeta reads (16 MiB): a file of this format
+/// holds a place and exercise keys of some 30 bytes each, so this is half
+/// a million of them; a larger file is left alone rather than read.
+pub const MAX_BYTES: u64 = 16 << 20;
 
 /// A temporary file older than this is stale whoever wrote it: a save
 /// takes milliseconds.
@@ -53,7 +59,7 @@ pub struct SetAside {
 #[derive(Debug)]
 pub enum Refusal {
     /// It exists but cannot be read.
-    Unreadable(io::Error),
+    Unreadable(ReadError),
     /// A newer zeta wrote it.
     Newer(u64),
     /// It is damaged, and renaming it to a backup failed.
@@ -65,7 +71,7 @@ pub enum Refusal {
 impl std::fmt::Display for Refusal {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Refusal::Unreadable(error) => write!(f, "it cannot be read: {error}"),
+            Refusal::Unreadable(error) => write!(f, "it {error}"),
             Refusal::Newer(version) => write!(f, "{}", LoadError::Newer(*version)),
             Refusal::NotSetAside { why, error } => {
                 write!(
@@ -90,9 +96,10 @@ impl Store {
 
     /// The saved progress; `Ok(None)` when nothing was saved yet.
     pub fn load(&self) -> Result<Option<Saved>, LoadError> {
-        match fs::read(&self.path) {
+        match bounded_read::regular_file(&self.path, MAX_BYTES) {
             Ok(bytes) => file::parse(&bytes).map(Some),
-            Err(error) if nothing_there(&error) => Ok(None),
+            Err(ReadError::NotFound) => Ok(None),
+            Err(ReadError::Io(error)) if nothing_there(&error) => Ok(None),
             Err(error) => Err(LoadError::Unreadable(error)),
         }
     }
@@ -310,7 +317,7 @@ fn refusal(error: LoadError) -> Refusal {
         LoadError::Unreadable(error) => Refusal::Unreadable(error),
         // Callers deal with damaged files first; one that came here would
         // be left alone, like an unreadable one.
-        damaged => Refusal::Unreadable(io::Error::other(damaged.to_string())),
+        damaged => Refusal::Unreadable(ReadError::Io(io::Error::other(damaged.to_string()))),
     }
 }
 

@@ -2,14 +2,71 @@
 //! succeed, and the contract for bad input (exit status 2, one line on
 //! stderr, nothing on stdout).
 
-use std::process::{Command, Output};
+use std::io::Read;
+use std::process::{Child, Command, Output, Stdio};
+use std::thread;
+use std::time::{Duration, Instant};
 
-/// `zeta ARGS`, run to completion.
+/// How long one run may take before the test calls it hung (a loaded CI
+/// machine is slow; zeta answers in well under a second).
+pub const DEADLINE: Duration = Duration::from_secs(60);
+
+/// `zeta ARGS`, run to completion (stdin empty).
 pub fn zeta(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_zeta"))
-        .args(args)
-        .output()
-        .expect("the zeta binary runs")
+    let mut command = Command::new(env!("CARGO_BIN_EXE_zeta"));
+    command.args(args).stdin(Stdio::null());
+    within_deadline(&mut command)
+}
+
+/// Runs `command` to completion, failing the test if it is still running
+/// after [`DEADLINE`] (a read that hangs, say): it is killed then.
+pub fn within_deadline(command: &mut Command) -> Output {
+    let mut child = command
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the zeta binary runs");
+    let collect = |pipe: Option<Box<dyn Read + Send>>| {
+        thread::spawn(move || {
+            let mut bytes = Vec::new();
+            if let Some(mut pipe) = pipe {
+                let _ = pipe.read_to_end(&mut bytes);
+            }
+            bytes
+        })
+    };
+    let stdout = collect(
+        child
+            .stdout
+            .take()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
+    let stderr = collect(
+        child
+            .stderr
+            .take()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
+    let status = wait(&mut child);
+    Output {
+        status,
+        stdout: stdout.join().expect("stdout is read"),
+        stderr: stderr.join().expect("stderr is read"),
+    }
+}
+
+fn wait(child: &mut Child) -> std::process::ExitStatus {
+    let start = Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().expect("the child can be waited for") {
+            return status;
+        }
+        if start.elapsed() > DEADLINE {
+            let _ = child.kill();
+            panic!("zeta ran for more than {DEADLINE:?}: it hangs");
+        }
+        thread::sleep(Duration::from_millis(5));
+    }
 }
 
 pub fn stdout(output: &Output) -> String {
