@@ -359,3 +359,35 @@ fn plot_sizes_outside_the_documented_range_are_refused() {
     let at_rest = zeta(&["plot", "--x0", "0", "--v0", "0"]);
     assert!(at_rest.status.success(), "{}", stderr(&at_rest));
 }
+
+/// `zeta ARGS` run by a shell with stdout redirected by `redirect`.
+#[cfg(unix)]
+fn with_stdout(args: &str, redirect: &str) -> std::process::Output {
+    let script = format!("exec \"$0\" {args} {redirect}");
+    common::cli::within_deadline(
+        std::process::Command::new("sh")
+            .args(["-c", &script, env!("CARGO_BIN_EXE_zeta")])
+            .stdin(std::process::Stdio::null()),
+    )
+}
+
+#[cfg(unix)]
+#[test]
+fn a_closed_stdout_is_a_failure_to_write_like_a_full_disk() {
+    for args in ["solve", "response --t-end 1", "lessons", "plot"] {
+        let output = with_stdout(args, ">&-");
+        assert_eq!(output.status.code(), Some(1), "{args}");
+        assert_eq!(
+            stderr(&output),
+            "zeta: cannot write the output: stdout is closed\n",
+            "{args}"
+        );
+    }
+    // Bad input is still bad input, and /dev/null is a place to write to.
+    assert_eq!(with_stdout("solve --c x", ">&-").status.code(), Some(2));
+    assert_eq!(with_stdout("solve", ">/dev/null").status.code(), Some(0));
+    assert_eq!(
+        with_stdout("solve", "<>/dev/null >&0").status.code(),
+        Some(0)
+    );
+}

@@ -7,6 +7,7 @@ use std::process::ExitCode;
 
 use crate::expr::DefinitionErrorKind;
 use crate::inputs::InputError;
+use crate::sanitize;
 
 /// Exit status for bad input of any kind.
 pub const BAD_INPUT: u8 = 2;
@@ -51,11 +52,13 @@ impl CliError {
     }
 }
 
-/// Writes `line` and a newline on stderr. A stderr that cannot be written
-/// (`2>/dev/full`, a closed pipe) has no one to tell: the write is dropped,
-/// where `eprintln!` would panic.
+/// Writes `line` and a newline on stderr, on one line whatever it quotes
+/// ([`sanitize::for_one_line`]: a control character from a file is shown,
+/// never sent). A stderr that cannot be written (`2>/dev/full`, a closed
+/// pipe) has no one to tell: the write is dropped, where `eprintln!` would
+/// panic.
 pub fn to_stderr(line: &str) {
-    let _ = writeln!(io::stderr().lock(), "{line}");
+    let _ = writeln!(io::stderr().lock(), "{}", sanitize::for_one_line(line));
 }
 
 impl fmt::Display for CliError {

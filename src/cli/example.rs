@@ -22,6 +22,7 @@ use crate::lesson::pretty::{self, Style};
 use crate::lesson::scope::EQUIVALENT;
 use crate::lesson::{Lesson, Setting, display_name};
 use crate::physics::examples::Example;
+use crate::sanitize::for_one_line;
 
 /// The word that lists the examples instead of naming one.
 const LIST: &str = "list";
@@ -148,7 +149,11 @@ fn list_text(lessons: &[Lesson], dir: Option<&Path>) -> String {
     for example in Example::ALL {
         let name = example.name();
         let lesson = match lesson_of(lessons, example) {
-            Some(lesson) => format!("{}  {}", lesson.id, lesson.title),
+            Some(lesson) => format!(
+                "{}  {}",
+                for_one_line(&lesson.id),
+                for_one_line(&lesson.title)
+            ),
             None => format!(
                 "(no lesson: none of {} has a model of kind '{name}'; zeta --lessons DIR reads another folder)",
                 lessons_source(dir)
@@ -337,12 +342,12 @@ impl Report<'_> {
         let mut out = format!(
             "{}, from the lesson '{}': {}\n",
             self.example.name(),
-            self.lesson.id,
-            self.lesson.title
+            for_one_line(&self.lesson.id),
+            for_one_line(&self.lesson.title)
         );
         let _ = match self.sets {
             [] => writeln!(out, "at the lesson's starting parameters"),
-            sets => writeln!(out, "with {}", sets.join(", ")),
+            sets => writeln!(out, "with {}", for_one_line(&sets.join(", "))),
         };
         self.parameters_text(&mut out);
         let unknown_units = self.equivalent_text(&mut out);
@@ -549,8 +554,14 @@ fn symbolic_equation(equation: &str) -> String {
     shown.unwrap_or_else(|| equation.trim().to_string())
 }
 
-/// Rows of three columns, the first two padded to their widest cell.
+/// Rows of three columns, the first two padded to their widest cell; each
+/// cell on one line as [`for_one_line`] shows it (names, units and
+/// meanings come from a lesson file).
 fn table(out: &mut String, rows: &[[String; 3]]) {
+    let rows: Vec<[String; 3]> = rows
+        .iter()
+        .map(|row| row.clone().map(|cell| for_one_line(&cell).into_owned()))
+        .collect();
     let width = |column: usize| {
         rows.iter()
             .map(|row| row[column].width())
@@ -558,7 +569,7 @@ fn table(out: &mut String, rows: &[[String; 3]]) {
             .unwrap_or(0)
     };
     let (first, second) = (width(0), width(1));
-    for [a, b, c] in rows {
+    for [a, b, c] in &rows {
         let line = format!(
             "  {a}{}  {b}{}  {c}",
             " ".repeat(first - a.width()),

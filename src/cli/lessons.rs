@@ -10,6 +10,7 @@ use serde_json::json;
 
 use super::CliError;
 use crate::lesson::{Lesson, Problem, loader};
+use crate::sanitize::for_one_line;
 
 /// The lessons: id, number of steps, title.
 #[derive(Debug, Clone, Args)]
@@ -71,24 +72,22 @@ pub fn check(args: &CheckLessonsArgs, dir: Option<&Path>) -> Result<String, CliE
     ))
 }
 
-/// One line per lesson: id, steps, title, in columns.
+/// One line per lesson: id, steps, title, in columns, each on one line as
+/// [`for_one_line`] shows it (they come from lesson files).
 fn table(lessons: &[Lesson]) -> String {
-    let id_width = lessons
-        .iter()
-        .map(|l| l.id.chars().count())
-        .max()
-        .unwrap_or(0);
+    let ids: Vec<_> = lessons.iter().map(|l| for_one_line(&l.id)).collect();
+    let id_width = ids.iter().map(|id| id.chars().count()).max().unwrap_or(0);
     let steps: Vec<String> = lessons
         .iter()
         .map(|l| counted(l.steps.len(), "step"))
         .collect();
     let steps_width = steps.iter().map(|s| s.chars().count()).max().unwrap_or(0);
     let mut text = String::new();
-    for (lesson, steps) in lessons.iter().zip(&steps) {
+    for ((lesson, id), steps) in lessons.iter().zip(&ids).zip(&steps) {
         let _ = writeln!(
             text,
-            "{:<id_width$}  {steps:>steps_width$}  {}",
-            lesson.id, lesson.title
+            "{id:<id_width$}  {steps:>steps_width$}  {}",
+            for_one_line(&lesson.title)
         );
     }
     text

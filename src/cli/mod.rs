@@ -19,16 +19,18 @@ pub mod render;
 pub mod response;
 pub mod simulate;
 pub mod solve;
+pub mod stdout;
 pub mod workbook;
 
 use std::ffi::OsString;
-use std::io::{self, Write};
+use std::io;
 use std::process::ExitCode;
 
 use clap::error::ErrorKind;
 use clap::{Parser, Subcommand};
 
 pub use error::CliError;
+use stdout::{Reader, Stdout, print};
 
 /// zeta: a terminal workbook on the free vibration of a damped spring-mass
 /// system, m·ẍ + c·ẋ + k·x = 0.
@@ -129,23 +131,52 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
         )
         .report();
     }
-    let stdout = io::stdout();
+    let mut out = Stdout::lock();
     let result = match command {
-        Command::Solve(args) => solve::run(args).and_then(print),
-        Command::Response(args) => response::run(args, &mut stdout.lock()),
-        Command::Plot(args) => plot::run(args).and_then(print),
-        Command::Simulate(args) => simulate::run(args, &mut stdout.lock()),
-        Command::Example(args) => example::run(args, cli.lessons.as_deref()).and_then(print),
-        Command::Render(args) => render::run(args, cli.lessons.as_deref()).and_then(print),
-        Command::Identify(args) => identify::run(args, &mut io::stdin().lock()).and_then(print),
-        Command::Lessons(args) => lessons::list(args, cli.lessons.as_deref()).and_then(print),
-        Command::CheckLessons(args) => lessons::check(args, cli.lessons.as_deref()).and_then(print),
-        Command::Completions(args) => completions::run(args).and_then(print),
-        Command::Man(args) => man::run(args).and_then(print),
+        Command::Solve(args) => {
+            let reader = match (args.json, args.format) {
+                (true, _) | (_, solve::SolveFormat::Json) => Reader::Program,
+                _ => Reader::Person,
+            };
+            solve::run(args).and_then(|text| print(text, reader))
+        }
+        Command::Response(args) => response::run(args, &mut out),
+        Command::Plot(args) => {
+            let reader = match args.format {
+                plot::PlotFormat::Text => Reader::Person,
+                plot::PlotFormat::Svg => Reader::Program,
+            };
+            plot::run(args).and_then(|text| print(text, reader))
+        }
+        Command::Simulate(args) => simulate::run(args, &mut out),
+        Command::Example(args) => example::run(args, cli.lessons.as_deref())
+            .and_then(|text| print(text, json_or_person(args.json))),
+        Command::Render(args) => {
+            render::run(args, cli.lessons.as_deref()).and_then(|text| print(text, Reader::Person))
+        }
+        Command::Identify(args) => identify::run(args, &mut io::stdin().lock())
+            .and_then(|text| print(text, json_or_person(args.json))),
+        Command::Lessons(args) => lessons::list(args, cli.lessons.as_deref())
+            .and_then(|text| print(text, json_or_person(args.json))),
+        Command::CheckLessons(args) => lessons::check(args, cli.lessons.as_deref())
+            .and_then(|text| print(text, Reader::Person)),
+        Command::Completions(args) => {
+            completions::run(args).and_then(|text| print(text, Reader::Program))
+        }
+        Command::Man(args) => man::run(args).and_then(|text| print(text, Reader::Program)),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => error.report(),
+    }
+}
+
+/// A program reads `--json` output; a person reads the rest.
+fn json_or_person(json: bool) -> Reader {
+    if json {
+        Reader::Program
+    } else {
+        Reader::Person
     }
 }
 
@@ -162,16 +193,5 @@ fn clap_error(error: clap::Error) -> ExitCode {
             let first = text.lines().next().unwrap_or("invalid arguments");
             CliError::input(first.trim_start_matches("error: ")).report()
         }
-    }
-}
-
-/// Writes `text` to stdout; a closed pipe is not an error.
-fn print(text: String) -> Result<(), CliError> {
-    match io::stdout().lock().write_all(text.as_bytes()) {
-        Ok(()) => Ok(()),
-        Err(error) if error.kind() == io::ErrorKind::BrokenPipe => Ok(()),
-        Err(error) => Err(CliError::failure(format!(
-            "cannot write the output: {error}"
-        ))),
     }
 }
