@@ -33,7 +33,7 @@ fn listed(problems: &[Problem]) -> String {
 }
 
 fn load_fixtures(folder: &str) -> Result<Vec<Lesson>, Vec<Problem>> {
-    loader::load_dir(&Path::new(FIXTURES).join(folder))
+    zeta::lesson_folder::load_dir(&Path::new(FIXTURES).join(folder))
 }
 
 #[test]
@@ -48,9 +48,9 @@ fn shipped_lessons_load_and_validate_without_problems() {
 fn documented_examples() -> Vec<Source> {
     DOC.split("```toml\n")
         .skip(1)
-        .map(|block| Source {
-            name: "docs/lesson-format.md".to_string(),
-            text: block[..block.find("```").expect("the block is closed")].to_string(),
+        .map(|block| {
+            let text = &block[..block.find("```").expect("the block is closed")];
+            Source::new("docs/lesson-format.md".to_string(), text.to_string())
         })
         .collect()
 }
@@ -629,7 +629,7 @@ fn every_broken_fixture_is_reported_at_its_place() {
 
 #[test]
 fn a_folder_without_lessons_is_a_problem() {
-    let problems = loader::load_dir(Path::new(FIXTURES)).unwrap_err();
+    let problems = zeta::lesson_folder::load_dir(Path::new(FIXTURES)).unwrap_err();
     assert_eq!(problems.len(), 1);
     assert!(
         problems[0]
@@ -801,13 +801,16 @@ fn opening_checks_the_start_and_check_lessons_checks_every_preset() {
     use zeta::lesson::source::Source;
     use zeta::lesson::validate::Depth;
     // The quick check opens the same lessons as the full one.
-    assert_eq!(loader::open_from(None), loader::load_embedded());
+    assert_eq!(
+        zeta::lesson_folder::open_from(None),
+        loader::load_embedded()
+    );
     // A preset that divides by zero: only the full check evaluates it.
     let path = Path::new(FIXTURES).join("broken/preset-division.toml");
-    let source = Source {
-        name: "preset-division.toml".to_string(),
-        text: std::fs::read_to_string(path).unwrap(),
-    };
+    let source = Source::new(
+        "preset-division.toml".to_string(),
+        std::fs::read_to_string(path).unwrap(),
+    );
     let full = loader::load_checked(std::slice::from_ref(&source), Depth::Full).unwrap_err();
     assert!(
         full.iter().any(|p| p.message.contains("preset")),

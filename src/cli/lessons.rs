@@ -9,7 +9,8 @@ use clap::Args;
 use serde_json::json;
 
 use super::CliError;
-use crate::lesson::{Lesson, Problem, loader};
+use crate::lesson::{Lesson, Problem};
+use crate::lesson_folder;
 use crate::sanitize::for_one_line;
 
 /// The lessons: id, number of steps, title.
@@ -34,7 +35,7 @@ pub struct CheckLessonsArgs {
 
 /// `zeta lessons`: the lessons of `dir` (`--lessons`), or the built-in ones.
 pub fn list(args: &LessonsArgs, dir: Option<&Path>) -> Result<String, CliError> {
-    let lessons = loader::open_from(dir).map_err(|problems| problems_error(&problems))?;
+    let lessons = lesson_folder::open_from(dir).map_err(|problems| problems_error(&problems))?;
     if args.json {
         let array: Vec<_> = lessons
             .iter()
@@ -58,7 +59,7 @@ pub fn list(args: &LessonsArgs, dir: Option<&Path>) -> Result<String, CliError> 
 /// `zeta check-lessons [DIR]`: `N lessons, M steps: no problems`, or every
 /// problem on stderr and exit status 2.
 pub fn check(args: &CheckLessonsArgs, dir: Option<&Path>) -> Result<String, CliError> {
-    let lessons = loader::load_from(args.dir.as_deref().or(dir))
+    let lessons = lesson_folder::load_from(args.dir.as_deref().or(dir))
         .map_err(|problems| problems_error(&problems))?;
     let giveaways = crate::ui::giveaways::check(&lessons);
     if !giveaways.is_empty() {

@@ -9,7 +9,8 @@ use super::CliError;
 use crate::app::{Action, Model, update};
 use crate::bounded_read::{self, MAX_RECORD_BYTES};
 use crate::identify::Record;
-use crate::lesson::{Lesson, loader, mystery, record};
+use crate::lesson::{Lesson, mystery, record};
+use crate::lesson_folder;
 use crate::progress::{Autosave, Place, Store};
 use crate::tui;
 use crate::ui::theme::Theme;
@@ -125,7 +126,7 @@ fn read_data(path: &Path) -> Result<String, CliError> {
 /// parameters (`zeta check-lessons` checks every preset too); problems are
 /// bad input.
 pub fn load_lessons(dir: Option<&Path>) -> Result<Vec<Lesson>, CliError> {
-    loader::open_from(dir).map_err(|problems| {
+    lesson_folder::open_from(dir).map_err(|problems| {
         let first = problems.first().map_or_else(String::new, ToString::to_string);
         CliError::input(format!(
             "the lessons have {} problem(s), the first: {first} (zeta check-lessons lists them all)",

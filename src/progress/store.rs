@@ -100,7 +100,8 @@ impl Store {
             Ok(bytes) => file::parse(&bytes).map(Some),
             Err(ReadError::NotFound) => Ok(None),
             Err(ReadError::Io(error)) if nothing_there(&error) => Ok(None),
-            Err(error) => Err(LoadError::Unreadable(error)),
+            Err(ReadError::Io(error)) => Err(LoadError::Unreadable(error)),
+            Err(error) => Err(LoadError::Unreadable(io::Error::other(error))),
         }
     }
 
@@ -314,10 +315,26 @@ fn nothing_there(error: &io::Error) -> bool {
 fn refusal(error: LoadError) -> Refusal {
     match error {
         LoadError::Newer(version) => Refusal::Newer(version),
-        LoadError::Unreadable(error) => Refusal::Unreadable(error),
+        LoadError::Unreadable(error) => Refusal::Unreadable(read_error(error)),
         // Callers deal with damaged files first; one that came here would
         // be left alone, like an unreadable one.
         damaged => Refusal::Unreadable(ReadError::Io(io::Error::other(damaged.to_string()))),
+    }
+}
+
+/// The [`ReadError`] `error` carries (see [`Store::load`]), or `error`
+/// itself as the system's.
+fn read_error(error: io::Error) -> ReadError {
+    if !error.get_ref().is_some_and(|inner| inner.is::<ReadError>()) {
+        return ReadError::Io(error);
+    }
+    match error
+        .into_inner()
+        .map(|inner| inner.downcast::<ReadError>())
+    {
+        Some(Ok(read)) => *read,
+        Some(Err(other)) => ReadError::Io(io::Error::other(other)),
+        None => ReadError::Io(io::Error::other("the file cannot be read")),
     }
 }
 

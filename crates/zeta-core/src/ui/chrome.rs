@@ -141,12 +141,12 @@ mod tests {
 
     /// A lesson of `steps` steps (the good fixture's step, repeated).
     fn model_of(steps: usize) -> Model {
-        let text = include_str!("../../tests/fixtures/lessons/good/a-first.toml");
+        let text = include_str!("../../../../tests/fixtures/lessons/good/a-first.toml");
         let at = text.find("[[steps]]").expect("a step");
-        let source = Source {
-            name: "many.toml".into(),
-            text: text[..at].to_string() + &text[at..].repeat(steps),
-        };
+        let source = Source::new(
+            "many.toml".into(),
+            text[..at].to_string() + &text[at..].repeat(steps),
+        );
         let lessons = loader::load_checked(&[source], crate::lesson::validate::Depth::AtStart)
             .unwrap_or_else(|problems| panic!("{problems:?}"));
         Model::new(lessons).expect("a lesson")
