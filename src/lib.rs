@@ -4,7 +4,8 @@
 //! The workbook itself (physics, expressions, lessons, the app and its
 //! view) is the `zeta-core` crate, re-exported here under the same module
 //! paths (`zeta::lesson::…`); this crate adds what touches the platform:
-//! the command line, the terminal's event loop, the progress file.
+//! the command line, the terminal's event loop, the progress file, a
+//! teacher's lesson folder read from disk.
 
 pub use zeta_core::{
     app, export, expr, format, identify, inputs, keymap, lesson, physics, sanitize, ui,
@@ -12,5 +13,6 @@ pub use zeta_core::{
 
 pub mod bounded_read;
 pub mod cli;
+pub mod lesson_folder;
 pub mod progress;
 pub mod tui;

@@ -65,3 +65,25 @@ fn seed_is_a_number_and_takes_neither_data_nor_lesson() {
     let command = bad(&["--seed", "7", "solve"]);
     assert!(command.contains("--seed"), "{command}");
 }
+
+#[cfg(unix)]
+#[test]
+fn a_data_file_that_is_a_device_or_a_fifo_is_refused_unread() {
+    let zero = bad(&["--data", "/dev/zero"]);
+    assert_eq!(
+        zero,
+        "zeta: --data: /dev/zero is not a regular file (a FIFO, socket or device), so it is not read"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("pipe.csv");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    assert!(made.unwrap().success());
+    // Without a writer, opening a FIFO to read would wait forever.
+    let line = bad(&["--data", &fifo.display().to_string()]);
+    assert!(
+        line.ends_with(
+            "pipe.csv is not a regular file (a FIFO, socket or device), so it is not read"
+        ),
+        "{line}"
+    );
+}

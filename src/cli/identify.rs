@@ -198,26 +198,6 @@ fn read_capped<R: Read>(
     })
 }
 
-/// The text of the record at `path` (read as [`read_record`] reads it) and
-/// its name for messages.
-pub(super) fn read_text(path: &Path, stdin: &mut dyn Read) -> Result<(String, String), CliError> {
-    let source = source_name(path);
-    let refused = |error: bounded_read::ReadError| CliError::input(format!("{source} {error}"));
-    let bytes = if path.as_os_str() == "-" {
-        bounded_read::stream(stdin, MAX_RECORD_BYTES)
-    } else {
-        bounded_read::regular_file(path, MAX_RECORD_BYTES)
-    }
-    .map_err(refused)?;
-    let text = String::from_utf8(bytes).map_err(|error| {
-        CliError::input(format!(
-            "{source}: not a text file (invalid UTF-8 at byte {})",
-            error.utf8_error().valid_up_to()
-        ))
-    })?;
-    Ok((text, source))
-}
-
 /// `0.05000 ± 0.00031`: the value to the decimal of the half-width's second
 /// significant digit.
 fn plus_minus(estimate: &Estimate, unit: &str) -> String {

@@ -1,6 +1,7 @@
 //! Lesson files as text, and the places in them that problems point to:
 //! `file:line:column`, both counted from 1, columns in characters.
 
+use std::collections::BTreeMap;
 use std::fmt;
 use std::ops::Range;
 
@@ -15,6 +16,10 @@ pub struct Source {
     /// E.g. `lessons/01-equation.toml`.
     pub name: String,
     pub text: String,
+    /// The records the file names (`record = "data/x.csv"`), as whoever
+    /// read the file read them beside it: the text, or why it could not be
+    /// read. Empty for the embedded lessons, whose records are embedded.
+    pub records: BTreeMap<String, Result<String, String>>,
 }
 
 /// A line and a column, both counted from 1; the column in characters.
@@ -52,6 +57,15 @@ impl fmt::Display for Problem {
 }
 
 impl Source {
+    /// The file `name` holding `text`, with no records read beside it.
+    pub fn new(name: String, text: String) -> Source {
+        Source {
+            name,
+            text,
+            records: BTreeMap::new(),
+        }
+    }
+
     /// The file `name` with the contents `bytes`, if they are UTF-8 text
     /// of at most [`MAX_BYTES`]; otherwise the problem, at the first byte
     /// that is not UTF-8.
@@ -64,7 +78,7 @@ impl Source {
             });
         }
         match String::from_utf8(bytes) {
-            Ok(text) => Ok(Source { name, text }),
+            Ok(text) => Ok(Source::new(name, text)),
             Err(error) => {
                 let bytes = error.as_bytes();
                 let valid = error.utf8_error().valid_up_to();
@@ -152,10 +166,7 @@ mod tests {
     use super::*;
 
     fn source(text: &str) -> Source {
-        Source {
-            name: "a.toml".to_string(),
-            text: text.to_string(),
-        }
+        Source::new("a.toml".to_string(), text.to_string())
     }
 
     #[test]
