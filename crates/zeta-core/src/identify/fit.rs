@@ -22,6 +22,8 @@ const MAX_ITERATIONS: usize = 200;
 /// number of steps at a fraction of the cost, and the full one then needs
 /// one or two.
 pub const THINNED_SAMPLES: usize = 20_000;
+/// The most passes over every sample that the polish after a thinned fit takes.
+pub const MAX_POLISH_PASSES: usize = 6;
 /// Converged when an accepted step lowers the RSS by less than this fraction.
 const RELATIVE_TOLERANCE: f64 = 1e-12;
 
@@ -327,7 +329,8 @@ pub fn fit_scaled(
     if n <= PARAMETERS {
         return Err(FitError::Degenerate);
     }
-    let mut model = if n > 2 * THINNED_SAMPLES {
+    let polish = n > 2 * THINNED_SAMPLES;
+    let mut model = if polish {
         let stride = n / THINNED_SAMPLES;
         let thin = |v: &[f64]| v.iter().step_by(stride).copied().collect::<Vec<f64>>();
         fit_scaled(&thin(time), &thin(x), start, scaling)
@@ -340,14 +343,20 @@ pub fn fit_scaled(
     if !current.rss.is_finite() {
         return Err(FitError::NotFinite);
     }
-    let mut lambda = 1e-3;
+    // From the thinned fit's optimum the full record's is a Gauss–Newton
+    // step or two away: start undamped, and stop after a few passes.
+    let (mut lambda, max_passes) = if polish {
+        (1e-9, MAX_POLISH_PASSES)
+    } else {
+        (1e-3, usize::MAX)
+    };
     let mut iterations = 0;
-    while iterations < MAX_ITERATIONS {
+    while iterations < MAX_ITERATIONS && passes < max_passes {
         iterations += 1;
         let (unit, inverse_scale) = scaled(&current.normal).ok_or(FitError::Degenerate)?;
         let scaled_gradient = current.gradient.component_mul(&inverse_scale);
         let mut improved = None;
-        while lambda < 1e12 {
+        while lambda < 1e12 && passes < max_passes {
             let damped = unit + Matrix5::identity() * lambda;
             if let Some(cholesky) = damped.cholesky() {
                 let step = cholesky
@@ -359,6 +368,10 @@ pub fn fit_scaled(
                 if next.rss.is_finite() && next.rss <= current.rss {
                     improved = Some((trial, next));
                     lambda = (lambda / 3.0).max(1e-12);
+                    break;
+                }
+                // A step that changes the RSS by its rounding only: converged.
+                if (next.rss - current.rss).abs() <= RELATIVE_TOLERANCE * current.rss {
                     break;
                 }
             }

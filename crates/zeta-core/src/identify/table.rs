@@ -453,8 +453,8 @@ impl<'a, R: BufRead> Reader<'a, R> {
     }
 
     /// The next line into `self.line`, without its line break; false at
-    /// the end. A zero byte (a binary file, /dev/zero on stdin) or a line
-    /// longer than [`MAX_LINE_BYTES`] stops the reading at once.
+    /// the end. A line longer than [`MAX_LINE_BYTES`] (a binary file,
+    /// /dev/zero on stdin) stops the reading.
     fn read_line(&mut self) -> Result<bool, TableError> {
         self.line.clear();
         let mut any = false;
@@ -471,22 +471,13 @@ impl<'a, R: BufRead> Reader<'a, R> {
                 Some(at) => (at + 1, true),
                 None => (chunk.len(), false),
             };
-            let piece = &chunk[..take];
-            let zero = piece.iter().position(|&b| b == 0);
-            let before = self.line.len();
-            let room = MAX_LINE_BYTES.saturating_sub(before);
-            self.line.extend_from_slice(&piece[..take.min(room)]);
+            let room = MAX_LINE_BYTES.saturating_sub(self.line.len());
+            self.line.extend_from_slice(&chunk[..take.min(room)]);
             self.input.consume(take);
-            let number = self.number + 1;
-            if let Some(at) = zero {
-                return Err(self.plain(format!(
-                    "not a text file (a zero byte on line {number} at byte {})",
-                    before + at + 1
-                )));
-            }
             if take > room {
                 return Err(self.plain(format!(
-                    "line {number} is longer than {} MiB: not a table of numbers",
+                    "not a text file (line {} is longer than {} MiB)",
+                    self.number + 1,
                     MAX_LINE_BYTES >> 20
                 )));
             }
@@ -565,6 +556,13 @@ impl<'a, R: BufRead> Reader<'a, R> {
         spans: &mut Vec<(usize, usize)>,
         record: &mut Record,
     ) -> Result<(), TableError> {
+        if let Some(at) = self.line.iter().position(|&b| b == 0) {
+            return Err(self.plain(format!(
+                "not a text file (a zero byte on line {} at byte {})",
+                self.number,
+                at + 1
+            )));
+        }
         cells(&self.line, shape.separator, shape.needed, spans);
         let signal = self.value(spans, shape, shape.columns.signal, "signal")?;
         let time = match shape.columns.time {
