@@ -11,6 +11,8 @@
 
 use nalgebra::Complex;
 
+use crate::physics::Derived;
+
 /// Decimals shown for values of ordinary size.
 pub const DECIMALS: usize = 3;
 
@@ -147,10 +149,14 @@ pub fn complex(z: Complex<f64>) -> String {
     }
 }
 
-/// The two roots of the characteristic equation: `-0.625 ± 4.661j` for a
-/// complex pair, `-1.000, -4.000` for real roots.
-pub fn root_pair([first, second]: [Complex<f64>; 2]) -> String {
-    if first.im == 0.0 {
+/// The two roots of the characteristic equation of `d`: `-0.625 ± 4.661j`
+/// for a complex pair, `-1.000, -4.000` for real roots, `-20.000 (double)`
+/// within the critical tolerance ([`Derived::double_root`]).
+pub fn root_pair(d: &Derived) -> String {
+    let [first, second] = d.roots;
+    if let Some(double) = d.double_root() {
+        format!("{} (double)", number(double))
+    } else if first.im == 0.0 {
         format!("{}, {}", number(first.re), number(second.re))
     } else {
         format!("{} ± {}j", number(first.re), number(first.im.abs()))
@@ -194,6 +200,7 @@ fn non_finite(value: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::Params;
 
     #[test]
     fn fixed_precision_in_the_ordinary_range() {
@@ -260,10 +267,25 @@ mod tests {
         let pair = [Complex::new(-0.625, 4.661), Complex::new(-0.625, -4.661)];
         assert_eq!(complex(pair[0]), "-0.625 + 4.661j");
         assert_eq!(complex(pair[1]), "-0.625 - 4.661j");
-        assert_eq!(root_pair(pair), "-0.625 ± 4.661j");
+        let derived = |c: f64, k: f64| {
+            Derived::new(&Params {
+                m: 1.0,
+                c,
+                k,
+                ..Params::REFERENCE
+            })
+        };
+        assert_eq!(root_pair(&derived(1.25, 22.115525)), "-0.625 ± 4.661j");
         let real = [Complex::new(-1.0, 0.0), Complex::new(-4.0, 0.0)];
         assert_eq!(complex(real[0]), "-1.000");
-        assert_eq!(root_pair(real), "-1.000, -4.000");
+        assert_eq!(root_pair(&derived(5.0, 4.0)), "-4.000, -1.000");
+        assert_eq!(root_pair(&derived(2.0, 1.0)), "-1.000 (double)");
+        // 2^-50 short of critical: exact roots −20 ± 1.5e-7j, shown as one.
+        let tutorial = Derived::new(&Params {
+            c: 4.0,
+            ..Params::REFERENCE
+        });
+        assert_eq!(root_pair(&tutorial), "-20.000 (double)");
     }
 
     #[test]

@@ -62,13 +62,21 @@ fn solve_json_names_every_regime() {
 }
 
 #[test]
-fn solve_at_the_critical_case_reports_one_real_double_root() {
+fn solve_at_the_critical_case_prints_the_exact_roots_and_shows_the_double_root() {
+    // c = 4 with m = 0.1 is 2^-50 short of critical (c² − 4km = −2^-50 of
+    // the f64 inputs): the roots are −20 ∓ jωd, ωd = 2^-25/(2m) = 1.49e-7.
+    let omega_d = 2.0_f64.powi(-25) / (2.0 * 0.1);
     for c in ["4", "2*sqrt(k*m)"] {
         let json = solve_json(&["--c", c]);
-        let decay_rate = json["decay_rate"].as_f64().unwrap();
-        for root in json["roots"].as_array().unwrap() {
-            assert_eq!(root["re"].as_f64(), Some(-decay_rate), "c = {c}");
-            assert_eq!(root["im"], 0.0, "c = {c}");
+        assert_eq!(json["regime"], "critically damped", "c = {c}");
+        let roots = json["roots"].as_array().unwrap();
+        for (root, sign) in roots.iter().zip([-1.0, 1.0]) {
+            assert_eq!(root["re"].as_f64(), Some(-20.0), "c = {c}");
+            let im = root["im"].as_f64().unwrap();
+            assert!(
+                (im - sign * omega_d).abs() <= 1e-13 * omega_d,
+                "c = {c}: {im}"
+            );
         }
         let text = success(&["solve", "--c", c]);
         for symbol in ["λ1", "λ2"] {
@@ -76,8 +84,31 @@ fn solve_at_the_critical_case_reports_one_real_double_root() {
                 .lines()
                 .find(|line| line.trim_start().starts_with(symbol))
                 .unwrap();
-            assert!(line.contains("= -20.000 1/s"), "c = {c}: {line}");
+            assert!(
+                line.contains("= -20.000 1/s") && line.contains("within 1e-9 of critical"),
+                "c = {c}: {line}"
+            );
         }
+    }
+    // Typed values 6e-10 above critical: two real roots −σ(1 ± √(ζ² − 1)),
+    // 3.5e-5 of σ apart (from tools/gen_reference.py at 60 digits).
+    let json = solve_json(&[
+        "--m",
+        "123.9996",
+        "--k",
+        "0.3212781",
+        "--c",
+        "12.62352659704348",
+    ]);
+    assert_eq!(json["regime"], "critically damped");
+    let want = [-0.05090324440099346, -0.05089971784278377];
+    for (root, want) in json["roots"].as_array().unwrap().iter().zip(want) {
+        let re = root["re"].as_f64().unwrap();
+        assert!(
+            (re - want).abs() <= 1e-13 * want.abs(),
+            "{re} against {want}"
+        );
+        assert_eq!(root["im"], 0.0);
     }
 }
 

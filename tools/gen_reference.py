@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Generate tests/fixtures/response_reference.json, the high-precision reference
-that zeta's closed-form free response is tested against (tests/physics_reference.rs).
+that zeta's closed-form free response is tested against, and
+tests/fixtures/roots_reference.json, the roots λ1,2 of every system in it
+(tests/physics_reference.rs).
 
 Regenerate (Python 3.11, mpmath 1.3), from the repository root:
 
@@ -24,6 +26,11 @@ x(t) and v(t) are computed twice, by two different formulas at two precisions:
     cosh/sinh, at 90 digits,
 and the script stops unless both agree to 1e-40 relative to the case's max |x|
 (and max |v|). The 60-digit values are written with 25 significant digits.
+
+The roots λ1,2 = (−c ∓ √(c² − 4km))/(2m) of each distinct (m, c, k) are
+computed at 60 and at 90 digits, must agree to 1e-40 of |λ|, and are written
+with 25 significant digits: λ1 takes the minus sign (λ1 = −σ − jωd for a
+complex pair, the smaller of two real roots).
 """
 
 import json
@@ -101,6 +108,14 @@ EXACTLY_CRITICAL = (
 
 TUTORIAL = (0.1, 40.0, 0.1, 10.0)  # m, k, x0, v0; c = 0.5 gives ζ = 0.125
 
+# Systems a user types (seven significant digits) within the critical
+# tolerance |ζ − 1| ≤ 1e-9 but not exactly critical: c = (1 + δ)·2√(km) in f64.
+# There the roots are −σ(1 ± √(ζ² − 1)), up to 4.5e-5·σ apart, and a double
+# root −σ printed for both is that far from either.
+TYPED_SYSTEMS = ((123.9996, 0.3212781), (0.02871, 5613.5), (7.5, 0.0451), (2.0, 19.62))
+TYPED_OFFSETS = (("-9.9e-10", -9.9e-10), ("-6e-10", -6e-10), ("-1e-10", -1e-10),
+                 ("1e-10", 1e-10), ("6e-10", 6e-10), ("9.9e-10", 9.9e-10))
+
 
 def initial_conditions(kind, m, k, zeta):
     """(x0, v0) of a named kind, in f64 arithmetic."""
@@ -174,6 +189,13 @@ def build_cases():
         if family_of(zeta) == "near_critical" and label != "1":
             c = zeta * (2.0 * math.sqrt(k * m))
             cases.append(case(f"tutorial zeta={label}", "near_critical", m, c, k, x0, v0))
+    for i, (m, k) in enumerate(TYPED_SYSTEMS):
+        for j, (label, offset) in enumerate(TYPED_OFFSETS):
+            kind = IC_CYCLE[(i + j) % len(IC_CYCLE)]
+            x0, v0 = initial_conditions(kind, m, k, 1.0)
+            c = (1.0 + offset) * (2.0 * math.sqrt(k * m))
+            name = f"typed zeta=1{label if label.startswith('-') else '+' + label} m={m!r} k={k!r} ic={kind}"
+            cases.append(case(name, "near_critical", m, c, k, x0, v0))
     return cases
 
 
@@ -260,6 +282,33 @@ def from_real_form(m, c, k, x0, v0, ts, discriminant):
     return xs, vs
 
 
+def roots(m, c, k):
+    """λ1 = (−c − √(c² − 4km))/(2m), λ2 = (−c + √(c² − 4km))/(2m) (current precision)."""
+    m, c, k = (mpf(u) for u in (m, c, k))
+    root = mp.sqrt(mpc(c * c - 4 * k * m))
+    return (-c - root) / (2 * m), (-c + root) / (2 * m)
+
+
+def evaluate_roots(spec):
+    m, c, k = (spec[u] for u in ("m", "c", "k"))
+    with mp.workdps(CHECK_DPS):
+        check = roots(m, c, k)
+    with mp.workdps(PRIMARY_DPS):
+        primary = roots(m, c, k)
+        for p, q in zip(primary, check):
+            if not abs(p - q) <= AGREEMENT * abs(q):
+                sys.exit(f"{spec['name']}: the roots at two precisions differ by {mp.nstr(abs(p - q), 3)}")
+        zeta = mpf(c) / (2 * mp.sqrt(mpf(k) * mpf(m)))
+        return {
+            "m": repr(m),
+            "c": repr(c),
+            "k": repr(k),
+            "zeta_minus_1": mp.nstr(zeta - 1, 20),
+            "lambda1": {"re": decimal(primary[0].real), "im": decimal(primary[0].imag)},
+            "lambda2": {"re": decimal(primary[1].real), "im": decimal(primary[1].imag)},
+        }
+
+
 def assert_agree(name, label, primary, check):
     scale = max(abs(u) for u in check)
     worst = max(abs(p - q) for p, q in zip(primary, check))
@@ -301,9 +350,20 @@ def evaluate(spec):
         }
 
 
+def write_fixture(out, header, records):
+    """`header` and a "cases" array of `records`, one line each."""
+    lines = [json.dumps(header)[:-1] + ', "cases": [']
+    lines += [json.dumps(c, ensure_ascii=False) + ("," if i + 1 < len(records) else "") for i, c in enumerate(records)]
+    lines.append("]}")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text("\n".join(lines) + "\n", encoding="utf-8")
+
+
 def main():
-    out = Path(__file__).resolve().parent.parent / "tests" / "fixtures" / "response_reference.json"
-    cases = [evaluate(spec) for spec in build_cases()]
+    fixtures = Path(__file__).resolve().parent.parent / "tests" / "fixtures"
+    out = fixtures / "response_reference.json"
+    specs = build_cases()
+    cases = [evaluate(spec) for spec in specs]
     names = [c["name"] for c in cases]
     assert len(set(names)) == len(names), "case names must be unique"
     for c in cases:
@@ -316,12 +376,21 @@ def main():
         "precision_digits": PRIMARY_DPS,
         "checked_against_digits": CHECK_DPS,
     }
-    lines = [json.dumps(header)[:-1] + ', "cases": [']
-    lines += [json.dumps(c, ensure_ascii=False) + ("," if i + 1 < len(cases) else "") for i, c in enumerate(cases)]
-    lines.append("]}")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    write_fixture(out, header, cases)
     print(f"wrote {len(cases)} cases, {sum(len(c['t']) for c in cases)} points to {out}")
+    systems = {}
+    for spec in specs:
+        systems.setdefault((spec["m"], spec["c"], spec["k"]), spec)
+    roots_out = fixtures / "roots_reference.json"
+    roots_header = {
+        "format": "zeta-roots-reference-1",
+        "generator": "tools/gen_reference.py",
+        "equation": "m*lambda^2 + c*lambda + k = 0; lambda1 takes the minus sign of the root",
+        "precision_digits": PRIMARY_DPS,
+        "checked_against_digits": CHECK_DPS,
+    }
+    write_fixture(roots_out, roots_header, [evaluate_roots(spec) for spec in systems.values()])
+    print(f"wrote the roots of {len(systems)} systems to {roots_out}")
 
 
 if __name__ == "__main__":

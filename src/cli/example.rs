@@ -415,10 +415,9 @@ impl Report<'_> {
             })
             .collect();
         let physics = self.setting.physics();
-        let roots = physics.derived().roots;
         rows.push([
             "λ1,2".to_string(),
-            format!("= {} 1/s", root_pair(roots)),
+            format!("= {} 1/s", root_pair(physics.derived())),
             "roots of m_eq·λ² + c_eq·λ + k_eq = 0".to_string(),
         ]);
         table(out, &rows);

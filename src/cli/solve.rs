@@ -118,11 +118,19 @@ fn derived_rows(d: &Derived) -> Vec<Quantity> {
             meaning: "the motion does not oscillate",
         },
     };
-    let root = |symbol, z| Quantity {
-        symbol,
-        value: complex(z),
-        unit: "1/s",
-        meaning: "root of m·λ² + c·λ + k = 0",
+    let root = |symbol, z| match d.double_root() {
+        Some(double) => Quantity {
+            symbol,
+            value: number(double),
+            unit: "1/s",
+            meaning: "double root (within 1e-9 of critical)",
+        },
+        None => Quantity {
+            symbol,
+            value: complex(z),
+            unit: "1/s",
+            meaning: "root of m·λ² + c·λ + k = 0",
+        },
     };
     vec![
         quantity_row("ωn", d.omega_n, "rad/s", "natural frequency √(k/m)"),

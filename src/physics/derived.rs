@@ -20,10 +20,10 @@ pub struct Derived {
     /// Damped natural frequency ωd = ωn√(1 − ζ²), rad/s, when the motion
     /// oscillates (|ζ| < 1 beyond the critical tolerance); `None` otherwise.
     pub omega_d: Option<f64>,
-    /// λ1,2 = −ζωn ∓ ωn√(ζ² − 1): λ1 takes the minus sign (for complex roots,
-    /// λ1 = −σ − jωd), so that λ1 ≤ λ2 when they are real. Within the
-    /// critical tolerance (||ζ| − 1| ≤ 1e-9) the double root λ1 = λ2 = −σ,
-    /// real, as the closed form (a1 + a2·t)·e^(−σ·t) has it.
+    /// λ1,2 = −ζωn ∓ ωn√(ζ² − 1), exact to a few ulps everywhere, within
+    /// the critical tolerance too: λ1 takes the minus sign (for complex
+    /// roots, λ1 = −σ − jωd), so that λ1 ≤ λ2 when they are real. What the
+    /// views show as one double root there is [`Derived::double_root`].
     pub roots: [Complex<f64>; 2],
     /// The kind of motion.
     pub regime: Regime,
@@ -43,9 +43,7 @@ impl Derived {
         let zeta = p.c / c_cr;
         let sigma = response.sigma();
         let oscillates = 1.0 - zeta.abs() > CRITICAL_TOLERANCE;
-        let double_root = (zeta.abs() - 1.0).abs() <= CRITICAL_TOLERANCE;
         let roots = match response.kernel() {
-            _ if double_root => [Complex::new(-sigma, 0.0); 2],
             Kernel::Oscillatory { omega_d } => [
                 Complex::new(-sigma, -omega_d),
                 Complex::new(-sigma, omega_d),
@@ -68,6 +66,24 @@ impl Derived {
             roots,
             regime: Regime::classify(p.c, zeta),
         }
+    }
+
+    /// max |λ1|, |λ2|, 1/s: the rate of the fastest mode, which bounds the
+    /// stable steps of an explicit integrator.
+    pub fn fastest_rate(&self) -> f64 {
+        self.roots
+            .iter()
+            .map(|root| root.norm())
+            .fold(0.0, f64::max)
+    }
+
+    /// −σ when the roots are within the critical tolerance of a double root
+    /// (||ζ| − 1| ≤ 1e-9), as the regime's name, the closed form
+    /// (a1 + a2·t)·e^(−σ·t) and the figures treat them; `None` otherwise.
+    /// The roots themselves stay exact: they differ from −σ by
+    /// σ·√|ζ² − 1| ≤ 4.5e-5·σ there.
+    pub fn double_root(&self) -> Option<f64> {
+        ((self.zeta.abs() - 1.0).abs() <= CRITICAL_TOLERANCE).then_some(-self.decay_rate)
     }
 }
 
@@ -111,14 +127,23 @@ mod tests {
     }
 
     #[test]
-    fn roots_within_the_critical_tolerance_are_one_real_double_root() {
-        for c in [4.0, 4.0 * (1.0 - 5e-10), 4.0 * (1.0 + 5e-10), -4.0] {
-            let d = with_c(c);
-            let double = Complex::new(-d.decay_rate, 0.0);
-            assert_eq!(d.roots, [double, double], "c = {c}");
-        }
-        let outside = with_c(4.0 * (1.0 - 1e-8));
-        assert!(outside.roots[0].im < 0.0 && outside.roots[1].im > 0.0);
+    fn within_the_critical_tolerance_the_roots_stay_exact_beside_the_double_root() {
+        // c = 4 with m = 0.1 is 2^-50 short of critical in exact arithmetic
+        // (c² − 4km = −2^-50): ωd = √(2^-50/(4m²)) = 2^-25/(2m).
+        let d = with_c(4.0);
+        assert_eq!(d.double_root(), Some(-20.0));
+        let omega_d = 2.0_f64.powi(-25) / (2.0 * 0.1);
+        assert_eq!(d.roots[0].re, -20.0);
+        assert!((d.roots[0].im + omega_d).abs() <= 1e-15 * omega_d, "{d:?}");
+        assert!((d.roots[1].im - omega_d).abs() <= 1e-15 * omega_d, "{d:?}");
+        // Just above critical: two real roots −σ(1 ± √(ζ² − 1)), not one.
+        let above = with_c(4.0 * (1.0 + 5e-10));
+        let mu = above.decay_rate * (above.zeta * above.zeta - 1.0).sqrt();
+        assert_eq!(above.double_root(), Some(-above.decay_rate));
+        assert!((above.roots[1].re - (-above.decay_rate + mu)).abs() < 1e-6 * mu);
+        assert!((above.roots[0].re - (-above.decay_rate - mu)).abs() < 1e-6 * mu);
+        assert_eq!(with_c(-4.0).double_root(), Some(20.0));
+        assert_eq!(with_c(4.0 * (1.0 - 1e-8)).double_root(), None);
     }
 
     #[test]

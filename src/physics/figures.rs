@@ -231,7 +231,7 @@ pub fn natural_span(d: &Derived, damped_period: Option<f64>, settling_time: Opti
 fn time_constants(d: &Derived) -> TimeConstants {
     if d.decay_rate <= 0.0 {
         TimeConstants::None
-    } else if d.roots[0].im != 0.0 || d.roots[0].re == d.roots[1].re {
+    } else if d.omega_d.is_some() || d.double_root().is_some() {
         TimeConstants::Envelope {
             tau: 1.0 / d.decay_rate,
         }

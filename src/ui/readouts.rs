@@ -8,9 +8,8 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
 
 use crate::app::Model;
-use crate::format::{damping_ratio, number, quantity, root_pair};
+use crate::format::{damping_ratio, quantity, root_pair};
 use crate::lesson::display_name;
-use crate::physics::Regime;
 
 use super::panel;
 use super::theme::{Role, Theme};
@@ -56,11 +55,7 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
         Paragraph::new(super::lab_readouts::lines(lab, &row)).render(inner, buf);
         return;
     }
-    let root_text = if d.regime == Regime::CriticallyDamped {
-        format!("{} (double) 1/s", number(-d.decay_rate))
-    } else {
-        format!("{} 1/s", root_pair(d.roots))
-    };
+    let root_text = format!("{} 1/s", root_pair(d));
     let zeta = theme
         .text(&format!("ζ = {}", masked(damping_ratio(d.zeta))))
         .into_owned();

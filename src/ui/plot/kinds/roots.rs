@@ -14,11 +14,8 @@ pub const LOCUS_LABEL: &str = "locus c = 0 → 3·c_cr";
 
 pub fn figure(params: &Params, samples: usize) -> Figure {
     let locus = locus(params, samples);
-    let roots = Derived::new(params).roots;
-    let markers = vec![
-        Marker::new(roots[0].re, roots[0].im, "λ1"),
-        Marker::new(roots[1].re, roots[1].im, "λ2"),
-    ];
+    let [(re1, im1), (re2, im2)] = drawn_roots(&Derived::new(params));
+    let markers = vec![Marker::new(re1, im1, "λ1"), Marker::new(re2, im2, "λ2")];
     let all = locus
         .iter()
         .copied()
@@ -58,15 +55,24 @@ fn locus(params: &Params, samples: usize) -> Vec<(f64, f64)> {
     let branch = |which: usize| {
         (0..=intervals).map(move |i| {
             let zeta = LOCUS_END * i as f64 / intervals as f64;
-            let root = Derived::new(&Params {
+            drawn_roots(&Derived::new(&Params {
                 c: zeta * c_cr,
                 ..*params
-            })
-            .roots[which];
-            (root.re, root.im)
+            }))[which]
         })
     };
     branch(1).chain([Curve::BREAK]).chain(branch(0)).collect()
+}
+
+/// The roots as points of the plane: the double root −σ on the real axis
+/// within the critical tolerance (where the exact roots are at most
+/// 4.5e-5·σ from it, and a raster would part them across the axis), else
+/// the exact roots.
+fn drawn_roots(d: &Derived) -> [(f64, f64); 2] {
+    match d.double_root() {
+        Some(double) => [(double, 0.0); 2],
+        None => d.roots.map(|root| (root.re, root.im)),
+    }
 }
 
 #[cfg(test)]
@@ -119,6 +125,20 @@ mod tests {
         let root8 = 8.0_f64.sqrt();
         assert!((ends[0] + omega_n * (3.0 - root8)).abs() < 1e-9);
         assert!((ends[1] + omega_n * (3.0 + root8)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn within_the_critical_tolerance_both_markers_are_the_double_root() {
+        // c = 4 is 2^-50 short of critical: the exact roots are −20 ∓ 1.5e-7j.
+        let params = Params {
+            c: 4.0,
+            ..Params::REFERENCE
+        };
+        assert!(Derived::new(&params).roots[1].im > 0.0);
+        let figure = figure(&params, 601);
+        for marker in &figure.markers {
+            assert_eq!((marker.x, marker.y), (-20.0, 0.0), "{}", marker.label);
+        }
     }
 
     #[test]
