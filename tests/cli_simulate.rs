@@ -269,6 +269,14 @@ fn errors_give_the_reason() {
         message(&["simulate", "bicycle-suspension", "--c1", "-5"]),
         "zeta: --c1: c1 must be at least 0 N·s/m (a damper only dissipates), got -5"
     );
+    // Refused from the step budget before a step is taken (integrating up to
+    // the budget first would say "gave up after 1000000 steps at t = …").
+    assert_eq!(
+        message(&["simulate", "spring-pendulum", "--t-end", "1e9"]),
+        "zeta: --t-end: reaching t = 1.000000e9 s takes at least 1.4e9 steps: no stable step is \
+         longer than 3.4/|λ| = 7.229e-1 s (|λ| = 4.703e0 1/s, the fastest root), and the \
+         integrator may take 1000000"
+    );
 }
 
 #[test]

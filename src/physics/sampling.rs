@@ -3,7 +3,7 @@
 
 use std::fmt;
 
-use super::ode::{self, DEFAULT_MAX_STEPS, Dopri5, OdeError, Tolerances};
+use super::ode::{self, DEFAULT_MAX_STEPS, Dopri5, OdeError, STABILITY_RADIUS, Tolerances};
 use super::oscillator::Oscillator;
 use super::state_space::ExpmRangeError;
 use super::{Derived, Params, Response, State, StateSpace};
@@ -45,8 +45,9 @@ pub enum SampleError {
     InvalidEndTime { t_end: f64 },
     /// The matrix exponential is not offered for this system and span.
     Expm(ExpmRangeError),
-    /// DOPRI5, an explicit method, is stable only for steps h ≤ 3.3/|λ|: the
-    /// span needs more steps than the integrator may take.
+    /// DOPRI5, an explicit method, is stable only for steps h ≤ 3.4/|λ|
+    /// ([`ode::STABILITY_RADIUS`]): the span needs more steps than the
+    /// integrator may take.
     TooStiffForRk45 {
         fastest_rate: f64,
         t_end: f64,
@@ -55,9 +56,6 @@ pub enum SampleError {
     /// The integrator failed.
     Integrator(OdeError),
 }
-
-/// |h·λ| at the edge of DOPRI5's stability region on the negative real axis.
-pub const RK45_STABILITY_LIMIT: f64 = 3.3;
 
 impl fmt::Display for SampleError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -78,8 +76,8 @@ impl fmt::Display for SampleError {
                 steps,
             } => write!(
                 f,
-                "rk45 is explicit: it stays stable only for steps below 3.3/|λ| = {:.3e} s, so T = {t_end:.3e} s needs at least {steps:.1e} steps, more than the {DEFAULT_MAX_STEPS} it may take; use --method exact",
-                RK45_STABILITY_LIMIT / fastest_rate
+                "rk45 is explicit: it stays stable only for steps below {STABILITY_RADIUS}/|λ| = {:.3e} s, so T = {t_end:.3e} s needs at least {steps:.1e} steps, more than the {DEFAULT_MAX_STEPS} it may take; use --method exact",
+                STABILITY_RADIUS / fastest_rate
             ),
             SampleError::Integrator(error) => write!(f, "the integrator failed: {error}"),
         }
@@ -207,16 +205,12 @@ impl Sampler {
 }
 
 impl Sampler {
-    /// Refuses a span over which every stable step of DOPRI5 (h·|λ| ≤ 3.3
+    /// Refuses a span over which every stable step of DOPRI5 (h·|λ| ≤ 3.4
     /// for the fastest root λ) adds up to more than [`DEFAULT_MAX_STEPS`]:
     /// a lower bound on the work, so what it refuses could never finish.
     fn check_rk45_stability(&self, t_end: f64) -> Result<(), SampleError> {
-        let fastest_rate = Derived::new(&self.params)
-            .roots
-            .iter()
-            .map(|root| root.norm())
-            .fold(0.0, f64::max);
-        let steps = t_end * fastest_rate / RK45_STABILITY_LIMIT;
+        let fastest_rate = Derived::new(&self.params).fastest_rate();
+        let steps = ode::fewest_stable_steps(fastest_rate, t_end);
         if steps > DEFAULT_MAX_STEPS as f64 {
             Err(SampleError::TooStiffForRk45 {
                 fastest_rate,

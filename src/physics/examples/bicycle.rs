@@ -173,6 +173,10 @@ impl Dynamics for Bicycle {
     fn initial_state(&self) -> [f64; 2] {
         [self.y0, self.v0]
     }
+
+    fn linear_model(&self) -> Params {
+        self.equivalent()
+    }
 }
 
 #[cfg(test)]

@@ -2,6 +2,7 @@
 //! t_i = i·T/(N−1), streamed from Dormand–Prince's dense output.
 
 use crate::physics::ode::{self, Dopri5, OdeError, OdeSystem, Tolerances};
+use crate::physics::{Derived, Params};
 
 /// The dynamics of a worked example: one coordinate q, written as
 /// y = (q, q̇) for the integrator.
@@ -10,6 +11,11 @@ use crate::physics::ode::{self, Dopri5, OdeError, OdeSystem, Tolerances};
 pub trait Dynamics: OdeSystem<2> {
     /// (q(0), q̇(0)).
     fn initial_state(&self) -> [f64; 2];
+
+    /// The linear system m·q̈ + c·q̇ + k·q = 0 of small motions about q = 0,
+    /// where the motion comes to rest: its fastest root bounds the stable
+    /// steps of a long simulation ([`Simulation::samples`]).
+    fn linear_model(&self) -> Params;
 
     /// q̈ at the state (q, q̇): the second component of f.
     fn acceleration(&self, state: &[f64; 2]) -> f64 {
@@ -74,20 +80,44 @@ impl<M: Dynamics> Simulation<M> {
 
     /// The `samples` samples at tᵢ = i·T/(N − 1), T = `t_end` (see
     /// [`ode::sample_time`]), as a stream whose memory does not grow with N.
-    /// Fails at once when N < 2, T is not finite and positive, or the
-    /// initial state is not finite; a failure later ends the stream.
+    /// Fails at once when N < 2, T is not finite and positive, the initial
+    /// state is not finite, or T is beyond the step budget
+    /// ([`Simulation::check_step_budget`]); a failure later ends the stream.
     pub fn samples(
         &self,
         t_end: f64,
         samples: usize,
     ) -> Result<SimulationSamples<'_, M>, OdeError> {
         let model = self.model();
+        self.check_step_budget(t_end)?;
         Ok(SimulationSamples {
             model,
             stream: self
                 .integrator
                 .samples(model.initial_state(), t_end, samples)?,
         })
+    }
+
+    /// Refuses, before any step, a span that needs more stable steps than a
+    /// run may take: T·|λ|/3.4 ([`ode::fewest_stable_steps`]) for the
+    /// fastest root λ of [`Dynamics::linear_model`]. Exact for a linear
+    /// model; for the pendulum it holds where the motion settles near θ = 0
+    /// (measured: the integrator takes 1.0–1.5 times as many steps with l,
+    /// k, c and θ0 varied, and a hundred times as many undamped).
+    pub fn check_step_budget(&self, t_end: f64) -> Result<(), OdeError> {
+        let rate = Derived::new(&self.model().linear_model()).fastest_rate();
+        let steps = ode::fewest_stable_steps(rate, t_end);
+        let max_steps = self.integrator.max_steps();
+        if steps > max_steps as f64 {
+            Err(OdeError::BeyondStepBudget {
+                t_end,
+                rate,
+                steps,
+                max_steps,
+            })
+        } else {
+            Ok(())
+        }
     }
 }
 
@@ -119,7 +149,7 @@ impl<M: Dynamics> std::iter::FusedIterator for SimulationSamples<'_, M> {}
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::examples::SpringPendulum;
+    use crate::physics::examples::{Bicycle, SpringPendulum};
 
     #[test]
     fn samples_start_at_the_initial_state_with_its_acceleration() {
@@ -149,13 +179,72 @@ mod tests {
 
     #[test]
     fn a_step_budget_ends_the_run_early() {
-        let simulation = Simulation::new(SpringPendulum::TUTORIAL).with_max_steps(5);
+        // 4 s need at least 4·|λ|/3.4 = 5.5 stable steps, and in fact ~150.
+        let simulation = Simulation::new(SpringPendulum::TUTORIAL).with_max_steps(10);
         assert!(matches!(
             simulation.state_at(4.0),
-            Err(OdeError::MaxSteps { max_steps: 5, .. })
+            Err(OdeError::MaxSteps { max_steps: 10, .. })
         ));
         let last = simulation.samples(4.0, 401).unwrap().last().unwrap();
         assert!(matches!(last, Err(OdeError::MaxSteps { .. })));
+    }
+
+    #[test]
+    fn a_span_beyond_the_step_budget_is_refused_before_any_step() {
+        let pendulum = Simulation::new(SpringPendulum::TUTORIAL);
+        match pendulum.samples(1e9, 401).err() {
+            Some(OdeError::BeyondStepBudget {
+                steps, max_steps, ..
+            }) => {
+                assert_eq!(max_steps, ode::DEFAULT_MAX_STEPS);
+                assert!((steps - 1e9 * 4.703190407 / 3.4).abs() < 1e-6 * steps);
+            }
+            other => panic!("{other:?}"),
+        }
+        assert!(pendulum.samples(5e5, 401).is_ok(), "6.9e5 steps may run");
+        let stiff = Simulation::new(Bicycle {
+            k1: 1e45,
+            ..Bicycle::TUTORIAL
+        });
+        assert!(matches!(
+            stiff.samples(0.2, 401).err(),
+            Some(OdeError::BeyondStepBudget { .. })
+        ));
+    }
+
+    /// The bound is a lower bound: a budget of exactly the bound's steps
+    /// never reaches the end (the wheel is linear; the pendulum heavily
+    /// damped, where stability alone sets the step, is the tightest case).
+    #[test]
+    fn no_run_reaches_the_end_in_fewer_steps_than_the_bound() {
+        let budget = 2000;
+        let heavy = SpringPendulum {
+            c: 300.0,
+            ..SpringPendulum::TUTORIAL
+        };
+        let rates = [
+            Derived::new(&Bicycle::TUTORIAL.equivalent()).fastest_rate(),
+            Derived::new(&heavy.linearized()).fastest_rate(),
+            Derived::new(&SpringPendulum::TUTORIAL.linearized()).fastest_rate(),
+        ];
+        let spans = rates.map(|rate| budget as f64 * ode::STABILITY_RADIUS / rate);
+        let runs = [
+            Simulation::new(Bicycle::TUTORIAL)
+                .with_max_steps(budget)
+                .state_at(spans[0]),
+            Simulation::new(heavy)
+                .with_max_steps(budget)
+                .state_at(spans[1]),
+            Simulation::new(SpringPendulum::TUTORIAL)
+                .with_max_steps(budget)
+                .state_at(spans[2]),
+        ];
+        for (run, span) in runs.iter().zip(spans) {
+            assert!(
+                matches!(run, Err(OdeError::MaxSteps { .. })),
+                "{span} s in {budget} steps: {run:?}"
+            );
+        }
     }
 
     #[test]

@@ -295,6 +295,10 @@ impl Dynamics for SpringPendulum {
     fn initial_state(&self) -> [f64; 2] {
         [self.theta0, self.theta_dot0]
     }
+
+    fn linear_model(&self) -> Params {
+        self.linearized()
+    }
 }
 
 #[cfg(test)]

@@ -19,6 +19,19 @@ use super::{OdeError, OdeSystem, Tolerances, sample_time};
 /// unless [`Dopri5::with_max_steps`] says otherwise.
 pub const DEFAULT_MAX_STEPS: usize = 1_000_000;
 
+/// The radius of DOPRI5's stability region in the left half-plane: a step h
+/// is stable for a root λ with Re λ ≤ 0 only if |h·λ| ≤ 3.4 (the region
+/// |R(z)| ≤ 1, R(z) = Σ z^j/j! to j = 5 plus z⁶/600, reaches 3.31 on the
+/// negative real axis and 3.40 at most in any direction).
+pub const STABILITY_RADIUS: f64 = 3.4;
+
+/// The fewest steps DOPRI5 can take over `span` while staying stable for a
+/// root of modulus `rate`: span·rate/[`STABILITY_RADIUS`], a lower bound on
+/// the work whatever the tolerances.
+pub fn fewest_stable_steps(rate: f64, span: f64) -> f64 {
+    span * rate / STABILITY_RADIUS
+}
+
 /// The DOPRI5 integrator for one system at given tolerances.
 ///
 /// It integrates y′ = f(t, y) forward in time. [`Dopri5::integrate`] returns
@@ -63,6 +76,11 @@ impl<S> Dopri5<S> {
     /// The same integrator, giving up after `max_steps` step attempts per run.
     pub fn with_max_steps(self, max_steps: usize) -> Self {
         Dopri5 { max_steps, ..self }
+    }
+
+    /// The step attempts one run may take.
+    pub fn max_steps(&self) -> usize {
+        self.max_steps
     }
 
     /// The system, e.g. to evaluate f(t, y) at a sample (an acceleration).

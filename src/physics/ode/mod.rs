@@ -11,7 +11,7 @@ pub mod dopri5;
 
 use std::fmt;
 
-pub use dopri5::{DEFAULT_MAX_STEPS, Dopri5, Samples};
+pub use dopri5::{DEFAULT_MAX_STEPS, Dopri5, STABILITY_RADIUS, Samples, fewest_stable_steps};
 
 /// The right-hand side f of y′ = f(t, y).
 ///
@@ -117,6 +117,15 @@ pub enum OdeError {
     StepSizeTooSmall { t: f64, h: f64 },
     /// `max_steps` step attempts did not reach the end; the last accepted time was `t`.
     MaxSteps { t: f64, max_steps: usize },
+    /// Refused before integrating: reaching `t_end` takes at least `steps`
+    /// stable steps ([`fewest_stable_steps`] for the fastest root, of
+    /// modulus `rate`), more than the `max_steps` a run may take.
+    BeyondStepBudget {
+        t_end: f64,
+        rate: f64,
+        steps: f64,
+        max_steps: usize,
+    },
 }
 
 impl fmt::Display for OdeError {
@@ -160,6 +169,17 @@ impl fmt::Display for OdeError {
                 f,
                 "gave up after {max_steps} steps at t = {} before reaching the end",
                 Readable(*t)
+            ),
+            OdeError::BeyondStepBudget {
+                t_end,
+                rate,
+                steps,
+                max_steps,
+            } => write!(
+                f,
+                "reaching t = {} s takes at least {steps:.1e} steps: no stable step is longer than {STABILITY_RADIUS}/|λ| = {:.3e} s (|λ| = {rate:.3e} 1/s, the fastest root), and the integrator may take {max_steps}",
+                Readable(*t_end),
+                STABILITY_RADIUS / rate,
             ),
         }
     }
