@@ -38,7 +38,7 @@ pub fn fewest_stable_steps(rate: f64, span: f64) -> f64 {
 /// y(t1); [`Dopri5::samples`] streams y at N evenly spaced times.
 ///
 /// ```
-/// use zeta::physics::ode::{Dopri5, Tolerances};
+/// use zeta_core::physics::ode::{Dopri5, Tolerances};
 ///
 /// // The harmonic oscillator ẍ = −x as y = (x, ẋ): x(t) = cos t.
 /// let oscillator = |_t: f64, y: &[f64; 2], dy: &mut [f64; 2]| {
@@ -54,7 +54,7 @@ pub fn fewest_stable_steps(rate: f64, span: f64) -> f64 {
 ///     let (t, [x, _v]) = sample?;
 ///     assert!((x - t.cos()).abs() < 1e-8);
 /// }
-/// # Ok::<(), zeta::physics::ode::OdeError>(())
+/// # Ok::<(), zeta_core::physics::ode::OdeError>(())
 /// ```
 #[derive(Debug, Clone)]
 pub struct Dopri5<S> {
