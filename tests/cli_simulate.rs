@@ -273,9 +273,9 @@ fn errors_give_the_reason() {
     // the budget first would say "gave up after 1000000 steps at t = …").
     assert_eq!(
         message(&["simulate", "spring-pendulum", "--t-end", "1e9"]),
-        "zeta: --t-end: reaching t = 1.000000e9 s takes at least 1.4e9 steps: no stable step is \
-         longer than 3.4/|λ| = 7.229e-1 s (|λ| = 4.703e0 1/s, the fastest root), and the \
-         integrator may take 1000000"
+        "zeta: --t-end: the simulation cannot reach 1e9 s: at least 1.4e9 steps are needed, \
+         more than the 1000000 the integrator may take (no stable step is longer than \
+         3.4/|λ| = 7.229e-1 s, |λ| = 4.703e0 1/s the fastest root)"
     );
 }
 

@@ -305,20 +305,22 @@ fn simulate<M: Dynamics>(
         None => output.example.default_t_end(),
     };
     let simulation = Simulation::new(model);
-    let samples = simulation
-        .samples(t_end, args.samples)
-        .map_err(|error| match error {
-            OdeError::TooFewSamples { .. } => CliError::option("samples", error),
-            _ => CliError::option("t-end", error),
-        })?;
-    // One run without output first: if the integration cannot reach T, say
-    // so before anything is written (the stream repeats the same steps).
-    simulation.state_at(t_end).map_err(|error| {
+    let unreachable = |error: OdeError| {
         CliError::option(
             "t-end",
             format!("the simulation cannot reach {} s: {error}", compact(t_end)),
         )
-    })?;
+    };
+    // Refused before a step when T is beyond the step budget.
+    let samples = simulation
+        .samples(t_end, args.samples)
+        .map_err(|error| match error {
+            OdeError::TooFewSamples { .. } => CliError::option("samples", error),
+            _ => unreachable(error),
+        })?;
+    // One run without output first: if the integration cannot reach T, say
+    // so before anything is written (the stream repeats the same steps).
+    simulation.state_at(t_end).map_err(unreachable)?;
     let rows = samples.map(|sample| -> Result<Row, CliError> {
         let (t, [position, velocity], acceleration) =
             sample.map_err(|error| CliError::failure(format!("the simulation failed: {error}")))?;

@@ -29,7 +29,8 @@ pub const STABILITY_RADIUS: f64 = 3.4;
 /// root of modulus `rate`: span·rate/[`STABILITY_RADIUS`], a lower bound on
 /// the work whatever the tolerances.
 pub fn fewest_stable_steps(rate: f64, span: f64) -> f64 {
-    span * rate / STABILITY_RADIUS
+    // The longest stable step first: span·rate alone overflows at 1e308 s.
+    span / (STABILITY_RADIUS / rate)
 }
 
 /// The DOPRI5 integrator for one system at given tolerances.

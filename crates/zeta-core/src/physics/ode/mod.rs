@@ -171,14 +171,13 @@ impl fmt::Display for OdeError {
                 Readable(*t)
             ),
             OdeError::BeyondStepBudget {
-                t_end,
                 rate,
                 steps,
                 max_steps,
+                ..
             } => write!(
                 f,
-                "reaching t = {} s takes at least {steps:.1e} steps: no stable step is longer than {STABILITY_RADIUS}/|λ| = {:.3e} s (|λ| = {rate:.3e} 1/s, the fastest root), and the integrator may take {max_steps}",
-                Readable(*t_end),
+                "at least {steps:.1e} steps are needed, more than the {max_steps} the integrator may take (no stable step is longer than {STABILITY_RADIUS}/|λ| = {:.3e} s, |λ| = {rate:.3e} 1/s the fastest root)",
                 STABILITY_RADIUS / rate,
             ),
         }
