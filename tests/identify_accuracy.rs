@@ -9,18 +9,12 @@
 
 mod identify_records;
 
-use std::f64::consts::PI;
-
-use proptest::prelude::RngExt;
 use proptest::test_runner::{RngAlgorithm, TestRng};
 use zeta::identify::estimate::{Modal, Z95};
 use zeta::identify::fit::{self, DampedSine};
 use zeta::identify::{Identification, Options, Record, identify};
 
-use identify_records::Decay;
-
-/// Samples a record may have here, to keep the suite quick in debug builds.
-const MAX_SAMPLES: f64 = 5_000.0;
+use identify_records::{Decay, random_decay, rng};
 
 fn record_of(decay: &Decay) -> Record {
     let (time, signal) = decay.record();
@@ -74,59 +68,6 @@ fn assert_near_oracle(decay: &Decay) -> Identification {
         );
     }
     found
-}
-
-/// A random record within the ranges above; the SNR is raised where needed
-/// so that the second peak stands 10 noise RMS out of the noise (below that
-/// the log decrement has one peak only and identify rightly refuses).
-fn random_decay(rng: &mut TestRng, seed: u64) -> Decay {
-    let log_uniform = |rng: &mut TestRng, low: f64, high: f64| {
-        (low.ln() + rng.random::<f64>() * (high / low).ln()).exp()
-    };
-    let zeta = log_uniform(rng, 0.002, 0.5);
-    let hz = log_uniform(rng, 0.5, 200.0);
-    let samples_per_period = log_uniform(rng, 16.0, 400.0);
-    let period_ratio = (-2.0 * PI * zeta / (1.0 - zeta * zeta).sqrt()).exp();
-    let needed_db = 20.0 * (10.0 / 2f64.sqrt() / period_ratio).log10();
-    let snr_db = (20.0 + 40.0 * rng.random::<f64>()).max(needed_db);
-    let time_constant = 1.0 / (zeta * 2.0 * PI * hz);
-    let dt = 1.0 / (hz * samples_per_period);
-    let held = if rng.random::<f64>() < 0.7 {
-        rng.random::<f64>() * 3.0 / hz
-    } else {
-        0.0
-    };
-    // Up to 8 time constants, within MAX_SAMPLES, and at least 3 periods.
-    let after = (8.0 * time_constant)
-        .min(MAX_SAMPLES * dt - held)
-        .max(3.0 / hz);
-    let amplitude = log_uniform(rng, 1e-3, 10.0);
-    let noise = amplitude / 2f64.sqrt() / 10f64.powf(snr_db / 20.0);
-    Decay {
-        zeta,
-        hz,
-        samples_per_period,
-        held,
-        after,
-        amplitude,
-        offset: amplitude * (4.0 * rng.random::<f64>() - 2.0),
-        snr_db,
-        // An ADC step of about the noise, half of the time.
-        quantum: if rng.random::<f64>() < 0.5 {
-            noise
-        } else {
-            0.0
-        },
-        jitter: 0.3 * rng.random::<f64>(),
-        tap: rng.random::<f64>() < 0.3,
-        seed,
-        noise_correlation: 0.0,
-        fault: identify_records::Fault::None,
-    }
-}
-
-fn rng() -> TestRng {
-    TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32])
 }
 
 #[test]

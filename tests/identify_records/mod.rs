@@ -175,3 +175,61 @@ pub fn gaussian(rng: &mut TestRng) -> f64 {
     let v: f64 = rng.random::<f64>();
     (-2.0 * u.ln()).sqrt() * (2.0 * PI * v).cos()
 }
+
+/// Samples a random record may have, to keep the suite quick in debug builds.
+pub const MAX_SAMPLES: f64 = 5_000.0;
+
+/// A random record (tests/identify_accuracy.rs): ζ 0.002–0.5, 0.5–200 Hz,
+/// 16–400 samples a period, 20–60 dB, held starts and taps, offsets, ADC
+/// steps and clock jitter. The SNR is raised where needed so that the
+/// second peak stands 10 noise RMS out of the noise.
+pub fn random_decay(rng: &mut TestRng, seed: u64) -> Decay {
+    let log_uniform = |rng: &mut TestRng, low: f64, high: f64| {
+        (low.ln() + rng.random::<f64>() * (high / low).ln()).exp()
+    };
+    let zeta = log_uniform(rng, 0.002, 0.5);
+    let hz = log_uniform(rng, 0.5, 200.0);
+    let samples_per_period = log_uniform(rng, 16.0, 400.0);
+    let period_ratio = (-2.0 * PI * zeta / (1.0 - zeta * zeta).sqrt()).exp();
+    let needed_db = 20.0 * (10.0 / 2f64.sqrt() / period_ratio).log10();
+    let snr_db = (20.0 + 40.0 * rng.random::<f64>()).max(needed_db);
+    let time_constant = 1.0 / (zeta * 2.0 * PI * hz);
+    let dt = 1.0 / (hz * samples_per_period);
+    let held = if rng.random::<f64>() < 0.7 {
+        rng.random::<f64>() * 3.0 / hz
+    } else {
+        0.0
+    };
+    // Up to 8 time constants, within MAX_SAMPLES, and at least 3 periods.
+    let after = (8.0 * time_constant)
+        .min(MAX_SAMPLES * dt - held)
+        .max(3.0 / hz);
+    let amplitude = log_uniform(rng, 1e-3, 10.0);
+    let noise = amplitude / 2f64.sqrt() / 10f64.powf(snr_db / 20.0);
+    Decay {
+        zeta,
+        hz,
+        samples_per_period,
+        held,
+        after,
+        amplitude,
+        offset: amplitude * (4.0 * rng.random::<f64>() - 2.0),
+        snr_db,
+        // An ADC step of about the noise, half of the time.
+        quantum: if rng.random::<f64>() < 0.5 {
+            noise
+        } else {
+            0.0
+        },
+        jitter: 0.3 * rng.random::<f64>(),
+        tap: rng.random::<f64>() < 0.3,
+        seed,
+        noise_correlation: 0.0,
+        fault: Fault::None,
+    }
+}
+
+/// The generator of the random records.
+pub fn rng() -> TestRng {
+    TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32])
+}

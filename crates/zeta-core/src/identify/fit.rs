@@ -8,7 +8,9 @@
 //! equations by Cholesky. The covariance is s²·(JᵀJ)⁻¹ at the optimum with
 //! s² = RSS/(N − 5).
 
-use nalgebra::{Matrix5, SMatrix, Vector5};
+use nalgebra::{Matrix5, Vector5};
+
+use super::normal::NormalEquations;
 
 /// Parameters in the order of the covariance: σ, ωd, a, b, x̄.
 pub const PARAMETERS: usize = 5;
@@ -100,15 +102,12 @@ impl DampedSine {
             b: 0.0,
             offset: 0.0,
         };
-        let mut normal = SMatrix::<f64, 3, 3>::zeros();
-        let mut right = nalgebra::Vector3::zeros();
+        let mut normal = NormalEquations::default();
         for (&t, &value) in time.iter().zip(x) {
             let g = model.value_and_gradient(t).1;
-            let basis = nalgebra::Vector3::new(g[2], g[3], g[4]);
-            normal += basis * basis.transpose();
-            right += basis * value;
+            normal.add([g[2], g[3], g[4]], value);
         }
-        let solution = normal.lu().solve(&right).unwrap_or_default();
+        let solution = normal.solve().unwrap_or_default();
         DampedSine {
             a: solution[0],
             b: solution[1],

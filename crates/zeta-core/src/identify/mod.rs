@@ -11,6 +11,7 @@ pub mod checks;
 pub mod estimate;
 pub mod fit;
 pub mod noise;
+pub mod normal;
 pub mod peaks;
 pub mod picks;
 pub mod span;

@@ -4,7 +4,7 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::{Matrix3, Vector3};
+use super::normal::NormalEquations;
 
 /// A turning point of y = signal − offset, refined to sub-sample accuracy.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -95,18 +95,16 @@ fn refine(time: &[f64], y: &Shifted<'_>, reach: usize, best: usize) -> Option<Ex
     let window = best.saturating_sub(reach)..(best + reach + 1).min(len);
     let t0 = time[best];
     let scale = (time[window.end - 1] - time[window.start]).max(f64::MIN_POSITIVE);
-    let (mut normal, mut right) = (Matrix3::zeros(), Vector3::zeros());
+    let mut normal = NormalEquations::default();
     for i in window {
         let u = (time[i] - t0) / scale;
-        let basis = Vector3::new(1.0, u, u * u);
-        normal += basis * basis.transpose();
-        right += basis * y.at(i);
+        normal.add([1.0, u, u * u], y.at(i));
     }
     let sample = Extremum {
         time: t0,
         value: y.at(best),
     };
-    let Some([c0, c1, c2]) = normal.lu().solve(&right).map(|c| [c[0], c[1], c[2]]) else {
+    let Some([c0, c1, c2]) = normal.solve() else {
         return Some(sample);
     };
     let vertex = -c1 / (2.0 * c2);
