@@ -89,7 +89,7 @@ fn critical_damping_typed_as_an_expression_turns_every_readout() {
     // The plot pane title and readouts agree with the lesson pane.
     model.plot = PlotKind::Overlay;
     let text = render::text(&render::frame(&model, &colour(), 120, 40).0);
-    assert!(text.contains("ζ=1 critical"), "{text}");
+    assert!(text.contains("ζ=1 critically damped"), "{text}");
 }
 
 proptest! {

@@ -733,12 +733,12 @@ fn the_plot_pane_masks_the_open_answer_on_every_plot() {
     let mut m = model_at("underdamped", 2);
     let overlay = play(&mut m, "g", 120, 40);
     assert_eq!(m.plot, PlotKind::Overlay);
-    assert!(overlay.contains("ζ=? under"), "{overlay}");
+    assert!(overlay.contains("ζ=? underdamped"), "{overlay}");
     assert!(!overlay.contains("0.125"), "{overlay}");
     play(&mut m, "a0.5/(2*sqrt(40*0.1))<enter><esc>", 120, 40);
     assert!(m.is_solved());
     let solved = play(&mut m, "", 120, 40);
-    assert!(solved.contains("ζ=0.125 under"), "{solved}");
+    assert!(solved.contains("ζ=0.125 underdamped"), "{solved}");
 }
 
 #[test]
@@ -800,17 +800,20 @@ fn an_export_while_the_exercise_is_open_masks_its_answer_as_the_frame_does() {
     // The overlay: its legend (SVG) and series names (CSV) too.
     play(&mut m, "ge", W, H);
     let (svg, csv) = read(&m, "");
-    assert!(svg.contains("ζ=? under") && !svg.contains("0.125"), "{svg}");
     assert!(
-        csv.contains("\nζ=? under,0,") && !csv.contains("ζ=0.125"),
+        svg.contains("ζ=? underdamped") && !svg.contains("0.125"),
+        "{svg}"
+    );
+    assert!(
+        csv.contains("\nζ=? underdamped,0,") && !csv.contains("ζ=0.125"),
         "{csv}"
     );
     // Solved, the files say the value.
     play(&mut m, "a0.5/(2*sqrt(40*0.1))<enter><esc>e", W, H);
     assert!(m.is_solved());
     let (svg, csv) = read(&m, "-1");
-    assert!(svg.contains("ζ=0.125 under"), "{svg}");
-    assert!(csv.contains("\nζ=0.125 under,0,"), "{csv}");
+    assert!(svg.contains("ζ=0.125 underdamped"), "{svg}");
+    assert!(csv.contains("\nζ=0.125 underdamped,0,"), "{csv}");
 }
 
 #[test]

@@ -269,9 +269,9 @@ fn each_plot_shows_its_axes_with_units_and_its_legend() {
             &[
                 "x [m]",
                 "t [s]",
-                "ζ=0.125 under",
-                "ζ=1 critical",
-                "ζ=2 over",
+                "ζ=0.125 underdamped",
+                "ζ=1 critically damped",
+                "ζ=2 overdamped",
             ],
         ),
         (PlotKind::Phase, &["v [m/s]", "x [m]", "t: 0 → ", "start"]),
@@ -385,13 +385,17 @@ fn without_colour_nothing_is_coloured_and_curves_differ_by_stroke() {
         20,
     ));
     let header = &screen[0];
-    let samples: Vec<&str> = ["ζ=0.125 under", "ζ=1 critical", "ζ=2 over"]
-        .iter()
-        .map(|label| {
-            let end = header.find(label).unwrap();
-            header[..end].trim_end().rsplit("  ").next().unwrap()
-        })
-        .collect();
+    let samples: Vec<&str> = [
+        "ζ=0.125 underdamped",
+        "ζ=1 critically damped",
+        "ζ=2 overdamped",
+    ]
+    .iter()
+    .map(|label| {
+        let end = header.find(label).unwrap();
+        header[..end].trim_end().rsplit("  ").next().unwrap()
+    })
+    .collect();
     assert_eq!(samples, ["⠒⠒⠒⠒", "⠒⠒⠂⠀", "⠂⠂⠂⠂"]);
 }
 

@@ -76,8 +76,9 @@ pub fn regimes(params: &Params) -> [Params; 3] {
     }
 }
 
-/// `ζ=0.125 under`: the damping ratio (with the decimals that tell it from 1)
-/// and the regime, so that no curve is known by its colour alone.
+/// `ζ=0.125 underdamped`: the damping ratio (with the decimals that tell it
+/// from 1) and the regime's whole name, so that no curve is known by its
+/// colour alone and a CSV of the curves names each series in full.
 fn label(params: &Params) -> String {
     let d = Derived::new(params);
     let zeta = if format::number(d.zeta) == format::number(1.0) && d.zeta != 1.0 {
@@ -85,14 +86,7 @@ fn label(params: &Params) -> String {
     } else {
         format::compact(d.zeta)
     };
-    let regime = match d.regime {
-        Regime::Undamped => "undamped",
-        Regime::Underdamped => "under",
-        Regime::CriticallyDamped => "critical",
-        Regime::Overdamped => "over",
-        Regime::Unstable => "unstable",
-    };
-    format!("ζ={zeta} {regime}")
+    format!("ζ={zeta} {}", d.regime)
 }
 
 #[cfg(test)]
@@ -120,7 +114,11 @@ mod tests {
         let figure = figure(&Params::REFERENCE, 200);
         assert_eq!(
             labels(&figure),
-            ["ζ=0.125 under", "ζ=1 critical", "ζ=2 over"]
+            [
+                "ζ=0.125 underdamped",
+                "ζ=1 critically damped",
+                "ζ=2 overdamped"
+            ]
         );
         assert_eq!(figure.y_axis.title(), "x [m]");
         assert_eq!(figure.x_axis.title(), "t [s]");
@@ -132,11 +130,11 @@ mod tests {
     #[test]
     fn the_students_curve_is_always_among_the_three() {
         for (c, expected) in [
-            (0.5, "ζ=0.125 under"),
-            (1.0, "ζ=0.25 under"),
-            (4.0, "ζ=1 critical"),
-            (8.0, "ζ=2 over"),
-            (20.0, "ζ=5 over"),
+            (0.5, "ζ=0.125 underdamped"),
+            (1.0, "ζ=0.25 underdamped"),
+            (4.0, "ζ=1 critically damped"),
+            (8.0, "ζ=2 overdamped"),
+            (20.0, "ζ=5 overdamped"),
             (0.0, "ζ=0 undamped"),
             (-0.5, "ζ=-0.125 unstable"),
         ] {
@@ -160,7 +158,7 @@ mod tests {
         let figure = figure(&with_c(0.9999999 * c_cr), 10);
         let label = &figure.curves[0].label;
         assert!(
-            label.starts_with("ζ=0.9999999") && label.ends_with(" under"),
+            label.starts_with("ζ=0.9999999") && label.ends_with(" underdamped"),
             "{label}"
         );
     }
