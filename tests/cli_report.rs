@@ -3,11 +3,17 @@
 
 mod common;
 
+use plotters::style::RGBColor;
 use roxmltree::{Document, Node};
 use zeta::export::SAMPLES;
-use zeta::lesson::PlotKind;
+use zeta::export::placement::Rect;
+use zeta::export::svg::{FRAME, LEGEND_BORDER};
+use zeta::identify::Record;
+use zeta::lesson::{PlotKind, TimePlot};
+use zeta::physics::examples::{Bicycle, Dynamics, Example, SpringPendulum};
 use zeta::physics::{Figures, Params, Response};
 use zeta::ui::plot::figure::Figure;
+use zeta::ui::plot::kinds::RecordPlot;
 use zeta::ui::plot::{PlotInput, kinds};
 
 use common::cli::{bad, success};
@@ -125,6 +131,283 @@ fn the_svg_holds_every_point_of_the_curve_where_the_axes_put_it() {
         assert!((0.0..=f64::from(width)).contains(&px), "{corner:?} → {px}");
         assert!((0.0..=f64::from(height)).contains(&py), "{corner:?} → {py}");
     }
+}
+
+/// A colour as plotters writes it in SVG: `#B4B4B4`.
+fn hex(colour: RGBColor) -> String {
+    format!("#{:02X}{:02X}{:02X}", colour.0, colour.1, colour.2)
+}
+
+/// What an exported SVG draws, in its own pixels: the frame of the
+/// plotting area, the legend's box, and every line of width 2 (the curves
+/// and the markers' crosses) but the legend's own samples.
+struct Drawn {
+    frame: Rect,
+    legend: Option<Rect>,
+    lines: Vec<Vec<(f64, f64)>>,
+}
+
+fn rect(node: Node) -> Rect {
+    let number = |name: &str| -> f64 { node.attribute(name).unwrap().parse().unwrap() };
+    Rect::new(number("x"), number("y"), number("width"), number("height"))
+}
+
+fn drawn(text: &str, what: &str) -> Drawn {
+    let svg = Document::parse(text).unwrap_or_else(|e| panic!("{what}: {e}"));
+    let outline = |colour: String| {
+        svg.descendants()
+            .filter(|n| n.has_tag_name("rect") && n.attribute("fill") == Some("none"))
+            .find(|n| n.attribute("stroke") == Some(colour.as_str()))
+            .map(rect)
+    };
+    let frame = outline(hex(FRAME)).unwrap_or_else(|| panic!("{what}: no frame"));
+    let legend = outline(hex(LEGEND_BORDER));
+    let lines = svg
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke-width") == Some("2"))
+        .map(points)
+        .filter(|line| !legend.is_some_and(|box_| line.iter().all(|&p| box_.contains(p))))
+        .collect();
+    Drawn {
+        frame,
+        legend,
+        lines,
+    }
+}
+
+/// A worked example as its lesson gives it to the plots.
+struct Worked {
+    model: Example,
+    values: Vec<(String, f64)>,
+    params: Params,
+    options: TimePlot,
+}
+
+impl Worked {
+    fn of(
+        model: Example,
+        named: &[(&str, f64)],
+        dynamics: &impl Dynamics,
+        options: TimePlot,
+    ) -> Worked {
+        Worked {
+            model,
+            values: named.iter().map(|&(n, v)| (n.to_string(), v)).collect(),
+            params: dynamics.linear_model(),
+            options,
+        }
+    }
+}
+
+/// The figures a report can take: every kind of plot (the five of a theory
+/// lesson, the two of a worked example, the lab's record) at systems from
+/// every regime, with a step's band and instant, and titled as exported.
+fn report_figures() -> Vec<(String, Figure)> {
+    let mut figures = Vec::new();
+    let with = |c: f64, x0: f64, v0: f64| Params {
+        c,
+        x0,
+        v0,
+        ..Params::REFERENCE
+    };
+    let systems = [
+        with(0.5, 0.1, 10.0),
+        with(0.0, 0.1, 10.0),
+        with(4.0, 0.1, 10.0),
+        with(8.0, 0.1, 10.0),
+        with(400.0, 0.1, 10.0),
+        with(-0.5, 0.1, 10.0),
+        with(0.5, 0.0, -10.0),
+        with(2.0, 0.1, 0.0),
+    ];
+    let band = TimePlot {
+        band: Some(0.05),
+        at: Some(1.0),
+        span: None,
+    };
+    for params in &systems {
+        for options in [TimePlot::default(), band] {
+            let input = PlotInput {
+                options,
+                ..PlotInput::theory(params)
+            };
+            for kind in PlotKind::ALL {
+                let name = format!(
+                    "{} c = {} x0 = {} {options:?}",
+                    kind.name(),
+                    params.c,
+                    params.x0
+                );
+                figures.push((name, kinds::figure(kind, &input, SAMPLES)));
+            }
+        }
+    }
+    let pendulum = |c: f64, theta0: f64| SpringPendulum {
+        c,
+        theta0,
+        ..SpringPendulum::TUTORIAL
+    };
+    let tutorial_band = TimePlot {
+        band: Some(0.0035),
+        at: Some(3.0),
+        span: None,
+    };
+    let light_wheel = Bicycle {
+        c1: 50.0,
+        ..Bicycle::TUTORIAL
+    };
+    let examples = [
+        Worked::of(
+            Example::SpringPendulum,
+            &pendulum(21.08, 0.175).named(),
+            &pendulum(21.08, 0.175),
+            tutorial_band,
+        ),
+        Worked::of(
+            Example::SpringPendulum,
+            &pendulum(0.0, 1.0).named(),
+            &pendulum(0.0, 1.0),
+            TimePlot::default(),
+        ),
+        Worked::of(
+            Example::BicycleSuspension,
+            &Bicycle::TUTORIAL.named(),
+            &Bicycle::TUTORIAL,
+            TimePlot::default(),
+        ),
+        Worked::of(
+            Example::BicycleSuspension,
+            &light_wheel.named(),
+            &light_wheel,
+            TimePlot::default(),
+        ),
+    ];
+    for example in &examples {
+        for kind in PlotKind::MODEL {
+            for time in [0.0, 0.7] {
+                let input = PlotInput {
+                    params: &example.params,
+                    values: &example.values,
+                    options: example.options,
+                    model: Some(example.model),
+                    time,
+                    record: None,
+                };
+                let name = format!(
+                    "{} {} c = {} t = {time}",
+                    kind.name(),
+                    example.model.name(),
+                    example.params.c
+                );
+                figures.push((name, kinds::figure(kind, &input, SAMPLES)));
+            }
+        }
+    }
+    let response = Response::new(&Params::REFERENCE);
+    let time: Vec<f64> = (0..400).map(|i| f64::from(i) * 0.005).collect();
+    let record = Record {
+        signal: time.iter().map(|&t| 12.5 + 100.0 * response.x(t)).collect(),
+        time,
+        signal_name: Some("x_mm".to_string()),
+    };
+    for picks in [&[][..], &[12, 75, 138, 201][..]] {
+        let input = PlotInput {
+            record: Some(RecordPlot {
+                record: &record,
+                rest: 12.5,
+                cursor: 60,
+                picks,
+            }),
+            ..PlotInput::theory(&Params::REFERENCE)
+        };
+        let name = format!("record with picks {picks:?}");
+        figures.push((name, kinds::figure(PlotKind::Record, &input, SAMPLES)));
+    }
+    figures
+}
+
+fn export(figure: &Figure) -> String {
+    let title = [
+        "a plot of m·ẍ + c·ẋ + k·x = 0".to_string(),
+        zeta::export::theory_parameters_line(&Params::REFERENCE),
+    ];
+    zeta::export::svg::svg(figure, &title).expect("an SVG")
+}
+
+/// Each axis is padded by 5 % as matplotlib's are: every point of every
+/// curve and every marker's cross lies inside the frame, none on it (the
+/// roots used to sit on the right edge, the data touched it everywhere).
+#[test]
+fn no_curve_point_or_marker_lies_on_the_frame_of_any_plot() {
+    let figures = report_figures();
+    let kinds: std::collections::BTreeSet<&str> = figures
+        .iter()
+        .map(|(name, _)| name.split(' ').next().unwrap())
+        .collect();
+    assert_eq!(kinds.len(), 8, "every kind of plot: {kinds:?}");
+    for (name, figure) in &figures {
+        let drawn = drawn(&export(figure), name);
+        let inside = drawn.frame.grown(-2.0);
+        assert!(!drawn.lines.is_empty(), "{name}: nothing drawn");
+        for line in &drawn.lines {
+            for &point in line {
+                assert!(
+                    inside.holds_inside(point),
+                    "{name}: {point:?} on or outside the frame {:?}",
+                    drawn.frame
+                );
+            }
+        }
+    }
+}
+
+/// The legend goes where no curve runs (the energy plot's "dissipated"
+/// curve ran under its upper right corner), or beside the axes when every
+/// place inside is taken.
+#[test]
+fn no_curve_segment_runs_under_the_legend_of_any_plot() {
+    for (name, figure) in &report_figures() {
+        let drawn = drawn(&export(figure), name);
+        let named = figure.curves.iter().any(|c| !c.label.is_empty());
+        let Some(legend) = drawn.legend else {
+            assert!(!named, "{name}: no legend");
+            continue;
+        };
+        for line in &drawn.lines {
+            for pair in line.windows(2) {
+                assert!(
+                    !legend.crosses(pair[0], pair[1]),
+                    "{name}: {pair:?} under the legend {legend:?}"
+                );
+            }
+        }
+        let (width, height) = zeta::export::svg::SIZE;
+        let picture = Rect::new(0.0, 0.0, f64::from(width), f64::from(height));
+        assert!(
+            picture.contains((legend.left, legend.top))
+                && picture.contains((legend.right, legend.bottom))
+        );
+        let in_frame = drawn.frame.contains((legend.left, legend.top))
+            && drawn.frame.contains((legend.right, legend.bottom));
+        assert!(
+            in_frame || legend.left > drawn.frame.right,
+            "{name}: {legend:?} across the frame"
+        );
+    }
+}
+
+/// A `viewBox` and no fixed size: the picture fills its container (a
+/// 900 px column shows all of it, scaled) at its own aspect ratio.
+#[test]
+fn the_svg_scales_to_its_container() {
+    let text = success(&["plot", "--format", "svg"]);
+    let svg = Document::parse(&text).unwrap();
+    let root = svg.root_element();
+    assert_eq!(root.attribute("viewBox"), Some("0 0 960 600"));
+    assert_eq!(
+        (root.attribute("width"), root.attribute("height")),
+        (None, None)
+    );
 }
 
 #[test]

@@ -5,6 +5,7 @@
 
 pub mod csv;
 pub mod files;
+pub mod placement;
 pub mod svg;
 
 use crate::format::{compact, damping_ratio, with_unit};
