@@ -504,11 +504,15 @@ fn completions_are_generated_for_every_shell_with_every_command() {
 fn the_man_page_lists_every_command_and_each_has_its_own() {
     let page = success(&["man"]);
     assert!(page.contains(".TH zeta 1"), "{page}");
+    // ASCII with groff's escapes for ζ, ω, →, ·: no formatter warns, whatever
+    // encoding it assumes (`groff -man -Tutf8 -ww` is silent on every page).
+    assert!(page.is_ascii() && page.contains("\\[u03B6]"), "{page}");
     for command in commands() {
         let roff_name = format!("zeta\\-{}(1)", command.replace('-', "\\-"));
         assert!(page.contains(&roff_name), "no {roff_name} in zeta(1)");
         let own = success(&["man", &command]);
         assert!(own.contains(&format!(".TH zeta-{command} 1")), "{command}");
+        assert!(own.is_ascii(), "{command}: {own}");
     }
     assert!(!page.contains("zeta\\-help"), "help has no page");
     let dir = tempfile::tempdir().expect("a temporary directory");
@@ -517,10 +521,9 @@ fn the_man_page_lists_every_command_and_each_has_its_own() {
     for name in
         std::iter::once("zeta".to_string()).chain(commands().iter().map(|c| format!("zeta-{c}")))
     {
-        assert!(
-            dir.path().join(format!("{name}.1")).is_file(),
-            "no {name}.1"
-        );
+        let file = std::fs::read_to_string(dir.path().join(format!("{name}.1")))
+            .unwrap_or_else(|e| panic!("no {name}.1: {e}"));
+        assert!(file.is_ascii() && file.contains(".TH "), "{name}.1");
     }
     let message = bad(&["man", "nope"]);
     assert!(
