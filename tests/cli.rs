@@ -370,6 +370,40 @@ fn plot_has_a_caption_and_the_requested_size() {
     assert!(!overdamped.contains("envelope"));
 }
 
+/// 3.2e8 periods in 158 dot columns: sampled, they aliased into two slow
+/// false waves; the chart draws the band ±A they fill instead, and says so.
+#[test]
+fn an_oscillation_faster_than_the_chart_is_drawn_as_its_band() {
+    for t_end in ["1e6", "1e8"] {
+        let text = success(&[
+            "plot", "--c", "0", "--t-end", t_end, "--width", "40", "--height", "10",
+        ]);
+        let lines: Vec<&str> = text.lines().collect();
+        assert!(
+            lines[0].ends_with("periods, too many to draw one by one: the band ±A they fill"),
+            "{text}"
+        );
+        // The rows inside the band are full, in every column of dots.
+        for row in &lines[2..9] {
+            let plot: String = row.chars().take(39).collect();
+            assert_eq!(plot, "⣿".repeat(39), "t-end {t_end}:\n{text}");
+        }
+    }
+    let decaying = success(&["plot", "--t-end", "1e3", "--width", "40", "--height", "10"]);
+    assert!(
+        decaying
+            .lines()
+            .next()
+            .unwrap()
+            .contains("the band ±A·e^(−ζωn·t) they fill"),
+        "{decaying}"
+    );
+    let resolved = success(&[
+        "plot", "--c", "0", "--t-end", "2", "--width", "40", "--height", "10",
+    ]);
+    assert!(!resolved.contains("band"), "{resolved}");
+}
+
 #[test]
 fn plot_sizes_outside_the_documented_range_are_refused() {
     for (w, h, option) in [

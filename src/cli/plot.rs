@@ -107,9 +107,34 @@ pub fn run(args: &PlotArgs) -> Result<String, CliError> {
     }
     Ok(format!(
         "{}\n{}",
-        caption(&params, t_end),
+        caption(&params, t_end, args.width),
         chart(&params, t_end, args.width, args.height)
     ))
+}
+
+/// The chart's width in Braille dots for `columns` columns.
+fn dots_wide(columns: u32) -> u32 {
+    (columns - 1) * DOTS_PER_COLUMN
+}
+
+/// An oscillation faster than a chart of `columns` resolves over [0, t_end]
+/// (a period shorter than two dot columns, where the samples would alias
+/// into slow false waves): its band ±A·e^(−σt) as (A, σ), and the number
+/// of periods. `None` for motion the samples draw faithfully.
+fn unresolved(params: &Params, t_end: f64, columns: u32) -> Option<(f64, f64, f64)> {
+    match ClosedForm::new(params) {
+        ClosedForm::ComplexPair {
+            amplitude,
+            decay_rate,
+            omega_d,
+            ..
+        } => {
+            let period = 2.0 * std::f64::consts::PI / omega_d;
+            let dot = t_end / f64::from(dots_wide(columns));
+            (period < 2.0 * dot).then_some((amplitude, decay_rate, t_end / period))
+        }
+        _ => None,
+    }
 }
 
 /// The ±A·e^(−ζωn t) envelope, when the roots are complex and the motion decays.
@@ -124,7 +149,7 @@ fn envelope(params: &Params) -> Option<(f64, f64)> {
     }
 }
 
-fn caption(params: &Params, t_end: f64) -> String {
+fn caption(params: &Params, t_end: f64, columns: u32) -> String {
     let d = Derived::new(params);
     let mut caption = format!(
         "x(t) in m for t from 0 to {} s · ζ = {} · {}",
@@ -132,23 +157,51 @@ fn caption(params: &Params, t_end: f64) -> String {
         damping_ratio(d.zeta),
         d.regime
     );
-    if envelope(params).is_some() {
+    let band = if params.c == 0.0 {
+        "±A"
+    } else {
+        "±A·e^(−ζωn·t)"
+    };
+    if let Some((_, _, periods)) = unresolved(params, t_end, columns) {
+        caption.push_str(&format!(
+            " · {} periods, too many to draw one by one: the band {band} they fill",
+            compact(periods.round())
+        ));
+    } else if envelope(params).is_some() {
         caption.push_str(" · outer curves: the envelope ±A·e^(−ζωn·t)");
     }
     caption
 }
 
 fn chart(params: &Params, t_end: f64, columns: u32, rows: u32) -> String {
-    let (width, height) = ((columns - 1) * DOTS_PER_COLUMN, (rows - 1) * DOTS_PER_ROW);
-    let response = Response::new(params);
-    let count = width * SAMPLES_PER_DOT;
-    let points: Vec<(f32, f32)> = (0..=count)
-        .map(|i| {
-            let t = t_end * f64::from(i) / f64::from(count);
-            (t as f32, response.x(t) as f32)
-        })
-        .collect();
-    let envelope = envelope(params);
+    let (width, height) = (dots_wide(columns), (rows - 1) * DOTS_PER_ROW);
+    let band = unresolved(params, t_end, columns);
+    let points: Vec<(f32, f32)> = match band {
+        // Up and down the band at each dot column: the columns filled.
+        Some((amplitude, decay_rate, _)) => (0..=width)
+            .flat_map(|i| {
+                let t = t_end * f64::from(i) / f64::from(width);
+                let bound = (amplitude * (-decay_rate * t).exp()) as f32;
+                let (first, second) = if i % 2 == 0 {
+                    (bound, -bound)
+                } else {
+                    (-bound, bound)
+                };
+                [(t as f32, first), (t as f32, second)]
+            })
+            .collect(),
+        None => {
+            let response = Response::new(params);
+            let count = width * SAMPLES_PER_DOT;
+            (0..=count)
+                .map(|i| {
+                    let t = t_end * f64::from(i) / f64::from(count);
+                    (t as f32, response.x(t) as f32)
+                })
+                .collect()
+        }
+    };
+    let envelope = envelope(params).filter(|_| band.is_none());
     let bound =
         |t: f32| envelope.map_or(0.0, |(a, sigma)| a * (-sigma * f64::from(t)).exp()) as f32;
     let largest = points
