@@ -19,49 +19,80 @@ pub struct Extremum {
 /// alternating in sign. An excursion whose largest sample is the first or
 /// the last one is left out: its turning point may lie outside the record.
 pub fn extrema(time: &[f64], y: &[f64], threshold: f64) -> Vec<Extremum> {
+    extrema_about(time, y, 0.0, threshold)
+}
+
+/// [`extrema`] of y = x − `rest`, without a copy of the record.
+pub fn extrema_about(time: &[f64], x: &[f64], rest: f64, threshold: f64) -> Vec<Extremum> {
+    let y = Shifted { x, rest };
     let mut found = Vec::new();
     // The current excursion: its sign, first sample and largest sample.
     let mut current: Option<(bool, usize, usize)> = None;
-    for (i, &value) in y.iter().enumerate() {
+    // Samples from one excursion's start to the next's: half a period.
+    let mut spacing: Option<usize> = None;
+    for i in 0..x.len() {
+        let value = y.at(i);
         if value.abs() <= threshold {
             continue;
         }
         let above = value > 0.0;
         match current {
             Some((sign, first, best)) if sign == above => {
-                if value.abs() > y[best].abs() {
+                if value.abs() > y.at(best).abs() {
                     current = Some((sign, first, i));
                 }
             }
             previous => {
                 if let Some((_, first, best)) = previous {
-                    found.extend(refine(time, y, first, i, best));
+                    spacing = Some(i - first);
+                    found.extend(refine(time, &y, reach(i - first), best));
                 }
                 current = Some((above, i, i));
             }
         }
     }
-    if let Some((_, first, best)) = current {
-        let returned = y[best + 1..].iter().any(|v| v.abs() <= threshold);
-        if returned {
-            found.extend(refine(time, y, first, y.len(), best));
-        }
+    if let Some((_, first, best)) = current
+        && let Some(back) = (best + 1..x.len()).position(|i| y.at(i).abs() <= threshold)
+    {
+        // The last excursion has no next one to end it: it is as long as
+        // the one before (the end of the record may be far away), or,
+        // alone, twice its way back from the largest sample.
+        let length = spacing.unwrap_or(2 * (best + 1 + back - first));
+        found.extend(refine(time, &y, reach(length), best));
     }
     found
 }
 
-/// The turning point near sample `best` of the excursion `first..end`: the
-/// vertex of the least-squares parabola through the samples within a
-/// quarter of the excursion's length (about an eighth of a period) on
-/// either side, at least one. A window that wide averages the noise out of
-/// the height; its small bias (the x⁴ term of the cosine) is the same
-/// fraction for every peak, so it cancels in their ratios.
-fn refine(time: &[f64], y: &[f64], first: usize, end: usize, best: usize) -> Option<Extremum> {
-    if best == 0 || best + 1 >= y.len() {
+/// The record seen about its rest value.
+struct Shifted<'a> {
+    x: &'a [f64],
+    rest: f64,
+}
+
+impl Shifted<'_> {
+    fn at(&self, i: usize) -> f64 {
+        self.x[i] - self.rest
+    }
+}
+
+/// Samples on either side of the largest one that the parabola takes: a
+/// quarter of the excursion's length (about an eighth of a period), at
+/// least one.
+fn reach(length: usize) -> usize {
+    (length / 4).max(1)
+}
+
+/// The turning point near sample `best`: the vertex of the least-squares
+/// parabola through the samples within `reach` of it. A window of about an
+/// eighth of a period on either side averages the noise out of the height;
+/// its small bias (the x⁴ term of the cosine) is the same fraction for
+/// every peak, so it cancels in their ratios.
+fn refine(time: &[f64], y: &Shifted<'_>, reach: usize, best: usize) -> Option<Extremum> {
+    let len = y.x.len();
+    if best == 0 || best + 1 >= len {
         return None;
     }
-    let reach = ((end - first) / 4).max(1);
-    let window = best.saturating_sub(reach)..(best + reach + 1).min(y.len());
+    let window = best.saturating_sub(reach)..(best + reach + 1).min(len);
     let t0 = time[best];
     let scale = (time[window.end - 1] - time[window.start]).max(f64::MIN_POSITIVE);
     let (mut normal, mut right) = (Matrix3::zeros(), Vector3::zeros());
@@ -69,17 +100,17 @@ fn refine(time: &[f64], y: &[f64], first: usize, end: usize, best: usize) -> Opt
         let u = (time[i] - t0) / scale;
         let basis = Vector3::new(1.0, u, u * u);
         normal += basis * basis.transpose();
-        right += basis * y[i];
+        right += basis * y.at(i);
     }
     let sample = Extremum {
         time: t0,
-        value: y[best],
+        value: y.at(best),
     };
     let Some([c0, c1, c2]) = normal.lu().solve(&right).map(|c| [c[0], c[1], c[2]]) else {
         return Some(sample);
     };
     let vertex = -c1 / (2.0 * c2);
-    let curved_right_way = c2 * y[best] < 0.0;
+    let curved_right_way = c2 * y.at(best) < 0.0;
     Some(if curved_right_way && vertex.abs() <= 0.5 {
         Extremum {
             time: t0 + vertex * scale,
@@ -111,12 +142,23 @@ pub struct FromPeaks {
     pub zeta: f64,
     /// ωd = π·(N − 1) / (t_N − t_1).
     pub omega_d: f64,
+    /// Turning points after the last one used whose heights are within the
+    /// noise (below the floor [`FromPeaks::new`] was given): a ratio with
+    /// one of them would measure the noise, not the decay.
+    pub within_noise: usize,
 }
 
 impl FromPeaks {
     /// The estimate from `peaks` (alternating turning points in time
-    /// order); `None` with fewer than two.
-    pub fn new(peaks: Vec<Extremum>) -> Option<FromPeaks> {
+    /// order) up to the first whose height is below `noise_floor`; `None`
+    /// with fewer than two above it.
+    pub fn new(mut peaks: Vec<Extremum>, noise_floor: f64) -> Option<FromPeaks> {
+        let clear = peaks
+            .iter()
+            .take_while(|p| p.value.abs() >= noise_floor)
+            .count();
+        let within_noise = peaks.len() - clear;
+        peaks.truncate(clear);
         let (first, last) = (*peaks.first()?, *peaks.last()?);
         let halves = (peaks.len() - 1) as f64;
         if halves < 1.0 || peaks.iter().any(|p| p.value == 0.0) {
@@ -129,6 +171,7 @@ impl FromPeaks {
             zeta: zeta_from_decrement(-log_slope(&peaks) * period),
             omega_d: 2.0 * PI / period,
             peaks,
+            within_noise,
         })
     }
 
@@ -194,6 +237,22 @@ mod tests {
     }
 
     #[test]
+    fn the_last_turning_point_is_refined_over_its_own_swing() {
+        // Two periods of a cosine, then a long flat tail: the last trough's
+        // parabola must not reach into the tail (it used to span it all).
+        let (time, mut y) = decay(0.0, 2.0 * PI, 40, 6);
+        for (t, v) in time.iter().zip(y.iter_mut()) {
+            if *t > 2.7 {
+                *v = 0.0;
+            }
+        }
+        let found = extrema(&time, &y, 0.1);
+        let last = found.last().unwrap();
+        assert!((last.time - 2.5).abs() < 2e-3, "{found:?}");
+        assert!((last.value + 0.997).abs() < 2e-3, "{found:?}");
+    }
+
+    #[test]
     fn noise_below_the_threshold_makes_no_peak() {
         let time: Vec<f64> = (0..200).map(f64::from).collect();
         let y: Vec<f64> = (0..200)
@@ -206,7 +265,7 @@ mod tests {
     fn decrement_of_an_exact_decay() {
         let (sigma, omega) = (0.3, 2.0 * PI);
         let (time, y) = decay(sigma, omega, 400, 6);
-        let estimate = FromPeaks::new(extrema(&time, &y, 1e-3)).unwrap();
+        let estimate = FromPeaks::new(extrema(&time, &y, 1e-3), 0.0).unwrap();
         // Turning points at 0.5, 1, …, 5.5 periods (the last is cut short).
         assert_eq!(estimate.periods(), 5.0);
         // Turning points of e^(−σt) cos(ωt) lie π/ω apart: δ = σ·2π/ω exactly.
@@ -215,6 +274,13 @@ mod tests {
             (estimate.decrement_first_last - delta).abs() < 1e-6,
             "{estimate:?}"
         );
+        assert_eq!(estimate.within_noise, 0);
+        // The last turning point below the floor is not used, and counted.
+        let last = estimate.peaks.last().unwrap().value.abs();
+        let floored = FromPeaks::new(estimate.peaks.clone(), 1.01 * last).unwrap();
+        assert_eq!(floored.peaks.len(), estimate.peaks.len() - 1);
+        assert_eq!(floored.within_noise, 1);
+        assert!((floored.decrement_first_last - delta).abs() < 1e-6);
         assert!(
             (estimate.decrement_fitted - delta).abs() < 1e-6,
             "{estimate:?}"
@@ -237,7 +303,7 @@ mod tests {
             time: 1.0,
             value: 1.0,
         };
-        assert!(FromPeaks::new(vec![peak]).is_none());
-        assert!(FromPeaks::new(vec![]).is_none());
+        assert!(FromPeaks::new(vec![peak], 0.0).is_none());
+        assert!(FromPeaks::new(vec![], 0.0).is_none());
     }
 }
