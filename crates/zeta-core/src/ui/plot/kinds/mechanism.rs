@@ -153,11 +153,27 @@ mod tests {
 
     #[test]
     fn a_stiff_wheel_stops_within_the_budget() {
+        // k1 = 1e12: 0.2 s need at least 4.8e4 stable steps, refused at once.
         let stiff = Bicycle {
             k1: 1e12,
             ..Bicycle::TUTORIAL
         };
-        let trajectory = Mechanism::Wheel(stiff).trajectory(0.2, 100);
+        let refused = Mechanism::Wheel(stiff).trajectory(0.2, 100);
+        assert!(matches!(
+            refused.stopped,
+            Some(OdeError::BeyondStepBudget {
+                max_steps: MAX_STEPS,
+                ..
+            })
+        ));
+        assert!(refused.points.is_empty());
+        // k1 = 1e9: the bound (1.5e3 steps) passes, the run (some 800
+        // lightly damped periods) gives up at the budget.
+        let lively = Bicycle {
+            k1: 1e9,
+            ..Bicycle::TUTORIAL
+        };
+        let trajectory = Mechanism::Wheel(lively).trajectory(0.2, 100);
         assert!(matches!(
             trajectory.stopped,
             Some(OdeError::MaxSteps { .. })
