@@ -11,7 +11,7 @@ use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use identify_records::Decay;
-use zeta::identify::fit::{self, DampedSine};
+use zeta::identify::fit::{self, FreeDecay};
 use zeta::identify::{Options, Record, identify};
 
 /// ζ = 0.01 at 5 Hz, 40 dB, held for 1 s, then 18 s of decay (about 90
@@ -41,15 +41,15 @@ fn benches(c: &mut Criterion) {
         let record = record(samples);
         let found = identify(&record, &Options::default()).expect("the record is identified");
         let span = found.span.start..found.span.end;
-        // The fit from the start identify makes: σ and ωd 10 % off, a, b, x̄ solved.
+        // A start σ 10 % and ωd 1 % off (q = ωd² 2 %), a, b, x̄ solved.
         let model = found.fit.model;
         let (time, signal) = (&record.time[span.clone()], &record.signal[span]);
-        let start = DampedSine::linear_start(
+        let start = FreeDecay::linear_start(
             time,
             signal,
             model.t0,
             model.decay_rate * 1.1,
-            model.omega_d * 0.99,
+            model.q * 0.98,
         );
         group.throughput(Throughput::Elements(time.len() as u64));
         group.bench_with_input(

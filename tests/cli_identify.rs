@@ -291,8 +291,8 @@ fn from_and_to_choose_the_span() {
     );
     assert!(bad(&["identify", &path, "--from", "1.5", "--to", "1.52"]).contains("too few samples"));
     // The release (at 1 s) is looked for before --to only: ending the record
-    // while the mass is still held leaves nothing that oscillates.
-    assert!(bad(&["identify", &path, "--to", "0.9"]).contains("does not swing"));
+    // while the mass is still held leaves nothing but the noise.
+    assert!(bad(&["identify", &path, "--to", "0.9"]).contains("does not stand out of the noise"));
 }
 
 #[test]
@@ -370,36 +370,55 @@ fn bad_records_fail_with_one_line() {
 }
 
 #[test]
-fn a_record_that_does_not_oscillate_is_refused() {
+fn an_overdamped_record_is_identified_with_its_two_exponentials() {
     let files = Files::new();
-    // ζ = 2 released from 1: x = (2e^(−λ1 t) … ), monotone towards 0.
+    // ζ = 2, ωn = 1 released from 1: x = (λ2·e^(−λ1 t) − λ1·e^(−λ2 t))/(λ2 − λ1).
+    let (l1, l2) = (2.0 - 3f64.sqrt(), 2.0 + 3f64.sqrt());
     let overdamped: String = (0..2000)
         .map(|i| {
             let t = f64::from(i) * 0.005;
-            let (l1, l2) = (2.0 - 3f64.sqrt(), 2.0 + 3f64.sqrt());
             let x = (l2 * (-l1 * t).exp() - l1 * (-l2 * t).exp()) / (l2 - l1);
             format!("{t},{x}\n")
         })
         .collect();
-    let line = bad(&["identify", &files.write("over.csv", &overdamped)]);
-    assert!(
-        line.contains("does not swing to both sides") && line.contains("ζ ≥ 1"),
-        "{line}"
-    );
+    let path = files.write("over.csv", &overdamped);
+    let json = json(&[&path]);
+    assert_eq!(json["regime"], "overdamped");
+    assert!((number(&json, "zeta") - 2.0).abs() < 1e-9, "{json}");
+    assert!((number(&json, "omega_n") - 1.0).abs() < 1e-9, "{json}");
+    assert!(json["omega_d"].is_null() && json["log_decrement"].is_null());
+    let rates = json["exponential_rates"].as_array().unwrap();
+    assert!((rates[0]["rate"].as_f64().unwrap() - l1).abs() < 1e-9);
+    assert!((rates[1]["rate"].as_f64().unwrap() - l2).abs() < 1e-9);
+    let roots = json["roots"].as_array().unwrap();
+    assert!((roots[0]["re"].as_f64().unwrap() + l1).abs() < 1e-9);
+    assert_eq!(roots[1]["im"], 0.0);
+    assert!(json["from_peaks"]["log_decrement"].is_null());
+    let text = success(&["identify", &path]);
+    assert!(text.contains("damping ratio σ/ωn: overdamped"), "{text}");
+    assert!(text.contains("λ1") && text.contains("λ2"), "{text}");
+    assert!(text.contains("no ωd and no δ"), "{text}");
 }
 
 #[test]
-fn heavy_damping_in_noise_has_too_few_peaks() {
+fn heavy_damping_in_noise_is_identified_without_a_decrement() {
     let files = Files::new();
     // The first trough (0.37 of the release) stands out of the noise, the
     // second peak (0.14) does not: it is below 5 × the noise RMS (0.04).
+    // The fit needs no second peak; the textbook decrement does.
     let decay = Decay {
         zeta: 0.3,
         snr_db: 25.0,
         ..Decay::PLAIN
     };
-    let line = bad(&["identify", &files.write("heavy.csv", &decay.csv())]);
-    assert!(line.contains("too few peaks"), "{line}");
+    let path = files.write("heavy.csv", &decay.csv());
+    let json = json(&[&path]);
+    let [low, high] = [0, 1].map(|i| json["zeta_ci95"][i].as_f64().unwrap());
+    assert!(low <= 0.3 && 0.3 <= high, "{json}");
+    assert_eq!(json["regime"], "underdamped");
+    assert!(json["from_peaks"]["log_decrement"].is_null(), "{json}");
+    let text = success(&["identify", &path]);
+    assert!(text.contains("no log decrement"), "{text}");
 }
 
 #[test]

@@ -11,7 +11,7 @@ mod identify_records;
 
 use proptest::test_runner::{RngAlgorithm, TestRng};
 use zeta::identify::estimate::{Modal, Z95};
-use zeta::identify::fit::{self, DampedSine};
+use zeta::identify::fit::{self, FreeDecay};
 use zeta::identify::{Identification, Options, Record, identify};
 
 use identify_records::{Decay, random_decay, rng};
@@ -31,19 +31,14 @@ fn oracle(decay: &Decay, record: &Record) -> Modal {
     let wn = decay.omega_n();
     let sigma = decay.zeta * wn;
     let wd = wn * (1.0 - decay.zeta * decay.zeta).sqrt();
+    // b = ẋ(t0) + σ·a: a tap from rest starts as A·sin ωd·τ, a release as
+    // A·(cos ωd·τ + σ/ωd·sin ωd·τ).
     let (a, b) = if decay.tap {
-        (0.0, decay.amplitude)
+        (0.0, decay.amplitude * wd)
     } else {
-        (decay.amplitude, decay.amplitude * sigma / wd)
+        (decay.amplitude, decay.amplitude * sigma)
     };
-    let truth = DampedSine {
-        t0: decay.held,
-        decay_rate: sigma,
-        omega_d: wd,
-        a,
-        b,
-        offset: decay.offset,
-    };
+    let truth = FreeDecay::oscillating(decay.held, sigma, wd, a, b, decay.offset);
     let first = record.time.partition_point(|&t| t < decay.held);
     let fit =
         fit::fit(&record.time[first..], &record.signal[first..], truth).expect("the oracle fits");
@@ -137,11 +132,8 @@ fn very_light_damping_over_many_periods() {
     // The peaks stand 5 noise RMS (0.11 of the release) out until στ = ln 9: 175 periods.
     let periods = found.from_peaks.periods();
     assert!(periods > 150.0, "{periods}");
-    assert!(
-        (found.from_peaks.zeta / 0.002 - 1.0).abs() < 0.1,
-        "{}",
-        found.from_peaks.zeta
-    );
+    let zeta = found.from_peaks.decrement.expect("a decrement").zeta;
+    assert!((zeta / 0.002 - 1.0).abs() < 0.1, "{zeta}");
 }
 
 #[test]
@@ -231,8 +223,16 @@ fn non_oscillating(zeta: f64, x0: f64, v0: f64, noise: f64, seed: u8) -> Record 
     }
 }
 
+/// Critically damped and overdamped releases and kicks (ζ = 1 to 3) are
+/// identified by the same fit: the 95 % intervals of ζ and ωn hold the
+/// truth, and the regime is the true one (critical: ζ = 1 lies in the
+/// interval). Up to noise of 1 % of the swing every one is identified; at
+/// 5 % a record may be refused, but only as undetermined, never with a
+/// wrong narrow answer.
 #[test]
-fn a_record_that_does_not_oscillate_never_gets_a_zeta_below_one() {
+fn critically_and_overdamped_records_are_identified_in_their_regime() {
+    use zeta::identify::IdentifyError;
+    use zeta::physics::Regime;
     for (zeta, x0, v0) in [
         (1.0, 0.1, 0.0),
         (2.0, 0.1, 0.0),
@@ -241,12 +241,36 @@ fn a_record_that_does_not_oscillate_never_gets_a_zeta_below_one() {
         (1.5, 0.1, -4.0),
     ] {
         for (seed, noise) in [(1, 0.0), (2, 1e-4), (3, 1e-3), (4, 5e-3)] {
+            let case = format!("ζ = {zeta}, x0 = {x0}, v0 = {v0}, noise {noise}");
             let record = non_oscillating(zeta, x0, v0, noise, seed);
-            let result = identify(&record, &Options::default());
+            let found = match identify(&record, &Options::default()) {
+                Ok(found) => found,
+                Err(
+                    IdentifyError::Undetermined { .. }
+                    | IdentifyError::Fit(fit::FitError::Degenerate),
+                ) if noise > 1e-3 => continue,
+                Err(e) => panic!("{case}: {e}"),
+            };
+            let modal = &found.modal;
+            for (name, estimate, truth) in [("ζ", modal.zeta, zeta), ("ωn", modal.omega_n, 20.0)]
+            {
+                let [low, high] = estimate.interval();
+                // A noiseless record's interval is rounding wide: 1e-12 of slack.
+                let slack = 1e-12 * truth;
+                assert!(
+                    low - slack <= truth && truth <= high + slack,
+                    "{case}: {name} = {estimate:?}"
+                );
+            }
+            let regime = if zeta == 1.0 {
+                Regime::CriticallyDamped
+            } else {
+                Regime::Overdamped
+            };
+            assert_eq!(modal.regime(), regime, "{case}: {:?}", modal.zeta);
             assert!(
-                result.is_err(),
-                "ζ = {zeta}, x0 = {x0}, v0 = {v0}, noise {noise}: {:?}",
-                result.map(|f| f.modal.zeta)
+                !modal.oscillates() || regime == Regime::CriticallyDamped,
+                "{case}"
             );
         }
     }

@@ -16,7 +16,7 @@ use crate::format::{compact, number, with_unit};
 use crate::identify::estimate::{Estimate, Known, Physical};
 use crate::identify::table::{self, Column, Layout};
 use crate::identify::{self, Identification, IdentifyError, Options, Record};
-use crate::physics::Params;
+use crate::physics::{Params, Regime};
 
 /// Chart size in textplots dots (2 a column, 4 a row): 80 columns, 20 rows.
 const CHART_WIDTH: u32 = 158;
@@ -295,14 +295,36 @@ fn report(
             let _ = writeln!(out, "  - {warning}");
         }
     }
+    if !found.outliers.is_empty() {
+        let listed: Vec<String> = found
+            .outliers
+            .iter()
+            .map(|o| format!("t = {} s (x = {})", compact(o.time), compact(o.value)))
+            .collect();
+        let _ = writeln!(
+            out,
+            "  {} replaced by the mean of its neighbours, a spike the motion cannot make: {}",
+            match listed.len() {
+                1 => "1 sample is an outlier,".to_string(),
+                n => format!("{n} samples are outliers, each"),
+            },
+            listed.join(", ")
+        );
+    }
     let trust = if checks.sound() {
         "± 95 % interval"
     } else {
         "± 95 % interval, not trustworthy: see the warnings"
     };
+    let model = &fit.model;
+    let form = if model.oscillates() {
+        "e^(−σ·τ)·(a·cos ωd·τ + b·sin ωd·τ) + x̄"
+    } else {
+        "x̄ + A1·e^(−λ1·τ) + A2·e^(−λ2·τ), two real roots −λ1, −λ2"
+    };
     let _ = writeln!(
         out,
-        "\nfit of x(t) = e^(−σ·τ)·(a·cos ωd·τ + b·sin ωd·τ) + x̄, τ = t − {} s ({trust})",
+        "\nfit of x(t) = {form}, τ = t − {} s ({trust})",
         compact(span.t_start)
     );
     if checks.widening > 1.0 {
@@ -312,23 +334,31 @@ fn report(
             checks.widening, checks.lag1
         );
     }
-    rows(
-        &mut out,
-        &[
-            (
-                "ζ",
-                plus_minus(&modal.zeta, ""),
-                "damping ratio σ/ωn".into(),
-            ),
-            (
-                "ωn",
-                plus_minus(&modal.omega_n, "rad/s"),
-                "natural frequency √(σ² + ωd²)".into(),
-            ),
+    let regime = modal.regime();
+    let zeta_meaning = match regime {
+        Regime::CriticallyDamped => {
+            "damping ratio σ/ωn: critically damped (ζ = 1 lies in the interval)".to_string()
+        }
+        _ => format!("damping ratio σ/ωn: {}", regime.name()),
+    };
+    let mut table = vec![
+        ("ζ", plus_minus(&modal.zeta, ""), zeta_meaning),
+        (
+            "ωn",
+            plus_minus(&modal.omega_n, "rad/s"),
+            if model.oscillates() {
+                "natural frequency √(σ² + ωd²)".into()
+            } else {
+                "natural frequency √(λ1·λ2)".into()
+            },
+        ),
+    ];
+    match (modal.omega_d, modal.log_decrement, modal.exponential_rates) {
+        (Some(omega_d), Some(delta), _) => table.extend([
             (
                 "ωd",
-                plus_minus(&modal.omega_d, "rad/s"),
-                "damped natural frequency".into(),
+                plus_minus(&omega_d, "rad/s"),
+                "damped natural frequency".to_string(),
             ),
             (
                 "σ",
@@ -337,25 +367,73 @@ fn report(
             ),
             (
                 "δ",
-                plus_minus(&modal.log_decrement, ""),
+                plus_minus(&delta, ""),
                 "logarithmic decrement 2π·σ/ωd".into(),
             ),
+        ]),
+        (_, _, Some([slow, fast])) => table.extend([
             (
-                "x̄",
-                format!("{}{signal_unit}", number(fit.model.offset)),
-                "offset: the rest value of the signal".into(),
+                "σ",
+                plus_minus(&modal.decay_rate, "1/s"),
+                "mean decay rate ζ·ωn (λ1 + λ2)/2".to_string(),
             ),
             (
-                "rms",
-                format!("{}{signal_unit}", number(fit.residual_rms)),
+                "λ1",
+                plus_minus(&slow, "1/s"),
                 format!(
-                    "residual RMS ({} × the noise of the record's differences)",
-                    compact(checks.residual_to_noise)
+                    "slow decay rate σ − √(σ² − ωn²): time constant {} s",
+                    compact(1.0 / slow.value)
                 ),
             ),
-        ],
-    );
+            (
+                "λ2",
+                plus_minus(&fast, "1/s"),
+                format!(
+                    "fast decay rate σ + √(σ² − ωn²): time constant {} s",
+                    compact(1.0 / fast.value)
+                ),
+            ),
+        ]),
+        _ => table.push((
+            "σ",
+            plus_minus(&modal.decay_rate, "1/s"),
+            "decay rate ζ·ωn (a double root −σ)".into(),
+        )),
+    }
+    table.extend([
+        (
+            "x̄",
+            format!("{}{signal_unit}", number(model.offset)),
+            "offset: the rest value of the signal".into(),
+        ),
+        (
+            "rms",
+            format!("{}{signal_unit}", number(fit.residual_rms)),
+            format!(
+                "residual RMS ({} × the noise of the record's differences)",
+                compact(checks.residual_to_noise)
+            ),
+        ),
+    ]);
+    rows(&mut out, &table);
+    if !model.oscillates() {
+        out.push_str("  (no ωd and no δ: the motion does not oscillate)\n");
+    }
     let count = peaks.peaks.len();
+    let Some(decrement) = peaks.decrement else {
+        let _ = writeln!(
+            out,
+            "\nno log decrement (the textbook way): it needs a peak and a trough that stand \
+             5 × rms clear of x̄, and this record has {}",
+            match count {
+                0 => "none".to_string(),
+                1 => "one".to_string(),
+                n => format!("{n} that do not follow each other half a period apart"),
+            }
+        );
+        push_physical(&mut out, physical);
+        return out;
+    };
     let _ = writeln!(
         out,
         "\nlog decrement from {count} peaks and troughs over {} periods (the textbook way)",
@@ -378,22 +456,28 @@ fn report(
         &[
             (
                 "δ",
-                four_digits(peaks.decrement_first_last),
+                four_digits(decrement.first_last),
                 format!("2·ln(|x1|/|x{count}|)/{halves}: first and last"),
             ),
             (
                 "δ",
-                four_digits(peaks.decrement_fitted),
+                four_digits(decrement.fitted),
                 "from the line through ln|x_k| (weighted by x_k²)".into(),
             ),
-            ("ζ", four_digits(peaks.zeta), "δ/√(4π² + δ²)".into()),
+            ("ζ", four_digits(decrement.zeta), "δ/√(4π² + δ²)".into()),
             (
                 "ωd",
-                with_unit(four_digits(peaks.omega_d), "rad/s"),
+                with_unit(four_digits(decrement.omega_d), "rad/s"),
                 format!("π·{halves}/(t{count} − t1)"),
             ),
         ],
     );
+    push_physical(&mut out, physical);
+    out
+}
+
+/// The rows of m, k, c and c_cr, when the mass or the stiffness was given.
+fn push_physical(out: &mut String, physical: Option<&(Known, Physical)>) {
     if let Some((known, p)) = physical {
         let (m, k) = match known {
             Known::Mass(_) => ("mass (given)", "stiffness m·ωn²"),
@@ -401,7 +485,7 @@ fn report(
         };
         out.push_str("\nwith the mass or the stiffness given\n");
         rows(
-            &mut out,
+            out,
             &[
                 ("m", plus_minus(&p.m, "kg"), m.into()),
                 ("k", plus_minus(&p.k, "N/m"), k.into()),
@@ -418,11 +502,11 @@ fn report(
             ],
         );
     }
-    out
 }
 
 /// The record (the lowest and highest sample under each dot column), the
-/// fitted curve and its envelope x̄ ± √(a² + b²)·e^(−σ·τ) over the span.
+/// fitted curve and, when it oscillates, its envelope x̄ ± √(a² + b²)·e^(−σ·τ)
+/// over the span.
 fn chart(record: &Record, found: &Identification) -> String {
     let (time, signal) = (&record.time, &record.signal);
     let (t_first, t_last) = (time[0], time[time.len() - 1]);
@@ -454,8 +538,18 @@ fn chart(record: &Record, found: &Identification) -> String {
             .collect()
     };
     let curve = along(&|t| model.value(t));
-    let upper = along(&|t| model.offset + model.envelope(t));
-    let lower = along(&|t| model.offset - model.envelope(t));
+    let oscillates = model.oscillates();
+    let envelope = |t: f64| model.envelope(t).unwrap_or(0.0);
+    let upper = if oscillates {
+        along(&|t| model.offset + envelope(t))
+    } else {
+        Vec::new()
+    };
+    let lower = if oscillates {
+        along(&|t| model.offset - envelope(t))
+    } else {
+        Vec::new()
+    };
     let low = signal.iter().copied().fold(f64::INFINITY, f64::min) as f32;
     let high = signal.iter().copied().fold(f64::NEG_INFINITY, f64::max) as f32;
     let margin = 0.05 * (high - low);
@@ -480,8 +574,13 @@ fn chart(record: &Record, found: &Identification) -> String {
         .lineplot(&down);
     chart.axis();
     chart.figures();
+    let envelope = if oscillates {
+        " and its envelope x̄ ± √(a² + b²)·e^(−σ·τ)"
+    } else {
+        ""
+    };
     format!(
-        "the record (dots), the fit over t = {} … {} s and its envelope x̄ ± √(a² + b²)·e^(−σ·τ)\n{chart}",
+        "the record (dots), the fit over t = {} … {} s{envelope}\n{chart}",
         compact(t_start),
         compact(t_end)
     )
@@ -492,18 +591,49 @@ fn estimate_pair(json: &mut Map<String, Value>, name: &str, estimate: &Estimate)
     json.insert(format!("{name}_ci95"), json!(estimate.interval()));
 }
 
+/// `name` and `name_ci95`, or two nulls.
+fn optional_pair(json: &mut Map<String, Value>, name: &str, estimate: Option<&Estimate>) {
+    match estimate {
+        Some(estimate) => estimate_pair(json, name, estimate),
+        None => {
+            json.insert(name.into(), Value::Null);
+            json.insert(format!("{name}_ci95"), Value::Null);
+        }
+    }
+}
+
 fn to_json(found: &Identification, physical: Option<&Physical>) -> Value {
     let (span, fit, modal, peaks) = (&found.span, &found.fit, &found.modal, &found.from_peaks);
     let mut json = Map::new();
     estimate_pair(&mut json, "zeta", &modal.zeta);
     estimate_pair(&mut json, "omega_n", &modal.omega_n);
-    estimate_pair(&mut json, "omega_d", &modal.omega_d);
+    optional_pair(&mut json, "omega_d", modal.omega_d.as_ref());
     estimate_pair(&mut json, "decay_rate", &modal.decay_rate);
-    estimate_pair(&mut json, "log_decrement", &modal.log_decrement);
+    optional_pair(&mut json, "log_decrement", modal.log_decrement.as_ref());
     let model = &fit.model;
+    let sigma = model.decay_rate;
+    // The roots as `zeta solve --json` writes them: −σ ∓ jωd, or −λ1, −λ2.
+    let roots = match (modal.omega_d, modal.exponential_rates) {
+        (Some(omega_d), _) => [(-sigma, -omega_d.value), (-sigma, omega_d.value)],
+        (None, Some([slow, fast])) => [(-slow.value, 0.0), (-fast.value, 0.0)],
+        (None, None) => [(-sigma, 0.0), (-sigma, 0.0)],
+    };
+    let rates = modal.exponential_rates.map(|[slow, fast]| {
+        json!([
+            {"rate": slow.value, "ci95": slow.interval()},
+            {"rate": fast.value, "ci95": fast.interval()},
+        ])
+    });
+    let decrement = peaks.decrement;
     json.extend([
+        ("regime".into(), json!(modal.regime().name())),
+        (
+            "roots".into(),
+            json!(roots.map(|(re, im)| json!({"re": re, "im": im}))),
+        ),
+        ("exponential_rates".into(), json!(rates)),
         ("offset".into(), json!(model.offset)),
-        ("amplitude".into(), json!(model.envelope(model.t0))),
+        ("amplitude".into(), json!(model.amplitude())),
         ("t_start".into(), json!(span.t_start)),
         ("t_end".into(), json!(span.t_end)),
         ("release_found".into(), json!(span.release_found)),
@@ -511,13 +641,17 @@ fn to_json(found: &Identification, physical: Option<&Physical>) -> Value {
         ("samples_used".into(), json!(fit.samples)),
         ("residual_rms".into(), json!(fit.residual_rms)),
         (
+            "outliers".into(),
+            json!(found.outliers.iter().map(|o| json!({"t": o.time, "x": o.value})).collect::<Vec<_>>()),
+        ),
+        (
             "from_peaks".into(),
             json!({
-                "log_decrement": peaks.decrement_fitted,
-                "log_decrement_first_last": peaks.decrement_first_last,
-                "zeta": peaks.zeta,
-                "omega_d": peaks.omega_d,
-                "periods": peaks.periods(),
+                "log_decrement": decrement.map(|d| d.fitted),
+                "log_decrement_first_last": decrement.map(|d| d.first_last),
+                "zeta": decrement.map(|d| d.zeta),
+                "omega_d": decrement.map(|d| d.omega_d),
+                "periods": decrement.map(|_| peaks.periods()),
                 "within_noise": peaks.within_noise,
                 "peaks": peaks.peaks.iter().map(|p| json!({"t": p.time, "height": p.value})).collect::<Vec<_>>(),
             }),

@@ -11,7 +11,7 @@
 use std::f64::consts::PI;
 use std::fmt;
 
-use super::fit::{DampedSine, Fit};
+use super::fit::{Fit, FreeDecay};
 use super::peaks::Extremum;
 use crate::format::compact;
 
@@ -156,12 +156,13 @@ pub struct Checks {
     pub lag1: f64,
     /// The runs test of their signs (z; about ±2 for noise).
     pub runs_z: f64,
-    /// Samples a damped period.
-    pub samples_per_period: f64,
+    /// Samples a damped period (none when the fit does not oscillate).
+    pub samples_per_period: Option<f64>,
     /// The factor the intervals' half-widths are multiplied by for
     /// correlated residuals (1 when they are not): √(S(ωd)/S_white), the
     /// spectrum at ωd of AR(1) noise with the residuals' lag-1 correlation
-    /// ρ against white noise of the same variance, (1 − ρ²)/(1 − 2ρ·cos ωdΔt + ρ²).
+    /// ρ against white noise of the same variance, (1 − ρ²)/(1 − 2ρ·cos ωdΔt + ρ²)
+    /// (at zero frequency, (1 + ρ)/(1 − ρ), for a decay that does not oscillate).
     pub widening: f64,
     pub warnings: Vec<Warning>,
 }
@@ -190,16 +191,17 @@ pub struct Evidence<'a> {
 /// Every check of `fit` over `evidence`.
 pub fn check(fit: &Fit, evidence: &Evidence<'_>) -> Checks {
     let model = &fit.model;
-    let amplitude = model.envelope(model.t0);
+    let amplitude = model.amplitude();
     // A floor for noiseless records, whose noise estimate is rounding.
     let noise = evidence.noise.max(1e-9 * amplitude);
     let n = fit.samples as f64;
     let span = &evidence.time[evidence.start..evidence.end];
     let dt = (span[span.len() - 1] - span[0]) / (n - 1.0).max(1.0);
-    let samples_per_period = 2.0 * PI / (model.omega_d * dt);
+    let omega_d = model.omega_d();
+    let samples_per_period = omega_d.map(|w| 2.0 * PI / (w * dt));
     let lag1 = fit.residuals.lag1();
     let runs_z = fit.residuals.runs_z();
-    let widening = widening(lag1, model.omega_d * dt, n);
+    let widening = widening(lag1, omega_d.unwrap_or(0.0) * dt, n);
     let residual_to_noise = if evidence.noise > 0.0 {
         fit.residual_rms / evidence.noise
     } else {
@@ -217,7 +219,9 @@ pub fn check(fit: &Fit, evidence: &Evidence<'_>) -> Checks {
     {
         warnings.push(second);
     }
-    if samples_per_period < NYQUIST_MARGIN {
+    if let Some(samples_per_period) = samples_per_period
+        && samples_per_period < NYQUIST_MARGIN
+    {
         warnings.push(Warning::NearNyquist { samples_per_period });
     }
     if lag1 > CORRELATED && runs_z < RUNS_Z {
@@ -255,7 +259,7 @@ fn widening(rho: f64, theta: f64, n: f64) -> f64 {
 
 /// Samples at the span's largest (or smallest) value where the fit lies
 /// beyond it by more than the noise allows.
-fn clipped(model: &DampedSine, evidence: &Evidence<'_>, noise: f64) -> Option<Warning> {
+fn clipped(model: &FreeDecay, evidence: &Evidence<'_>, noise: f64) -> Option<Warning> {
     let range = evidence.start..evidence.end;
     let x = &evidence.signal[range.clone()];
     let high = x.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -306,7 +310,7 @@ pub fn frozen_run(signal: &[f64]) -> Option<usize> {
 }
 
 /// A frozen run at the end of the record away from the rest value.
-fn frozen_tail(model: &DampedSine, evidence: &Evidence<'_>, noise: f64) -> Option<Warning> {
+fn frozen_tail(model: &FreeDecay, evidence: &Evidence<'_>, noise: f64) -> Option<Warning> {
     let first = frozen_run(evidence.signal)?;
     let value = evidence.signal[first];
     if (value - model.offset).abs() <= FROZEN_NOISE_FACTOR * noise {

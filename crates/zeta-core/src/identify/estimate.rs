@@ -1,16 +1,19 @@
 //! The modal quantities of a fitted damped sine with their 95 % confidence
 //! intervals, and the physical ones when the mass or the stiffness is known.
 //!
-//! Each quantity q(σ, ωd) is propagated linearly from the fit's covariance C
-//! of (σ, ωd): var q = ∇qᵀ·C·∇q (the delta method), half-width 1.96·√var
-//! (normal quantile: records have far more samples than the five
-//! parameters).
+//! Each quantity f(σ, q) (q = ωd², negative for real roots) is propagated
+//! linearly from the fit's covariance C of (σ, q): var f = ∇fᵀ·C·∇f (the
+//! delta method), half-width 1.96·√var (normal quantile: records have far
+//! more samples than the five parameters). ζ = σ/√(σ² + q) and
+//! ωn = √(σ² + q) are smooth through ζ = 1, so their intervals hold in
+//! every regime.
 
 use std::f64::consts::PI;
 
 use nalgebra::{Matrix2, Vector2};
 
-use super::fit::{Fit, OMEGA, SIGMA};
+use super::fit::{Fit, Q, SIGMA};
+use crate::physics::Regime;
 
 /// The two-sided 95 % quantile of the standard normal distribution.
 pub const Z95: f64 = 1.959_963_984_540_054;
@@ -29,21 +32,46 @@ impl Estimate {
     }
 }
 
-/// A quantity of (σ, ωd): its value and gradient.
+/// A quantity of (σ, q): its value and gradient.
 #[derive(Debug, Clone, Copy)]
 struct Linear {
     value: f64,
     gradient: Vector2<f64>,
 }
 
-/// ζ, ωn, ωd, σ and δ of the fit: ωn = √(σ² + ωd²), ζ = σ/ωn, δ = 2π·σ/ωd.
+/// ζ, ωn and σ of the fit (ωn = √(σ² + q), ζ = σ/ωn); ωd = √q and
+/// δ = 2π·σ/ωd when it oscillates; the decay rates of its two exponentials,
+/// σ ∓ μ with μ = √−q, when it does not.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Modal {
     pub zeta: Estimate,
     pub omega_n: Estimate,
-    pub omega_d: Estimate,
+    pub omega_d: Option<Estimate>,
     pub decay_rate: Estimate,
-    pub log_decrement: Estimate,
+    pub log_decrement: Option<Estimate>,
+    /// σ − μ and σ + μ, slower first (real roots −σ ± μ).
+    pub exponential_rates: Option<[Estimate; 2]>,
+}
+
+impl Modal {
+    /// The regime the fit shows: critically damped when the 95 % interval
+    /// of ζ holds 1 (an interval, not a point, is what a measurement can
+    /// tell), else underdamped or overdamped by ζ.
+    pub fn regime(&self) -> Regime {
+        let [low, high] = self.zeta.interval();
+        if low <= 1.0 && 1.0 <= high {
+            Regime::CriticallyDamped
+        } else if self.zeta.value < 1.0 {
+            Regime::Underdamped
+        } else {
+            Regime::Overdamped
+        }
+    }
+
+    /// Whether the fit oscillates (ζ < 1: ωd and δ exist).
+    pub fn oscillates(&self) -> bool {
+        self.omega_d.is_some()
+    }
 }
 
 /// What is known besides the record.
@@ -63,37 +91,32 @@ pub struct Physical {
     pub c_cr: Estimate,
 }
 
-/// The covariance of (σ, ωd) and the linearised quantities of a fit.
+/// The covariance of (σ, q) and the linearised quantities of a fit.
 struct Propagation {
     covariance: Matrix2<f64>,
     sigma: Linear,
-    omega_d: Linear,
+    q: Linear,
     omega_n: Linear,
 }
 
 impl Propagation {
     fn new(fit: &Fit) -> Propagation {
         let c = &fit.covariance;
-        let (s, w) = (fit.model.decay_rate, fit.model.omega_d);
-        let n = s.hypot(w);
+        let (s, q) = (fit.model.decay_rate, fit.model.q);
+        let n = fit.model.omega_n_squared().max(0.0).sqrt();
         Propagation {
-            covariance: Matrix2::new(
-                c[(SIGMA, SIGMA)],
-                c[(SIGMA, OMEGA)],
-                c[(OMEGA, SIGMA)],
-                c[(OMEGA, OMEGA)],
-            ),
+            covariance: Matrix2::new(c[(SIGMA, SIGMA)], c[(SIGMA, Q)], c[(Q, SIGMA)], c[(Q, Q)]),
             sigma: Linear {
                 value: s,
                 gradient: Vector2::new(1.0, 0.0),
             },
-            omega_d: Linear {
-                value: w,
+            q: Linear {
+                value: q,
                 gradient: Vector2::new(0.0, 1.0),
             },
             omega_n: Linear {
                 value: n,
-                gradient: Vector2::new(s / n, w / n),
+                gradient: Vector2::new(s / n, 0.5 / n),
             },
         }
     }
@@ -107,7 +130,7 @@ impl Propagation {
     }
 }
 
-/// p·q, for quantities of (σ, ωd).
+/// p·q, for quantities of (σ, q).
 fn product(p: Linear, q: Linear) -> Linear {
     Linear {
         value: p.value * q.value,
@@ -123,6 +146,23 @@ fn power(p: Linear, power: i32) -> Linear {
     }
 }
 
+/// √p, for p > 0.
+fn sqrt(p: Linear) -> Linear {
+    let root = p.value.sqrt();
+    Linear {
+        value: root,
+        gradient: p.gradient * (0.5 / root),
+    }
+}
+
+/// p + q.
+fn sum(p: Linear, q: Linear) -> Linear {
+    Linear {
+        value: p.value + q.value,
+        gradient: p.gradient + q.gradient,
+    }
+}
+
 fn scaled(p: Linear, factor: f64) -> Linear {
     Linear {
         value: p.value * factor,
@@ -134,13 +174,21 @@ impl Modal {
     pub fn new(fit: &Fit) -> Modal {
         let p = Propagation::new(fit);
         let zeta = product(p.sigma, power(p.omega_n, -1));
-        let decrement = scaled(product(p.sigma, power(p.omega_d, -1)), 2.0 * PI);
+        let omega_d = (p.q.value > 0.0).then(|| sqrt(p.q));
+        let decrement = omega_d.map(|w| scaled(product(p.sigma, power(w, -1)), 2.0 * PI));
+        let mu = (p.q.value < 0.0).then(|| sqrt(scaled(p.q, -1.0)));
         Modal {
             zeta: p.estimate(zeta),
             omega_n: p.estimate(p.omega_n),
-            omega_d: p.estimate(p.omega_d),
+            omega_d: omega_d.map(|w| p.estimate(w)),
             decay_rate: p.estimate(p.sigma),
-            log_decrement: p.estimate(decrement),
+            log_decrement: decrement.map(|d| p.estimate(d)),
+            exponential_rates: mu.map(|mu| {
+                // σ − μ as ωn²/(σ + μ): no cancellation when μ is near σ.
+                let fast = sum(p.sigma, mu);
+                let slow = product(power(p.omega_n, 2), power(fast, -1));
+                [p.estimate(slow), p.estimate(fast)]
+            }),
         }
     }
 }
@@ -148,7 +196,7 @@ impl Modal {
 impl Physical {
     pub fn new(fit: &Fit, known: Known) -> Physical {
         let p = Propagation::new(fit);
-        // The mass as a quantity of (σ, ωd): given, or k/ωn².
+        // The mass as a quantity of (σ, q): given, or k/ωn².
         let m = match known {
             Known::Mass(m) => Linear {
                 value: m,
@@ -175,11 +223,13 @@ impl Physical {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::identify::fit::DampedSine;
+    use crate::identify::fit::FreeDecay;
     use nalgebra::Matrix5;
 
-    /// A fit of σ = 0.3, ωd = 4 whose (σ, ωd) covariance is `c`.
-    fn fit_with(c: [[f64; 2]; 2]) -> Fit {
+    const SIGMA_VALUE: f64 = 0.3;
+
+    /// A fit of σ = 0.3 and `q` whose (σ, q) covariance is `c`.
+    fn fit_with(q: f64, c: [[f64; 2]; 2]) -> Fit {
         let mut covariance = Matrix5::zeros();
         for (i, row) in c.iter().enumerate() {
             for (j, &v) in row.iter().enumerate() {
@@ -187,10 +237,10 @@ mod tests {
             }
         }
         Fit {
-            model: DampedSine {
+            model: FreeDecay {
                 t0: 0.0,
-                decay_rate: 0.3,
-                omega_d: 4.0,
+                decay_rate: SIGMA_VALUE,
+                q,
                 a: 1.0,
                 b: 0.0,
                 offset: 0.0,
@@ -204,48 +254,74 @@ mod tests {
         }
     }
 
-    /// Central differences of f(σ, ωd) at the fit, propagated by hand.
-    fn numeric(f: impl Fn(f64, f64) -> f64, c: [[f64; 2]; 2]) -> f64 {
-        let (s, w, h) = (0.3, 4.0, 1e-6);
-        let gs = (f(s + h, w) - f(s - h, w)) / (2.0 * h);
-        let gw = (f(s, w + h) - f(s, w - h)) / (2.0 * h);
-        let variance = gs * gs * c[0][0] + 2.0 * gs * gw * c[0][1] + gw * gw * c[1][1];
+    /// Central differences of f(σ, q) at (0.3, q), propagated by hand.
+    fn numeric(f: impl Fn(f64, f64) -> f64, q: f64, c: [[f64; 2]; 2]) -> f64 {
+        let (s, h) = (SIGMA_VALUE, 1e-7);
+        let gs = (f(s + h, q) - f(s - h, q)) / (2.0 * h);
+        let gq = (f(s, q + h) - f(s, q - h)) / (2.0 * h);
+        let variance = gs * gs * c[0][0] + 2.0 * gs * gq * c[0][1] + gq * gq * c[1][1];
         Z95 * variance.sqrt()
     }
 
     const COVARIANCE: [[f64; 2]; 2] = [[4e-4, 1e-4], [1e-4, 9e-4]];
 
+    fn assert_close(got: f64, want: f64) {
+        assert!((got - want).abs() < 1e-6 * want, "{got} vs {want}");
+    }
+
     #[test]
-    fn modal_values_and_half_widths() {
-        let modal = Modal::new(&fit_with(COVARIANCE));
-        let n = |s: f64, w: f64| s.hypot(w);
+    fn modal_values_and_half_widths_of_an_oscillating_fit() {
+        let q = 16.0;
+        let modal = Modal::new(&fit_with(q, COVARIANCE));
+        let n = |s: f64, q: f64| (s * s + q).sqrt();
         assert!((modal.omega_n.value - 0.3f64.hypot(4.0)).abs() < 1e-15);
         assert!((modal.zeta.value - 0.3 / 0.3f64.hypot(4.0)).abs() < 1e-15);
-        assert!((modal.log_decrement.value - 2.0 * PI * 0.3 / 4.0).abs() < 1e-15);
-        let cases = [
-            (
-                modal.zeta.half_width,
-                numeric(|s, w| s / n(s, w), COVARIANCE),
-            ),
-            (modal.omega_n.half_width, numeric(n, COVARIANCE)),
-            (modal.decay_rate.half_width, Z95 * 2e-2),
-            (modal.omega_d.half_width, Z95 * 3e-2),
-            (
-                modal.log_decrement.half_width,
-                numeric(|s, w| 2.0 * PI * s / w, COVARIANCE),
-            ),
-        ];
-        for (got, want) in cases {
-            assert!((got - want).abs() < 1e-8 * want, "{got} vs {want}");
-        }
+        let (omega_d, delta) = (modal.omega_d.unwrap(), modal.log_decrement.unwrap());
+        assert_eq!(omega_d.value, 4.0);
+        assert!((delta.value - 2.0 * PI * 0.3 / 4.0).abs() < 1e-15);
+        assert_eq!(modal.exponential_rates, None);
+        assert_close(
+            modal.zeta.half_width,
+            numeric(|s, q| s / n(s, q), q, COVARIANCE),
+        );
+        assert_close(modal.omega_n.half_width, numeric(n, q, COVARIANCE));
+        assert_close(modal.decay_rate.half_width, Z95 * 2e-2);
+        assert_close(omega_d.half_width, numeric(|_, q| q.sqrt(), q, COVARIANCE));
+        assert_close(
+            delta.half_width,
+            numeric(|s, q| 2.0 * PI * s / q.sqrt(), q, COVARIANCE),
+        );
         let [low, high] = modal.zeta.interval();
         assert!((high - low - 2.0 * modal.zeta.half_width).abs() < 1e-15);
+        assert_eq!(modal.regime(), Regime::Underdamped);
+    }
+
+    #[test]
+    fn an_overdamped_fit_has_a_zeta_above_one_and_two_exponentials() {
+        // σ = 0.3, μ = 0.2: roots −0.1 and −0.5, ωn = √0.05, ζ = 1.342.
+        let q = -0.04;
+        let c = [[1e-6, 2e-7], [2e-7, 4e-6]];
+        let modal = Modal::new(&fit_with(q, c));
+        let n = |s: f64, q: f64| (s * s + q).sqrt();
+        assert!((modal.omega_n.value - 0.05f64.sqrt()).abs() < 1e-15);
+        assert!((modal.zeta.value - 0.3 / 0.05f64.sqrt()).abs() < 1e-14);
+        assert_eq!((modal.omega_d, modal.log_decrement), (None, None));
+        let [slow, fast] = modal.exponential_rates.unwrap();
+        assert!((slow.value - 0.1).abs() < 1e-15 && (fast.value - 0.5).abs() < 1e-15);
+        assert_close(modal.zeta.half_width, numeric(|s, q| s / n(s, q), q, c));
+        assert_close(slow.half_width, numeric(|s, q| s - (-q).sqrt(), q, c));
+        assert_close(fast.half_width, numeric(|s, q| s + (-q).sqrt(), q, c));
+        assert_eq!(modal.regime(), Regime::Overdamped);
+        // An interval of ζ that holds 1 is critical damping, from either side.
+        let wide = Modal::new(&fit_with(q, [[1e-2, 0.0], [0.0, 1e-2]]));
+        assert_eq!(wide.regime(), Regime::CriticallyDamped);
     }
 
     #[test]
     fn physical_from_the_mass_or_the_stiffness() {
-        let fit = fit_with(COVARIANCE);
-        let n = |s: f64, w: f64| s.hypot(w);
+        let q = 16.0;
+        let fit = fit_with(q, COVARIANCE);
+        let n = |s: f64, q: f64| (s * s + q).sqrt();
         let from_mass = Physical::new(&fit, Known::Mass(2.0));
         assert_eq!(
             from_mass.m,
@@ -254,20 +330,23 @@ mod tests {
                 half_width: 0.0
             }
         );
-        let wn = n(0.3, 4.0);
+        let wn = n(0.3, q);
         assert!((from_mass.k.value - 2.0 * wn * wn).abs() < 1e-12);
         assert!((from_mass.c.value - 2.0 * 2.0 * 0.3).abs() < 1e-12);
         assert!((from_mass.c_cr.value - 2.0 * (from_mass.k.value * 2.0).sqrt()).abs() < 1e-12);
-        let want = numeric(|s, w| 2.0 * n(s, w).powi(2), COVARIANCE);
-        assert!((from_mass.k.half_width - want).abs() < 1e-8 * want);
-
+        assert_close(
+            from_mass.k.half_width,
+            numeric(|s, q| 2.0 * n(s, q).powi(2), q, COVARIANCE),
+        );
         let from_stiffness = Physical::new(&fit, Known::Stiffness(50.0));
         assert!((from_stiffness.m.value - 50.0 / (wn * wn)).abs() < 1e-12);
         assert!(
             (from_stiffness.c_cr.value - 2.0 * (50.0 * from_stiffness.m.value).sqrt()).abs()
                 < 1e-12
         );
-        let want = numeric(|s, w| 2.0 * 50.0 / n(s, w).powi(2) * s, COVARIANCE);
-        assert!((from_stiffness.c.half_width - want).abs() < 1e-8 * want);
+        assert_close(
+            from_stiffness.c.half_width,
+            numeric(|s, q| 2.0 * 50.0 / n(s, q).powi(2) * s, q, COVARIANCE),
+        );
     }
 }

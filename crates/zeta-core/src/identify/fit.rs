@@ -1,6 +1,21 @@
-//! The least-squares fit of a damped sine,
-//! x(t) = e^(−σ·τ)·(a·cos ωd·τ + b·sin ωd·τ) + x̄ with τ = t − t0,
-//! by Levenberg–Marquardt on the five parameters (σ, ωd, a, b, x̄).
+//! The least-squares fit of a free decay in any regime,
+//! x(t) = x̄ + e^(−σ·τ)·(a·C(τ) + b·S(τ)) with τ = t − t0, by
+//! Levenberg–Marquardt on the five parameters (σ, q, a, b, x̄), q = ωd²:
+//!
+//! ```text
+//! q > 0  C = cos ωd·τ,  S = sin(ωd·τ)/ωd     underdamped (ζ < 1)
+//! q = 0  C = 1,         S = τ                critically damped: the double root
+//! q < 0  C = cosh μτ,   S = sinh(μτ)/μ       overdamped (μ = √−q): two exponentials
+//! ```
+//!
+//! the same branch-free form as the physics layer's response: a = x(t0) − x̄
+//! and b = ẋ(t0) + σ·a are the initial conditions, the roots are −σ ± √−q,
+//! and ζ = σ/√(σ² + q), ωn = √(σ² + q). Since C and S are analytic in
+//! u = q·τ² (C = Σ (−u)^k/(2k)!, S/τ = Σ (−u)^k/(2k+1)!), the model and its
+//! Jacobian are smooth through ζ = 1: one fit finds any ζ, and its
+//! covariance gives an interval for ζ ≥ 1 as for ζ < 1. For |u| < 1 they are
+//! summed as series, beyond in closed form; for real roots the exponents are
+//! merged before exponentiating (e^(−στ)·cosh μτ would be 0·∞).
 //!
 //! Each iteration accumulates JᵀJ and Jᵀr in one pass over the samples (no
 //! N×5 matrix is stored, so a 10⁶-sample record costs 5×5 of memory), scales
@@ -12,11 +27,11 @@ use nalgebra::{Matrix5, Vector5};
 
 use super::normal::NormalEquations;
 
-/// Parameters in the order of the covariance: σ, ωd, a, b, x̄.
+/// Parameters in the order of the covariance: σ, q = ωd², a, b, x̄.
 pub const PARAMETERS: usize = 5;
-/// Index of σ and of ωd in the parameter vector.
+/// Index of σ and of q in the parameter vector.
 pub const SIGMA: usize = 0;
-pub const OMEGA: usize = 1;
+pub const Q: usize = 1;
 
 const MAX_ITERATIONS: usize = 200;
 /// Records longer than this are first fitted on every k-th sample (at most
@@ -28,76 +43,217 @@ pub const THINNED_SAMPLES: usize = 20_000;
 pub const MAX_POLISH_PASSES: usize = 6;
 /// Converged when an accepted step lowers the RSS by less than this fraction.
 const RELATIVE_TOLERANCE: f64 = 1e-12;
+/// Below this |u| = |q|·τ², C, S and ∂S/∂q are summed as series.
+const SERIES_BELOW: f64 = 1.0;
+/// Terms of the series: the first left out is below 1/24! ≈ 2e-24.
+const SERIES_TERMS: usize = 12;
 
-/// A damped sine about an offset, with time measured from `t0`.
+/// A free decay about an offset, with time measured from `t0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct DampedSine {
+pub struct FreeDecay {
     pub t0: f64,
-    /// σ = ζ·ωn in 1/s.
+    /// σ = ζ·ωn in 1/s: the mean of the two roots' decay rates.
     pub decay_rate: f64,
-    /// ωd in rad/s.
-    pub omega_d: f64,
+    /// q = ωd² = ωn²·(1 − ζ²) in 1/s²: positive when the decay oscillates,
+    /// negative (−μ²) when it is overdamped.
+    pub q: f64,
+    /// x(t0) − x̄.
     pub a: f64,
+    /// ẋ(t0) + σ·a.
     pub b: f64,
     pub offset: f64,
 }
 
-impl DampedSine {
-    fn parameters(&self) -> Vector5<f64> {
-        Vector5::new(self.decay_rate, self.omega_d, self.a, self.b, self.offset)
+/// e^(−στ)·C, e^(−στ)·S and ∂(e^(−στ)·S)/∂q at one τ.
+#[derive(Debug, Clone, Copy)]
+struct Fundamentals {
+    c: f64,
+    s: f64,
+    ds_dq: f64,
+}
+
+impl FreeDecay {
+    /// The model with ωd² = `q` made from ωd (a decay that oscillates).
+    pub fn oscillating(
+        t0: f64,
+        decay_rate: f64,
+        omega_d: f64,
+        a: f64,
+        b: f64,
+        offset: f64,
+    ) -> Self {
+        FreeDecay {
+            t0,
+            decay_rate,
+            q: omega_d * omega_d,
+            a,
+            b,
+            offset,
+        }
     }
 
-    fn with_parameters(&self, p: &Vector5<f64>) -> DampedSine {
-        DampedSine {
+    fn parameters(&self) -> Vector5<f64> {
+        Vector5::new(self.decay_rate, self.q, self.a, self.b, self.offset)
+    }
+
+    fn with_parameters(&self, p: &Vector5<f64>) -> FreeDecay {
+        FreeDecay {
             t0: self.t0,
             decay_rate: p[0],
-            omega_d: p[1],
+            q: p[1],
             a: p[2],
             b: p[3],
             offset: p[4],
         }
     }
 
+    /// Whether the motion oscillates (q > 0, ζ < 1).
+    pub fn oscillates(&self) -> bool {
+        self.q > 0.0
+    }
+
+    /// ωd = √q, when the motion oscillates.
+    pub fn omega_d(&self) -> Option<f64> {
+        self.oscillates().then(|| self.q.sqrt())
+    }
+
+    /// ωn² = σ² + q (the product of the roots); not positive when a root
+    /// does not decay.
+    pub fn omega_n_squared(&self) -> f64 {
+        self.decay_rate * self.decay_rate + self.q
+    }
+
+    /// The decay rate of the slowest part of the motion: σ when it
+    /// oscillates (or is critical), σ − μ = ωn²/(σ + μ) for real roots.
+    pub fn slowest_rate(&self) -> f64 {
+        if self.q >= 0.0 {
+            self.decay_rate
+        } else {
+            self.omega_n_squared() / (self.decay_rate + (-self.q).sqrt())
+        }
+    }
+
+    /// The swing about x̄ at t0: √(a² + b²/q), the amplitude of the damped
+    /// sine, when the motion oscillates; |a| when it does not.
+    pub fn amplitude(&self) -> f64 {
+        if self.oscillates() {
+            self.a.hypot(self.b / self.q.sqrt())
+        } else {
+            self.a.abs()
+        }
+    }
+
+    /// The damped sine's envelope √(a² + b²/q)·e^(−σ·τ) about the offset,
+    /// when the motion oscillates.
+    pub fn envelope(&self, t: f64) -> Option<f64> {
+        self.oscillates()
+            .then(|| self.amplitude() * (-self.decay_rate * (t - self.t0)).exp())
+    }
+
+    /// A bound on |x(t) − x̄| that falls for t beyond
+    /// [`FreeDecay::falling_from`]: the envelope, or (|a| + |b|·τ)·e^(−στ)
+    /// where that is lower (|cos| ≤ 1, |sin ωdτ/ωd| ≤ τ), when the motion
+    /// oscillates; |a|·e^(−στ)·C + |b|·e^(−στ)·S (both positive) when not.
+    pub fn bound(&self, t: f64) -> f64 {
+        let tau = t - self.t0;
+        let f = self.fundamentals(tau);
+        let plain = self.a.abs() * f.c.abs() + self.b.abs() * f.s.abs();
+        match self.envelope(t) {
+            Some(envelope) => {
+                let linear = (self.a.abs() + self.b.abs() * tau) * (-self.decay_rate * tau).exp();
+                envelope.min(linear)
+            }
+            None => plain,
+        }
+    }
+
+    /// The time after which [`FreeDecay::bound`] only falls: t0 + 1/(the
+    /// slowest rate) (each of its terms peaks before it).
+    pub fn falling_from(&self) -> f64 {
+        self.t0 + 1.0 / self.slowest_rate()
+    }
+
     /// x(t).
     pub fn value(&self, t: f64) -> f64 {
-        self.value_and_gradient(t).0
+        let f = self.fundamentals(t - self.t0);
+        self.offset + self.a * f.c + self.b * f.s
     }
 
-    /// The envelope's half-height √(a² + b²)·e^(−σ·τ) about the offset.
-    pub fn envelope(&self, t: f64) -> f64 {
-        self.a.hypot(self.b) * (-self.decay_rate * (t - self.t0)).exp()
-    }
-
-    /// x(t) and ∂x/∂(σ, ωd, a, b, x̄).
+    /// x(t) and ∂x/∂(σ, q, a, b, x̄).
+    #[inline]
     pub fn value_and_gradient(&self, t: f64) -> (f64, [f64; PARAMETERS]) {
         let tau = t - self.t0;
-        let decay = (-self.decay_rate * tau).exp();
-        let (sin, cos) = (self.omega_d * tau).sin_cos();
-        let wave = self.a * cos + self.b * sin;
-        let slope = self.b * cos - self.a * sin;
+        let f = self.fundamentals(tau);
+        let motion = self.a * f.c + self.b * f.s;
+        // ∂(e^(−στ)C)/∂q = −τ/2·e^(−στ)S, from C′(u) = −S/(2τ)·… (see the module).
         let gradient = [
-            -tau * decay * wave,
-            tau * decay * slope,
-            decay * cos,
-            decay * sin,
+            -tau * motion,
+            -0.5 * tau * self.a * f.s + self.b * f.ds_dq,
+            f.c,
+            f.s,
             1.0,
         ];
-        (decay * wave + self.offset, gradient)
+        (motion + self.offset, gradient)
     }
 
-    /// The model with σ and ωd as given and a, b, x̄ solved exactly by
+    /// e^(−στ)·C(τ), e^(−στ)·S(τ) and ∂(e^(−στ)·S)/∂q.
+    #[inline]
+    fn fundamentals(&self, tau: f64) -> Fundamentals {
+        let (sigma, q) = (self.decay_rate, self.q);
+        let u = q * tau * tau;
+        if u.abs() < SERIES_BELOW {
+            return series(sigma, tau, u);
+        }
+        let (c, s) = if q > 0.0 {
+            let omega_d = q.sqrt();
+            let decay = (-sigma * tau).exp();
+            let (sin, cos) = (omega_d * tau).sin_cos();
+            (decay * cos, decay * sin / omega_d)
+        } else {
+            // Real roots −σ ± μ: e^(−στ)·cosh μτ = (e^(−λ1τ) + e^(−λ2τ))/2 with
+            // λ1 = σ − μ = ωn²/(σ + μ) (no cancellation), λ2 = σ + μ.
+            let mu = (-q).sqrt();
+            let slow = (sigma * sigma + q) / (sigma + mu);
+            let (e1, e2) = ((-slow * tau).exp(), (-(sigma + mu) * tau).exp());
+            (0.5 * (e1 + e2), 0.5 * (e1 - e2) / mu)
+        };
+        // S′(u) = (C − S/τ)/(2u), so ∂(e^(−στ)S)/∂q = (τ·e^(−στ)C − e^(−στ)S)/(2q):
+        // for |u| ≥ 1 the difference loses at most a few bits.
+        Fundamentals {
+            c,
+            s,
+            ds_dq: (tau * c - s) / (2.0 * q),
+        }
+    }
+}
+
+/// The fundamentals for |u| = |q·τ²| < 1 by their series in u, summed by
+/// Horner's rule from the last term:
+/// C = Σ (−u)^k/(2k)!, S = τ·Σ (−u)^k/(2k+1)!, ∂S/∂q = τ³·Σ_(k≥1) k·(−1)^k·u^(k−1)/(2k+1)!.
+fn series(sigma: f64, tau: f64, u: f64) -> Fundamentals {
+    let (mut c, mut s, mut ds) = (1.0, 1.0, 1.0);
+    for k in (1..SERIES_TERMS).rev() {
+        let k = k as f64;
+        c = 1.0 - u * c / ((2.0 * k - 1.0) * (2.0 * k));
+        s = 1.0 - u * s / ((2.0 * k) * (2.0 * k + 1.0));
+        ds = 1.0 - u * ds * ((k + 1.0) / k) / ((2.0 * k + 2.0) * (2.0 * k + 3.0));
+    }
+    let decay = (-sigma * tau).exp();
+    Fundamentals {
+        c: decay * c,
+        s: decay * tau * s,
+        ds_dq: -decay * tau * tau * tau * ds / 6.0,
+    }
+}
+
+impl FreeDecay {
+    /// The model with σ and q as given and a, b, x̄ solved exactly by
     /// linear least squares over the samples: a start for [`fit`].
-    pub fn linear_start(
-        time: &[f64],
-        x: &[f64],
-        t0: f64,
-        decay_rate: f64,
-        omega_d: f64,
-    ) -> DampedSine {
-        let model = DampedSine {
+    pub fn linear_start(time: &[f64], x: &[f64], t0: f64, decay_rate: f64, q: f64) -> FreeDecay {
+        let model = FreeDecay {
             t0,
             decay_rate,
-            omega_d,
+            q,
             a: 0.0,
             b: 0.0,
             offset: 0.0,
@@ -108,7 +264,7 @@ impl DampedSine {
             normal.add([g[2], g[3], g[4]], value);
         }
         let solution = normal.solve().unwrap_or_default();
-        DampedSine {
+        FreeDecay {
             a: solution[0],
             b: solution[1],
             offset: solution[2],
@@ -120,7 +276,7 @@ impl DampedSine {
 /// The fitted model and what the fit knows about its uncertainty.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Fit {
-    pub model: DampedSine,
+    pub model: FreeDecay,
     /// Covariance of (σ, ωd, a, b, x̄).
     pub covariance: Matrix5<f64>,
     /// √(RSS/N).
@@ -212,8 +368,8 @@ impl Scaling {
         }
     }
 
-    fn model_in(&self, model: &DampedSine) -> DampedSine {
-        DampedSine {
+    fn model_in(&self, model: &FreeDecay) -> FreeDecay {
+        FreeDecay {
             a: model.a * self.scale,
             b: model.b * self.scale,
             offset: (model.offset - self.center) * self.scale,
@@ -221,8 +377,8 @@ impl Scaling {
         }
     }
 
-    fn model_out(&self, model: &DampedSine) -> DampedSine {
-        DampedSine {
+    fn model_out(&self, model: &FreeDecay) -> FreeDecay {
+        FreeDecay {
             a: model.a / self.scale,
             b: model.b / self.scale,
             offset: model.offset / self.scale + self.center,
@@ -232,7 +388,7 @@ impl Scaling {
 }
 
 /// Plain arrays in the loop over the samples: it is the whole cost of a fit.
-fn pass(model: &DampedSine, time: &[f64], x: &[f64], scaling: Scaling) -> Pass {
+fn pass(model: &FreeDecay, time: &[f64], x: &[f64], scaling: Scaling) -> Pass {
     let mut rss = 0.0;
     let mut normal = [[0.0; PARAMETERS]; PARAMETERS];
     let mut gradient = [0.0; PARAMETERS];
@@ -285,7 +441,7 @@ fn scaled(normal: &Matrix5<f64>) -> Option<(Matrix5<f64>, Vector5<f64>)> {
 /// A fit on a thinned record: the model and its residual RMS.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Thinned {
-    pub model: DampedSine,
+    pub model: FreeDecay,
     pub residual_rms: f64,
 }
 
@@ -295,7 +451,7 @@ pub struct Thinned {
 pub fn thinned(
     time: &[f64],
     x: &[f64],
-    start: DampedSine,
+    start: FreeDecay,
     scaling: Scaling,
 ) -> Result<Thinned, FitError> {
     let stride = (time.len() / THINNED_SAMPLES).max(1);
@@ -312,7 +468,7 @@ pub fn thinned(
 }
 
 /// Fits the samples (t, x), starting from `start`.
-pub fn fit(time: &[f64], x: &[f64], start: DampedSine) -> Result<Fit, FitError> {
+pub fn fit(time: &[f64], x: &[f64], start: FreeDecay) -> Result<Fit, FitError> {
     fit_scaled(time, x, start, Scaling::of(x))
 }
 
@@ -321,7 +477,7 @@ pub fn fit(time: &[f64], x: &[f64], start: DampedSine) -> Result<Fit, FitError> 
 pub fn fit_scaled(
     time: &[f64],
     x: &[f64],
-    start: DampedSine,
+    start: FreeDecay,
     scaling: Scaling,
 ) -> Result<Fit, FitError> {
     let n = time.len().min(x.len());
@@ -400,14 +556,7 @@ pub fn fit_scaled(
         1.0 / scaling.scale,
     );
     covariance = Matrix5::from_diagonal(&units) * covariance * Matrix5::from_diagonal(&units);
-    let mut model = scaling.model_out(&model);
-    // (−ωd, −b) is the same curve as (ωd, b): report ωd > 0, and turn the
-    // covariances of both with the rest.
-    if model.omega_d < 0.0 {
-        model.omega_d = -model.omega_d;
-        model.b = -model.b;
-        flip_signs(&mut covariance, &[OMEGA, 3]);
-    }
+    let model = scaling.model_out(&model);
     Ok(Fit {
         model,
         covariance,
@@ -419,88 +568,170 @@ pub fn fit_scaled(
     })
 }
 
-/// The covariance of the parameters with those at `indices` negated.
-fn flip_signs(covariance: &mut Matrix5<f64>, indices: &[usize]) {
-    for &i in indices {
-        for j in 0..PARAMETERS {
-            covariance[(i, j)] = -covariance[(i, j)];
-            covariance[(j, i)] = -covariance[(j, i)];
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    const MODEL: DampedSine = DampedSine {
+    const MODEL: FreeDecay = FreeDecay {
         t0: 0.5,
         decay_rate: 0.8,
-        omega_d: 9.0,
+        q: 81.0,
         a: 0.7,
-        b: -0.4,
+        b: -3.6,
         offset: 0.05,
     };
 
+    /// MODEL with ωd² = `q` (negative: overdamped).
+    fn with_q(q: f64) -> FreeDecay {
+        FreeDecay { q, ..MODEL }
+    }
+
     #[test]
-    fn the_gradient_matches_finite_differences() {
-        let p = MODEL.parameters();
-        for t in [0.5, 0.9, 1.7, 3.2] {
-            let (_, gradient) = MODEL.value_and_gradient(t);
-            for k in 0..PARAMETERS {
-                let h = 1e-6 * p[k].abs().max(1.0);
-                let mut up = p;
-                up[k] += h;
-                let mut down = p;
-                down[k] -= h;
-                let difference = (MODEL.with_parameters(&up).value(t)
-                    - MODEL.with_parameters(&down).value(t))
-                    / (2.0 * h);
+    fn the_gradient_matches_finite_differences_in_every_regime() {
+        // Oscillating, near critical on either side, exactly critical and
+        // overdamped; τ on both sides of the series' edge |q|·τ² = 1.
+        for q in [81.0, 4.0, 1e-6, 0.0, -1e-6, -0.36, -4.0] {
+            let model = with_q(q);
+            let p = model.parameters();
+            for t in [0.5, 0.6, 0.9, 1.0, 1.01, 1.7, 3.2] {
+                let (_, gradient) = model.value_and_gradient(t);
+                for k in 0..PARAMETERS {
+                    let h = 1e-6 * p[k].abs().max(1.0);
+                    let mut up = p;
+                    up[k] += h;
+                    let mut down = p;
+                    down[k] -= h;
+                    let difference = (model.with_parameters(&up).value(t)
+                        - model.with_parameters(&down).value(t))
+                        / (2.0 * h);
+                    assert!(
+                        (gradient[k] - difference).abs() < 1e-7,
+                        "q = {q}, t = {t}, parameter {k}: {} vs {difference}",
+                        gradient[k]
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_series_and_the_closed_forms_meet_at_the_edge() {
+        // |q|·τ² = 1 at τ = 1/ωd (or 1/μ): just inside and outside agree.
+        for q in [4.0, -4.0, 0.25, -0.25] {
+            let model = FreeDecay {
+                t0: 0.0,
+                ..with_q(q)
+            };
+            let edge = 1.0 / q.abs().sqrt();
+            let inside = model.fundamentals(edge * (1.0 - 1e-12));
+            let outside = model.fundamentals(edge * (1.0 + 1e-12));
+            for (a, b) in [
+                (inside.c, outside.c),
+                (inside.s, outside.s),
+                (inside.ds_dq, outside.ds_dq),
+            ] {
                 assert!(
-                    (gradient[k] - difference).abs() < 1e-7,
-                    "t = {t}, parameter {k}: {} vs {difference}",
-                    gradient[k]
+                    (a - b).abs() < 1e-10 * a.abs().max(1e-3),
+                    "q = {q}: {a} vs {b}"
                 );
             }
         }
     }
 
-    /// Samples of MODEL from t0 over `periods`, 50 a period, plus `noise(i)`.
-    fn samples(periods: f64, noise: impl Fn(usize) -> f64) -> (Vec<f64>, Vec<f64>) {
-        let n = (periods * 50.0) as usize;
-        let dt = 2.0 * std::f64::consts::PI / MODEL.omega_d / 50.0;
-        let time: Vec<f64> = (0..n).map(|i| MODEL.t0 + i as f64 * dt).collect();
+    #[test]
+    fn the_three_regimes_are_the_textbook_forms() {
+        let t0 = 0.0;
+        let (sigma, a, b) = (2.0, 0.3, 1.1);
+        let at = |q: f64, t: f64| {
+            FreeDecay {
+                t0,
+                decay_rate: sigma,
+                q,
+                a,
+                b,
+                offset: 0.0,
+            }
+            .value(t)
+        };
+        for t in [0.1, 0.7, 2.0, 9.0] {
+            let e = (-sigma * t).exp();
+            // ωd = 3: e^(−σt)(a cos 3t + b sin 3t / 3).
+            let under = e * (a * (3.0 * t).cos() + b * (3.0 * t).sin() / 3.0);
+            assert!((at(9.0, t) - under).abs() < 1e-15, "{t}");
+            // The double root: (a + b·t)·e^(−σt).
+            assert!((at(0.0, t) - (a + b * t) * e).abs() < 1e-15, "{t}");
+            // μ = 1: A1·e^(−t) + A2·e^(−3t), A1 = (a + b)/2, A2 = (a − b)/2.
+            let over = 0.5 * (a + b) * (-t).exp() + 0.5 * (a - b) * (-3.0 * t).exp();
+            assert!((at(-1.0, t) - over).abs() < 1e-15, "{t}");
+        }
+        // Far out on a heavily overdamped tail e^(−στ)·cosh μτ is 0·∞ unless
+        // the exponents are merged: the slow root is ωn²/(σ + μ).
+        let slow = FreeDecay {
+            t0,
+            decay_rate: 1e4,
+            q: 1e8 - 1.0,
+            a: 1.0,
+            b: 0.0,
+            offset: 0.0,
+        };
+        assert!(slow.q > 0.0);
+        let tail = FreeDecay {
+            q: -(1e8 - 1.0),
+            ..slow
+        };
+        let x = tail.value(1e3);
+        assert!(x.is_finite() && x > 0.0, "{x}");
+        assert!((tail.slowest_rate() - 1.0 / (1e4 + (1e8 - 1.0f64).sqrt())).abs() < 1e-18);
+    }
+
+    /// Samples of `model` from t0 over `length` s, 50 a time unit… of
+    /// 2π/|ωd| or 1/σ, plus `noise(i)`.
+    fn samples(
+        model: &FreeDecay,
+        length: f64,
+        noise: impl Fn(usize) -> f64,
+    ) -> (Vec<f64>, Vec<f64>) {
+        let n = (length * 100.0) as usize;
+        let time: Vec<f64> = (0..n).map(|i| model.t0 + i as f64 * 0.01).collect();
         let x = time
             .iter()
             .enumerate()
-            .map(|(i, &t)| MODEL.value(t) + noise(i))
+            .map(|(i, &t)| model.value(t) + noise(i))
             .collect();
         (time, x)
     }
 
     #[test]
-    fn an_exact_record_is_recovered_from_a_rough_start() {
-        let (time, x) = samples(6.0, |_| 0.0);
-        let start = DampedSine::linear_start(&time, &x, MODEL.t0, 0.5, 8.6);
-        let fit = fit(&time, &x, start).unwrap();
-        let (got, want) = (fit.model.parameters(), MODEL.parameters());
-        assert!((got - want).abs().max() < 1e-9, "{got} vs {want}");
-        assert!(fit.residual_rms < 1e-10);
+    fn an_exact_record_is_recovered_from_a_rough_start_in_every_regime() {
+        for (q, sigma_start, q_start) in [
+            (81.0, 0.5, 74.0),
+            (0.0, 1.0, 0.3),
+            (-0.36, 1.0, 0.0),
+            (-0.3, 0.6, 0.5),
+        ] {
+            let model = with_q(q);
+            let (time, x) = samples(&model, 6.0, |_| 0.0);
+            let start = FreeDecay::linear_start(&time, &x, model.t0, sigma_start, q_start);
+            let fit = fit(&time, &x, start).unwrap();
+            let (got, want) = (fit.model.parameters(), model.parameters());
+            assert!((got - want).abs().max() < 1e-8, "q = {q}: {got} vs {want}");
+            assert!(fit.residual_rms < 1e-10);
+        }
     }
 
     #[test]
     fn the_linear_start_is_exact_for_the_true_rates() {
-        let (time, x) = samples(3.0, |_| 0.0);
-        let start = DampedSine::linear_start(&time, &x, MODEL.t0, MODEL.decay_rate, MODEL.omega_d);
+        let (time, x) = samples(&MODEL, 3.0, |_| 0.0);
+        let start = FreeDecay::linear_start(&time, &x, MODEL.t0, MODEL.decay_rate, MODEL.q);
         assert!((start.parameters() - MODEL.parameters()).abs().max() < 1e-12);
     }
 
     #[test]
     fn the_covariance_scales_with_the_noise() {
         // A deterministic ±h square pattern: RMS h, nearly orthogonal to the model.
-        let (time, x) = samples(6.0, |i| if i % 2 == 0 { 1e-3 } else { -1e-3 });
+        let (time, x) = samples(&MODEL, 6.0, |i| if i % 2 == 0 { 1e-3 } else { -1e-3 });
         let small = fit(&time, &x, MODEL).unwrap();
-        let (time, x) = samples(6.0, |i| if i % 2 == 0 { 2e-3 } else { -2e-3 });
+        let (time, x) = samples(&MODEL, 6.0, |i| if i % 2 == 0 { 2e-3 } else { -2e-3 });
         let large = fit(&time, &x, MODEL).unwrap();
         let ratio = large.covariance[(SIGMA, SIGMA)] / small.covariance[(SIGMA, SIGMA)];
         assert!((ratio - 4.0).abs() < 0.05, "{ratio}");
@@ -521,21 +752,29 @@ mod tests {
 
     #[test]
     fn too_few_samples_are_degenerate() {
-        let (time, x) = samples(0.1, |_| 0.0);
+        let (time, x) = samples(&MODEL, 0.04, |_| 0.0);
         assert_eq!(fit(&time, &x, MODEL), Err(FitError::Degenerate));
     }
 
     #[test]
-    fn a_negative_frequency_comes_back_positive() {
-        let (time, x) = samples(4.0, |_| 0.0);
-        let mirrored = DampedSine {
-            omega_d: -MODEL.omega_d * 0.98,
-            b: -MODEL.b,
-            ..MODEL
-        };
-        let fit = fit(&time, &x, mirrored).unwrap();
-        assert!((fit.model.omega_d - MODEL.omega_d).abs() < 1e-9);
-        assert!((fit.model.b - MODEL.b).abs() < 1e-9);
-        assert!(fit.covariance[(OMEGA, OMEGA)] >= 0.0);
+    fn amplitude_envelope_and_bound() {
+        let model = with_q(81.0);
+        // √(a² + (b/ωd)²) = √(0.49 + 0.16).
+        assert!((model.amplitude() - 0.65f64.sqrt()).abs() < 1e-15);
+        assert_eq!(model.omega_d(), Some(9.0));
+        for t in [0.5, 0.6, 1.0, 2.0, 5.0] {
+            let off = (model.value(t) - model.offset).abs();
+            assert!(off <= model.bound(t) * (1.0 + 1e-12), "{t}");
+            assert!(model.bound(t) <= model.envelope(t).unwrap());
+        }
+        let over = with_q(-0.36);
+        assert_eq!((over.omega_d(), over.envelope(1.0)), (None, None));
+        assert_eq!(over.amplitude(), 0.7);
+        for t in [0.5, 0.6, 1.0, 2.0, 5.0, 50.0] {
+            let off = (over.value(t) - over.offset).abs();
+            assert!(off <= over.bound(t) * (1.0 + 1e-12), "{t}");
+        }
+        // σ − μ = 0.8 − 0.6: the bound falls from 1/0.2 s after t0 on.
+        assert!((over.falling_from() - (0.5 + 5.0)).abs() < 1e-12);
     }
 }

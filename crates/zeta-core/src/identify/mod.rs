@@ -12,16 +12,20 @@ pub mod estimate;
 pub mod fit;
 pub mod noise;
 pub mod normal;
+pub mod outliers;
 pub mod peaks;
 pub mod picks;
 pub mod span;
+pub mod start;
 pub mod table;
 
+use std::borrow::Cow;
 use std::fmt;
 
 use checks::{Checks, Evidence};
 use estimate::Modal;
-use fit::{DampedSine, Fit, FitError};
+use fit::{Fit, FitError, FreeDecay};
+use outliers::Outlier;
 use peaks::{Extremum, FromPeaks};
 
 /// A measured record: increasing time stamps and the signal at each.
@@ -40,17 +44,21 @@ pub const MIN_SAMPLES: usize = 16;
 const HYSTERESIS_NOISE_FACTOR: f64 = 5.0;
 /// … and beyond this fraction of the signal's range (for noiseless records).
 const HYSTERESIS_RANGE_FRACTION: f64 = 0.01;
-/// Turning points used for the log decrement follow each other half a
-/// period apart, within this fraction of the median spacing.
-const SPACING_TOLERANCE: f64 = 0.5;
 /// Times the end of the decay is moved and the thinned fit repeated.
 const SPAN_ROUNDS: usize = 3;
 /// The samples the fit's start and its rest value are taken from (every
 /// k-th of a longer span).
 const START_SAMPLES: usize = 100_000;
+/// With fewer regular turning points than this the grid start is tried
+/// too, and the better of the two kept.
+const FEW_TURNING_POINTS: usize = 6;
+/// The grid's start replaces the turning points' when its fit leaves a
+/// residual RMS smaller by more than this fraction.
+const CLEARLY_BETTER: f64 = 0.01;
+/// The decay must stand this many residual RMS out of the noise.
+const SIGNAL_NOISE_FACTOR: f64 = 5.0;
 /// The samples of a thinned fit (see [`fit::thinned`]).
 pub use fit::THINNED_SAMPLES;
-
 /// The part of the record identified.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Span {
@@ -72,6 +80,9 @@ pub struct Identification {
     pub fit: Fit,
     pub modal: Modal,
     pub from_peaks: FromPeaks,
+    /// Single-sample spikes replaced by the mean of their neighbours before
+    /// anything else (see [`outliers`]).
+    pub outliers: Vec<Outlier>,
     /// The checks of the fit; with a warning its intervals are not to be trusted.
     pub checks: Checks,
 }
@@ -90,14 +101,24 @@ pub enum IdentifyError {
         found: usize,
     },
     ConstantSignal,
+    /// The signal's range exceeds the largest f64: differences overflow.
+    Overflow {
+        low: f64,
+        high: f64,
+    },
     /// `--from`/`--to` outside the record or in the wrong order: the line names the option.
     BadSpan(String),
-    /// The signal does not swing to both sides of its rest value.
-    NoOscillation,
-    TooFewPeaks {
-        found: usize,
-        threshold: f64,
+    /// The fitted decay is no larger than the noise around it.
+    BuriedInNoise {
+        amplitude: f64,
+        noise: f64,
     },
+    /// The noise leaves ζ undetermined: its interval reaches 0.
+    Undetermined {
+        zeta: f64,
+        half_width: f64,
+    },
+    /// The fitted motion does not decay (a root at or right of 0).
     NotDecaying {
         decay_rate: f64,
     },
@@ -114,27 +135,35 @@ impl fmt::Display for IdentifyError {
             IdentifyError::ConstantSignal => {
                 f.write_str("the signal is constant: there is no decay to identify")
             }
-            IdentifyError::BadSpan(message) => f.write_str(message),
-            IdentifyError::NoOscillation => f.write_str(
-                "the signal does not swing to both sides of its rest value: if it is a free \
-                 decay it is critically or overdamped (ζ ≥ 1), and zeta identify fits \
-                 oscillating decays only",
-            ),
-            IdentifyError::TooFewPeaks { found, threshold } => write!(
+            IdentifyError::Overflow { low, high } => write!(
                 f,
-                "too few peaks: {found} stand out of the noise (more than {threshold:.3e} from \
-                 the rest value); the log decrement needs a peak and a trough at least (a record that \
-                 hardly oscillates may be critically or overdamped, ζ ≥ 1)"
+                "the signal runs from {low:e} to {high:e}, a range beyond the largest number \
+                 (1.8e308): its differences overflow; rescale the record (another unit)"
+            ),
+            IdentifyError::BadSpan(message) => f.write_str(message),
+            IdentifyError::BuriedInNoise { amplitude, noise } => write!(
+                f,
+                "the decay does not stand out of the noise: the fitted swing, {amplitude:.3e}, \
+                 is less than {SIGNAL_NOISE_FACTOR} × the residual RMS {noise:.3e}; a larger \
+                 release, a quieter sensor or --from/--to around the decay may help"
+            ),
+            IdentifyError::Undetermined { zeta, half_width } => write!(
+                f,
+                "the noise leaves ζ undetermined: the fit gives {zeta:.3e} ± {half_width:.1e} \
+                 (95 %), an interval that reaches 0; a larger release, a quieter sensor or a \
+                 longer record is needed"
             ),
             IdentifyError::NotDecaying { decay_rate } => write!(
                 f,
-                "the oscillation does not decay over the record (σ = {decay_rate:.3e} 1/s)"
+                "the motion does not decay over the span (slowest decay rate {decay_rate:.3e} \
+                 1/s): a steady oscillation (mains hum, a forced vibration) or drift takes over; \
+                 fit the decay before it with --to, and look at the record with --plot"
             ),
             IdentifyError::Fit(FitError::Degenerate) => {
-                f.write_str("the fit is degenerate: the record does not determine the damped sine")
+                f.write_str("the fit is degenerate: the record does not determine the free decay")
             }
             IdentifyError::Fit(FitError::NotFinite) => {
-                f.write_str("the fit diverged: no finite damped sine matches the record")
+                f.write_str("the fit diverged: no finite free decay matches the record")
             }
         }
     }
@@ -146,36 +175,55 @@ impl From<FitError> for IdentifyError {
     }
 }
 
-/// Identifies the free decay in `record`.
+/// Identifies the free decay in `record`, in any regime.
 ///
 /// The passes over the whole record are bounded whatever its length: the
-/// noise, the release, the turning points of the start and the end of the
-/// decay come first (each one pass without a fit); the span's end is then
-/// settled by fits on a thinned record (at most [`THINNED_SAMPLES`]); the
-/// fit on every sample of the span polishes the last of those, and the
-/// turning points of the textbook estimate take one pass more.
+/// noise, the outliers, the release, the turning points of the start and
+/// the end of the decay come first (each one pass without a fit); the
+/// span's end is then settled by fits on a thinned record (at most
+/// [`THINNED_SAMPLES`]); the fit on every sample of the span polishes the
+/// last of those, and the turning points of the textbook estimate take one
+/// pass more.
 pub fn identify(record: &Record, options: &Options) -> Result<Identification, IdentifyError> {
-    let (time, signal) = (&record.time[..], &record.signal[..]);
+    let time = &record.time[..];
     if time.len() < MIN_SAMPLES {
         return Err(IdentifyError::TooFewSamples { found: time.len() });
     }
-    if signal.iter().all(|&x| x == signal[0]) {
+    let raw = &record.signal[..];
+    if raw.iter().all(|&x| x == raw[0]) {
         return Err(IdentifyError::ConstantSignal);
     }
+    let (low, high) = raw
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
+            (l.min(x), h.max(x))
+        });
+    if !(high - low).is_finite() {
+        return Err(IdentifyError::Overflow { low, high });
+    }
     let chosen = chosen_span(time, options)?;
-    let noise = noise::rms(signal);
+    let noise = noise::rms(raw);
+    let outliers = outliers::spikes(time, raw, noise);
+    let signal: Cow<[f64]> = if outliers.is_empty() {
+        Cow::Borrowed(raw)
+    } else {
+        Cow::Owned(outliers::repaired(raw, &outliers))
+    };
+    let signal = &signal[..];
     // A frozen or dead logger's tail is no decay: the span ends before it.
     let frozen = checks::frozen_run(signal).filter(|&first| first >= MIN_SAMPLES);
     let mut limit = chosen.end.unwrap_or(frozen.unwrap_or(time.len()));
     let start = chosen
         .start
-        .unwrap_or_else(|| span::release(&signal[..limit], noise));
+        .unwrap_or_else(|| span::start(&signal[..limit], noise));
     if limit - start < MIN_SAMPLES {
         return Err(IdentifyError::TooFewSamples {
             found: limit - start,
         });
     }
-    let (first_guess, turning) = start_model(&time[start..limit], &signal[start..limit], noise)?;
+    let scaling = fit::Scaling::of(&signal[start..limit]);
+    let (first_guess, turning) =
+        start_model(&time[start..limit], &signal[start..limit], noise, scaling)?;
     // A swing that grows again is a second release: the span ends before it.
     let second = checks::second_release(&turning, noise).filter(|_| chosen.end.is_none());
     if let Some(checks::Warning::SecondRelease { after, .. }) = second {
@@ -188,7 +236,6 @@ pub fn identify(record: &Record, options: &Options) -> Result<Identification, Id
         None => start + span::decay_end(&first_guess, noise, &time[start..limit]),
     }
     .clamp(start + MIN_SAMPLES, limit);
-    let scaling = fit::Scaling::of(&signal[start..limit]);
     let mut model = fit::thinned(&time[start..end], &signal[start..end], first_guess, scaling)?;
     let mut noise_floor_reached = false;
     for _ in 0..SPAN_ROUNDS {
@@ -207,12 +254,19 @@ pub fn identify(record: &Record, options: &Options) -> Result<Identification, Id
         model = fit::thinned(&time[start..end], &signal[start..end], model.model, scaling)?;
     }
     let mut fit = fit::fit_scaled(&time[start..end], &signal[start..end], model.model, scaling)?;
-    if fit.model.decay_rate <= 0.0 {
+    let slowest = fit.model.slowest_rate();
+    if !(slowest > 0.0 && fit.model.omega_n_squared() > 0.0) {
         return Err(IdentifyError::NotDecaying {
-            decay_rate: fit.model.decay_rate,
+            decay_rate: slowest,
         });
     }
-    let (turning, from_peaks) = peaks_above_noise(&time[start..end], &signal[start..end], &fit)?;
+    if fit.model.amplitude() < SIGNAL_NOISE_FACTOR * fit.residual_rms {
+        return Err(IdentifyError::BuriedInNoise {
+            amplitude: fit.model.amplitude(),
+            noise: fit.residual_rms,
+        });
+    }
+    let (turning, from_peaks) = peaks_above_noise(&time[start..end], &signal[start..end], &fit);
     let checks = checks::check(
         &fit,
         &Evidence {
@@ -226,6 +280,13 @@ pub fn identify(record: &Record, options: &Options) -> Result<Identification, Id
         },
     );
     fit.covariance *= checks.widening * checks.widening;
+    let modal = Modal::new(&fit);
+    if modal.zeta.half_width >= modal.zeta.value {
+        return Err(IdentifyError::Undetermined {
+            zeta: modal.zeta.value,
+            half_width: modal.zeta.half_width,
+        });
+    }
     Ok(Identification {
         span: Span {
             start,
@@ -235,9 +296,10 @@ pub fn identify(record: &Record, options: &Options) -> Result<Identification, Id
             release_found: chosen.start.is_none(),
             noise_floor_reached,
         },
-        modal: Modal::new(&fit),
+        modal,
         fit,
         from_peaks,
+        outliers,
         checks,
     })
 }
@@ -273,59 +335,70 @@ fn chosen_span(time: &[f64], options: &Options) -> Result<Chosen, IdentifyError>
     })
 }
 
-/// The fit's starting point: ωd from the median spacing of the turning
-/// points about the median (half a period apart; a stray pair from noise
-/// does not move it), σ from the weighted line through their ln|y|, and a,
-/// b, x̄ solved for those.
+/// The fit's starting point, and the turning points about the median: from
+/// the turning points when they show an oscillation; from the grid of
+/// [`start::from_grid`] when they are too few to; with few, whichever of
+/// the two leads the thinned fit to the clearly smaller residual (the start
+/// itself is returned: the end of the decay is judged from it).
 fn start_model(
     time: &[f64],
     x: &[f64],
     noise: f64,
-) -> Result<(DampedSine, Vec<Extremum>), IdentifyError> {
+    scaling: fit::Scaling,
+) -> Result<(FreeDecay, Vec<Extremum>), IdentifyError> {
     let stride = (x.len() / START_SAMPLES).max(1);
-    let offset = noise::median(&mut x.iter().step_by(stride).copied().collect::<Vec<f64>>());
+    let thin = |v: &[f64]| v.iter().step_by(stride).copied().collect::<Vec<f64>>();
+    let offset = noise::median(&mut thin(x));
     let largest = x.iter().fold(0.0f64, |m, v| m.max((v - offset).abs()));
     let threshold = (HYSTERESIS_NOISE_FACTOR * noise).max(HYSTERESIS_RANGE_FRACTION * largest);
     let turning = peaks::extrema_about(time, x, offset, threshold);
-    if turning.len() < 2 {
-        return Err(IdentifyError::NoOscillation);
+    let oscillating = start::from_turning_points(time, x, &thin, &turning);
+    if start::regular_run(&turning).len() >= FEW_TURNING_POINTS
+        && let Some(model) = oscillating
+    {
+        return Ok((model, turning));
     }
-    let omega_d = std::f64::consts::PI / median_spacing(&turning);
-    let decay_rate = (-peaks::log_slope(&turning)).max(0.0);
-    let thin = |v: &[f64]| v.iter().step_by(stride).copied().collect::<Vec<f64>>();
-    let model = DampedSine::linear_start(&thin(time), &thin(x), time[0], decay_rate, omega_d);
-    Ok((model, turning))
-}
-
-/// The median time between successive turning points.
-fn median_spacing(turning: &[Extremum]) -> f64 {
-    let mut spacings: Vec<f64> = turning.windows(2).map(|w| w[1].time - w[0].time).collect();
-    noise::median(&mut spacings)
+    let grid = start::from_grid(time, x, scaling);
+    let candidates = oscillating.into_iter().chain([grid]);
+    let fitted = candidates.filter_map(|c| Some((c, fit::thinned(time, x, c, scaling).ok()?)));
+    // The same minimum reached from both starts leaves residuals equal to
+    // rounding: the first (the turning points') is kept unless the grid's
+    // leads to a clearly better fit.
+    let (best, _) = fitted
+        .reduce(|kept, other| {
+            if other.1.residual_rms < (1.0 - CLEARLY_BETTER) * kept.1.residual_rms {
+                other
+            } else {
+                kept
+            }
+        })
+        .ok_or(IdentifyError::Fit(FitError::Degenerate))?;
+    Ok((best, turning))
 }
 
 /// The turning points of x − x̄ (x̄ fitted) that stand
 /// [`HYSTERESIS_NOISE_FACTOR`] × the residual RMS away from x̄, and the
 /// textbook estimate from them, from the first for as long as they follow
 /// each other half a period apart (a noise spike after the decay has sunk
-/// would not).
-fn peaks_above_noise(
-    time: &[f64],
-    x: &[f64],
-    fit: &Fit,
-) -> Result<(Vec<Extremum>, FromPeaks), IdentifyError> {
+/// would not); the estimate has no decrement when fewer than two do, or
+/// when the fit does not oscillate.
+fn peaks_above_noise(time: &[f64], x: &[f64], fit: &Fit) -> (Vec<Extremum>, FromPeaks) {
     let offset = fit.model.offset;
     let largest = x.iter().fold(0.0f64, |m, v| m.max((v - offset).abs()));
     let threshold =
         (HYSTERESIS_NOISE_FACTOR * fit.residual_rms).max(HYSTERESIS_RANGE_FRACTION * largest);
     let turning = peaks::extrema_about(time, x, offset, threshold);
-    let half_period = std::f64::consts::PI / fit.model.omega_d;
-    let regular =
-        |w: &[Extremum]| ((w[1].time - w[0].time) / half_period - 1.0).abs() <= SPACING_TOLERANCE;
-    let used = 1 + turning.windows(2).take_while(|w| regular(w)).count();
+    let used = match fit.model.omega_d() {
+        Some(omega_d) => {
+            let half_period = std::f64::consts::PI / omega_d;
+            let regular = |w: &[Extremum]| {
+                ((w[1].time - w[0].time) / half_period - 1.0).abs() <= start::SPACING_TOLERANCE
+            };
+            1 + turning.windows(2).take_while(|w| regular(w)).count()
+        }
+        None => 1,
+    };
     let peaks: Vec<Extremum> = turning.iter().copied().take(used).collect();
     let floor = HYSTERESIS_NOISE_FACTOR * fit.residual_rms;
-    let found = peaks.iter().take_while(|p| p.value.abs() >= floor).count();
-    let from_peaks =
-        FromPeaks::new(peaks, floor).ok_or(IdentifyError::TooFewPeaks { found, threshold })?;
-    Ok((turning, from_peaks))
+    (turning, FromPeaks::new(peaks, floor))
 }

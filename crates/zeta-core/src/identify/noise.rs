@@ -21,12 +21,28 @@ const QUANTILE: f64 = 0.1;
 /// from its fourth differences in one pass (nothing is copied).
 pub fn rms(signal: &[f64]) -> f64 {
     quietest(signal, |window| {
-        let fourth = window
-            .windows(5)
-            .map(|w| w[0] - 4.0 * w[1] + 6.0 * w[2] - 4.0 * w[3] + w[4]);
-        let (sum, count) = fourth.fold((0.0, 0usize), |(s, n), d| (s + d * d, n + 1));
-        (sum / count.max(1) as f64 / 70.0).sqrt()
+        let plain = fourth_difference_rms(window, 1.0);
+        if plain.is_finite() && plain > 0.0 {
+            return plain;
+        }
+        // Differences beyond 1e154 square to ∞, below 1e-162 to 0: again,
+        // scaled by the window's largest sample.
+        let largest = window.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if largest > 0.0 && largest.is_finite() {
+            largest * fourth_difference_rms(window, 1.0 / largest)
+        } else {
+            plain
+        }
     })
+}
+
+/// RMS(Δ⁴(scale·x))/√70 over `window`.
+fn fourth_difference_rms(window: &[f64], scale: f64) -> f64 {
+    let fourth = window
+        .windows(5)
+        .map(|w| scale * (w[0] - 4.0 * w[1] + 6.0 * w[2] - 4.0 * w[3] + w[4]));
+    let (sum, count) = fourth.fold((0.0, 0usize), |(s, n), d| (s + d * d, n + 1));
+    (sum / count.max(1) as f64 / 70.0).sqrt()
 }
 
 /// The [`QUANTILE`] of `measure` over up to [`MAX_WINDOWS`] windows of
@@ -71,6 +87,16 @@ mod tests {
         assert_eq!(median(&mut [3.0, 1.0, 2.0]), 2.0);
         assert_eq!(median(&mut [4.0, 1.0, 3.0, 2.0]), 2.5);
         assert_eq!(median(&mut []), 0.0);
+    }
+
+    #[test]
+    fn huge_and_tiny_signals_keep_their_noise() {
+        let signal = noise(4000, 1.0);
+        let one = rms(&signal);
+        for scale in [1e300, 1e-300] {
+            let scaled: Vec<f64> = signal.iter().map(|v| v * scale).collect();
+            assert!((rms(&scaled) / (one * scale) - 1.0).abs() < 1e-9, "{scale}");
+        }
     }
 
     #[test]

@@ -9,11 +9,12 @@ use nalgebra::{Matrix3, Vector3};
 
 const N: usize = 3;
 
-/// Σ b·bᵀ (lower triangle) and Σ b·y over the samples added.
+/// Σ b·bᵀ (lower triangle), Σ b·y and Σ y² over the samples added.
 #[derive(Debug, Clone, Copy)]
 pub struct NormalEquations {
     products: [[f64; N]; N],
     right: [f64; N],
+    squares: f64,
 }
 
 impl Default for NormalEquations {
@@ -21,6 +22,7 @@ impl Default for NormalEquations {
         NormalEquations {
             products: [[0.0; N]; N],
             right: [0.0; N],
+            squares: 0.0,
         }
     }
 }
@@ -29,6 +31,7 @@ impl NormalEquations {
     /// Adds one sample: the basis functions' values `basis` and the datum `y`.
     #[inline]
     pub fn add(&mut self, basis: [f64; N], y: f64) {
+        self.squares += y * y;
         for i in 0..N {
             self.right[i] += basis[i] * y;
             for j in 0..=i {
@@ -44,6 +47,14 @@ impl NormalEquations {
         let solution = normal.lu().solve(&Vector3::from(self.right))?;
         Some(std::array::from_fn(|i| solution[i]))
     }
+
+    /// The residual sum of squares at the least-squares `solution`:
+    /// Σ y² − solutionᵀ·Σ b·y (rounding of about ε·Σ y²: for comparing
+    /// fits, not for quoting).
+    pub fn residual_sum_of_squares(&self, solution: &[f64; N]) -> f64 {
+        let explained: f64 = solution.iter().zip(&self.right).map(|(c, r)| c * r).sum();
+        (self.squares - explained).max(0.0)
+    }
 }
 
 #[cfg(test)]
@@ -57,7 +68,13 @@ mod tests {
             let u = f64::from(i) - 3.0;
             normal.add([1.0, u, u * u], 2.0 - 0.5 * u + 0.25 * u * u);
         }
-        let [c0, c1, c2] = normal.solve().unwrap();
+        let solution = normal.solve().unwrap();
+        assert!(normal.residual_sum_of_squares(&solution) < 1e-12);
+        normal.add([1.0, 0.0, 0.0], 3.0);
+        let refitted = normal.solve().unwrap();
+        // One more sample at u = 0, 1 above the parabola: e²/(1 + h) ≈ 0.75 of it stays.
+        assert!(normal.residual_sum_of_squares(&refitted) > 0.5);
+        let [c0, c1, c2] = solution;
         assert!((c0 - 2.0).abs() < 1e-12 && (c1 + 0.5).abs() < 1e-12 && (c2 - 0.25).abs() < 1e-12);
     }
 

@@ -129,60 +129,75 @@ pub fn zeta_from_decrement(delta: f64) -> f64 {
 /// N of them over (N − 1)/2 periods.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FromPeaks {
-    /// The turning points used, in time order, alternating in sign.
+    /// The turning points used, in time order, alternating in sign (none or
+    /// one when the record has no decrement to show).
     pub peaks: Vec<Extremum>,
-    /// δ = 2·ln(|x_1| / |x_N|) / (N − 1), from the first and the last.
-    pub decrement_first_last: f64,
-    /// δ = σ·Td from the least-squares line ln|x_k| = α − σ·t_k (weighted
-    /// by x_k², as the noise on ln|x_k| is about noise/|x_k|).
-    pub decrement_fitted: f64,
-    /// ζ from the fitted δ.
-    pub zeta: f64,
-    /// ωd = π·(N − 1) / (t_N − t_1).
-    pub omega_d: f64,
     /// Turning points after the last one used whose heights are within the
     /// noise (below the floor [`FromPeaks::new`] was given): a ratio with
     /// one of them would measure the noise, not the decay.
     pub within_noise: usize,
+    /// The decrement, from two turning points or more.
+    pub decrement: Option<Decrement>,
+}
+
+/// The log decrement and what follows from it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Decrement {
+    /// δ = 2·ln(|x_1| / |x_N|) / (N − 1), from the first and the last.
+    pub first_last: f64,
+    /// δ = σ·Td from the least-squares line ln|x_k| = α − σ·t_k (weighted
+    /// by x_k², as the noise on ln|x_k| is about noise/|x_k|).
+    pub fitted: f64,
+    /// ζ from the fitted δ.
+    pub zeta: f64,
+    /// ωd = π·(N − 1) / (t_N − t_1).
+    pub omega_d: f64,
 }
 
 impl FromPeaks {
     /// The estimate from `peaks` (alternating turning points in time
-    /// order) up to the first whose height is below `noise_floor`; `None`
-    /// with fewer than two above it.
-    pub fn new(mut peaks: Vec<Extremum>, noise_floor: f64) -> Option<FromPeaks> {
+    /// order) up to the first whose height is below `noise_floor`; without
+    /// a decrement when fewer than two stand above it.
+    pub fn new(mut peaks: Vec<Extremum>, noise_floor: f64) -> FromPeaks {
         let clear = peaks
             .iter()
-            .take_while(|p| p.value.abs() >= noise_floor)
+            .take_while(|p| p.value.abs() >= noise_floor && p.value != 0.0)
             .count();
         let within_noise = peaks.len() - clear;
         peaks.truncate(clear);
-        let (first, last) = (*peaks.first()?, *peaks.last()?);
-        let halves = (peaks.len() - 1) as f64;
-        if halves < 1.0 || peaks.iter().any(|p| p.value == 0.0) {
-            return None;
-        }
-        let period = 2.0 * (last.time - first.time) / halves;
-        Some(FromPeaks {
-            decrement_first_last: 2.0 * (first.value / last.value).abs().ln() / halves,
-            decrement_fitted: -log_slope(&peaks) * period,
-            zeta: zeta_from_decrement(-log_slope(&peaks) * period),
-            omega_d: 2.0 * PI / period,
+        let decrement = match (peaks.first(), peaks.last()) {
+            (Some(first), Some(last)) if peaks.len() >= 2 && last.time > first.time => {
+                let halves = (peaks.len() - 1) as f64;
+                let period = 2.0 * (last.time - first.time) / halves;
+                let fitted = -log_slope(&peaks) * period;
+                Some(Decrement {
+                    first_last: 2.0 * (first.value / last.value).abs().ln() / halves,
+                    fitted,
+                    zeta: zeta_from_decrement(fitted),
+                    omega_d: 2.0 * PI / period,
+                })
+            }
+            _ => None,
+        };
+        FromPeaks {
             peaks,
             within_noise,
-        })
+            decrement,
+        }
     }
 
     /// The number of periods between the first and the last turning point.
     pub fn periods(&self) -> f64 {
-        (self.peaks.len() - 1) as f64 / 2.0
+        self.peaks.len().saturating_sub(1) as f64 / 2.0
     }
 }
 
 /// The slope of ln|value| against time by least squares weighted with
 /// value² (the variance of ln|value| is about (noise/value)²).
 pub fn log_slope(points: &[Extremum]) -> f64 {
-    let weight = |p: &Extremum| p.value * p.value;
+    // Relative weights: heights of 1e300 square to ∞ otherwise.
+    let largest = points.iter().fold(0.0f64, |m, p| m.max(p.value.abs()));
+    let weight = |p: &Extremum| (p.value / largest).powi(2);
     let total: f64 = points.iter().map(weight).sum();
     let mean_t = points.iter().map(|p| weight(p) * p.time).sum::<f64>() / total;
     let mean_l = points
@@ -263,28 +278,34 @@ mod tests {
     fn decrement_of_an_exact_decay() {
         let (sigma, omega) = (0.3, 2.0 * PI);
         let (time, y) = decay(sigma, omega, 400, 6);
-        let estimate = FromPeaks::new(extrema(&time, &y, 1e-3), 0.0).unwrap();
+        let estimate = FromPeaks::new(extrema(&time, &y, 1e-3), 0.0);
+        let decrement = estimate.decrement.unwrap();
         // Turning points at 0.5, 1, …, 5.5 periods (the last is cut short).
         assert_eq!(estimate.periods(), 5.0);
         // Turning points of e^(−σt) cos(ωt) lie π/ω apart: δ = σ·2π/ω exactly.
         let delta = sigma * 2.0 * PI / omega;
-        assert!(
-            (estimate.decrement_first_last - delta).abs() < 1e-6,
-            "{estimate:?}"
-        );
+        assert!((decrement.first_last - delta).abs() < 1e-6, "{estimate:?}");
         assert_eq!(estimate.within_noise, 0);
         // The last turning point below the floor is not used, and counted.
         let last = estimate.peaks.last().unwrap().value.abs();
-        let floored = FromPeaks::new(estimate.peaks.clone(), 1.01 * last).unwrap();
+        let floored = FromPeaks::new(estimate.peaks.clone(), 1.01 * last);
         assert_eq!(floored.peaks.len(), estimate.peaks.len() - 1);
         assert_eq!(floored.within_noise, 1);
-        assert!((floored.decrement_first_last - delta).abs() < 1e-6);
-        assert!(
-            (estimate.decrement_fitted - delta).abs() < 1e-6,
-            "{estimate:?}"
-        );
-        assert!((estimate.omega_d - omega).abs() < 1e-6, "{estimate:?}");
-        assert!((estimate.zeta - sigma / sigma.hypot(omega)).abs() < 1e-6);
+        assert!((floored.decrement.unwrap().first_last - delta).abs() < 1e-6);
+        assert!((decrement.fitted - delta).abs() < 1e-6, "{estimate:?}");
+        assert!((decrement.omega_d - omega).abs() < 1e-6, "{estimate:?}");
+        assert!((decrement.zeta - sigma / sigma.hypot(omega)).abs() < 1e-6);
+        // Heights of 1e300 weigh as heights of 1 do.
+        let huge: Vec<Extremum> = estimate
+            .peaks
+            .iter()
+            .map(|p| Extremum {
+                value: p.value * 1e300,
+                ..*p
+            })
+            .collect();
+        let huge = FromPeaks::new(huge, 0.0).decrement.unwrap();
+        assert!((huge.fitted / decrement.fitted - 1.0).abs() < 1e-12);
     }
 
     #[test]
@@ -296,12 +317,14 @@ mod tests {
     }
 
     #[test]
-    fn one_peak_is_no_estimate() {
+    fn one_peak_is_no_decrement() {
         let peak = Extremum {
             time: 1.0,
             value: 1.0,
         };
-        assert!(FromPeaks::new(vec![peak], 0.0).is_none());
-        assert!(FromPeaks::new(vec![], 0.0).is_none());
+        let one = FromPeaks::new(vec![peak], 0.0);
+        assert_eq!((one.peaks.len(), one.decrement), (1, None));
+        assert_eq!(FromPeaks::new(vec![], 0.0).decrement, None);
+        assert_eq!(FromPeaks::new(vec![], 0.0).periods(), 0.0);
     }
 }

@@ -41,7 +41,9 @@ fn nearest_sample(time: &[f64], t: f64) -> usize {
 /// The record's damped period T_d from its turning points about `rest`, s; `None`
 /// when it has fewer than two.
 pub fn period(record: &Record, rest: f64) -> Option<f64> {
-    FromPeaks::new(turns(record, rest), 0.0).map(|estimate| 2.0 * PI / estimate.omega_d)
+    FromPeaks::new(turns(record, rest), 0.0)
+        .decrement
+        .map(|decrement| 2.0 * PI / decrement.omega_d)
 }
 
 /// What the picks give, as the textbook computes it.

@@ -37,7 +37,19 @@ impl MeasuredRecord {
     /// The record identified over the free decay it holds, whether or not it can be.
     pub fn new(record: Record) -> MeasuredRecord {
         let identification = identify::identify(&record, &Options::default())
-            .map_err(|e| format!("the record cannot be identified: {e}"));
+            .map_err(|e| format!("the record cannot be identified: {e}"))
+            .and_then(|found| {
+                if found.modal.oscillates() {
+                    Ok(found)
+                } else {
+                    Err(format!(
+                        "the record does not oscillate (ζ = {:.3}, {}): the lab measures peaks \
+                         and their decrement, which need a decay that swings",
+                        found.modal.zeta.value,
+                        found.modal.regime().name()
+                    ))
+                }
+            });
         MeasuredRecord {
             record,
             identification,
@@ -70,7 +82,7 @@ impl MeasuredRecord {
     /// The damped period 2π/ωd of the fit, s, if the record was identified.
     pub fn period(&self) -> Option<f64> {
         let identification = self.identification.as_ref().ok()?;
-        Some(std::f64::consts::TAU / identification.modal.omega_d.value)
+        Some(std::f64::consts::TAU / identification.modal.omega_d?.value)
     }
 
     /// The rest value of the signal: x̄ of the fit, else the median sample.
@@ -96,12 +108,14 @@ impl MeasuredRecord {
             Err(why) => return Some(Err(why.clone())),
         };
         let modal = &identification.modal;
+        // `new` keeps only identifications that oscillate.
+        let (omega_d, delta) = (modal.omega_d?, modal.log_decrement?);
         let fit = [
             modal.zeta.value,
             modal.zeta.half_width,
             modal.omega_n.value,
-            modal.omega_d.value,
-            modal.log_decrement.value,
+            omega_d.value,
+            delta.value,
             self.rest(),
         ];
         if let Some(index) = index {
