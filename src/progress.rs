@@ -8,6 +8,7 @@
 //! safe from crashes, damage, newer versions and two workbooks at once).
 
 mod file;
+mod saver;
 mod store;
 
 use std::collections::BTreeSet;
@@ -15,8 +16,9 @@ use std::ffi::OsString;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-pub use file::{FORMAT_VERSION, LoadError, Saved, parse, to_text};
-pub use store::{Current, MAX_BYTES, Refusal, STALE_AFTER, SetAside, Store};
+pub use file::{Extra, FORMAT_VERSION, LoadError, Saved, parse, to_text};
+pub use saver::{COALESCE, Flush, Save, Saver};
+pub use store::{Current, LOCK_WAIT, MAX_BYTES, Refusal, STALE_AFTER, SetAside, Store};
 
 use crate::app::{Action, Model, update};
 
@@ -91,6 +93,9 @@ impl Store {
     }
 }
 
+/// What the workbook says while another zeta holds the progress lock.
+pub const LOCKED: &str = "progress is locked by another zeta; not saving";
+
 /// Keeps the progress file in step with the model: resumes from it at the
 /// start, then saves after every update that changed the progress.
 #[derive(Debug)]
@@ -101,6 +106,8 @@ pub struct Autosave {
     /// The progress last saved (or loaded, or attempted): nothing is
     /// written while the model still shows it.
     last: Option<Progress>,
+    /// The last save found the lock held by another zeta (said once).
+    locked: bool,
 }
 
 /// Where the workbook opens.
@@ -125,6 +132,7 @@ impl Autosave {
             return Autosave {
                 store: None,
                 last: None,
+                locked: false,
             };
         };
         let current = match store.open() {
@@ -138,10 +146,14 @@ impl Autosave {
                 return Autosave {
                     store: None,
                     last: None,
+                    locked: false,
                 };
             }
         };
         let mut notes = Vec::new();
+        if current.locked {
+            notes.push(LOCKED.to_string());
+        }
         if let Some(set_aside) = &current.set_aside {
             notes.push(set_aside_note(set_aside, current.saved.is_none()));
         }
@@ -161,32 +173,43 @@ impl Autosave {
         Autosave {
             store: Some(store),
             last,
+            locked: current.locked,
         }
     }
 
-    /// Saves the model's progress if it changed since the last save (merged
-    /// with the file, see [`Store::save`]); a failure is reported in
-    /// `model.notice` (once per change) and the workbook goes on.
+    /// Saves the model's progress if it changed since the last save (see
+    /// [`Autosave::save`]); a notice goes into `model.notice`.
     pub fn after_update(&mut self, model: &mut Model) {
-        let Some(store) = &self.store else {
-            return;
-        };
-        let progress = Progress::of(model);
-        if self.last.as_ref() == Some(&progress) {
-            return;
+        if let Some(message) = self.save(&Progress::of(model)) {
+            update(model, Action::Notice(message));
         }
-        let notice = match store.save(&progress) {
+    }
+
+    /// Saves `progress` if it differs from the last save (merged with the
+    /// file, see [`Store::save`]); the notice to show, if any. A failure is
+    /// said once per change and the workbook goes on; a lock another zeta
+    /// holds is said once while it lasts ([`LOCKED`]), and the same
+    /// progress is tried again at the next save.
+    pub fn save(&mut self, progress: &Progress) -> Option<String> {
+        let store = self.store.as_ref()?;
+        if self.last.as_ref() == Some(progress) {
+            return None;
+        }
+        let result = store.save(progress);
+        let was_locked =
+            std::mem::replace(&mut self.locked, matches!(result, Err(Refusal::Locked)));
+        let notice = match result {
+            Ok(None) if was_locked => Some("progress is saved again".to_string()),
             Ok(None) => None,
             Ok(Some(set_aside)) => Some(set_aside_note(&set_aside, false)),
+            Err(Refusal::Locked) => return (!was_locked).then(|| LOCKED.to_string()),
             Err(refusal) => Some(format!(
                 "your progress could not be saved to {} ({refusal})",
                 store.path().display()
             )),
         };
-        if let Some(message) = notice {
-            update(model, Action::Notice(message));
-        }
-        self.last = Some(progress);
+        self.last = Some(progress.clone());
+        notice
     }
 }
 

@@ -14,14 +14,27 @@
 //! retries the read), so it never spins and never outlives its terminal.
 //!
 //! A [`watchdog`] ends the workbook (terminal restored) on a signal, or on
-//! q, Esc or Ctrl-C, even while the loop is stuck in a slow computation.
+//! q, Esc or Ctrl-C, even while the loop is stuck in a slow computation or
+//! behind a burst of input: the loop counts as busy from the first event
+//! of a backlog until the channel is empty, handles every event already
+//! read, and draws once the backlog is done (or every [`FRAME`] while it
+//! lasts), not after each key.
+//!
+//! Progress is offered to a [`Saver`] after the changes of a backlog; it
+//! saves in the background, coalesced, so no key waits for a disk.
+//!
+//! Ctrl-Z and SIGTSTP suspend the workbook as any terminal program: the
+//! terminal is restored (raw mode, mouse reports and the alternate screen
+//! off), the process stops, and on SIGCONT the modes come back and the
+//! frame is drawn anew ([`job`]).
 
+mod job;
 mod watchdog;
 
 use std::io::{self, IsTerminal, Write};
-use std::sync::Once;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
+use std::sync::{Mutex, MutexGuard, Once};
 use std::thread;
 use std::time::{Duration, Instant};
 
@@ -39,16 +52,22 @@ use ratatui::layout::Rect;
 
 use crate::app::{Action, Model, update};
 use crate::keymap;
+use crate::progress::{Progress, Saver};
 use crate::ui::{self, theme::Theme};
 
-use watchdog::{Watch, Watchdog};
+use watchdog::{Watch, Watchdog, Work};
 
 /// How often the loop wakes without input to check that the terminal is
 /// still there.
 pub const TICK: Duration = Duration::from_millis(250);
 
-/// How often a playing animation is redrawn (25 frames a second).
+/// How often a playing animation is redrawn (25 frames a second), and
+/// the screen while a burst of input is worked off.
 pub const FRAME: Duration = Duration::from_millis(40);
+
+/// How long the watchdog, ending a stuck workbook, lets the last change
+/// be saved.
+const EXIT_SAVE: Duration = Duration::from_secs(2);
 
 /// Why the loop ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -81,19 +100,23 @@ pub fn has_terminal() -> bool {
 }
 
 /// Runs the workbook on the terminal until the student quits or the
-/// terminal goes away. `after_update` runs after every update (the caller
-/// saves progress there); it changes the model only through
-/// [`update`](crate::app::update), e.g. with a notice.
+/// terminal goes away, offering the model's progress to `saver` after
+/// every change (and once more at the end: the caller then calls
+/// [`Saver::finish`]); the saver's notices are shown as they come.
 ///
 /// Call only when [`has_terminal`] holds. An error means the terminal could
 /// not be set up; it is restored before this returns.
-pub fn run(
-    model: &mut Model,
-    theme: &Theme,
-    mut after_update: impl FnMut(&mut Model),
-) -> io::Result<Exit> {
+pub fn run(model: &mut Model, theme: &Theme, saver: &Saver) -> io::Result<Exit> {
     let (sender, inputs) = mpsc::channel();
-    let watchdog = Watchdog::start(|| ACTIVE.load(Ordering::SeqCst), restore, stdin_hung_up);
+    let flush = saver.flush_handle();
+    let watchdog = Watchdog::start(
+        || ACTIVE.load(Ordering::SeqCst),
+        restore,
+        stdin_hung_up,
+        Box::new(move || {
+            flush.now(EXIT_SAVE);
+        }),
+    );
     let _signals = signals::forward(sender.clone(), watchdog.watch())?;
     // Declared before the session, so dropped after it has restored the
     // terminal: ratatui's Terminal shows the cursor when dropped.
@@ -103,14 +126,16 @@ pub fn run(
     // first frame, so that a resize right after it is not lost.
     event::poll(Duration::ZERO)?;
     spawn_event_reader(sender, watchdog.watch());
-    Ok(event_loop(
+    let exit = event_loop(
         &mut terminal,
         model,
         theme,
         &inputs,
         &watchdog.watch(),
-        &mut after_update,
-    ))
+        saver,
+    );
+    saver.offer(Progress::of(model));
+    Ok(exit)
 }
 
 type Screen = Terminal<CrosstermBackend<FrameWriter>>;
@@ -134,6 +159,7 @@ impl Write for FrameWriter {
 
     fn flush(&mut self) -> io::Result<()> {
         let frame = std::mem::take(&mut self.frame);
+        let _modes = modes_lock();
         if !ACTIVE.load(Ordering::SeqCst) {
             return Ok(());
         }
@@ -145,28 +171,54 @@ impl Write for FrameWriter {
 
 /// Draws, then reads, maps, updates and draws until the student quits or
 /// the terminal goes; a frame that cannot be written means the latter.
-/// All but the wait for input is work that `watch` watches.
+/// All but the wait for input is work that `watch` watches: from the first
+/// event of a backlog until the channel is empty.
 fn event_loop(
     terminal: &mut Screen,
     model: &mut Model,
     theme: &Theme,
     inputs: &Receiver<Input>,
     watch: &Watch,
-    after_update: &mut impl FnMut(&mut Model),
+    saver: &Saver,
 ) -> Exit {
     let mut pointer = keymap::Pointer::new(*theme);
-    let first = watch.working();
+    let mut work: Option<Work<'_>> = Some(watch.working());
     match draw(terminal, model, theme) {
         Ok(frame) => pointer.frame = frame,
         Err(_) => return Exit::HungUp,
     }
-    drop(first);
     let mut last_frame = Instant::now();
+    let mut last_draw = Instant::now();
+    let mut redraw = false;
+    let mut changed = false;
     while !model.quit {
         let playing = model.animation.playing && model.is_animating();
-        let wait = if playing { FRAME } else { TICK };
-        let input = inputs.recv_timeout(wait);
-        let _work = watch.working();
+        let input = match inputs.try_recv() {
+            Ok(input) => Ok(input),
+            Err(TryRecvError::Disconnected) => Err(RecvTimeoutError::Disconnected),
+            Err(TryRecvError::Empty) => {
+                // The backlog is worked off: save, show, then wait idle.
+                if std::mem::take(&mut changed) {
+                    saver.offer(Progress::of(model));
+                }
+                for notice in saver.notices() {
+                    update(model, Action::Notice(notice));
+                    redraw = true;
+                }
+                if std::mem::take(&mut redraw) {
+                    match draw(terminal, model, theme) {
+                        Ok(frame) => pointer.frame = frame,
+                        Err(_) => return Exit::HungUp,
+                    }
+                    last_draw = Instant::now();
+                }
+                drop(work.take());
+                let wait = if playing { FRAME } else { TICK };
+                let input = inputs.recv_timeout(wait);
+                work = Some(watch.working());
+                input
+            }
+        };
         let event = match input {
             Ok(Input::Event(event)) => {
                 if is_stop_key(&event) {
@@ -175,17 +227,32 @@ fn event_loop(
                 Some(event)
             }
             Ok(Input::Signal(number)) => return Exit::Signal(number),
+            Ok(Input::Resumed) => {
+                // The screen was the shell's meanwhile: clear it and draw it
+                // all anew (`Terminal::clear` would ask the terminal where
+                // its cursor is, and wait for the answer).
+                let cleared = terminal
+                    .size()
+                    .and_then(|size| terminal.resize(size.into()));
+                if cleared.is_err() {
+                    return Exit::HungUp;
+                }
+                redraw = true;
+                None
+            }
             Ok(Input::ReadFailed) | Err(RecvTimeoutError::Disconnected) => return Exit::HungUp,
             Err(RecvTimeoutError::Timeout) if stdin_hung_up() => return Exit::HungUp,
             Err(RecvTimeoutError::Timeout) => None,
         };
-        let mut redraw = matches!(event, Some(Event::Resize(..)));
-        if let Some(action) = event
+        redraw |= matches!(event, Some(Event::Resize(..)));
+        if event.as_ref().is_some_and(is_suspend_key) {
+            job::suspend_from_key();
+        } else if let Some(action) = event
             .as_ref()
             .and_then(|e| pointer.action(model, e, Instant::now()))
         {
             update(model, action);
-            after_update(model);
+            changed = true;
             redraw = true;
         }
         // The animation advances by the real time since its last frame; a
@@ -201,11 +268,17 @@ fn event_loop(
         if !playing || now.duration_since(last_frame) >= FRAME {
             last_frame = now;
         }
-        if redraw {
+        // A long backlog still shows (and saves) its progress now and then.
+        if redraw && now.duration_since(last_draw) >= FRAME {
+            if std::mem::take(&mut changed) {
+                saver.offer(Progress::of(model));
+            }
             match draw(terminal, model, theme) {
                 Ok(frame) => pointer.frame = frame,
                 Err(_) => return Exit::HungUp,
             }
+            redraw = false;
+            last_draw = Instant::now();
         }
     }
     Exit::Quit
@@ -228,6 +301,8 @@ enum Input {
     /// Reading the terminal failed: it is gone.
     ReadFailed,
     Signal(i32),
+    /// The workbook continues after a stop: the frame must be drawn anew.
+    Resumed,
 }
 
 /// Reads terminal events on a thread of its own, forever, telling `watch`
@@ -268,6 +343,13 @@ fn is_stop_key(event: &Event) -> bool {
         }
 }
 
+/// Whether `event` is a press of Ctrl-Z, which suspends the workbook.
+fn is_suspend_key(event: &Event) -> bool {
+    matches!(event, Event::Key(key) if key.kind != KeyEventKind::Release
+        && key.code == KeyCode::Char('z')
+        && key.modifiers - KeyModifiers::SHIFT == KeyModifiers::CONTROL)
+}
+
 /// Whether the terminal on stdin has hung up.
 #[cfg(unix)]
 fn stdin_hung_up() -> bool {
@@ -290,29 +372,51 @@ fn stdin_hung_up() -> bool {
 /// happens once whichever way out comes first.
 static ACTIVE: AtomicBool = AtomicBool::new(false);
 
+/// Whether the workbook's session is open (its modes may be entered again
+/// after a suspension).
+static SESSION: AtomicBool = AtomicBool::new(false);
+
+/// Held while frames are written and while the modes change for a
+/// suspension, so that no frame lands on the shell's screen.
+static MODES: Mutex<()> = Mutex::new(());
+
+fn modes_lock() -> MutexGuard<'static, ()> {
+    MODES
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
 /// The terminal in the workbook's modes; dropping it restores the terminal.
 struct Session;
 
 impl Session {
     fn enter() -> io::Result<Session> {
         install_panic_hook();
-        enable_raw_mode()?;
-        ACTIVE.store(true, Ordering::SeqCst);
+        SESSION.store(true, Ordering::SeqCst);
         let session = Session;
-        execute!(
-            io::stdout(),
-            EnterAlternateScreen,
-            EnableMouseCapture,
-            EnableBracketedPaste
-        )?;
+        enter_modes()?;
         Ok(session)
     }
 }
 
 impl Drop for Session {
     fn drop(&mut self) {
+        let _modes = modes_lock();
+        SESSION.store(false, Ordering::SeqCst);
         restore();
     }
+}
+
+/// Raw mode, the alternate screen, mouse reports and bracketed paste.
+fn enter_modes() -> io::Result<()> {
+    enable_raw_mode()?;
+    ACTIVE.store(true, Ordering::SeqCst);
+    execute!(
+        io::stdout(),
+        EnterAlternateScreen,
+        EnableMouseCapture,
+        EnableBracketedPaste
+    )
 }
 
 /// Leaves the workbook's modes, if the terminal is in them: paste and
@@ -353,11 +457,11 @@ mod signals {
     use std::sync::mpsc::Sender;
     use std::thread;
 
-    use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+    use signal_hook::consts::{SIGCONT, SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGTSTP};
     use signal_hook::iterator::{Handle, Signals};
 
-    use super::Input;
     use super::watchdog::Watch;
+    use super::{Input, job};
 
     /// Stops forwarding (and handling) when dropped.
     pub struct Forwarding(Handle);
@@ -370,11 +474,24 @@ mod signals {
 
     /// Forwards SIGTERM, SIGHUP, SIGINT and SIGQUIT to `sender`, and tells
     /// `watch`, which ends the process if the loop does not answer.
+    /// Suspends the workbook on SIGTSTP and brings it back on SIGCONT
+    /// (see [`job`]), here, so that it works while the loop is busy.
     pub fn forward(sender: Sender<Input>, watch: Watch) -> io::Result<Forwarding> {
-        let mut signals = Signals::new([SIGTERM, SIGHUP, SIGINT, SIGQUIT])?;
+        let mut signals = Signals::new([SIGTERM, SIGHUP, SIGINT, SIGQUIT, SIGTSTP, SIGCONT])?;
         let handle = signals.handle();
         thread::spawn(move || {
             for number in signals.forever() {
+                if number == SIGTSTP || number == SIGCONT {
+                    let redraw = if number == SIGTSTP {
+                        job::suspend()
+                    } else {
+                        job::continued()
+                    };
+                    if redraw && sender.send(Input::Resumed).is_err() {
+                        return;
+                    }
+                    continue;
+                }
                 watch.signal(number);
                 if sender.send(Input::Signal(number)).is_err() {
                     return;

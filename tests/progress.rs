@@ -202,9 +202,18 @@ fn unknown_fields_are_kept_on_save() {
     autosave.after_update(&mut model);
     let saved = store.load().expect("reads").expect("exists");
     assert_eq!(saved.position, Ok(("overdamped".to_string(), 2)));
+    let extra: Vec<(&str, &str)> = saved
+        .extra
+        .0
+        .iter()
+        .map(|(name, raw)| (name.as_str(), raw.get()))
+        .collect();
     assert_eq!(
-        serde_json::Value::Object(saved.extra),
-        serde_json::json!({"theme": {"colours": ["dark", 3]}, "notes": "from a teacher"})
+        extra,
+        [
+            ("notes", r#""from a teacher""#),
+            ("theme", r#"{"colours": ["dark", 3]}"#)
+        ]
     );
 }
 
@@ -711,4 +720,97 @@ fn only_stale_temporary_files_are_removed() {
     for path in &removed {
         assert!(!path.exists(), "{} should be removed", path.display());
     }
+}
+
+#[cfg(unix)]
+#[test]
+fn no_symbolic_link_is_followed_where_zeta_creates_a_file() {
+    use std::os::unix::fs::symlink;
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    let victim = dir.path().join("victim.txt");
+    fs::write(&victim, "keep me").expect("written");
+    // A link planted where this process writes its temporary file.
+    symlink(&victim, store.temporary_path()).expect("a link");
+    store.save(&progress("roots", 2, &[])).expect("saved");
+    assert_eq!(fs::read_to_string(&victim).ok().as_deref(), Some("keep me"));
+    assert_eq!(loaded(&store).map(|p| p.step), Some(2));
+    assert!(!store.temporary_path().exists());
+
+    // A link planted as the lock file: not followed, not created, said.
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    let target = dir.path().join("created-by-the-link");
+    symlink(&target, dir.path().join(".progress.json.lock")).expect("a link");
+    let refusal = store.save(&progress("roots", 2, &[])).expect_err("refused");
+    assert!(
+        refusal.to_string().contains("is a symbolic link"),
+        "{refusal}"
+    );
+    assert!(!target.exists(), "the link's target is not created");
+    assert!(!store.path().exists());
+}
+
+#[cfg(unix)]
+#[test]
+fn a_students_own_link_to_the_progress_file_stays_a_link_to_the_saved_file() {
+    use std::os::unix::fs::symlink;
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let synced = dir.path().join("synced");
+    fs::create_dir(&synced).expect("a folder");
+    let state = dir.path().join("state");
+    fs::create_dir(&state).expect("a folder");
+    let store = store_in(&state);
+    // A link to a file that does not exist yet, relative to the state folder.
+    symlink("../synced/progress.json", store.path()).expect("a link");
+    store
+        .save(&progress("roots", 2, &["roots/a"]))
+        .expect("saved");
+    store.save(&progress("roots", 3, &[])).expect("saved");
+    let link = fs::symlink_metadata(store.path()).expect("the link");
+    assert!(link.file_type().is_symlink(), "the link is kept");
+    assert_eq!(
+        loaded(&Store::at(synced.join("progress.json"))),
+        Some(progress("roots", 3, &["roots/a"]))
+    );
+    assert_eq!(loaded(&store), Some(progress("roots", 3, &["roots/a"])));
+    // Its lock and temporary files live beside the target.
+    assert!(synced.join(".progress.json.lock").exists());
+    let mut model = model();
+    Autosave::start(&mut model, Some(store.clone()), Place::Resume);
+    assert_eq!(
+        (model.lesson().id.as_str(), model.step_index()),
+        ("roots", 2)
+    );
+}
+
+#[test]
+fn a_lock_held_by_another_zeta_is_waited_for_then_said_once_and_retried() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    store.save(&progress("roots", 1, &[])).expect("saved");
+    let held = fs::File::options()
+        .write(true)
+        .open(dir.path().join(".progress.json.lock"))
+        .expect("the lock file");
+    held.lock().expect("another holds the lock");
+    let mut model = model();
+    let mut autosave = Autosave::start(&mut model, Some(store.clone()), Place::Resume);
+    assert_eq!(model.notice.as_deref(), Some(zeta::progress::LOCKED));
+    assert_eq!(
+        (model.lesson().id.as_str(), model.step_index()),
+        ("roots", 0)
+    );
+    assert_eq!(
+        autosave.save(&progress("roots", 2, &[])),
+        None,
+        "said once while it lasts"
+    );
+    assert_eq!(loaded(&store).map(|p| p.step), Some(1), "nothing written");
+    drop(held);
+    assert_eq!(
+        autosave.save(&progress("roots", 2, &[])).as_deref(),
+        Some("progress is saved again")
+    );
+    assert_eq!(loaded(&store).map(|p| p.step), Some(2));
 }

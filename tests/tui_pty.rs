@@ -473,7 +473,8 @@ fn stuck_zeta(state: &Path) -> Pty {
     zeta
 }
 
-/// Stuck zeta ends with `status` and restores the terminal after `stop`.
+/// Stuck zeta ends with `status` and restores the terminal after `stop`;
+/// the progress it had before the stuck work is saved.
 fn assert_stuck_zeta_ends(stop: impl FnOnce(&mut Pty), status: u32) {
     let state = tempfile::tempdir().expect("a temporary directory");
     let mut zeta = stuck_zeta(state.path());
@@ -481,6 +482,13 @@ fn assert_stuck_zeta_ends(stop: impl FnOnce(&mut Pty), status: u32) {
     assert_eq!(zeta.exit_code(), status);
     zeta.drain();
     zeta.assert_restored();
+    let saved = Store::at(state.path().join("progress.json")).load();
+    let step = saved
+        .ok()
+        .flatten()
+        .and_then(|p| p.position.ok())
+        .map(|p| p.1);
+    assert_eq!(step, Some(1), "the progress before the stuck work is saved");
 }
 
 #[test]
@@ -664,4 +672,209 @@ fn each_seed_gives_its_own_mystery_system() {
         "the same seed, the same system"
     );
     assert_ne!(lab_fit_zeta(&["--seed", "8"]), seven);
+}
+
+/// `n` and `p` in pairs, `pairs` times: the step goes 2, 1, 2, 1…
+fn back_and_forth(pairs: usize) -> String {
+    "np".repeat(pairs)
+}
+
+#[test]
+fn every_key_of_a_burst_is_handled_without_waiting_for_more() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = Pty::zeta(&[], state.path());
+    zeta.wait_for("step 1 of 5");
+    // 4.5 kB in one write, not bracketed as a paste: the last keys must not
+    // wait in the input for more to arrive.
+    zeta.send(&(back_and_forth(2250) + "nnn"));
+    zeta.wait_for("step 4 of 5");
+    zeta.send("q");
+    assert_eq!(zeta.exit_code(), 0);
+    zeta.drain();
+    zeta.assert_restored();
+    let saved = Store::at(state.path().join("progress.json")).load();
+    let position = saved.ok().flatten().map(|p| p.position);
+    assert_eq!(position, Some(Ok(("viscous-damping".to_string(), 4))));
+}
+
+#[test]
+fn q_after_a_long_burst_ends_zeta_and_the_last_step_is_saved() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut zeta = Pty::zeta(&[], state.path());
+    zeta.wait_for("step 1 of 5");
+    zeta.send(&(back_and_forth(15_000) + "n"));
+    zeta.send("q");
+    assert_eq!(zeta.exit_code(), 0);
+    zeta.drain();
+    zeta.assert_restored();
+    // q came last: whether the loop read it or the watchdog ended a
+    // backlog of more than a second, every step before it was saved.
+    let saved = Store::at(state.path().join("progress.json")).load();
+    let step = saved
+        .ok()
+        .flatten()
+        .and_then(|p| p.position.ok())
+        .map(|p| p.1);
+    assert!(matches!(step, Some(1 | 2)), "{step:?}");
+}
+
+#[test]
+fn a_progress_lock_held_by_another_zeta_is_waited_for_a_moment_then_said() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let lock =
+        std::fs::File::create(state.path().join(".progress.json.lock")).expect("a lock file");
+    lock.lock().expect("the test holds the lock");
+    let mut zeta = Pty::zeta(&[], state.path());
+    zeta.wait_for("step 1 of");
+    zeta.wait_for("progress is locked by another zeta; not saving");
+    zeta.send("n");
+    zeta.wait_for("step 2 of");
+    zeta.send("n");
+    zeta.wait_for("step 3 of");
+    let progress = state.path().join("progress.json");
+    assert!(
+        !progress.exists(),
+        "nothing is written under another's lock"
+    );
+    // The other zeta is done: the next change is saved.
+    drop(lock);
+    zeta.send("p");
+    zeta.wait_for("step 2 of");
+    zeta.wait_for("progress is saved again");
+    zeta.send("q");
+    assert_eq!(zeta.exit_code(), 0);
+    zeta.drain();
+    zeta.assert_restored();
+    let saved = Store::at(&progress).load().ok().flatten();
+    assert_eq!(saved.and_then(|p| p.position.ok()).map(|p| p.1), Some(2));
+}
+
+/// Makes a FIFO at `path`.
+fn mkfifo(path: &Path) {
+    let made = Command::new("mkfifo").arg(path).status();
+    assert!(made.expect("mkfifo runs").success());
+}
+
+#[test]
+fn a_fifo_as_progress_file_data_or_record_is_refused_and_never_waited_on() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    mkfifo(&state.path().join("progress.json"));
+    let mut zeta = Pty::zeta(&[], state.path());
+    zeta.wait_for("step 1 of");
+    zeta.wait_for("is not a regular file");
+    zeta.send("q");
+    assert_eq!(zeta.exit_code(), 0);
+    zeta.drain();
+    zeta.assert_restored();
+
+    let fifo = state.path().join("record.csv");
+    mkfifo(&fifo);
+    let mut zeta = Pty::zeta(&["--data", &fifo.to_string_lossy()], state.path());
+    assert_eq!(zeta.exit_code(), 2);
+    zeta.drain();
+    assert!(
+        zeta.contents().contains("is not a regular file"),
+        "{}",
+        zeta.contents()
+    );
+
+    let lessons = state.path().join("lessons");
+    std::fs::create_dir_all(lessons.join("data")).expect("a folder");
+    let fixtures = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/lessons/broken");
+    let lab = std::fs::read_to_string(Path::new(fixtures).join("record-missing.toml"))
+        .expect("a fixture")
+        .replace("data/none.csv", "data/rec.csv");
+    std::fs::write(lessons.join("lab.toml"), lab).expect("written");
+    mkfifo(&lessons.join("data/rec.csv"));
+    let mut zeta = Pty::zeta(&["--lessons", &lessons.to_string_lossy()], state.path());
+    assert_eq!(zeta.exit_code(), 2);
+    zeta.drain();
+    assert!(
+        zeta.contents().contains("is not a regular file"),
+        "{}",
+        zeta.contents()
+    );
+}
+
+/// An interactive bash (job control on) in the terminal, at its prompt.
+fn shell(state: &Path) -> Pty {
+    let env = [("PS1", "$ "), ("HISTFILE", "/dev/null")];
+    let shell = Pty::spawn_with("bash", &["--norc", "--noprofile", "-i"], state, &env);
+    shell.wait_for("$ ");
+    shell
+}
+
+/// Whether the terminal generates signals from keys, as it does out of
+/// raw mode (a shell's line editor keeps ISIG; zeta's raw mode clears it).
+fn signals_from_keys(pty: &Pty) -> bool {
+    let master = pty.master.as_ref().expect("the terminal is open");
+    line_modes(&**master).is_some_and(|modes| modes.contains("ISIG"))
+}
+
+/// The terminal is the shell's again: main screen, no mouse reports,
+/// signals from keys.
+fn assert_given_back(pty: &Pty) {
+    pty.wait_until("the terminal given back to the shell", |pty| {
+        let parser = pty.screen.lock().expect("screen");
+        let screen = parser.screen();
+        !screen.alternate_screen()
+            && screen.mouse_protocol_mode() == vt100::MouseProtocolMode::None
+            && screen.contents().contains("Stopped")
+    });
+    assert!(signals_from_keys(pty), "the terminal is still in raw mode");
+}
+
+/// The workbook is back from `fg`: redrawn on the alternate screen with
+/// the mouse captured and raw mode on.
+fn assert_resumed(pty: &Pty) {
+    pty.wait_until("the workbook redrawn", |pty| {
+        let parser = pty.screen.lock().expect("screen");
+        let screen = parser.screen();
+        screen.alternate_screen()
+            && screen.mouse_protocol_mode() != vt100::MouseProtocolMode::None
+            && screen.contents().contains("step 2 of")
+    });
+    assert!(!signals_from_keys(pty), "not back in raw mode");
+}
+
+#[test]
+fn ctrl_z_and_sigtstp_suspend_the_workbook_and_fg_brings_it_back_redrawn() {
+    let state = tempfile::tempdir().expect("a temporary directory");
+    let mut shell = shell(state.path());
+    shell.send(&format!("'{BIN}'{ENTER}"));
+    shell.wait_for("step 1 of");
+    shell.send("n");
+    shell.wait_for("step 2 of");
+    shell.send("\x1a");
+    assert_given_back(&shell);
+    shell.send(&format!("clear; fg{ENTER}"));
+    assert_resumed(&shell);
+    #[cfg(target_os = "linux")]
+    {
+        let zeta = children(shell.pid());
+        assert_eq!(zeta.len(), 1, "{zeta:?}");
+        kill("-TSTP", zeta[0]);
+        assert_given_back(&shell);
+        shell.send(&format!("clear; fg{ENTER}"));
+        assert_resumed(&shell);
+    }
+    shell.send("q");
+    // zeta reads the terminal until it has exited: wait for the prompt.
+    shell.wait_until("the shell's prompt", |pty| {
+        let parser = pty.screen.lock().expect("screen");
+        let screen = parser.screen();
+        !screen.alternate_screen() && screen.contents().trim_end().ends_with('$')
+    });
+    shell.send(&format!("exit{ENTER}"));
+    assert_eq!(shell.exit_code(), 0);
+}
+
+/// The child processes of `pid`.
+#[cfg(target_os = "linux")]
+fn children(pid: u32) -> Vec<u32> {
+    let path = format!("/proc/{pid}/task/{pid}/children");
+    let text = std::fs::read_to_string(path).unwrap_or_default();
+    text.split_whitespace()
+        .filter_map(|p| p.parse().ok())
+        .collect()
 }

@@ -11,7 +11,7 @@ use crate::bounded_read::{self, MAX_RECORD_BYTES};
 use crate::identify::Record;
 use crate::lesson::{Lesson, mystery, record};
 use crate::lesson_folder;
-use crate::progress::{Autosave, Place, Store};
+use crate::progress::{Autosave, Place, Saver, Store};
 use crate::tui;
 use crate::ui::theme::Theme;
 
@@ -72,9 +72,14 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
         None => Place::Resume,
     };
     let store = Store::locate(args.lessons_dir);
-    let mut autosave = Autosave::start(&mut model, store, place);
+    let saver = Saver::start(Autosave::start(&mut model, store, place));
     let theme = Theme::from_env(args.ascii);
-    match tui::run(&mut model, &theme, |model| autosave.after_update(model)) {
+    let ran = tui::run(&mut model, &theme, &saver);
+    // The terminal is restored: what the last save has to say goes to stderr.
+    for notice in saver.finish() {
+        super::error::to_stderr(&format!("zeta: {notice}"));
+    }
+    match ran {
         Ok(exit) => Ok(ExitCode::from(exit.status())),
         Err(error) => {
             // stderr may be the terminal that failed: a failed write is not news.

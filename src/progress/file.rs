@@ -7,11 +7,12 @@
 //! this zeta does not know are kept and written back; only a file that is
 //! not a progress object at all, or comes from a newer zeta, is refused.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use std::io;
 
-use serde_json::{Map, Value};
+use serde_json::Value;
+use serde_json::value::RawValue;
 
 use super::Progress;
 
@@ -28,7 +29,7 @@ pub struct Saved {
     /// The exercises whose answer was revealed: every string of `revealed`.
     pub revealed: BTreeSet<String>,
     /// The fields this zeta does not know, written back as they are.
-    pub extra: Map<String, Value>,
+    pub extra: Extra,
     /// How many entries of `solved` and `revealed` are not strings (1 for
     /// each that is not a list): what a rewrite would drop.
     pub dropped: usize,
@@ -70,19 +71,28 @@ impl fmt::Display for LoadError {
 
 impl std::error::Error for LoadError {}
 
-/// Parses the bytes of a progress file.
+/// Parses the bytes of a progress file. Only this format's own fields are
+/// parsed into values; every other field is kept as the JSON text it is
+/// (nested as deeply as it likes: serde_json's depth limit applies to
+/// values, not to the raw text it skips), so no field zeta does not know
+/// can make the file unusable.
 pub fn parse(bytes: &[u8]) -> Result<Saved, LoadError> {
     let text = std::str::from_utf8(bytes)
         .map_err(|_| LoadError::Malformed("the file is not UTF-8 text".into()))?;
     if text.trim().is_empty() {
         return Err(LoadError::Empty);
     }
-    let value: Value =
+    if !text.trim_start().starts_with('{') {
+        let why = match serde_json::from_str::<serde::de::IgnoredAny>(text) {
+            Ok(_) => "the file is not a JSON object".into(),
+            Err(error) => error.to_string(),
+        };
+        return Err(LoadError::Malformed(why));
+    }
+    let mut fields: BTreeMap<String, Box<RawValue>> =
         serde_json::from_str(text).map_err(|error| LoadError::Malformed(error.to_string()))?;
-    let Value::Object(mut fields) = value else {
-        return Err(LoadError::Malformed("the file is not a JSON object".into()));
-    };
-    match fields.remove("format_version") {
+    let mut known = |name: &str| fields.remove(name).map(|raw| value(&raw));
+    match known("format_version") {
         None => return Err(LoadError::Malformed("no format_version".into())),
         Some(version) => match version.as_u64() {
             Some(FORMAT_VERSION) => {}
@@ -94,16 +104,23 @@ pub fn parse(bytes: &[u8]) -> Result<Saved, LoadError> {
             }
         },
     }
-    let position = position(fields.remove("lesson"), fields.remove("step"));
-    let (solved, dropped_solved) = keys(fields.remove("solved"));
-    let (revealed, dropped_revealed) = keys(fields.remove("revealed"));
+    let position = position(known("lesson"), known("step"));
+    let (solved, dropped_solved) = keys(known("solved"));
+    let (revealed, dropped_revealed) = keys(known("revealed"));
     Ok(Saved {
         position,
         solved,
         revealed,
-        extra: fields,
+        extra: Extra(fields),
         dropped: dropped_solved + dropped_revealed,
     })
+}
+
+/// The value of one of this format's fields; a text nested too deeply
+/// for a value is the string `"…"` (so it is no lesson id, no step and no
+/// list of keys).
+fn value(raw: &RawValue) -> Value {
+    serde_json::from_str(raw.get()).unwrap_or_else(|_| Value::String("…".into()))
 }
 
 /// The lesson (a string) and step (a whole number from 1), or why not.
@@ -144,22 +161,43 @@ fn keys(list: Option<Value>) -> (BTreeSet<String>, usize) {
 }
 
 /// The text of a progress file, ending in a newline: `progress` and the
-/// fields of `extra` that are not this format's own.
-pub fn to_text(progress: &Progress, extra: &Map<String, Value>) -> String {
-    let mut fields = extra.clone();
-    fields.insert("format_version".into(), FORMAT_VERSION.into());
-    fields.insert("lesson".into(), progress.lesson.clone().into());
-    fields.insert("step".into(), progress.step.into());
-    fields.insert(
-        "solved".into(),
-        progress.solved.iter().cloned().collect::<Vec<_>>().into(),
-    );
-    fields.insert(
-        "revealed".into(),
-        progress.revealed.iter().cloned().collect::<Vec<_>>().into(),
-    );
-    // Serializing a JSON value cannot fail.
-    serde_json::to_string_pretty(&Value::Object(fields)).unwrap_or_default() + "\n"
+/// fields of `extra` that are not this format's own, as they were written.
+pub fn to_text(progress: &Progress, extra: &Extra) -> String {
+    let mut fields: BTreeMap<&str, Box<RawValue>> = extra
+        .0
+        .iter()
+        .map(|(k, v)| (k.as_str(), v.clone()))
+        .collect();
+    let mut put = |name, value: Value| {
+        // A value made of numbers, strings and lists always serializes.
+        if let Ok(raw) = serde_json::value::to_raw_value(&value) {
+            fields.insert(name, raw);
+        }
+    };
+    put("format_version", FORMAT_VERSION.into());
+    put("lesson", progress.lesson.clone().into());
+    put("step", progress.step.into());
+    put("solved", progress.solved.iter().cloned().collect());
+    put("revealed", progress.revealed.iter().cloned().collect());
+    serde_json::to_string_pretty(&fields).unwrap_or_default() + "\n"
+}
+
+/// The fields of a progress file this zeta does not know: each one's JSON
+/// text, exactly as it was read, by name.
+#[derive(Debug, Clone, Default)]
+pub struct Extra(pub BTreeMap<String, Box<RawValue>>);
+
+impl PartialEq for Extra {
+    fn eq(&self, other: &Extra) -> bool {
+        let texts = |extra: &Extra| -> Vec<(String, String)> {
+            extra
+                .0
+                .iter()
+                .map(|(k, v)| (k.clone(), v.get().to_string()))
+                .collect()
+        };
+        texts(self) == texts(other)
+    }
 }
 
 #[cfg(test)]
@@ -177,8 +215,9 @@ mod tests {
 
     #[test]
     fn text_round_trips_with_the_fields_it_does_not_know() {
-        let mut extra = Map::new();
-        extra.insert("theme".into(), "dark".into());
+        let mut extra = Extra::default();
+        let raw = RawValue::from_string(r#"{"mode": ["dark", 3]}"#.into()).unwrap();
+        extra.0.insert("theme".into(), raw);
         let text = to_text(&progress(), &extra);
         assert!(text.contains("\"format_version\": 1"), "{text}");
         let saved = parse(text.as_bytes()).expect("it parses");
@@ -187,6 +226,29 @@ mod tests {
         assert_eq!(saved.revealed, progress().revealed);
         assert_eq!(saved.extra, extra);
         assert_eq!(saved.dropped, 0);
+    }
+
+    #[test]
+    fn an_unknown_field_nested_past_any_depth_limit_is_kept_as_it_is() {
+        let deep = format!("{}1{}", "[".repeat(5000), "]".repeat(5000));
+        let text = format!(
+            r#"{{"format_version": 1, "lesson": "roots", "step": 2, "solved": ["roots/a"], "deep": {deep}}}"#
+        );
+        let saved = parse(text.as_bytes()).expect("it parses");
+        assert_eq!(saved.position, Ok(("roots".into(), 2)));
+        assert_eq!(saved.solved, ["roots/a".to_string()].into());
+        assert_eq!(saved.extra.0["deep"].get(), deep);
+        let again = to_text(&progress(), &saved.extra);
+        assert_eq!(
+            parse(again.as_bytes()).expect("it parses").extra,
+            saved.extra
+        );
+        // Nested that deep inside a field of the format, only that field is lost.
+        let text =
+            format!(r#"{{"format_version": 1, "lesson": "roots", "step": 2, "solved": {deep}}}"#);
+        let saved = parse(text.as_bytes()).expect("it parses");
+        assert_eq!((saved.solved.len(), saved.dropped), (0, 1));
+        assert_eq!(saved.position, Ok(("roots".into(), 2)));
     }
 
     #[test]

@@ -12,11 +12,24 @@
 //! A file is never destroyed: a damaged one (or one a rewrite would lose
 //! something of) is first renamed to `progress.json.bak-<unix seconds>`; a
 //! file from a newer zeta, or one that cannot be read, is never written.
+//!
+//! No symbolic link is followed where zeta creates a file: the lock file
+//! is opened with `O_NOFOLLOW` (and without blocking, so a FIFO planted
+//! there cannot stall a save), the temporary file is created with
+//! `O_EXCL`. The progress file itself may be the student's own link (into
+//! a synced folder, say): it is resolved first, and the lock, the
+//! temporary file and the rename all happen beside its target, so the link
+//! stays a link and the target is replaced atomically.
+//!
+//! The lock is waited for at most [`LOCK_WAIT`]: a workbook whose lock
+//! another zeta holds goes on without saving (and says so), and tries
+//! again at the next save.
 
-use std::fs::{self, File};
+use std::fs::{self, File, TryLockError};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
-use std::time::{Duration, SystemTime};
+use std::thread;
+use std::time::{Duration, Instant, SystemTime};
 
 use super::Progress;
 use super::file::{self, LoadError, Saved};
@@ -26,6 +39,14 @@ use crate::bounded_read::{self, ReadError};
 /// holds a place and exercise keys of some 30 bytes each, so this is half
 /// a million of them; a larger file is left alone rather than read.
 pub const MAX_BYTES: u64 = 16 << 20;
+
+/// How long a save, or a workbook opening the store, waits for the lock
+/// another zeta holds (its saves take milliseconds) before it goes on
+/// without saving.
+pub const LOCK_WAIT: Duration = Duration::from_secs(1);
+
+/// How many symbolic links are followed to the progress file's target.
+const MAX_LINKS: usize = 40;
 
 /// A temporary file older than this is stale whoever wrote it: a save
 /// takes milliseconds.
@@ -45,6 +66,9 @@ pub struct Current {
     pub saved: Option<Saved>,
     /// Where the old file was kept, and why.
     pub set_aside: Option<SetAside>,
+    /// Another zeta held the lock for [`LOCK_WAIT`]: the file was read
+    /// without it, and nothing was removed or set aside.
+    pub locked: bool,
 }
 
 /// A file kept under another name before it was replaced.
@@ -64,6 +88,8 @@ pub enum Refusal {
     Newer(u64),
     /// It is damaged, and renaming it to a backup failed.
     NotSetAside { why: String, error: io::Error },
+    /// Another zeta held the lock for [`LOCK_WAIT`].
+    Locked,
     /// Locking or writing failed.
     Io(io::Error),
 }
@@ -79,6 +105,7 @@ impl std::fmt::Display for Refusal {
                     "it is damaged ({why}) and could not be set aside: {error}"
                 )
             }
+            Refusal::Locked => f.write_str("progress is locked by another zeta"),
             Refusal::Io(error) => write!(f, "{error}"),
         }
     }
@@ -108,14 +135,25 @@ impl Store {
     /// What a workbook opening the store starts from: removes stale
     /// temporary files, then reads the file, setting a damaged one aside.
     /// Works without the lock where it cannot be taken (a read-only
-    /// directory), then removing and setting aside nothing.
+    /// directory, or another zeta holding it past [`LOCK_WAIT`]), then
+    /// removing and setting aside nothing.
     pub fn open(&self) -> Result<Current, Refusal> {
-        let _lock = match self.lock() {
+        let real = self.followed().map_err(Refusal::Io)?;
+        let _lock = match real.lock() {
             Ok(lock) => lock,
-            Err(error) => return self.open_unlocked(error),
+            Err(Refusal::Locked) => {
+                let held = io::Error::other("progress is locked by another zeta");
+                let current = real.open_unlocked(held)?;
+                return Ok(Current {
+                    locked: true,
+                    ..current
+                });
+            }
+            Err(Refusal::Io(error)) => return real.open_unlocked(error),
+            Err(refusal) => return Err(refusal),
         };
-        self.remove_stale_temporaries();
-        self.current()
+        real.remove_stale_temporaries();
+        real.current()
     }
 
     /// [`Store::open`] when the lock could not be taken: `lock_error`.
@@ -124,6 +162,7 @@ impl Store {
             Ok(saved) => Ok(Current {
                 saved,
                 set_aside: None,
+                locked: false,
             }),
             Err(error) if error.is_damaged() => Err(Refusal::NotSetAside {
                 why: error.to_string(),
@@ -137,11 +176,12 @@ impl Store {
     /// doc); says whether an old file had to be set aside first. On any
     /// failure the file is as it was.
     pub fn save(&self, progress: &Progress) -> Result<Option<SetAside>, Refusal> {
-        if let Some(dir) = self.directory() {
+        let real = self.followed().map_err(Refusal::Io)?;
+        if let Some(dir) = real.directory() {
             fs::create_dir_all(dir).map_err(Refusal::Io)?;
         }
-        let _lock = self.lock().map_err(Refusal::Io)?;
-        let current = self.current()?;
+        let _lock = real.lock()?;
+        let current = real.current()?;
         let mut merged = progress.clone();
         let extra = match current.saved {
             Some(saved) => {
@@ -151,15 +191,39 @@ impl Store {
             }
             None => Default::default(),
         };
-        let temporary = self
+        let temporary = real
             .write_temporary(&file::to_text(&merged, &extra))
             .map_err(Refusal::Io)?;
-        self.replace_with(&temporary)
+        real.replace_with(&temporary)
             .inspect_err(|_| {
                 let _ = fs::remove_file(&temporary);
             })
             .map_err(Refusal::Io)?;
         Ok(current.set_aside)
+    }
+
+    /// The store at the file the path leads to: the path itself, or the
+    /// target of the symbolic link(s) it is (which need not exist yet).
+    fn followed(&self) -> io::Result<Store> {
+        let mut path = self.path.clone();
+        for _ in 0..MAX_LINKS {
+            match fs::symlink_metadata(&path) {
+                Ok(metadata) if metadata.file_type().is_symlink() => {
+                    let target = fs::read_link(&path)?;
+                    path = match path.parent() {
+                        Some(dir) => dir.join(target),
+                        None => target,
+                    };
+                }
+                Ok(_) => return Ok(Store::at(path)),
+                Err(error) if nothing_there(&error) => return Ok(Store::at(path)),
+                Err(error) => return Err(error),
+            }
+        }
+        Err(io::Error::other(format!(
+            "{} is a chain of more than {MAX_LINKS} symbolic links",
+            self.path.display()
+        )))
     }
 
     /// The file as it is now; a damaged one, or one with solved entries a
@@ -177,6 +241,7 @@ impl Store {
                 return Ok(Current {
                     saved,
                     set_aside: None,
+                    locked: false,
                 });
             }
             Err(error) if error.is_damaged() => (None, error.to_string()),
@@ -186,6 +251,7 @@ impl Store {
             Ok(backup) => Ok(Current {
                 saved,
                 set_aside: Some(SetAside { backup, why }),
+                locked: false,
             }),
             Err(error) => Err(Refusal::NotSetAside { why, error }),
         }
@@ -209,16 +275,30 @@ impl Store {
     }
 
     /// Takes the advisory lock on the lock file beside the progress file,
-    /// waiting for another workbook's save to finish; released when the
-    /// returned file is dropped (or its process dies).
-    fn lock(&self) -> io::Result<File> {
-        let lock = File::options()
-            .create(true)
-            .truncate(false)
-            .write(true)
-            .open(self.sibling(".", ".lock"))?;
-        lock.lock()?;
-        Ok(lock)
+    /// waiting at most [`LOCK_WAIT`] for another workbook's save to finish;
+    /// released when the returned file is dropped (or its process dies).
+    /// The lock file is opened without following a symbolic link and
+    /// without blocking, and must be a regular file.
+    fn lock(&self) -> Result<File, Refusal> {
+        let path = self.sibling(".", ".lock");
+        let lock = open_lock_file(&path).map_err(|error| Refusal::Io(no_follow(&path, error)))?;
+        if !lock.metadata().map_err(Refusal::Io)?.is_file() {
+            return Err(Refusal::Io(io::Error::other(format!(
+                "{} is not a regular file",
+                path.display()
+            ))));
+        }
+        let deadline = Instant::now() + LOCK_WAIT;
+        loop {
+            match lock.try_lock() {
+                Ok(()) => return Ok(lock),
+                Err(TryLockError::WouldBlock) if Instant::now() < deadline => {
+                    thread::sleep(Duration::from_millis(10));
+                }
+                Err(TryLockError::WouldBlock) => return Err(Refusal::Locked),
+                Err(TryLockError::Error(error)) => return Err(Refusal::Io(error)),
+            }
+        }
     }
 
     /// The temporary file this process's saves write first.
@@ -226,10 +306,26 @@ impl Store {
         self.sibling(".", &format!(".{}.tmp", std::process::id()))
     }
 
-    /// Writes `text` to the temporary file and syncs it to disk.
+    /// Writes `text` to a new temporary file and syncs it to disk. The
+    /// file is created, never opened: whatever is at its name (a leftover
+    /// of this pid, or a symbolic link planted there) is removed first, so
+    /// a link's target is never written.
     fn write_temporary(&self, text: &str) -> io::Result<PathBuf> {
         let temporary = self.temporary_path();
-        let written = File::create(&temporary).and_then(|mut file| {
+        let create = || {
+            File::options()
+                .write(true)
+                .create_new(true)
+                .open(&temporary)
+        };
+        let created = match create() {
+            Err(error) if error.kind() == io::ErrorKind::AlreadyExists => {
+                fs::remove_file(&temporary)?;
+                create()
+            }
+            created => created,
+        };
+        let written = created.and_then(|mut file| {
             file.write_all(text.as_bytes())?;
             file.sync_all()
         });
@@ -299,6 +395,44 @@ impl Store {
 
     fn directory(&self) -> Option<&Path> {
         self.path.parent().filter(|d| !d.as_os_str().is_empty())
+    }
+}
+
+/// Opens (creating it if need be) the lock file at `path` for writing,
+/// without following a symbolic link and without blocking (a FIFO).
+#[cfg(unix)]
+fn open_lock_file(path: &Path) -> io::Result<File> {
+    use rustix::fs::OFlags;
+    use std::os::unix::fs::OpenOptionsExt;
+    let flags = OFlags::NOFOLLOW | OFlags::NONBLOCK;
+    File::options()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .custom_flags(flags.bits() as i32)
+        .open(path)
+}
+
+#[cfg(not(unix))]
+fn open_lock_file(path: &Path) -> io::Result<File> {
+    File::options()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .open(path)
+}
+
+/// `error` from opening `path` without following links, said plainly when
+/// the path is a symbolic link.
+fn no_follow(path: &Path, error: io::Error) -> io::Error {
+    let is_link = fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
+    if is_link {
+        io::Error::other(format!(
+            "{} is a symbolic link, and zeta follows none where it writes",
+            path.display()
+        ))
+    } else {
+        error
     }
 }
 

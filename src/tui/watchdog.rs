@@ -10,9 +10,9 @@
 //! - the loop has been working for [`STUCK`] with a stop key waiting
 //!   that it has not read, or the terminal hung up.
 //!
-//! It never waits on the loop, so a signal never waits on physics. Progress
-//! is saved after every update, so what is abandoned is only the work in
-//! progress.
+//! It never waits on the loop, so a signal never waits on physics. The
+//! progress the loop last offered is saved before the process ends, so
+//! what is abandoned is only the work in progress.
 
 use std::sync::Arc;
 use std::sync::Mutex;
@@ -75,8 +75,14 @@ impl Drop for Work<'_> {
 impl Watchdog {
     /// Starts the watchdog thread. `active` tells whether the terminal is
     /// still in the workbook's modes, `restore` restores it, `hung_up`
-    /// whether the terminal has gone.
-    pub fn start(active: fn() -> bool, restore: fn(), hung_up: fn() -> bool) -> Watchdog {
+    /// whether the terminal has gone; `before_exit` runs after the restore
+    /// when it ends the workbook (it saves the last progress offered).
+    pub fn start(
+        active: fn() -> bool,
+        restore: fn(),
+        hung_up: fn() -> bool,
+        before_exit: Box<dyn Fn() + Send>,
+    ) -> Watchdog {
         let shared = Arc::new(Shared {
             epoch: Instant::now(),
             busy_since: AtomicU64::new(0),
@@ -94,6 +100,7 @@ impl Watchdog {
                 }
                 if let Some(exit) = verdict(&watched, hung_up) {
                     restore();
+                    before_exit();
                     std::process::exit(i32::from(exit.status()));
                 }
             }
