@@ -422,3 +422,11 @@ fn a_closed_stdout_is_a_failure_to_write_like_a_full_disk() {
         Some(0)
     );
 }
+
+#[test]
+fn a_number_may_start_with_its_decimal_point_as_it_may_end_with_it() {
+    let leading = success(&["solve", "--c", ".5", "--json"]);
+    let trailing = success(&["solve", "--c", "0.5", "--json"]);
+    assert_eq!(leading, trailing);
+    assert!(success(&["solve", "--c", "5.", "--json"]).contains("\"c\": 5.0"));
+}

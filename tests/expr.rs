@@ -314,10 +314,27 @@ fn malformed_numbers() {
         (ErrorKind::MalformedNumber { text: text("2.5e") }, Some(2))
     );
     assert_eq!(
-        failure(".5"),
-        (ErrorKind::MalformedNumber { text: text(".5") }, Some(0))
+        failure(".e5"),
+        (ErrorKind::MalformedNumber { text: text(".e5") }, Some(0))
     );
     assert_eq!(error("1e").to_string(), "malformed number '1e' at column 1");
+}
+
+#[test]
+fn a_number_may_start_with_its_point_where_a_value_is_expected() {
+    assert_eq!(value(".5"), 0.5);
+    assert_eq!(value("-.5 + 2*.25 + (.5) + max(1, .5) + .5e1 + 5."), 11.5);
+    assert_eq!(value("2 ^ .5"), 2f64.sqrt());
+    // Elsewhere the point is the error it was, at its own column.
+    assert_eq!(
+        failure("2 .5"),
+        (ErrorKind::MissingOperator { found: text(".5") }, Some(2))
+    );
+    assert_eq!(
+        failure(".5.5"),
+        (ErrorKind::MissingOperator { found: text(".5") }, Some(2))
+    );
+    assert_eq!(error("1/.0").to_string(), "division by zero at column 2");
 }
 
 #[test]

@@ -20,7 +20,7 @@
 //!
 //! # Syntax
 //!
-//! Numbers (`40`, `0.1`, `1.`, `2.5e-3`; no leading `.`), names (letters,
+//! Numbers (`40`, `0.1`, `1.`, `.5`, `2.5e-3`), names (letters,
 //! digits and `_`, not starting with a digit), parentheses, calls `f(a, b)`
 //! and, from loosest to tightest: `+ -`, then `* / %`, then unary `+ -`,
 //! then `^` (right-associative): `-2^2` is −4 and `2^-1` is 0.5. There is no

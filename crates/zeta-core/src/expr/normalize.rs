@@ -223,6 +223,10 @@ fn map_symbols(chars: &[char], first: usize) -> Vec<Mapped> {
             }
             i += run.len();
         } else {
+            if c == '.' && next.is_some_and(|d| d.is_ascii_digit()) && expects_value(&out) {
+                // `.5` is 0.5, as `5.` is 5 (meval reads only the latter).
+                push_str(&mut out, "0", column, true);
+            }
             match replacement(c) {
                 Some(s) => push_str(&mut out, s, column, false),
                 None => push_str(&mut out, c.encode_utf8(&mut [0; 4]), column, false),
@@ -231,6 +235,17 @@ fn map_symbols(chars: &[char], first: usize) -> Vec<Mapped> {
         }
     }
     out
+}
+
+/// Whether the mapped text so far ends where a value must come: at the
+/// start, or after an operator, `(` or `,` (spaces aside). After anything
+/// else (`2 .5`, `x.5`) a leading `.` stays the error it is.
+fn expects_value(mapped: &[Mapped]) -> bool {
+    mapped
+        .iter()
+        .rev()
+        .find(|m| m.c != ' ')
+        .is_none_or(|m| "+-*/%^(,".contains(m.c))
 }
 
 /// The length in characters of the word at the start of `chars`: a name
