@@ -72,7 +72,7 @@ fn a_data_file_that_is_a_device_or_a_fifo_is_refused_unread() {
     let zero = bad(&["--data", "/dev/zero"]);
     assert_eq!(
         zero,
-        "zeta: --data: /dev/zero is not a regular file (a FIFO, socket or device), so it is not read"
+        "zeta: /dev/zero is not a regular file (a FIFO, socket or device), so it is not read"
     );
     let dir = tempfile::tempdir().unwrap();
     let fifo = dir.path().join("pipe.csv");

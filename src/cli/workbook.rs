@@ -7,8 +7,8 @@ use std::process::ExitCode;
 
 use super::CliError;
 use crate::app::{Action, Model, update};
-use crate::bounded_read::{self, MAX_RECORD_BYTES};
 use crate::identify::Record;
+use crate::identify::table::Layout;
 use crate::lesson::{Lesson, mystery, record};
 use crate::lesson_folder;
 use crate::progress::{Autosave, Place, Saver, Store};
@@ -99,32 +99,14 @@ fn lab_record(args: &WorkbookArgs<'_>) -> Result<Option<(Record, String)>, CliEr
             "draws the lab lesson's record: give either --data or --seed",
         )),
         (Some(path), None) => {
-            let source = path.display().to_string();
-            let text = read_data(path)?;
-            let record = record::from_text(&text, &source).map_err(CliError::input)?;
+            let layout = Layout::default();
+            let (record, source) = super::identify::read_record(path, &mut io::empty(), &layout)?;
+            let record = record::enough(record, &source).map_err(CliError::input)?;
             Ok(Some((record, source)))
         }
         (None, Some(seed)) => Ok(Some((mystery::record(seed), format!("--seed {seed}")))),
         (None, None) => Ok(None),
     }
-}
-
-/// The text of the `--data` file: a regular file of at most
-/// [`MAX_RECORD_BYTES`] (a FIFO or a device is refused without waiting on
-/// it), in UTF-8.
-fn read_data(path: &Path) -> Result<String, CliError> {
-    let shown = path.display();
-    let bytes = bounded_read::regular_file(path, MAX_RECORD_BYTES)
-        .map_err(|error| CliError::option("data", format!("{shown} {error}")))?;
-    String::from_utf8(bytes).map_err(|error| {
-        CliError::option(
-            "data",
-            format!(
-                "{shown} is not a text file (invalid UTF-8 at byte {}); save it as UTF-8",
-                error.utf8_error().valid_up_to()
-            ),
-        )
-    })
 }
 
 /// The lessons of `dir`, or the built-in ones, checked at their starting

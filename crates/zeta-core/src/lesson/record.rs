@@ -69,6 +69,11 @@ pub fn measure(lessons: &mut [Lesson], record: Record) -> Result<usize, String> 
 /// signal), with at least [`MIN_SAMPLES`] samples; the error names `name`.
 pub fn from_text(text: &str, name: &str) -> Result<Record, String> {
     let record = table::read(text, name, &Layout::default()).map_err(|e| e.to_string())?;
+    enough(record, name)
+}
+
+/// `record` if it has at least [`MIN_SAMPLES`] samples; the error names `name`.
+pub fn enough(record: Record, name: &str) -> Result<Record, String> {
     if record.time.len() < MIN_SAMPLES {
         return Err(format!(
             "{name}: {} samples, a record needs at least {MIN_SAMPLES}",
