@@ -617,6 +617,7 @@ fn every_broken_fixture_is_reported_at_its_place() {
         "target-bounds.toml:67:1: a target needs exactly one of at_most and at_least, found neither",
         "target-bounds.toml:73:9: unknown function 'envv'",
         "too-many-hints.toml:18:24: too many hints: at most 2, found 3",
+        "too-many-presets.toml:46:8: too many presets: at most 9 (the keys 1 to 9 apply them), found 10",
         "undefined-at-start.toml:13:8: at the starting parameters: ωd is undefined: the motion does not oscillate (ζ ≥ 1)",
         "unknown-check.toml:8:11: unknown variant `energy_balance`, expected one of `characteristic_equation`, `equation_of_motion`, `initial_conditions`, `constants`",
         "unknown-field.toml:8:1: unknown field `colour`, expected one of `title`, `text`, `formulas`, `after`, `checks`, `targets`, `plot`, `plot_options`, `presets`, `exercise`, `assumes`",
@@ -1209,4 +1210,27 @@ fn a_record_that_is_a_device_a_fifo_or_a_link_out_of_the_folder_is_refused_unrea
         symlink(&real, rec).expect("a link");
     });
     assert_eq!(status, Some(0), "{lines:?}");
+}
+
+#[test]
+fn presets_past_the_nine_keys_are_one_problem_and_are_not_evaluated() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let fixture = std::fs::read_to_string(Path::new(FIXTURES).join("broken/too-many-presets.toml"))
+        .expect("the fixture");
+    let (head, exercise) = fixture.split_at(fixture.find("[steps.exercise]").expect("an exercise"));
+    let head = &head[..head.find("[[steps.presets]]").expect("a preset")];
+    // 800 presets, each of which would fail if it were evaluated.
+    let presets: String = (1..=800)
+        .map(|n| format!("[[steps.presets]]\nname = \"preset {n}\"\nm = \"1/(c - c)\"\n\n"))
+        .collect();
+    let text = format!("{head}{presets}{exercise}");
+    std::fs::write(dir.path().join("many.toml"), text).expect("written");
+    let (status, lines) = check_lessons_in(dir.path());
+    assert_eq!(status, Some(2));
+    let problems: Vec<&String> = lines.iter().filter(|l| l.contains("preset")).collect();
+    assert_eq!(problems.len(), 10, "{lines:#?}");
+    assert!(
+        problems[0].ends_with("too many presets: at most 9 (the keys 1 to 9 apply them), found 800"),
+        "{lines:#?}"
+    );
 }

@@ -254,7 +254,8 @@ pub struct Step {
     pub plot: Option<Spanned<PlotKind>>,
     /// Guides and the time span of the step's time plots.
     pub plot_options: Option<PlotOptions>,
-    /// Named parameter sets the student can switch to.
+    /// Named parameter sets the student can switch to: up to
+    /// [`MAX_PRESETS`], one for each of the keys 1 to 9.
     #[serde(default)]
     pub presets: Vec<Preset>,
     /// A question to answer (optional).
@@ -502,3 +503,6 @@ pub const DEFAULT_TOLERANCE: f64 = 0.01;
 
 /// The most hints an exercise may have.
 pub const MAX_HINTS: usize = 2;
+
+/// The most presets a step may have: the keys 1 to 9 apply them.
+pub const MAX_PRESETS: usize = 9;

@@ -18,7 +18,7 @@ use super::super::parameters::Inputs;
 use super::super::preset::Preset;
 use super::super::record;
 use super::super::schema::{
-    self, DEFAULT_TOLERANCE, LessonFile, MAX_HINTS, ParamValues, PlotKind, Value,
+    self, DEFAULT_TOLERANCE, LessonFile, MAX_HINTS, MAX_PRESETS, ParamValues, PlotKind, Value,
 };
 use super::super::setting::{Setting, SettingError};
 use super::super::solved::GoalError;
@@ -416,7 +416,17 @@ impl Checker<'_> {
         start: Option<&Setting>,
     ) -> Vec<Preset> {
         let mut presets: Vec<Preset> = Vec::new();
-        for preset in &step.presets {
+        if let Some(extra) = step.presets.get(MAX_PRESETS) {
+            self.at(
+                extra.name.span().start,
+                format!(
+                    "too many presets: at most {MAX_PRESETS} (the keys 1 to 9 apply them), found {}",
+                    step.presets.len()
+                ),
+            );
+        }
+        // Those past the keys are not checked further: the file must change.
+        for preset in step.presets.iter().take(MAX_PRESETS) {
             let name = preset.name.get_ref();
             let at = preset.name.span().start;
             if name.trim().is_empty() {
