@@ -1,7 +1,7 @@
 //! Bare `zeta`: the workbook in the terminal, where the student left off or
 //! at `--lesson ID`; and the lesson loading it shares with `zeta render`.
 
-use std::io::{self, Write};
+use std::io::{self, IsTerminal, Write};
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -12,6 +12,7 @@ use crate::identify::table::Layout;
 use crate::lesson::{Lesson, mystery, record};
 use crate::lesson_folder;
 use crate::progress::{Autosave, Place, Saver, Store};
+use crate::sanitize;
 use crate::tui;
 use crate::ui::theme::Theme;
 
@@ -35,7 +36,8 @@ pub struct WorkbookArgs<'a> {
 /// Opens the workbook; returns when the student quits or the terminal goes.
 pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
     let mut lessons = load_lessons(args.lessons_dir)?;
-    let index = match (lab_record(&args)?, args.lesson) {
+    let mut status = Status::default();
+    let index = match (lab_record(&args, &mut status)?, args.lesson) {
         (Some(_), Some(_)) => {
             let option = if args.data.is_some() { "data" } else { "seed" };
             return Err(CliError::option(
@@ -43,12 +45,19 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
                 "opens the lab lesson on the record: give it without --lesson",
             ));
         }
-        (Some((record, source)), None) => Some(
-            record::measure(&mut lessons, record)
-                .map_err(|e| CliError::input(format!("{source}: {e}")))?,
-        ),
+        (Some((record, source)), None) => {
+            status.say(&format!(
+                "measuring the record ({} samples)…",
+                record.time.len()
+            ));
+            Some(
+                record::measure(&mut lessons, record)
+                    .map_err(|e| CliError::input(format!("{source}: {e}")))?,
+            )
+        }
         (None, lesson) => lesson.map(|id| lesson_index(&lessons, id)).transpose()?,
     };
+    drop(status);
     if !tui::has_terminal() {
         return Err(CliError::input(
             "the workbook needs a terminal (stdin and stdout must be a TTY); for headless use see zeta --help",
@@ -92,13 +101,17 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
 /// The record the lab lesson opens on, and how messages name it: the
 /// file of `--data` (read as `zeta identify` reads it), the mystery system
 /// of `--seed`, or none.
-fn lab_record(args: &WorkbookArgs<'_>) -> Result<Option<(Record, String)>, CliError> {
+fn lab_record(
+    args: &WorkbookArgs<'_>,
+    status: &mut Status,
+) -> Result<Option<(Record, String)>, CliError> {
     match (args.data, args.seed) {
         (Some(_), Some(_)) => Err(CliError::option(
             "seed",
             "draws the lab lesson's record: give either --data or --seed",
         )),
         (Some(path), None) => {
+            status.say(&format!("reading {}…", path.display()));
             let layout = Layout::default();
             let (record, source) = super::identify::read_record(path, &mut io::empty(), &layout)?;
             let record = record::enough(record, &source).map_err(CliError::input)?;
@@ -106,6 +119,34 @@ fn lab_record(args: &WorkbookArgs<'_>) -> Result<Option<(Record, String)>, CliEr
         }
         (None, Some(seed)) => Ok(Some((mystery::record(seed), format!("--seed {seed}")))),
         (None, None) => Ok(None),
+    }
+}
+
+/// One line on stderr saying what is taking time before the workbook
+/// opens (reading and measuring a record of 10⁷ samples takes seconds),
+/// when stderr is a terminal; erased when a new one is said and when
+/// dropped, so that an error or the workbook follows on a clean line.
+#[derive(Default)]
+struct Status {
+    shown: bool,
+}
+
+impl Status {
+    fn say(&mut self, text: &str) {
+        let mut stderr = io::stderr();
+        if stderr.is_terminal() {
+            let _ = write!(stderr, "\r\x1b[2Kzeta: {}", sanitize::for_one_line(text));
+            let _ = stderr.flush();
+            self.shown = true;
+        }
+    }
+}
+
+impl Drop for Status {
+    fn drop(&mut self) {
+        if self.shown {
+            let _ = write!(io::stderr(), "\r\x1b[2K");
+        }
     }
 }
 

@@ -7,6 +7,7 @@ use std::sync::Arc;
 use crate::identify::Record;
 use crate::identify::picks::{self, Picked};
 use crate::lesson::MeasuredRecord;
+use crate::ui::plot::kinds::record_trace;
 
 /// How a key moves the cursor.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -29,6 +30,8 @@ pub struct Lab {
     cursor: usize,
     /// Picked samples, increasing.
     picks: Vec<usize>,
+    /// The points the record plot draws ([`record_trace`]), made once.
+    trace: Vec<(f64, f64)>,
 }
 
 impl Lab {
@@ -37,6 +40,7 @@ impl Lab {
         let record = &measured.record;
         Lab {
             turning: picks::turning_points(record, measured.rest()),
+            trace: record_trace(record),
             period: measured
                 .period()
                 .or_else(|| picks::period(record, measured.rest())),
@@ -61,6 +65,11 @@ impl Lab {
 
     pub fn record(&self) -> &Record {
         &self.measured.record
+    }
+
+    /// The points that draw the record on any screen.
+    pub fn trace(&self) -> &[(f64, f64)] {
+        &self.trace
     }
 
     /// The rest value heights are measured from: the fit's x̄.

@@ -315,6 +315,7 @@ impl Model {
     pub fn record_plot(&self) -> Option<RecordPlot<'_>> {
         self.lab.as_ref().map(|lab| RecordPlot {
             record: lab.record(),
+            trace: lab.trace(),
             rest: lab.rest(),
             cursor: lab.cursor(),
             picks: lab.picks(),

@@ -13,7 +13,7 @@ mod roots;
 mod simulation;
 
 pub use over_time::Coordinate;
-pub use record::RecordPlot;
+pub use record::{RecordPlot, record_trace};
 
 use crate::lesson::{PlotKind, TimePlot};
 use crate::physics::Params;
