@@ -469,6 +469,11 @@ fn bad_settings_name_the_parameter() {
         "zeta: --set: m_eq = m*l^2 must be greater than 0, got −0.25"
     );
     assert!(pendulum("k=-1000").starts_with("zeta: --set: k_eq = "));
+    // The model's own rules, as `zeta simulate` refuses by them.
+    assert_eq!(
+        pendulum("c=-5"),
+        "zeta: --set: c must be at least 0 N·s/m (a damper only dissipates), got -5"
+    );
     assert_eq!(
         bad(&["--lessons", EXAMPLES, "example", "list", "--set", "c=1"]),
         "zeta: --set: sets a parameter of one example's model: zeta example NAME --set NAME=EXPR"

@@ -28,6 +28,7 @@ use super::measured::{MeasuredRecord, NOISE};
 use super::schema::PlotKind;
 use super::scope::{EQUIVALENT, VARIABLES};
 use super::setting::{Setting, SettingError};
+use super::simulation;
 use super::solved::Solved;
 
 /// One parameter as the panel shows it.
@@ -293,6 +294,13 @@ impl Inputs {
             .collect();
         let values = expr::resolve(&definitions, &()).map_err(SettingError::Expression)?;
         let setting = model_setting(model, values)?;
+        // The workbook and `zeta example` accept what `zeta simulate` does.
+        if let Some(error) = model
+            .kind
+            .and_then(|kind| simulation::refusal(kind, |name| setting.value(name)))
+        {
+            return Err(SettingError::Model(error));
+        }
         let goals = model
             .goals
             .iter()

@@ -25,7 +25,7 @@ use std::sync::Arc;
 use crate::expr::{CallError, DefinitionError, ExprError};
 use crate::format::number_text;
 use crate::inputs::InputError;
-use crate::physics::examples::Example;
+use crate::physics::examples::{Example, ModelError};
 use crate::physics::{ParamError, Params};
 
 use super::eval_error::Cause;
@@ -283,6 +283,9 @@ pub enum SettingError {
     /// A preset's value for parameter `name` uses a name that has no value
     /// at the current parameters; `message` says why.
     Undefined { name: String, message: String },
+    /// A worked example's model refuses the values, as its simulation
+    /// does (c < 0: a damper only dissipates).
+    Model(ModelError),
     /// There is not one text per parameter.
     Count { expected: usize, found: usize },
 }
@@ -304,6 +307,7 @@ impl SettingError {
             SettingError::Physics(error) => error.name(),
             SettingError::Equivalent { quantity, .. } => quantity,
             SettingError::Undefined { name, .. } => name,
+            SettingError::Model(error) => error.name(),
             SettingError::Count { .. } => "",
         }
     }
@@ -320,6 +324,7 @@ impl fmt::Display for SettingError {
                 write!(f, "{message}{}", crate::expr::at_column(*position))
             }
             SettingError::Undefined { name, message } => write!(f, "{name}: {message}"),
+            SettingError::Model(error) => write!(f, "{error}"),
             SettingError::Count { expected, found } => {
                 write!(f, "expected {expected} parameter texts, got {found}")
             }

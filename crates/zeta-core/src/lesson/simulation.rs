@@ -16,7 +16,9 @@
 use crate::expr::{Arity, CallError};
 use crate::format;
 use crate::physics::examples::Example;
-use crate::physics::examples::{Bicycle, Dynamics, Simulation, SpringPendulum, design};
+use crate::physics::examples::{
+    Bicycle, Dynamics, ModelError, Simulation, SpringPendulum, design,
+};
 
 use super::scope::{NameInfo, simulation_functions};
 
@@ -66,6 +68,32 @@ pub struct Simulated {
     mechanism: Result<Mechanism, String>,
 }
 
+/// The model of `kind` at the values `value` gives by name, validated;
+/// `None` when one of its parameters has no value.
+fn mechanism(
+    kind: Example,
+    value: &impl Fn(&str) -> Option<f64>,
+) -> Option<Result<Mechanism, ModelError>> {
+    Some(match kind {
+        Example::SpringPendulum => {
+            let pendulum = SpringPendulum::from_values(value)?;
+            pendulum.validate().map(|()| Mechanism::Pendulum(pendulum))
+        }
+        Example::BicycleSuspension => {
+            let wheel = Bicycle::from_values(value)?;
+            wheel.validate().map(|()| Mechanism::Wheel(wheel))
+        }
+    })
+}
+
+/// Why the values `value` gives make no model of `kind` (`c must be at
+/// least 0 N·s/m (a damper only dissipates), got -5`), the rule `zeta
+/// simulate` refuses them by; `None` when they make one, or when a
+/// parameter of the model is missing (the lesson's check says so).
+pub fn refusal(kind: Example, value: impl Fn(&str) -> Option<f64>) -> Option<ModelError> {
+    mechanism(kind, &value)?.err()
+}
+
 impl Simulated {
     /// The model of `kind` at the values `value` gives by name.
     pub fn new(kind: Example, value: impl Fn(&str) -> Option<f64>) -> Simulated {
@@ -76,13 +104,12 @@ impl Simulated {
                 name.copied().unwrap_or("?")
             )
         };
-        let mechanism = match kind {
-            Example::SpringPendulum => SpringPendulum::from_values(&value)
-                .ok_or_else(|| missing(&SpringPendulum::NAMES))
-                .and_then(|p| p.validate().map(|()| Mechanism::Pendulum(p)).map_err(text)),
-            Example::BicycleSuspension => Bicycle::from_values(&value)
-                .ok_or_else(|| missing(&Bicycle::NAMES))
-                .and_then(|b| b.validate().map(|()| Mechanism::Wheel(b)).map_err(text)),
+        let mechanism = match mechanism(kind, &value) {
+            Some(validated) => validated.map_err(text),
+            None => Err(missing(match kind {
+                Example::SpringPendulum => &SpringPendulum::NAMES,
+                Example::BicycleSuspension => &Bicycle::NAMES,
+            })),
         };
         Simulated { kind, mechanism }
     }

@@ -173,6 +173,7 @@ impl Checker<'_> {
             } => (message.clone(), *position),
             SettingError::Physics(_)
             | SettingError::Undefined { .. }
+            | SettingError::Model(_)
             | SettingError::Count { .. } => (error.to_string(), None),
         };
         let message = format!("{context}{message}");
