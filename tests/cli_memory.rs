@@ -1,89 +1,118 @@
-//! `zeta response` streams: its peak memory stays far below the size of its
-//! output. The real binary writes 2 × 10⁶ CSV rows (about 180 MB) into a pipe
-//! that this test drains slowly enough for the child to block on it; near the
-//! end, while the child is still alive, its peak resident set size (VmHWM in
-//! /proc/<pid>/status) is read and bounded.
+//! `zeta response` streams: the memory it holds does not grow with the
+//! number of rows. `cli::response::run` (what the binary's `main` calls)
+//! writes 2 × 10⁴ and then 2 × 10⁵ CSV rows (1.8 and 18 MB) into a
+//! counting sink, in process, and a counting allocator records the most
+//! heap memory live at once during each run: it must stay below 1 MiB and
+//! not grow from the smaller run to the larger (a writer that kept its rows
+//! would hold the 1.8 MB of the smaller one already).
 //!
-//! Linux only: elsewhere (no /proc/<pid>/status) the test is ignored, so it
-//! shows as not run rather than passing without checking.
+//! This replaced a test that piped 2 × 10⁶ rows out of the debug binary and
+//! read its peak resident set size from /proc (12.6 s of a debug run, Linux
+//! only): the allocator sees every byte of the heap on every platform, and
+//! the pipe adds nothing that `run` itself does not (it writes through the
+//! same 64 KiB buffer into whatever `Write` it is given).
 
-use std::fs;
-use std::io::{BufRead, BufReader};
-use std::process::{Child, Command, Stdio};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::io::{self, Write};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// Rows after the header.
-const SAMPLES: usize = 2_000_000;
+use zeta::cli::output::Format;
+use zeta::cli::response::{self, MethodArg, MotionArgs, ResponseArgs};
 
-/// The peak resident set size allowed, in bytes. Measured: about 4 MB in a
-/// release build and 5 MB in a debug build, whatever N.
-const PEAK_RSS_BOUND: u64 = 16 << 20;
+/// The system allocator, counting the bytes live and the most live at once.
+struct Counting;
 
-/// After how many lines read the child's peak memory is sampled: near the
-/// end, when almost all of the output has passed through the pipe, but with
-/// far more than a pipe's and a write buffer's worth still to come.
-const PROBES: [usize; 3] = [1_900_000, 1_950_000, 1_990_000];
+static LIVE: AtomicUsize = AtomicUsize::new(0);
+static PEAK: AtomicUsize = AtomicUsize::new(0);
 
-/// The peak resident set size of a live process, in bytes, from the
-/// `VmHWM:   3704 kB` line of its status; `None` once it has exited.
-fn peak_rss(pid: u32) -> Option<u64> {
-    let status = fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
-    let line = status.lines().find(|line| line.starts_with("VmHWM:"))?;
-    let kilobytes = line.split_whitespace().nth(1)?.parse::<u64>().ok()?;
-    Some(kilobytes * 1024)
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let pointer = unsafe { System.alloc(layout) };
+        if !pointer.is_null() {
+            let live = LIVE.fetch_add(layout.size(), Ordering::SeqCst) + layout.size();
+            PEAK.fetch_max(live, Ordering::SeqCst);
+        }
+        pointer
+    }
+
+    unsafe fn dealloc(&self, pointer: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(pointer, layout) };
+        LIVE.fetch_sub(layout.size(), Ordering::SeqCst);
+    }
 }
 
-fn spawn_response() -> Child {
-    Command::new(env!("CARGO_BIN_EXE_zeta"))
-        .args(["response", "--t-end", "10", "--samples"])
-        .arg(SAMPLES.to_string())
-        .args(["--format", "csv"])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .expect("the zeta binary starts")
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+/// The runs measure one at a time (the peak is the whole process's).
+static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
+
+/// A `Write` that only counts the bytes and lines given to it.
+#[derive(Default)]
+struct Counter {
+    bytes: u64,
+    lines: u64,
 }
+
+impl Write for Counter {
+    fn write(&mut self, buffer: &[u8]) -> io::Result<usize> {
+        self.bytes += buffer.len() as u64;
+        self.lines += buffer.iter().filter(|&&byte| byte == b'\n').count() as u64;
+        Ok(buffer.len())
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        Ok(())
+    }
+}
+
+/// The heap memory held above what was live before, bytes: the most the
+/// run held at once, and the output it wrote.
+fn run(samples: usize) -> (usize, Counter) {
+    let _turn = ONE_AT_A_TIME
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    let args = ResponseArgs {
+        motion: MotionArgs {
+            t_end: Some("10".to_string()),
+            ..MotionArgs::default()
+        },
+        samples,
+        method: MethodArg::Exact,
+        format: Format::Csv,
+    };
+    let mut out = Counter::default();
+    let before = LIVE.load(Ordering::SeqCst);
+    PEAK.store(before, Ordering::SeqCst);
+    response::run(&args, &mut out).expect("zeta response runs");
+    (PEAK.load(Ordering::SeqCst) - before, out)
+}
+
+/// The most heap memory a run may hold: the 64 KiB write buffer, one line,
+/// the parsed arguments and the sampler, with room to spare.
+const HELD_BOUND: usize = 1 << 20;
 
 #[test]
-#[cfg_attr(
-    not(target_os = "linux"),
-    ignore = "peak memory is read from /proc/<pid>/status, which only Linux has"
-)]
 fn response_streams_without_growing_memory() {
-    let mut child = spawn_response();
-    let pid = child.id();
-    let stdout = child.stdout.take().expect("stdout is piped");
-    let mut reader = BufReader::with_capacity(1 << 16, stdout);
-    let (mut lines, mut bytes) = (0usize, 0u64);
-    let mut probes = PROBES.iter().peekable();
-    let mut peaks = Vec::new();
-    loop {
-        let chunk = reader.fill_buf().expect("stdout can be read");
-        if chunk.is_empty() {
-            break;
-        }
-        lines += chunk.iter().filter(|&&byte| byte == b'\n').count();
-        let length = chunk.len();
-        bytes += length as u64;
-        reader.consume(length);
-        while probes.next_if(|&&probe| lines >= probe).is_some() {
-            peaks.extend(peak_rss(pid));
-        }
-    }
-    let status = child.wait().expect("the child can be waited for");
-    assert!(status.success(), "zeta response failed: {status}");
-    assert_eq!(lines, SAMPLES + 1, "header plus one row a sample");
-    assert!(
-        bytes > 10 * PEAK_RSS_BOUND,
-        "the output ({bytes} bytes) must dwarf the bound for the test to mean anything"
-    );
-    assert!(
-        !peaks.is_empty(),
-        "the child exited before its memory could be read"
-    );
-    for peak in peaks {
+    let (small, small_out) = run(20_000);
+    let (large, large_out) = run(200_000);
+    for (held, out, rows) in [(small, &small_out, 20_000), (large, &large_out, 200_000)] {
+        assert_eq!(out.lines, rows + 1, "header plus one row a sample");
         assert!(
-            peak < PEAK_RSS_BOUND,
-            "peak RSS {peak} bytes while writing {bytes} bytes (bound {PEAK_RSS_BOUND})"
+            out.bytes > HELD_BOUND as u64,
+            "the output ({} bytes) must exceed the bound for the test to mean anything",
+            out.bytes
+        );
+        assert!(
+            held < HELD_BOUND,
+            "{held} bytes held while writing {} bytes of {rows} rows",
+            out.bytes
         );
     }
+    assert!(
+        large <= small + 4096,
+        "the memory held grows with the rows: {small} → {large} bytes"
+    );
+    assert!(large_out.bytes > 8 * small_out.bytes);
 }

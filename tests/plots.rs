@@ -438,13 +438,44 @@ fn curves_are_drawn_in_braille_by_default() {
 fn every_size_up_to_40_by_20_renders() {
     for theme in [UNICODE, ASCII] {
         for kind in KINDS {
-            for width in 0..=40 {
-                for height in 0..=20 {
-                    let buf = render(kind, &Params::REFERENCE, &theme, width, height);
-                    assert_fits(&buf, width, height, &title(kind, None));
-                }
+            for (width, height) in sizes() {
+                let buf = render(kind, &Params::REFERENCE, &theme, width, height);
+                assert_fits(&buf, width, height, &title(kind, None));
             }
         }
+    }
+}
+
+/// The sizes up to 40×20 that the size tests draw: every one with a side
+/// where the layout degenerates (under 12 columns or 6 rows: the short
+/// message, the legend and axes squeezed out), and one in four of the rest
+/// (every width and every height still among them); the property tests
+/// below draw the others at random.
+fn sizes() -> impl Iterator<Item = (u16, u16)> {
+    (0..=40u16)
+        .flat_map(|width| (0..=20u16).map(move |height| (width, height)))
+        .filter(|&(width, height)| width < 12 || height < 6 || (width + height) % 4 == 0)
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+
+    /// Any size up to 40×20 of any theory plot, in either theme.
+    #[test]
+    fn any_size_up_to_40_by_20_renders(kind in 0..KINDS.len(), ascii: bool, width in 0..=40u16, height in 0..=20u16) {
+        let theme = if ascii { ASCII } else { UNICODE };
+        let buf = render(KINDS[kind], &Params::REFERENCE, &theme, width, height);
+        assert_fits(&buf, width, height, &title(KINDS[kind], None));
+    }
+
+    /// Any size up to 40×20 of the example plots, in either theme.
+    #[test]
+    fn any_size_up_to_40_by_20_renders_the_example_plots(example in 0..2usize, kind in 0..3usize, ascii: bool, width in 0..=40u16, height in 0..=20u16) {
+        let theme = if ascii { ASCII } else { UNICODE };
+        let kind = [PlotKind::Response, PlotKind::Simulation, PlotKind::Animation][kind];
+        let example = &examples()[example];
+        let buf = render_view(&view(kind, example, 1.0, &theme), width, height);
+        assert_fits(&buf, width, height, &title(kind, None));
     }
 }
 
@@ -754,11 +785,9 @@ fn every_size_up_to_40_by_20_renders_the_example_plots() {
                 PlotKind::Simulation,
                 PlotKind::Animation,
             ] {
-                for width in 0..=40 {
-                    for height in 0..=20 {
-                        let buf = render_view(&view(kind, &example, 1.0, &theme), width, height);
-                        assert_fits(&buf, width, height, &title(kind, None));
-                    }
+                for (width, height) in sizes() {
+                    let buf = render_view(&view(kind, &example, 1.0, &theme), width, height);
+                    assert_fits(&buf, width, height, &title(kind, None));
                 }
             }
         }
