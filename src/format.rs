@@ -2,7 +2,9 @@
 //! fixed precision, so that the same value always looks the same (and
 //! snapshots are stable), with the unit ([`number`], [`compact`],
 //! [`quantity`]); in lesson text with a true minus sign ([`typeset_number`],
-//! [`typeset_compact`], [`typeset_literal`]); a parameter's text that reads
+//! [`typeset_compact`], [`typeset_literal`]); to chosen significant digits
+//! or to the precision of an interval ([`significant`], [`plus_minus`]);
+//! a parameter's text that reads
 //! back exactly ([`number_text`]); the roots of the characteristic equation
 //! ([`complex`], [`root_pair`]).
 //!
@@ -59,6 +61,59 @@ pub fn compact(value: f64) -> String {
         Some((mantissa, exponent)) => format!("{}e{exponent}", trim_zeros(mantissa)),
         None => strip_negative_zero(trim_zeros(&text).to_string()),
     }
+}
+
+/// `value` to `digits` significant digits (at least 1), trailing zeros
+/// dropped: `6.2592`, `0.07989`, `21.082`, `1.2346e-7`.
+///
+/// ```
+/// use zeta::format::significant;
+/// assert_eq!(significant(6.259213, 5), "6.2592");
+/// assert_eq!(significant(0.0798881, 4), "0.07989");
+/// assert_eq!(significant(21.0, 5), "21");
+/// assert_eq!(significant(1.23456e-7, 5), "1.2346e-7");
+/// ```
+pub fn significant(value: f64, digits: usize) -> String {
+    let digits = digits.max(1);
+    if !value.is_finite() {
+        return non_finite(value);
+    }
+    let magnitude = value.abs();
+    if magnitude == 0.0 {
+        return "0".to_string();
+    }
+    if !(1e-4..1e15).contains(&magnitude) {
+        let text = format!("{value:.*e}", digits - 1);
+        return match text.split_once('e') {
+            Some((mantissa, exponent)) => format!("{}e{exponent}", trim_zeros(mantissa)),
+            None => text,
+        };
+    }
+    let exponent = magnitude.log10().floor() as i32;
+    let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
+    let text = format!("{value:.decimals$}");
+    strip_negative_zero(trim_zeros(&text).to_string())
+}
+
+/// `0.079888 ± 0.000080`: an estimate to the decimal of its half-width's
+/// second significant digit, as `zeta identify` reports a fit; a
+/// half-width that is not a positive number leaves the value as
+/// [`number`] writes it.
+///
+/// ```
+/// use zeta::format::plus_minus;
+/// assert_eq!(plus_minus(0.0798881, 7.962e-5), "0.079888 ± 0.000080");
+/// assert_eq!(plus_minus(7.85398, 0.0012), "7.8540 ± 0.0012");
+/// ```
+pub fn plus_minus(value: f64, half_width: f64) -> String {
+    if !(half_width > 0.0 && half_width.is_finite()) {
+        return number(value);
+    }
+    let decimals = (1.0 - half_width.log10().floor()).clamp(0.0, 12.0) as usize;
+    if value.abs() >= 1e6 || value.abs() < 1e-4 {
+        return format!("{value:.2e} ± {half_width:.1e}");
+    }
+    format!("{value:.decimals$} ± {half_width:.decimals$}")
 }
 
 /// `value` followed by its unit (nothing for a pure number): `19.843 rad/s`.

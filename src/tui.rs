@@ -211,7 +211,8 @@ fn event_loop(
     Exit::Quit
 }
 
-/// Draws a frame, then tells the model how far the lesson can scroll;
+/// Draws a frame, then tells the model how far the lesson can scroll (and
+/// that a `?` was explained, if it was);
 /// returns the frame's area, for the mouse.
 fn draw(terminal: &mut Screen, model: &mut Model, theme: &Theme) -> io::Result<Rect> {
     let mut info = ui::ViewInfo::default();
@@ -219,6 +220,9 @@ fn draw(terminal: &mut Screen, model: &mut Model, theme: &Theme) -> io::Result<R
         .draw(|frame| info = ui::view(model, theme, frame))?
         .area;
     update(model, Action::ScrollLimit(info.scroll_limit));
+    if info.explained_mask {
+        update(model, Action::MaskExplained);
+    }
     Ok(area)
 }
 

@@ -42,7 +42,8 @@ fn a_bad_entry_keeps_the_last_good_value_and_says_why() {
         text.contains("✗ c: unknown name 'kk' at column 3"),
         "{text}"
     );
-    assert!(text.contains("ζ = 0.125"), "{text}");
+    // ζ = 0.125 still, which the underdamped lesson asks for: masked.
+    assert!(text.contains("ζ = ?  underdamped"), "{text}");
     insta::assert_snapshot!("bad-entry", frame(&m));
     // Esc gives up: back to browsing with the old value.
     let text = play(&mut m, "<esc>", W, H);
@@ -238,6 +239,7 @@ fn q_quits_but_types_a_q_in_a_text_field() {
 #[test]
 fn the_footer_shows_the_keys_that_work_now() {
     let mut m = model_at("three-regimes", 1);
+    first_frame_explains_the_mask(&mut m);
     let browse = play(&mut m, "", W, H);
     let footer = browse.lines().last().unwrap().to_string();
     assert!(
@@ -258,6 +260,7 @@ fn the_animation_plays_pauses_steps_and_changes_speed() {
     use zeta::app::{Action, update};
     let mut m = model_at("bicycle-suspension", 6);
     assert!(m.is_animating(), "the step shows the animation");
+    first_frame_explains_the_mask(&mut m);
     let text = play(&mut m, "", W, H);
     assert!(
         text.contains("play/pause"),
@@ -346,6 +349,18 @@ fn zoom_gives_the_focused_panel_the_whole_body_and_back() {
     assert!(back.contains("Parameters") && back.contains("Readouts"));
 }
 
+/// Draws the first frame, whose footer says (once) what a `?` marks, so
+/// that the next ones show the keys alone.
+fn first_frame_explains_the_mask(m: &mut Model) {
+    let first = play(m, "", W, H);
+    let footer = first.lines().last().unwrap_or_default();
+    assert!(
+        footer.starts_with("? marks the answer of an open exercise · "),
+        "{footer}"
+    );
+    assert!(m.mask_explained);
+}
+
 /// The footer of a frame, split into its hints.
 fn footer_hints(frame: &str, sep: &str) -> Vec<String> {
     let footer = frame.lines().last().unwrap_or_default();
@@ -363,6 +378,7 @@ fn assert_footer_shows(m: &mut Model, script: &str, hints: &[&str]) {
 #[test]
 fn at_80_columns_the_footer_keeps_the_focused_panels_keys() {
     let mut m = model_at("underdamped", 2);
+    first_frame_explains_the_mask(&mut m);
     let lesson = ["←→ step", "↑↓ scroll", "t hint", "a answer", "Tab focus"];
     assert_footer_shows(&mut m, "", &lesson);
     assert_footer_shows(&mut m, "", &["z zoom", "? help", "q quit"]);
@@ -746,7 +762,10 @@ fn a_formula_exercise_masks_no_number_its_value_typed_is_not_the_answer() {
     // "Write c_cr as a formula in m and k": the readout's 4.000 stays.
     let mut m = model_at("three-regimes", 3);
     assert!(m.step().exercise.as_ref().is_some_and(|e| e.formula));
-    assert!(m.giveaway().is_none());
+    // Nothing of this lesson is hidden (other lessons' answers may be).
+    let here = m.lesson_index();
+    assert!(m.mask().places.iter().all(|place| place.lesson != here));
+    assert!(m.mask().formulas.is_empty());
     let text = play(&mut m, "", 120, 40);
     assert!(text.contains("c_cr 4.000 N·s/m"), "{text}");
     play(&mut m, "a4<enter>", 120, 40);
@@ -924,6 +943,8 @@ fn the_asked_parameter_dialled_in_by_eye_is_not_an_answer() {
     play(&mut m, "<tab><enter><c-u>0.8<enter><esc>", W, H);
     assert_eq!(m.params().c, 0.8);
     play(&mut m, "ac<enter>", W, H);
+    assert_eq!(verdict(&m), "c is the value you set; type its number");
+    play(&mut m, "<c-u>2*c/2<enter>", W, H);
     assert_eq!(
         verdict(&m),
         "c is what the question asks for: work it out from m, k, x0 and v0"
@@ -934,7 +955,8 @@ fn the_asked_parameter_dialled_in_by_eye_is_not_an_answer() {
 
 /// Every built-in exercise that asks for a parameter's value names it in
 /// `asks`; with that parameter dialled to the answer (at the starting
-/// values and each preset), typing its name is refused.
+/// values and each preset), typing its name, alone or in an expression,
+/// is refused.
 #[test]
 fn no_built_in_exercise_is_answered_by_the_asked_parameter_dialled_in() {
     let lessons = model().lessons().to_vec();
@@ -972,6 +994,20 @@ fn no_built_in_exercise_is_answered_by_the_asked_parameter_dialled_in() {
                     continue;
                 }
                 play(&mut m, &format!("a<c-u>{name}<enter>"), W, H);
+                // A formula answer may be a single name: it hears of `asks`.
+                let bare = if exercise.formula {
+                    " is what the question asks for: "
+                } else {
+                    " is the value you set; type its number"
+                };
+                assert!(
+                    !m.is_solved() && verdict(&m).contains(bare),
+                    "{}/{}: {}",
+                    lesson.id,
+                    step.title,
+                    verdict(&m)
+                );
+                play(&mut m, &format!("<c-u>1*{name}<enter>"), W, H);
                 assert!(
                     !m.is_solved() && verdict(&m).contains(" is what the question asks for: "),
                     "{}/{}: {}",
@@ -1035,7 +1071,7 @@ fn the_caption_number_is_named_and_the_answer_is_hidden_until_solved() {
     play(&mut m, "a0.2<enter>", W, H);
     assert_eq!(
         verdict(&m),
-        "0.2 is the caption's number, not the curve's: compute ζ = c/(2·√(k·m)) from c, k and m"
+        "0.2 is the caption's number, not the curve's: ζ compares the curve's own c with its critical coefficient"
     );
     play(&mut m, "a<c-u>0.5/(2*sqrt(40*0.1))<enter>", W, H);
     assert!(m.is_solved());
@@ -1078,15 +1114,19 @@ fn a_later_steps_answer_is_masked_until_that_step_is_solved_or_revealed() {
     assert!(m.is_solved());
     let back = play(&mut m, "p", W, H);
     assert!(back.contains("ζ = 0.125  underdamped"), "{back}");
-    // The pendulum's c_nonlinear is within 1 % of step 7's c_design.
+    // The pendulum's c_nonlinear, introduced in step 13, is within 1 % of
+    // step 7's c_design: hidden there, and not shown before step 13.
     let mut m = model_at("spring-pendulum", 1);
-    let open = play(&mut m, "<tab>z", 120, 40);
-    assert!(open.contains("c_nonlinear ? N·s/m"), "{open}");
+    let first = play(&mut m, "<tab>z", 120, 40);
+    assert!(!first.contains("c_nonlinear"), "{first}");
     let index = m.lesson_index();
+    m.open(index, 12);
+    let open = play(&mut m, "", 120, 40);
+    assert!(open.contains("c_nonlinear ? N·s/m"), "{open}");
     m.open(index, 6);
     assert_eq!(m.exercise_key(), "spring-pendulum/design-by-eye");
     update(&mut m, Action::Reveal);
-    m.open(index, 0);
+    m.open(index, 12);
     let revealed = play(&mut m, "", 120, 40);
     assert!(revealed.contains("c_nonlinear 21.099 N·s/m"), "{revealed}");
 }
@@ -1128,7 +1168,7 @@ fn a_formula_answer_is_graded_at_random_points() {
     assert!(!m.is_solved());
     assert_eq!(
         verdict(&m),
-        "= 1.265 N·s/m here · too low by more than a factor 2 (right within 1 %)"
+        "= 1.265 here · too low by more than a factor 2 (right within 1 %)"
     );
     play(&mut m, "a<c-u>2*m*sqrt(k/m)<enter>", W, H);
     assert!(m.is_solved());
@@ -1138,7 +1178,9 @@ fn a_formula_answer_is_graded_at_random_points() {
 fn a_slip_and_a_lesson_named_mistake_are_recognised() {
     let mut m = model_at("three-regimes", 3);
     play(&mut m, "asqrt(k*m)<enter>", W, H);
-    assert!(verdict(&m).ends_with("half the answer: a factor 2 missing (c_cr = 2·√(k·m) has a 2)"));
+    assert!(verdict(&m).ends_with(
+        "half the answer: a factor 2 missing (is a 2 or a ½ where it does not belong?)"
+    ));
     play(&mut m, "a<c-u>sqrt(k/m)<enter>", W, H);
     assert!(
         verdict(&m)
@@ -1192,12 +1234,21 @@ fn a_slip_and_a_lesson_named_mistake_are_recognised() {
 
 #[test]
 fn a_goal_is_left_out_of_the_readouts_until_its_exercise_is_answered() {
+    // Step 1: c1_min is not introduced yet (step 3 does), so nothing hides it.
     let mut m = model_at("bicycle-suspension", 1);
     let before = play(&mut m, "", W, H);
     assert!(!before.contains("c1_min"), "{before}");
     play(&mut m, "nn", W, H);
     let open = play(&mut m, "", W, H);
     assert!(!open.contains("547.72"), "{open}");
+    // Step 4 needs it too, and says where it is asked for.
+    let later = play(&mut m, "n", W, H);
+    assert!(!later.contains("547.72"), "{later}");
+    assert!(
+        later.contains("step 3's exercise uses c1_min: solve"),
+        "{later}"
+    );
+    play(&mut m, "p", W, H);
     play(&mut m, "R", W, H);
     let revealed = whole_pane(&mut m);
     assert!(revealed.contains("547.72"), "{revealed}");
@@ -1342,7 +1393,8 @@ fn negative_damping_breaks_the_complex_pair_steps_assumption() {
     // "The real part, negative, will make the motion decay" fails for c < 0.
     let mut m = model_at("roots", 2);
     assert!(!play(&mut m, "", 120, 60).contains("This step assumes"));
-    for (c, yours) in [("-8", "ζ = -2.000"), ("-0.5", "ζ = -0.125")] {
+    // ζ = −0.125 is the size of the underdamped lesson's open ζ: masked.
+    for (c, yours) in [("-8", "ζ = -2.000"), ("-0.5", "ζ = -?")] {
         let text = with_c(&mut m, c);
         assert!(text.contains("This step assumes 0 ≤ ζ < 1"), "{text}");
         assert!(text.contains(&format!("yours is {yours}")), "{text}");
@@ -1405,6 +1457,20 @@ fn the_bicycles_just_below_preset_and_its_rebound_hold_for_other_data() {
         .iter()
         .position(|p| p.name.starts_with("just below"))
         .expect("the just-below preset");
+    // 0.99868·c1_min/100 is step 3's ratio: the preset waits for it.
+    play(&mut m, &(preset + 1).to_string(), W, H);
+    let kept_back = m.notice.clone().unwrap_or_default();
+    assert_eq!(
+        kept_back,
+        format!(
+            "preset {} uses c1_min, which step 3's exercise asks for: solve it or reveal it (R) there first",
+            preset + 1
+        )
+    );
+    update(
+        &mut m,
+        Action::RestoreRevealed(vec!["bicycle-suspension/first-guess-ratio".to_string()]),
+    );
     for mass in ["3", "4"] {
         set_parameter(&mut m, "m", mass);
         play(&mut m, &(preset + 1).to_string(), W, H);
@@ -1453,4 +1519,115 @@ fn the_worked_examples_problems_give_their_numbers_as_the_tutorials() {
             m.step().text
         );
     }
+}
+
+#[test]
+fn a_later_step_hides_an_open_answer_says_where_and_keeps_its_preset_back() {
+    // Step 7 asks for c_design by eye; step 8 solves it. A student who
+    // steps ahead sees neither the number nor the preset's c.
+    let mut m = model_at("spring-pendulum", 7);
+    let ahead = play(&mut m, "n", W, H);
+    assert_eq!(m.step_index(), 7);
+    assert!(
+        ahead.contains("┃step 7's exercise gives c_design:     ┃"),
+        "{ahead}"
+    );
+    assert!(!ahead.contains("21.08"), "{ahead}");
+    insta::assert_snapshot!("later-step-hides-c-design", frame(&m));
+    let whole = whole_pane(&mut m);
+    assert!(
+        whole.contains("c_design") && whole.contains("= ? N·s/m"),
+        "{whole}"
+    );
+    assert!(!whole.contains("21.08"), "{whole}");
+    // The design preset would put c_design in the parameter panel.
+    play(&mut m, "2", W, H);
+    assert_eq!(
+        m.notice.as_deref(),
+        Some(
+            "preset 2 uses c_design, which step 7's exercise asks for: solve it or reveal it (R) there first"
+        )
+    );
+    assert_eq!(m.setting().value("c"), Some(10.0), "not applied");
+    play(&mut m, "3", W, H);
+    assert_eq!(
+        m.notice.as_deref(),
+        Some(
+            "preset 3 sets c to the number step 7's exercise asks for: solve it or reveal it (R) there first"
+        )
+    );
+    // Back on step 7, nothing found ahead is typed in; solved by nudging,
+    // step 8 shows everything.
+    play(&mut m, "p", W, H);
+    let design = live(&m, "c_design");
+    set_parameter(&mut m, "c", &format!("{design:.2}"));
+    play(&mut m, &format!("a{design:.2}<enter><esc>"), W, H);
+    assert!(m.is_solved());
+    play(&mut m, "n", W, H);
+    let shown = whole_pane(&mut m);
+    assert!(!shown.contains("step 7's exercise"), "{shown}");
+    assert!(shown.contains("= 21.082 N·s/m"), "{shown}");
+    play(&mut m, "2", W, H);
+    assert_eq!(
+        m.notice.as_deref(),
+        Some("preset: the design (c = c_design)")
+    );
+}
+
+#[test]
+fn a_formula_asked_for_is_hidden_on_the_step_that_uses_it() {
+    // Step 3 asks for ẍ(0) as a formula; step 4 computes it.
+    let mut m = model_at("viscous-damping", 4);
+    let ahead = whole_pane(&mut m);
+    assert!(!ahead.contains("(−k·x0 − c·v0)/m"), "{ahead}");
+    assert!(
+        ahead.contains("┃step 3's exercise asks for a formula  ┃"),
+        "{ahead}"
+    );
+    update(
+        &mut m,
+        Action::RestoreSolved(vec!["viscous-damping/initial-acceleration".to_string()]),
+    );
+    let solved = whole_pane(&mut m);
+    assert!(solved.contains("(−k·x0 − c·v0)/m"), "{solved}");
+}
+
+#[test]
+fn a_parameters_name_alone_is_not_graded() {
+    // The tutorial's ζ: typing `c` (0.5) or `k` is refused, not graded.
+    let mut m = model_at("underdamped", 2);
+    for name in ["c", "k"] {
+        play(&mut m, &format!("a<c-u>{name}<enter>"), W, H);
+        assert_eq!(
+            verdict(&m),
+            format!("{name} is the value you set; type its number")
+        );
+        play(&mut m, "<esc>", W, H);
+    }
+    let refused = play(&mut m, "a<c-u>c<enter>", W, H);
+    assert!(
+        refused.contains("│✗ c is the value you set; type its    │"),
+        "{refused}"
+    );
+    insta::assert_snapshot!("bare-name-refused", frame(&m));
+}
+
+#[test]
+fn the_first_frame_that_hides_something_says_what_a_question_mark_is() {
+    let mut m = model_at("underdamped", 1);
+    let first = play(&mut m, "", W, H);
+    let footer = first.lines().last().unwrap_or_default();
+    assert!(
+        footer.starts_with("? marks the answer of an open exercise"),
+        "{footer}"
+    );
+    let next = play(&mut m, "n", W, H);
+    assert!(!next.contains("? marks the answer"), "said once: {next}");
+    // In ASCII the rest value is `xbar`, never `x?`.
+    let lab = model_at("lab-decrement", 1);
+    let ascii_theme = zeta::ui::theme::Theme::new(false, true);
+    let (buf, _) = zeta::ui::render::frame(&lab, &ascii_theme, 100, 30);
+    let ascii = zeta::ui::render::text(&buf);
+    assert!(ascii.contains("xbar"), "{ascii}");
+    assert!(!ascii.contains("x?"), "{ascii}");
 }

@@ -4,7 +4,7 @@
 
 mod common;
 
-use zeta::app::{Focus, Model};
+use zeta::app::{Action, Focus, Model, update};
 use zeta::lesson::PlotKind;
 
 use common::{model_at, play, snapshot};
@@ -196,9 +196,20 @@ fn zeta_from_a_base_10_decrement_and_omega_d_for_omega_n_are_named() {
 #[test]
 fn the_fit_step_shows_the_fits_zeta_and_its_interval() {
     let mut m = model_at("lab-decrement", 4);
-    let text = play(&mut m, "", TALL.0, TALL.1);
-    let record = m.lesson().record.as_ref().unwrap();
+    let record = m.lesson().record.clone().unwrap();
     let zeta = zeta::format::compact(record.value("zeta_fit").unwrap().unwrap());
+    // Step 2 asks for ζ: the fit's ζ waits for it, and says where.
+    let text = play(&mut m, "", TALL.0, TALL.1);
+    assert!(!text.contains(&zeta), "{zeta}:\n{text}");
+    assert!(
+        text.contains("┃step 2's exercise gives ζfit: solve it or reveal┃"),
+        "{text}"
+    );
+    update(
+        &mut m,
+        Action::RestoreRevealed(vec!["lab-decrement/zeta-from-decrement".to_string()]),
+    );
+    let text = play(&mut m, "", TALL.0, TALL.1);
     assert!(text.contains(&zeta), "{zeta}:\n{text}");
     insta::assert_snapshot!("lab-fit-step", tall_frame(&m));
 }

@@ -676,10 +676,39 @@ fn check_lessons_looks_for_an_answer_on_earlier_steps_and_at_other_presets() {
     let stderr = text(&output.stderr).replace(FIXTURES, "");
     assert_eq!(
         stderr,
-        "/giveaway-elsewhere/answer-elsewhere.toml:25:10: at step 1 (with preset 'stronger'), the frame shows the answer of exercise 'which-c' at the starting parameters before it is earned: │▸ c   1.32\n\
+        "/giveaway-elsewhere/answer-elsewhere.toml:25:10: at step 1 (with preset 'stiffer'), the frame shows the answer of exercise 'which-c' at the starting parameters before it is earned: s damper is 1.32 N·s/m.\n\
+         /giveaway-elsewhere/answer-elsewhere.toml:44:10: at step 1 (with preset 'stiffer'), the frame shows the answer of exercise 'four-k' at the starting parameters before it is earned: kg││ζ = 0.062  underdamped\n\
          /giveaway-elsewhere/answer-elsewhere.toml:44:10: with preset 'k = 160', the frame shows the answer of exercise 'four-k' at the starting parameters before it is earned: kg││ζ = 0.062  underdamped\n\
-         zeta: 2 problems in the lesson files\n"
+         zeta: 3 problems in the lesson files\n"
     );
+}
+
+#[test]
+fn check_lessons_looks_for_an_answer_on_later_steps_too() {
+    // Step 2's prose quotes step 1's answer; its preset moves the live
+    // answer, so the masking no longer hides the quoted number.
+    assert_eq!(
+        refusal("later-step"),
+        "/later-step/answer-on-a-later-step.toml:17:10: at step 2 (with preset 'k = 160'), the frame shows the answer of exercise 'which-c' at the starting parameters before it is earned: ast step is 1.32 N·s/m; a\n\
+         zeta: 1 problem in the lesson files\n"
+    );
+}
+
+#[test]
+fn check_lessons_refuses_hints_messages_and_summaries_that_give_the_answer_and_near_mistakes() {
+    assert_eq!(
+        refusal("leaks"),
+        "/leaks/hint.toml:17:17: a hint of step 1 shows the answer of exercise 'zeta' at the starting parameters: 0.591\n\
+         /leaks/message.toml:17:30: a mistake's message of step 1 gives the answer of exercise 'omega-n' away at the starting parameters: '√(k/m)', typed, is graded right\n\
+         /leaks/mistake-near.toml:20:10: at the starting parameters: this mistake lies within 3 × the 1 % tolerance of the answer (0.67523 against 0.67314, 0.31 % apart): typed, it may be graded right and its message never told; tighten the tolerance or choose values that tell them apart\n\
+         /leaks/summary.toml:4:63: the summary shows the answer of exercise 'c-cr' at the starting parameters: 4.000\n\
+         zeta: 4 problems in the lesson files\n"
+    );
+    // The same kinds of text, stopping short of the answer, pass.
+    let control = format!("{FIXTURES}/leaks-control");
+    let output = zeta(&["check-lessons", &control]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    assert_eq!(text(&output.stdout), "1 lesson, 1 step: no problems\n");
 }
 
 #[test]

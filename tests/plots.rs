@@ -170,7 +170,7 @@ fn view<'a>(kind: PlotKind, example: &'a ExampleCase, time: f64, theme: &'a Them
         time,
         theme,
         focused: false,
-        giveaway: None,
+        mask: None,
         record: None,
     }
 }
@@ -569,7 +569,7 @@ fn focus_makes_the_axis_bold() {
             time: 0.0,
             theme: &theme,
             focused,
-            giveaway: None,
+            mask: None,
             record: None,
         };
         view.render(buf.area, &mut buf);

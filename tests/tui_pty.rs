@@ -623,8 +623,13 @@ fn the_lab_lesson_opens_on_the_students_own_record() {
     zeta.wait_for("step 1 of 4");
     // The plot shows the file's record, named by its header.
     zeta.wait_for("Displacement (mm)");
-    // The last step gives the fit of this record: ζ = 0.02 (tools/gen_decay.py).
-    zeta.send("nnn");
+    // The last step gives the fit of this record: ζ = 0.02 (tools/gen_decay.py),
+    // once step 2, which asks for ζ, is revealed.
+    zeta.send("n");
+    zeta.wait_for("step 2 of 4");
+    zeta.send("R");
+    zeta.wait_for("expected: ");
+    zeta.send("nn");
     zeta.wait_for("step 4 of 4");
     zeta.wait_for("= 0.020");
     zeta.send("q");
@@ -638,7 +643,12 @@ fn lab_fit_zeta(args: &[&str]) -> String {
     let state = tempfile::tempdir().expect("a temporary directory");
     let mut zeta = Pty::zeta(args, state.path());
     zeta.wait_for("Measuring damping: the logarithmic decrement");
-    zeta.send("nnn");
+    // Step 2 asks for ζ: revealed there, the fit's ζ shows on step 4.
+    zeta.send("n");
+    zeta.wait_for("step 2 of 4");
+    zeta.send("R");
+    zeta.wait_for("expected: ");
+    zeta.send("nn");
     zeta.wait_for("step 4 of 4");
     zeta.wait_for("the fit's ζ");
     let contents = zeta.contents();

@@ -93,4 +93,7 @@ pub enum Action {
     MoveCursor(super::lab::CursorMove),
     /// Pick the peak under the record's cursor, or unpick it.
     TogglePick,
+    /// The view has said once what a `?` stands for (the first frame that
+    /// masked something): it is not said again.
+    MaskExplained,
 }

@@ -6,6 +6,7 @@ pub mod action;
 pub mod editor;
 pub mod export;
 pub mod lab;
+pub mod mask;
 pub mod model;
 pub mod test_hook;
 pub mod update;

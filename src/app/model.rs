@@ -4,19 +4,32 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
+use std::sync::Arc;
 
+use crate::format::number_text;
 use crate::lesson::giveaway::Giveaway;
 use crate::lesson::{
     Attempt, Grade, Lesson, ParameterSpec, PhysicsScope, PlotKind, Setting, SettingError, Step,
+    display_name,
 };
 use crate::physics::Params;
 use crate::ui::plot::kinds::RecordPlot;
 
 use super::editor::LineEditor;
 use super::lab::Lab;
+use super::mask::{self, Answers, Mask, Place};
 
 /// The answers a student could guess without working: 0, 1 and −1.
 const GUESSES: [f64; 3] = [0.0, 1.0, -1.0];
+/// Why an open exercise keeps a preset back.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Blocked {
+    /// The preset uses this goal, which the exercise's answer uses.
+    Uses(String),
+    /// The preset sets this parameter to a number that shows the answer.
+    Sets(String),
+}
+
 /// The panel keys go to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Focus {
@@ -156,6 +169,11 @@ pub struct Model {
     pub quit: bool,
     /// The cursor and picks on the lesson's record, if it has one.
     lab: Option<Lab>,
+    /// What masking works out once: every lesson's answers at its starting
+    /// values, the formulas that state formula answers.
+    answers: Arc<Answers>,
+    /// Whether the footer has said once what a `?` stands for.
+    pub mask_explained: bool,
 }
 
 /// The animation plot's clock: simulated time, whether it runs, how fast.
@@ -188,6 +206,7 @@ impl Model {
         let setting = first.start.clone();
         let plot = first.steps.first()?.plot;
         let lab = setting.measured().cloned().map(Lab::new);
+        let answers = Arc::new(Answers::new(&lessons));
         Some(Model {
             selected: default_selection(first),
             setting,
@@ -212,6 +231,8 @@ impl Model {
             export_dir: PathBuf::from("."),
             quit: false,
             lab,
+            answers,
+            mask_explained: false,
         })
     }
 
@@ -358,22 +379,189 @@ impl Model {
     /// Whether `step`'s exercise is open: it has one, never answered
     /// right and not revealed.
     fn is_open(&self, step: &Step) -> bool {
-        let key = exercise_key(self.lesson(), step);
+        self.is_open_in(self.lesson(), step)
+    }
+
+    /// Whether the exercise of `step` of `lesson` is open.
+    fn is_open_in(&self, lesson: &Lesson, step: &Step) -> bool {
+        let key = exercise_key(lesson, step);
         step.exercise.is_some() && !self.solved.contains(&key) && !self.revealed.contains(&key)
     }
 
-    /// What the frame must not show while an exercise of the lesson at
-    /// this step or a later one is open: each one's expected value at the
-    /// current parameters (in its own step's scope), and the value of every
-    /// goal its answer uses. `None` when no exercise ahead is open.
+    /// What the frame must not show while exercises are open (see
+    /// [`mask`](super::mask)): every open value exercise's answer of this
+    /// lesson, at any step, at the current parameters in its own step's
+    /// scope, and the value of every goal it uses; those of the lessons
+    /// with the same parameters at their starting values; and the formulas
+    /// of this step that state an open formula exercise's answer.
+    pub fn mask(&self) -> Mask {
+        let mut mask = Mask::default();
+        let here = self.lesson;
+        for (s, step) in self.lesson().steps.iter().enumerate() {
+            let Some(exercise) = step.exercise.as_ref().filter(|e| !e.formula) else {
+                continue;
+            };
+            if !self.is_open(step) {
+                continue;
+            }
+            let source = mask.source(Place {
+                lesson: here,
+                step: s,
+            });
+            let scope = step.scope(self.graded_setting(step));
+            let used = exercise.answer.variables();
+            let goals: Vec<_> = self
+                .setting
+                .goals()
+                .iter()
+                .filter(|g| used.contains(&g.name))
+                .collect();
+            let values = exercise
+                .expected(&scope)
+                .ok()
+                .into_iter()
+                .chain(goals.iter().filter_map(|g| g.value.as_ref().ok().copied()))
+                .collect();
+            mask.giveaway
+                .extend(Giveaway::for_source(values, exercise.tolerance, source));
+            for goal in goals {
+                if mask.hides_goal(&goal.name).is_none() {
+                    mask.goals.push((goal.name.clone(), source));
+                }
+            }
+        }
+        let answers = Arc::clone(&self.answers);
+        for (formula, e) in answers.stated_at(here, self.step) {
+            if self.is_open(&self.lesson().steps[e]) {
+                let source = mask.source(Place {
+                    lesson: here,
+                    step: e,
+                });
+                mask.formulas.push((formula, source));
+            }
+        }
+        for &other in answers.kin(here) {
+            let lesson = &self.lessons[other];
+            for (s, value, tolerance) in answers.at_start(other) {
+                if self.is_open_in(lesson, &lesson.steps[s]) {
+                    let source = mask.source(Place {
+                        lesson: other,
+                        step: s,
+                    });
+                    mask.giveaway
+                        .extend(Giveaway::for_source(vec![value], tolerance, source));
+                }
+            }
+        }
+        mask
+    }
+
+    /// The hidden values of [`Model::mask`], if any.
     pub fn giveaway(&self) -> Option<Giveaway> {
-        self.lesson().steps[self.step..]
-            .iter()
-            .filter_map(|step| self.open_giveaway(step))
-            .reduce(|mut all, one| {
-                all.extend(one);
-                all
-            })
+        Some(self.mask().giveaway).filter(|g| !g.is_empty())
+    }
+
+    /// The one line that says why `place`'s exercise hides something here
+    /// ([`mask::why_hidden`]).
+    pub fn why_hidden(&self, place: Place) -> String {
+        mask::why_hidden(&self.lessons, self.lesson, place)
+    }
+
+    /// The steps whose open exercise keeps preset `index` of the step
+    /// back, and why: the preset would put that exercise's answer in the
+    /// parameter panel, because it uses a goal the answer uses
+    /// ([`Blocked::Uses`]) or sets a parameter to a number that shows the
+    /// answer ([`Blocked::Sets`]).
+    pub fn preset_blockers(&self, index: usize) -> Vec<(usize, Blocked)> {
+        let Some(preset) = self.step().presets.get(index) else {
+            return Vec::new();
+        };
+        let uses = preset.uses();
+        let mut blockers: Vec<(usize, Blocked)> = Vec::new();
+        for (s, step) in self.lesson().steps.iter().enumerate() {
+            let Some(exercise) = step.exercise.as_ref().filter(|_| self.is_open(step)) else {
+                continue;
+            };
+            let answer = exercise.answer.variables();
+            let goal = self
+                .setting
+                .goals()
+                .iter()
+                .find(|g| answer.contains(&g.name) && uses.contains(&g.name));
+            if let Some(goal) = goal {
+                blockers.push((s, Blocked::Uses(goal.name.clone())));
+            }
+        }
+        let Ok(applied) = preset.apply(&self.lesson().inputs, &self.setting) else {
+            return blockers;
+        };
+        let mask = self.mask();
+        for (name, _) in preset.values() {
+            let Some(value) = applied.value(name) else {
+                continue;
+            };
+            let mut shown = Vec::new();
+            mask.giveaway
+                .mask_noting(&number_text(value), &mut |source| shown.push(source));
+            for place in shown.into_iter().map(|source| mask.places[source]) {
+                let here = place.lesson == self.lesson;
+                if here && !blockers.iter().any(|(s, _)| *s == place.step) {
+                    blockers.push((place.step, Blocked::Sets(name.clone())));
+                }
+            }
+        }
+        blockers
+    }
+
+    /// Why preset `index` of the step is not applied now
+    /// ([`Model::preset_blockers`]): "preset 2 uses c_design, which step
+    /// 7's exercise asks for: solve it or reveal it (R) there first", or
+    /// "preset 3 sets c to the number step 7's exercise asks for: …".
+    pub fn preset_refusal(&self, index: usize) -> Option<String> {
+        let (s, blocked) = self.preset_blockers(index).into_iter().next()?;
+        let what = match blocked {
+            Blocked::Uses(goal) => format!(
+                "uses {}, which step {}'s exercise asks for",
+                display_name(&goal),
+                s + 1
+            ),
+            Blocked::Sets(name) => format!(
+                "sets {} to the number step {}'s exercise asks for",
+                display_name(&name),
+                s + 1
+            ),
+        };
+        Some(format!(
+            "preset {} {what}: solve it or reveal it (R) there first",
+            index + 1
+        ))
+    }
+
+    /// The answers of lesson `l`'s open value exercises at its starting
+    /// values: what its summary in the lesson list must not show.
+    pub fn start_giveaway(&self, l: usize) -> Giveaway {
+        let mut giveaway = Giveaway::default();
+        let Some(lesson) = self.lessons.get(l) else {
+            return giveaway;
+        };
+        for (s, value, tolerance) in self.answers.at_start(l) {
+            if self.is_open_in(lesson, &lesson.steps[s]) {
+                giveaway.extend(Giveaway::new(vec![value], tolerance));
+            }
+        }
+        giveaway
+    }
+
+    /// The lessons that share lesson `l`'s parameters, whose answers at
+    /// their starting values are hidden in it too.
+    pub fn kin(&self, l: usize) -> &[usize] {
+        self.answers.kin(l)
+    }
+
+    /// The progress key of the exercise of step `s` of lesson `l`.
+    pub fn key_of(&self, l: usize, s: usize) -> String {
+        let lesson = &self.lessons[l];
+        exercise_key(lesson, &lesson.steps[s])
     }
 
     /// The parameters `step`'s exercise is graded at: the lesson's
@@ -407,49 +595,13 @@ impl Model {
         (start != Some(here)).then_some(here)
     }
 
-    /// What `step`'s exercise hides while it is open. A formula
-    /// exercise hides nothing: its answer is a formula, and its value at
-    /// the live parameters, typed, is only "right for these values", so a
-    /// number on screen gives nothing away (and the 0 or 1.000 it often
-    /// is would blank the very numbers the step teaches with).
-    fn open_giveaway(&self, step: &Step) -> Option<Giveaway> {
-        let exercise = step.exercise.as_ref()?;
-        if !self.is_open(step) || exercise.formula {
-            return None;
-        }
-        let scope = step.scope(self.graded_setting(step));
-        let used = exercise.answer.variables();
-        let goals = self
-            .setting
-            .goals()
-            .iter()
-            .filter(|g| used.contains(&g.name));
-        let values = exercise
-            .expected(&scope)
-            .ok()
-            .into_iter()
-            .chain(goals.filter_map(|g| g.value.as_ref().ok().copied()))
-            .collect();
-        Some(Giveaway::new(values, exercise.tolerance))
-    }
-
     /// The goals the readouts leave out: those the answer of an open
-    /// exercise, at this step or a later one, uses.
+    /// exercise of the lesson uses.
     pub fn hidden_goals(&self) -> Vec<String> {
-        let ahead = &self.lesson().steps[self.step..];
-        self.setting
-            .goals()
-            .iter()
-            .map(|goal| goal.name.clone())
-            .filter(|name| {
-                ahead.iter().any(|step| {
-                    self.is_open(step)
-                        && step
-                            .exercise
-                            .as_ref()
-                            .is_some_and(|e| e.answer.variables().contains(name))
-                })
-            })
+        self.mask()
+            .goals
+            .into_iter()
+            .map(|(name, _)| name)
             .collect()
     }
 

@@ -15,7 +15,10 @@ const NUDGE_DIGITS: usize = 12;
 /// Applies one action. A student's action clears the last notice; the
 /// view's report of its scroll limit is not one, so the notice stays.
 pub fn update(model: &mut Model, action: Action) {
-    if !matches!(action, Action::ScrollLimit(_) | Action::Tick(_)) {
+    if !matches!(
+        action,
+        Action::ScrollLimit(_) | Action::Tick(_) | Action::MaskExplained
+    ) {
         model.notice = None;
     }
     match action {
@@ -184,6 +187,7 @@ pub fn update(model: &mut Model, action: Action) {
         Action::RestoreRevealed(keys) => model.restore_revealed(keys),
         Action::Notice(message) => model.notice = Some(message),
         Action::ExportTo(dir) => model.export_dir = dir,
+        Action::MaskExplained => model.mask_explained = true,
     }
 }
 
@@ -336,6 +340,10 @@ fn apply_preset(model: &mut Model, index: usize) {
     let Some(preset) = model.step().presets.get(index).cloned() else {
         return;
     };
+    if let Some(why) = model.preset_refusal(index) {
+        model.notice = Some(why);
+        return;
+    }
     match preset.apply(&model.lesson().inputs, model.setting()) {
         Ok(setting) => {
             model.set_setting(setting);

@@ -27,9 +27,15 @@ use super::slips::{self, close};
 use super::source::Location;
 use super::step_scope::StepScope;
 
+use super::units;
+
 /// How close (relative) a wrong value is told it is "close".
 const CLOSE: f64 = 0.1;
-use super::units;
+
+/// How many tolerances a named mistake must lie from the answer to be
+/// told apart from it: nearer, a student who makes it may be graded right
+/// (and never hear its message), and a draw that puts it there is refused.
+pub const MISTAKE_SEPARATION: f64 = 3.0;
 
 /// One exercise of a step.
 #[derive(Debug, Clone, PartialEq)]
@@ -50,6 +56,9 @@ pub struct Exercise {
     /// The names a student's answer may use: the lesson's parameters, then
     /// the exercise's own `given`, less [`Exercise::asks`].
     pub given: Vec<String>,
+    /// The lesson's parameters: typed alone as a value answer, such a name
+    /// is refused (its live value is only what the student set).
+    pub parameters: Vec<String>,
     /// The name of the quantity asked for, if the lesson names it: never given.
     pub asks: Option<String>,
     /// Graded at the lesson's starting parameters, not the live ones: the
@@ -119,10 +128,60 @@ impl Exercise {
                     None => Err(EvalError::from(error).to_string()),
                 }
             });
-        let typed = match parsed {
-            Ok(typed) => typed,
-            Err(why) => return Grade::Invalid(why),
+        match parsed {
+            Ok(typed) => self.grade_expr(&typed, scope),
+            Err(why) => Grade::Invalid(why),
+        }
+    }
+
+    /// Whether `typed`, typed as the answer, is graded right here: a text
+    /// that states the answer (a hint, a mistake's message, a formula on
+    /// screen) is one a student can copy.
+    pub fn answered_by(&self, typed: &Expr, scope: &StepScope) -> bool {
+        self.grade_expr(typed, scope) == Grade::Right
+    }
+
+    /// The named mistakes (their indices) that lie within
+    /// [`MISTAKE_SEPARATION`] tolerances of the answer here — for a formula,
+    /// at every point it is graded at: typed, such a mistake may be graded
+    /// right and its message is never told. A mistake with no value here
+    /// is not near.
+    pub fn mistakes_near_answer(&self, scope: &StepScope) -> Vec<usize> {
+        let near =
+            |wrong: f64, expected: f64| close(wrong, expected, MISTAKE_SEPARATION * self.tolerance);
+        if self.formula {
+            let points = sample::points(&self.given_values(scope));
+            let at = |expr: &Expr, point: &[(String, f64)]| expr.eval(&point).ok();
+            return (0..self.mistakes.len())
+                .filter(|&i| {
+                    let mut compared = points.iter().filter_map(|point| {
+                        Some((
+                            at(&self.mistakes[i].answer, point)?,
+                            at(&self.answer, point)?,
+                        ))
+                    });
+                    let first = compared.next();
+                    first.is_some_and(|(w, e)| near(w, e)) && compared.all(|(w, e)| near(w, e))
+                })
+                .collect();
+        }
+        let Ok(expected) = self.expected(scope) else {
+            return Vec::new();
         };
+        self.mistakes
+            .iter()
+            .enumerate()
+            .filter(|(_, mistake)| {
+                scope
+                    .evaluate(&mistake.answer)
+                    .is_ok_and(|wrong| near(wrong, expected))
+            })
+            .map(|(i, _)| i)
+            .collect()
+    }
+
+    /// Grades the student's answer, parsed.
+    fn grade_expr(&self, typed: &Expr, scope: &StepScope) -> Grade {
         let expected = match self.expected(scope) {
             Ok(value) => value,
             Err(error) => {
@@ -132,13 +191,13 @@ impl Exercise {
                 ));
             }
         };
-        let value = match scope.evaluate(&typed) {
+        let value = match scope.evaluate(typed) {
             Err(error) if error.cause() == Cause::Expression => {
                 return Grade::Invalid(error.to_string());
             }
             result => result,
         };
-        if let Some(why) = self.refusal(&typed) {
+        if let Some(why) = self.refusal(typed) {
             return Grade::Invalid(why);
         }
         let value = match value {
@@ -146,12 +205,12 @@ impl Exercise {
             Err(error) => return Grade::Invalid(error.to_string()),
         };
         if self.formula {
-            self.grade_formula(&typed, scope)
+            self.grade_formula(typed, scope)
         } else if close(value, expected, self.tolerance) {
             Grade::Right
         } else {
             let mut parts = Vec::new();
-            if !is_number(&typed) {
+            if !is_number(typed) {
                 parts.push(format!("= {}", self.shown(value)));
             }
             let mistake = self.mistakes.iter().find(|mistake| {
@@ -171,7 +230,18 @@ impl Exercise {
     /// It lists what the question gives, never what the answer uses.
     ///
     /// [`asks`]: Exercise::asks
+    ///
+    /// A value answer that is only a parameter's name (`c`, `theta0`) is
+    /// refused whether or not it is given: its live value is what the
+    /// student set, so it shows nothing ("c is the value you set; type its
+    /// number").
     fn refusal(&self, typed: &Expr) -> Option<String> {
+        if !self.formula
+            && let [Token::Var(name)] = typed.rpn()
+            && self.parameters.contains(name)
+        {
+            return Some(given::bare_parameter(name));
+        }
         let name = given::not_given(typed, &self.given).into_iter().next()?;
         let asked = self.asks.as_ref() == Some(&name);
         Some(given::refusal(&name, asked, &self.given))
@@ -214,7 +284,9 @@ impl Exercise {
                 given::listed(&self.given)
             ));
         }
-        let parts = vec![format!("= {} here", self.shown(here))];
+        // The typed formula's value, without a unit: it may be another
+        // quantity than the answer (a force for an acceleration).
+        let parts = vec![format!("= {} here", format::typeset_number(here))];
         let mistake = self.mistakes.iter().find(|mistake| {
             points.iter().zip(&pairs).all(|(point, &(value, _))| {
                 mistake
@@ -377,6 +449,7 @@ mod tests {
             explanation: String::new(),
             id: Some("c-cr".to_string()),
             given: ["m", "c", "k", "x0", "v0"].map(String::from).to_vec(),
+            parameters: ["m", "c", "k", "x0", "v0"].map(String::from).to_vec(),
             asks: None,
             at_start: false,
             formula: false,
@@ -478,7 +551,7 @@ mod tests {
             asks: Some("c".to_string()),
             ..critical_damping()
         };
-        for typed in ["c", "c*1", "2*c/2"] {
+        for typed in ["c*1", "2*c/2"] {
             assert_eq!(
                 which_c.grade(typed, &scope),
                 Grade::Invalid(
@@ -489,6 +562,69 @@ mod tests {
         }
         assert_eq!(which_c.grade("0.125*2*sqrt(k*m)", &scope), Grade::Right);
         assert_eq!(which_c.grade("0.5", &scope), Grade::Right);
+    }
+
+    #[test]
+    fn a_parameters_name_alone_is_never_graded_with_or_without_asks() {
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
+        let scope = StepScope::new(&physics);
+        // "Which c gives ζ = 0.125?" at c = 0.5, written without `asks`:
+        // the live c is the answer, yet `c` alone is not graded.
+        let which_c = Exercise {
+            answer: Expr::parse("0.125*2*sqrt(k*m)").unwrap(),
+            ..critical_damping()
+        };
+        let asked = Exercise {
+            given: ["m", "k", "x0", "v0"].map(String::from).to_vec(),
+            asks: Some("c".to_string()),
+            ..which_c.clone()
+        };
+        for exercise in [&which_c, &asked] {
+            for typed in ["c", " c ", "(c)"] {
+                assert_eq!(
+                    exercise.grade(typed, &scope),
+                    Grade::Invalid("c is the value you set; type its number".to_string()),
+                    "{typed:?}"
+                );
+            }
+            assert_eq!(exercise.grade("0.5", &scope), Grade::Right);
+        }
+        // An expression of the parameters is graded as usual.
+        assert_eq!(which_c.grade("c*1", &scope), Grade::Right);
+        // A formula may be a single name.
+        let formula = Exercise {
+            answer: Expr::parse("k").unwrap(),
+            formula: true,
+            ..critical_damping()
+        };
+        assert_eq!(formula.grade("k", &scope), Grade::Right);
+    }
+
+    #[test]
+    fn mistakes_near_the_answer_are_found_within_three_tolerances() {
+        let physics = Setting::theory(&Params::REFERENCE).unwrap();
+        let scope = StepScope::new(&physics);
+        let mistake = |answer: &str| Mistake {
+            answer: Expr::parse(answer).unwrap(),
+            say: "a mistake".to_string(),
+        };
+        // c_cr = 4 within 1 %: 4.1 (2.5 %) is near, 4.2 (5 %) is not.
+        let exercise = Exercise {
+            mistakes: vec![mistake("4.1"), mistake("4.2"), mistake("sqrt(-k)")],
+            ..critical_damping()
+        };
+        assert_eq!(exercise.mistakes_near_answer(&scope), [0]);
+        // A formula's mistake is near only where it is near at every point.
+        let formula = Exercise {
+            formula: true,
+            mistakes: vec![
+                mistake("2*sqrt(k*m)*1.02"),
+                mistake("2*sqrt(k*m) + 0.1*(k - 40)"),
+                mistake("sqrt(k*m)"),
+            ],
+            ..critical_damping()
+        };
+        assert_eq!(formula.mistakes_near_answer(&scope), [0]);
     }
 
     #[test]
@@ -509,8 +645,7 @@ mod tests {
         assert_eq!(
             exercise.grade("2*sqrt(k)*m", &scope),
             Grade::Wrong(
-                "= 1.265 N·s/m here · too low by more than a factor 2 (right within 1 %)"
-                    .to_string()
+                "= 1.265 here · too low by more than a factor 2 (right within 1 %)".to_string()
             )
         );
         // 4 and 40·m are right at k = 40, m = 0.1, but not at other points.
@@ -525,7 +660,7 @@ mod tests {
         }
         assert_eq!(
             exercise.grade("sqrt(k*m)", &scope),
-            Grade::Wrong("= 2.000 N·s/m here · c_cr has a factor 2".to_string())
+            Grade::Wrong("= 2.000 here · c_cr has a factor 2".to_string())
         );
         let Grade::Wrong(why) = exercise.grade("4*sqrt(k*m)", &scope) else {
             panic!("graded right");

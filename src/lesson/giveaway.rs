@@ -14,16 +14,50 @@ use std::ops::Range;
 
 use super::slips::close;
 
-/// The values open exercises hide, each with its exercise's tolerance.
-#[derive(Debug, Clone, PartialEq)]
+/// The values open exercises hide, each with its exercise's tolerance and
+/// the source it is hidden for (a number the caller gives, such as the
+/// index of the exercise), so that what was masked can say why.
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Giveaway {
-    hidden: Vec<(f64, f64)>,
+    hidden: Vec<Hidden>,
+}
+
+/// One hidden value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Hidden {
+    value: f64,
+    /// Relative, as the exercise's.
+    tolerance: f64,
+    source: usize,
+}
+
+/// The numbers of a text, read once, to be searched for many values.
+#[derive(Debug, Clone)]
+pub struct Numbers {
+    found: Vec<Written>,
+}
+
+impl Numbers {
+    /// The numbers `text` shows.
+    pub fn of(text: &str) -> Numbers {
+        Numbers {
+            found: numbers(text),
+        }
+    }
+
+    /// Whether the text shows no number at all.
+    pub fn is_empty(&self) -> bool {
+        self.found.is_empty()
+    }
 }
 
 /// One number written in a text.
+#[derive(Debug, Clone)]
 struct Written {
     /// Bytes of the text.
     bytes: Range<usize>,
+    /// Characters before it.
+    column: usize,
     magnitude: f64,
     /// Half a unit of its last digit.
     half_unit: f64,
@@ -31,9 +65,21 @@ struct Written {
 }
 
 impl Giveaway {
-    /// `values` hidden within `tolerance` (relative).
+    /// `values` hidden within `tolerance` (relative), for source 0.
     pub fn new(values: Vec<f64>, tolerance: f64) -> Giveaway {
-        let hidden = values.into_iter().map(|v| (v, tolerance)).collect();
+        Giveaway::for_source(values, tolerance, 0)
+    }
+
+    /// `values` hidden within `tolerance` (relative), for `source`.
+    pub fn for_source(values: Vec<f64>, tolerance: f64, source: usize) -> Giveaway {
+        let hidden = values
+            .into_iter()
+            .map(|value| Hidden {
+                value,
+                tolerance,
+                source,
+            })
+            .collect();
         Giveaway { hidden }
     }
 
@@ -42,33 +88,64 @@ impl Giveaway {
         self.hidden.extend(other.hidden);
     }
 
+    /// Whether nothing is hidden.
+    pub fn is_empty(&self) -> bool {
+        self.hidden.is_empty()
+    }
+
+    /// The sources of the values `number` shows (none: it shows nothing).
+    fn shown_by(&self, number: &Written) -> impl Iterator<Item = usize> + '_ {
+        let significant = number.significant >= 2;
+        let (magnitude, half_unit) = (number.magnitude, number.half_unit);
+        self.hidden
+            .iter()
+            .filter(move |hidden| {
+                let value = hidden.value.abs();
+                significant
+                    && value != 0.0
+                    && (close(magnitude, value, hidden.tolerance)
+                        || (magnitude - value).abs() <= half_unit * (1.0 + 1e-9))
+            })
+            .map(|hidden| hidden.source)
+    }
+
     /// Whether `number` shows one of the values.
     fn shows(&self, number: &Written) -> bool {
-        number.significant >= 2
-            && self.hidden.iter().any(|&(value, tolerance)| {
-                let value = value.abs();
-                if value == 0.0 {
-                    return false;
-                }
-                close(number.magnitude, value, tolerance)
-                    || (number.magnitude - value).abs() <= number.half_unit * (1.0 + 1e-9)
-            })
+        self.shown_by(number).next().is_some()
     }
 
     /// The character column of the first number of `text` that shows a value.
     pub fn find(&self, text: &str) -> Option<usize> {
-        let number = numbers(text).into_iter().find(|n| self.shows(n))?;
-        Some(text[..number.bytes.start].chars().count())
+        self.find_in(&Numbers::of(text))
+    }
+
+    /// [`Giveaway::find`] in a text whose numbers were read once.
+    pub fn find_in(&self, numbers: &Numbers) -> Option<usize> {
+        let number = numbers.found.iter().find(|n| self.shows(n))?;
+        Some(number.column)
     }
 
     /// `text` with every number that shows a value replaced by `?`.
     pub fn mask(&self, text: &str) -> String {
+        self.mask_noting(text, &mut |_| {})
+    }
+
+    /// [`Giveaway::mask`], telling `noted` the source of every value a
+    /// masked number showed.
+    pub fn mask_noting(&self, text: &str, noted: &mut dyn FnMut(usize)) -> String {
         let mut out = String::with_capacity(text.len());
         let mut from = 0;
-        for number in numbers(text).into_iter().filter(|n| self.shows(n)) {
-            out.push_str(&text[from..number.bytes.start]);
-            out.push('?');
-            from = number.bytes.end;
+        for number in numbers(text) {
+            let mut shown = false;
+            for source in self.shown_by(&number) {
+                shown = true;
+                noted(source);
+            }
+            if shown {
+                out.push_str(&text[from..number.bytes.start]);
+                out.push('?');
+                from = number.bytes.end;
+            }
         }
         out.push_str(&text[from..]);
         out
@@ -132,6 +209,7 @@ fn numbers(text: &str) -> Vec<Written> {
             let bytes_end = chars.get(end).map_or(text.len(), |&(at, _)| at);
             found.push(Written {
                 bytes: start..bytes_end,
+                column: i,
                 magnitude: value * scale,
                 half_unit: 0.5 * 10f64.powi(-(decimals as i32)) * scale,
                 significant,
@@ -163,6 +241,13 @@ mod tests {
         // Each value within its own exercise's tolerance.
         c_cr.extend(Giveaway::new(vec![21.082], 0.01));
         assert_eq!(c_cr.mask("21.099 21.4 4.03 4.05"), "? 21.4 ? 4.05");
+        let mut sources = Vec::new();
+        let mut both = Giveaway::for_source(vec![0.125], 0.005, 3);
+        both.extend(Giveaway::for_source(vec![4.0, 0.126], 0.01, 7));
+        let masked = both.mask_noting("ζ = 0.125, c_cr = 4.000, 40", &mut |s| sources.push(s));
+        assert_eq!(masked, "ζ = ?, c_cr = ?, 40");
+        assert_eq!(sources, [3, 7, 7], "0.125 shows both 0.125 and 0.126");
+        assert!(Giveaway::default().is_empty() && !both.is_empty());
         let periods = Giveaway::new(vec![12.43, 0.0], 0.005);
         assert_eq!(
             periods.mask("Eq. (12) and Eqs. (12): 12.4 in 12 s, residual 2.3e−17"),

@@ -36,6 +36,15 @@ pub fn refusal(name: &str, asked: bool, given: &[String]) -> String {
     }
 }
 
+/// Why a lesson parameter's name alone is not graded: "c is the value you
+/// set; type its number".
+pub fn bare_parameter(name: &str) -> String {
+    format!(
+        "{} is the value you set; type its number",
+        display_name(name)
+    )
+}
+
 /// `m, c and k`, each name as shown.
 pub fn listed(names: &[String]) -> String {
     let shown: Vec<String> = names.iter().map(|n| display_name(n)).collect();

@@ -80,6 +80,8 @@ pub mod validate;
 
 use std::sync::Arc;
 
+use crate::expr::Expr;
+
 pub use assumption::Assumption;
 pub use checks::CheckResult;
 pub use eval_error::EvalError;
@@ -131,6 +133,13 @@ impl Lesson {
         let record = self.record.as_ref().map(|_| PlotKind::Record);
         record.into_iter().chain(self.inputs.plots()).collect()
     }
+
+    /// The first step (index) that speaks of `name`: in its prose, a
+    /// formula, a target, a plot option, a preset or its exercise's answer.
+    /// A goal appears in the readouts from there on.
+    pub fn introduces(&self, name: &str) -> Option<usize> {
+        self.steps.iter().position(|step| step.mentions(name))
+    }
 }
 
 /// One step of a lesson.
@@ -153,6 +162,34 @@ pub struct Step {
 }
 
 impl Step {
+    /// Whether the step speaks of `name` (see [`Lesson::introduces`]).
+    pub fn mentions(&self, name: &str) -> bool {
+        let in_expr = |expr: &Expr| expr.variables().iter().any(|v| v == name);
+        let in_prose = |text: &str| {
+            text.match_indices(name).any(|(at, _)| {
+                let word = |c: char| c.is_alphanumeric() || c == '_';
+                let before = text[..at].chars().next_back();
+                let after = text[at + name.len()..].chars().next();
+                !before.is_some_and(word) && !after.is_some_and(word)
+            })
+        };
+        in_prose(&self.text)
+            || in_prose(&self.after)
+            || self.formulas.iter().any(|f| {
+                f.name() == Some(name) || in_expr(f.expr()) || f.plus_minus().is_some_and(in_expr)
+            })
+            || self
+                .targets
+                .iter()
+                .any(|t| in_expr(&t.expr) || in_expr(&t.limit))
+            || self.plot_options.options().iter().any(|(_, e)| in_expr(e))
+            || self
+                .presets
+                .iter()
+                .any(|p| p.uses().iter().any(|u| u == name))
+            || self.exercise.as_ref().is_some_and(|e| in_expr(&e.answer))
+    }
+
     /// The formulas rendered in `setting`, in order.
     pub fn render(&self, setting: &Setting) -> Vec<RenderedFormula> {
         formula::render_all(&self.formulas, setting)

@@ -31,6 +31,24 @@ impl Preset {
         &self.values
     }
 
+    /// The names its values use besides the parameters it sets (a goal
+    /// such as `c_design`, `c_cr`, another parameter), in order.
+    pub fn uses(&self) -> Vec<String> {
+        let mut names: Vec<String> = Vec::new();
+        for (_, text) in &self.values {
+            let Ok(expr) = Expr::parse(text) else {
+                continue;
+            };
+            for name in expr.variables() {
+                let set_here = self.values.iter().any(|(n, _)| *n == name);
+                if !set_here && !names.contains(&name) {
+                    names.push(name);
+                }
+            }
+        }
+        names
+    }
+
     /// `current` with the preset applied: each value is evaluated over the
     /// others it sets and every name of `current` (a name it sets means its
     /// new value, so `k = "2*k"` is circular; any other name, such as

@@ -57,7 +57,7 @@ const SLIPS: &[(Relation, UnitClass, &str)] = &[
     (
         Relation::Times(0.5),
         UnitClass::Any,
-        "half the answer: a factor 2 missing (c_cr = 2·√(k·m) has a 2)",
+        "half the answer: a factor 2 missing (is a 2 or a ½ where it does not belong?)",
     ),
     (
         Relation::Reciprocal,

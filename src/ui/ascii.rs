@@ -30,6 +30,8 @@ const SPELLINGS: &[(char, &str)] = &[
     ('⁻', "^-"),
     ('¹', "^1"),
     ('\u{307}', "_dot"),
+    // x̄, the rest value: `xbar`, never `x?`, which a masked value looks like.
+    ('\u{304}', "bar"),
     ('ẋ', "x'"),
     ('ẍ', "x''"),
     ('≈', "~"),
@@ -167,6 +169,7 @@ mod tests {
         );
         assert_eq!(transliterate("plain"), "plain");
         assert_eq!(transliterate("θ\u{307}0"), "theta_dot0");
+        assert_eq!(transliterate("x\u{304} = 12.5"), "xbar = 12.5");
         assert_eq!(
             transliterate("←→/hl step · ↑↓ select"),
             "<>/hl step * ^v select"

@@ -9,6 +9,7 @@ use ratatui::widgets::{Paragraph, Widget};
 use crate::app::Model;
 use crate::keymap;
 
+use super::masking::FrameMask;
 use super::theme::{Role, Theme};
 use super::wrap::{truncate, width};
 
@@ -89,14 +90,30 @@ pub fn header(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
     Paragraph::new(line).render(area, buf);
 }
 
+/// What the footer says, once, the first time a frame hides something.
+pub const MASK_EXPLAINED: &str = "? marks the answer of an open exercise";
+
 /// The notice, if any, then `n/p step · Tab focus · … · q quit`: the most
-/// important hints that fit, whole, in the keymap's order.
-pub fn footer(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
+/// important hints that fit, whole, in the keymap's order. Without a
+/// notice, the first frame that hides something says what a `?` is
+/// ([`MASK_EXPLAINED`]); returns whether it did.
+pub fn footer(
+    model: &Model,
+    theme: &Theme,
+    mask: &FrameMask,
+    area: Rect,
+    buf: &mut Buffer,
+) -> bool {
     let columns = area.width as usize;
     let sep = theme.separator();
     let mut spans = Vec::new();
     let mut room = columns;
-    if let Some(notice) = &model.notice {
+    let explain = model.notice.is_none() && !model.mask_explained && mask.hid_anything();
+    let notice = match &model.notice {
+        Some(notice) => Some(notice.as_str()),
+        None => explain.then_some(MASK_EXPLAINED),
+    };
+    if let Some(notice) = notice {
         let notice = truncate(&theme.text(notice), columns, theme.ascii);
         room = room.saturating_sub(width(&notice) + width(sep));
         spans.push(Span::styled(notice, theme.style(Role::Value)));
@@ -128,6 +145,7 @@ pub fn footer(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
         spans.push(Span::styled(format!(" {what}"), theme.style(Role::Muted)));
     }
     Paragraph::new(Line::from(spans)).render(area, buf);
+    explain
 }
 
 #[cfg(test)]

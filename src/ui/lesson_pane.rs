@@ -1,14 +1,18 @@
 //! The lesson pane: the step's prose, its formulas shown three ways, its
 //! checks, presets and exercise, wrapped to the pane and scrollable. While
-//! the exercise is open, numbers that would give its answer away show `?`.
+//! exercises are open, numbers that would give an answer away show `?`
+//! (hints and the feedback too), a formula that states an open formula
+//! answer is hidden, and the pane's first line says which other step (or
+//! lesson) holds what it hides.
 
 use ratatui::text::{Line, Span};
 
 use crate::app::Model;
+use crate::app::mask::Place;
 use crate::app::model::{EditTarget, Mode};
-use crate::lesson::giveaway::Giveaway;
 use crate::lesson::{Grade, RenderedFormula};
 
+use super::masking::FrameMask;
 use super::theme::{Role, Theme};
 use super::wrap::{width, wrap};
 
@@ -17,27 +21,35 @@ pub struct LessonText<'a> {
     theme: &'a Theme,
     columns: usize,
     lines: Vec<Line<'static>>,
-    /// Numbers that would give the open exercise's answer away become `?`.
-    giveaway: Option<Giveaway>,
+    /// Numbers that would give an open exercise's answer away become `?`;
+    /// `None` for text shown as written (the question, the student's own).
+    mask: Option<&'a FrameMask>,
 }
 
 impl<'a> LessonText<'a> {
-    fn new(theme: &'a Theme, columns: usize) -> Self {
+    fn new(theme: &'a Theme, columns: usize, mask: &'a FrameMask) -> Self {
         LessonText {
             theme,
             columns: columns.max(1),
             lines: Vec::new(),
-            giveaway: None,
+            mask: Some(mask),
         }
     }
 
-    /// `text` in the theme's spelling, masked while a giveaway is set.
+    /// `text` in the theme's spelling, masked while the mask is on.
     fn shown(&self, text: &str) -> String {
         let text = self.theme.text(text);
-        match &self.giveaway {
-            Some(giveaway) => giveaway.mask(&text),
+        match self.mask {
+            Some(mask) => mask.text(&text),
             None => text.into_owned(),
         }
+    }
+
+    /// [`LessonText::led`] with the mask off: the text as written.
+    fn led_as_written(&mut self, lead: &str, lead_role: Role, text: &str, role: Role) {
+        let mask = self.mask.take();
+        self.led(lead, lead_role, text, role);
+        self.mask = mask;
     }
 
     fn blank(&mut self) {
@@ -84,16 +96,21 @@ impl<'a> LessonText<'a> {
         }
     }
 
-    /// `ωd = ωn·√(1 − ζ²)`, then `   = 20·√(1 − 0.125²)`, then `   = 19.843 rad/s`.
-    fn formula(&mut self, formula: &RenderedFormula) {
+    /// `ωd = ωn·√(1 − ζ²)`, then `   = 20·√(1 − 0.125²)`, then `   = 19.843 rad/s`;
+    /// `hidden`, the formula states an open formula answer: `ẍ0 = ?` and its
+    /// value, without its right side and the numbers substituted into it.
+    fn formula(&mut self, formula: &RenderedFormula, hidden: bool) {
         self.blank();
-        self.wrapped(&formula.symbolic, "    ", Role::Symbolic);
-        let indent = formula
-            .symbolic
-            .find(" = ")
-            .map_or(2, |at| width(&formula.symbolic[..at]) + 1);
+        let named = formula.symbolic.find(" = ");
+        let symbolic = match named {
+            Some(at) if hidden => format!("{} = ?", &formula.symbolic[..at]),
+            None if hidden => "?".to_string(),
+            _ => formula.symbolic.clone(),
+        };
+        self.wrapped(&symbolic, "    ", Role::Symbolic);
+        let indent = named.map_or(2, |at| width(&formula.symbolic[..at]) + 1);
         let pad = " ".repeat(indent.min(self.columns / 2));
-        if let Some(substituted) = &formula.substituted {
+        if let Some(substituted) = formula.substituted.as_ref().filter(|_| !hidden) {
             self.led(
                 &format!("{pad}= "),
                 Role::Muted,
@@ -112,9 +129,8 @@ impl<'a> LessonText<'a> {
 }
 
 /// The lines of the current step at `columns` of width.
-pub fn lines(model: &Model, theme: &Theme, columns: usize) -> Vec<Line<'static>> {
-    let mut text = LessonText::new(theme, columns);
-    text.giveaway = model.giveaway();
+pub fn lines(model: &Model, theme: &Theme, columns: usize, mask: &FrameMask) -> Vec<Line<'static>> {
+    let mut text = LessonText::new(theme, columns, mask);
     let step = model.step();
     let setting = model.setting();
     let broken = step.broken_assumption(setting);
@@ -129,14 +145,14 @@ pub fn lines(model: &Model, theme: &Theme, columns: usize) -> Vec<Line<'static>>
     }
     text.wrapped(&step.title, "", Role::Title);
     text.prose(&step.text);
-    for mut formula in step.render(setting) {
+    for (index, mut formula) in step.render(setting).into_iter().enumerate() {
         // A note holds under the step's assumption: not stated as a fact beyond it.
         if let Some((assumed, _)) = &broken
             && !formula.note.is_empty()
         {
             formula.note = format!("if {assumed}: {}", formula.note);
         }
-        text.formula(&formula);
+        text.formula(&formula, mask.hides_formula(index));
     }
     text.prose(&step.after);
     let targets = step.targets(setting);
@@ -163,6 +179,18 @@ pub fn lines(model: &Model, theme: &Theme, columns: usize) -> Vec<Line<'static>>
         }
     }
     exercise(model, &mut text);
+    let here = Place {
+        lesson: model.lesson_index(),
+        step: model.step_index(),
+    };
+    let Some(elsewhere) = mask.hidden_for_elsewhere(here) else {
+        return text.lines;
+    };
+    // First, so that it shows before the pane is scrolled.
+    let lines = std::mem::take(&mut text.lines);
+    text.mask = None;
+    text.wrapped(&model.why_hidden(elsewhere), "  ", Role::Muted);
+    text.lines.extend(lines);
     text.lines
 }
 
@@ -175,22 +203,22 @@ fn exercise(model: &Model, text: &mut LessonText<'_>) {
     };
     let attempt = model.attempt();
     let scope = model.step().scope(model.graded_setting(model.step()));
-    // The question, the student's own answer and the feedback are shown as written.
-    text.giveaway = None;
+    // The question and the student's own answer are shown as written; the
+    // hints and the feedback are masked like the rest.
     text.blank();
     let title = if model.is_solved() {
         "Exercise ✓ "
     } else {
         "Exercise: "
     };
-    text.led(title, Role::Title, &exercise.question, Role::Text);
+    text.led_as_written(title, Role::Title, &exercise.question, Role::Text);
     for (i, hint) in attempt.hints(exercise).iter().enumerate() {
         text.led(&format!("hint {}: ", i + 1), Role::Muted, hint, Role::Text);
     }
     if let Mode::Editing(editing) = &model.mode
         && editing.target == EditTarget::Answer
     {
-        text.led(
+        text.led_as_written(
             "answer: ",
             Role::Key,
             &format!("{}▏", editing.editor.text()),
@@ -201,13 +229,15 @@ fn exercise(model: &Model, text: &mut LessonText<'_>) {
         }
     } else if let Some(feedback) = model.feedback() {
         match feedback.grade {
-            Grade::Right => text.led("✓ right: ", Role::Good, &feedback.answer, Role::Good),
+            Grade::Right => {
+                text.led_as_written("✓ right: ", Role::Good, &feedback.answer, Role::Good)
+            }
             Grade::RightRevealed => {
-                text.led("right: ", Role::Muted, &feedback.answer, Role::Value);
+                text.led_as_written("right: ", Role::Muted, &feedback.answer, Role::Value);
                 text.wrapped(REVEALED_RIGHT, "  ", Role::Muted);
             }
             Grade::Wrong(ref why) => {
-                text.led("✗ not yet: ", Role::Bad, &feedback.answer, Role::Bad);
+                text.led_as_written("✗ not yet: ", Role::Bad, &feedback.answer, Role::Bad);
                 text.wrapped(why, "  ", Role::Muted);
             }
             Grade::Invalid(ref why) => text.led("✗ ", Role::Bad, why, Role::Bad),
@@ -215,7 +245,8 @@ fn exercise(model: &Model, text: &mut LessonText<'_>) {
     }
     if let Some(expected) = attempt.expected_text(exercise, &scope) {
         let shown = expected.unwrap_or_else(|why| format!("(no value here: {why})"));
-        text.led("expected: ", Role::Muted, &shown, Role::Value);
+        // The answer earned is shown; the explanation is masked like the rest.
+        text.led_as_written("expected: ", Role::Muted, &shown, Role::Value);
         if !exercise.explanation.is_empty() {
             text.wrapped(&exercise.explanation, "", Role::Muted);
         }

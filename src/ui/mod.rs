@@ -20,6 +20,7 @@ pub mod hit;
 mod lab_readouts;
 pub mod layout;
 mod lesson_pane;
+pub mod masking;
 mod overlay;
 mod panel;
 mod params_panel;
@@ -39,6 +40,7 @@ use ratatui::widgets::{Paragraph, Widget, Wrap};
 use crate::app::model::Mode;
 use crate::app::{Focus, Model};
 
+use masking::FrameMask;
 use theme::{Role, Theme};
 
 /// The smallest frame the workbook draws; below it, a message says so.
@@ -50,6 +52,8 @@ pub const MIN_HEIGHT: u16 = 18;
 pub struct ViewInfo {
     /// How far the lesson pane (or the help, when it is open) can scroll.
     pub scroll_limit: usize,
+    /// The footer said what a `?` stands for (see [`Model::mask_explained`]).
+    pub explained_mask: bool,
 }
 
 /// Draws the whole frame.
@@ -75,24 +79,28 @@ pub fn draw(
         return (ViewInfo::default(), None);
     }
     let panes = layout::panes(model, area);
+    // One mask for the frame; the plot and the readouts are drawn before the
+    // lesson pane, which says what they hid for another step.
+    let mask = FrameMask::new(model);
     chrome::header(model, theme, panes.header, buf);
+    if let Some(plot) = panes.plot {
+        plot_pane::render(model, theme, &mask, plot, buf);
+    }
+    if let Some(readouts) = panes.readouts {
+        readouts::render(model, theme, &mask, readouts, buf);
+    }
     // A hidden lesson pane keeps its last measure, so zooming keeps the place.
     let mut info = panes.lesson.map_or(
         ViewInfo {
             scroll_limit: model.scroll_limit,
+            explained_mask: false,
         },
-        |lesson| draw_lesson_pane(model, theme, lesson, buf),
+        |lesson| draw_lesson_pane(model, theme, &mask, lesson, buf),
     );
     let cursor = panes
         .params
         .and_then(|params| params_panel::render(model, theme, params, buf));
-    if let Some(plot) = panes.plot {
-        plot_pane::render(model, theme, plot, buf);
-    }
-    if let Some(readouts) = panes.readouts {
-        readouts::render(model, theme, readouts, buf);
-    }
-    chrome::footer(model, theme, panes.footer, buf);
+    info.explained_mask = chrome::footer(model, theme, &mask, panes.footer, buf);
     let body = panes.body;
     match model.mode {
         Mode::Help => info.scroll_limit = overlay::help(model.help_scroll, theme, body, buf),
@@ -105,11 +113,17 @@ pub fn draw(
     (info, cursor)
 }
 
-fn draw_lesson_pane(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) -> ViewInfo {
+fn draw_lesson_pane(
+    model: &Model,
+    theme: &Theme,
+    mask: &FrameMask,
+    area: Rect,
+    buf: &mut Buffer,
+) -> ViewInfo {
     let focused = model.focus == Focus::Lesson && model.mode == Mode::Browse;
     let block = panel::block(theme, "Lesson", focused);
     let inner = block.inner(area);
-    let lines = lesson_pane::lines(model, theme, inner.width as usize);
+    let lines = lesson_pane::lines(model, theme, inner.width as usize, mask);
     let scroll_limit = lines.len().saturating_sub(inner.height as usize);
     let scroll = if model.follow_end {
         scroll_limit
@@ -128,7 +142,10 @@ fn draw_lesson_pane(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) 
     Paragraph::new(lines)
         .scroll((scroll.min(u16::MAX as usize) as u16, 0))
         .render(inner, buf);
-    ViewInfo { scroll_limit }
+    ViewInfo {
+        scroll_limit,
+        explained_mask: false,
+    }
 }
 
 fn too_small(theme: &Theme, area: Rect, buf: &mut Buffer) {

@@ -11,7 +11,7 @@ use crate::keymap;
 
 use super::panel;
 use super::theme::{Role, Theme};
-use super::wrap::{truncate, width};
+use super::wrap::{truncate, width, wrap};
 
 /// A box of at most `columns`×`rows` centred in `area`.
 fn centred(area: Rect, columns: u16, rows: u16) -> Rect {
@@ -79,9 +79,40 @@ pub fn help(scroll: usize, theme: &Theme, area: Rect, buf: &mut Buffer) -> usize
     limit
 }
 
+/// The most lines the selected lesson's summary takes under the list.
+const SUMMARY_LINES: usize = 3;
+
+/// The list of lessons, the selected one marked, and under it the selected
+/// lesson's summary (its numbers masked while its exercises are open).
 pub fn lesson_list(model: &Model, selected: usize, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let (_, lines) = lesson_rows(model, selected, theme, area);
+    let (_, mut lines) = lesson_rows(model, selected, theme, area);
+    lines.extend(summary_lines(model, selected, theme, area));
     boxed(theme, "Lessons (* current)", lines, area, buf);
+}
+
+/// The selected lesson's summary, wrapped to the box, after a blank line;
+/// none when the list leaves no room.
+fn summary_lines(model: &Model, selected: usize, theme: &Theme, area: Rect) -> Vec<Line<'static>> {
+    let Some(lesson) = model.lessons().get(selected) else {
+        return Vec::new();
+    };
+    if lesson.summary.trim().is_empty() {
+        return Vec::new();
+    }
+    let columns = area.width.saturating_sub(4) as usize;
+    let summary = model
+        .start_giveaway(selected)
+        .mask(&theme.text(&lesson.summary));
+    let room = (area.height as usize).saturating_sub(2 + model.lessons().len() + 1);
+    let wrapped = wrap(&summary, columns.max(24), "");
+    let shown = wrapped.into_iter().take(room.min(SUMMARY_LINES));
+    let mut lines: Vec<Line<'static>> = shown
+        .map(|line| Line::styled(line, theme.style(Role::Muted)))
+        .collect();
+    if !lines.is_empty() {
+        lines.insert(0, Line::default());
+    }
+    lines
 }
 
 /// The lesson on the list's row at `at`, when the list is open in `area`.
@@ -92,10 +123,12 @@ pub fn lesson_at(
     area: Rect,
     at: Position,
 ) -> Option<usize> {
-    let (first, lines) = lesson_rows(model, selected, theme, area);
+    let (first, mut lines) = lesson_rows(model, selected, theme, area);
+    let rows = lines.len();
+    lines.extend(summary_lines(model, selected, theme, area));
     let inner = box_for(&lines, area).inner(Margin::new(1, 1));
     let row = usize::from(at.y.checked_sub(inner.y)?);
-    (inner.contains(at) && row < lines.len()).then_some(first + row)
+    (inner.contains(at) && row < rows).then_some(first + row)
 }
 
 /// The first lesson the list in `area` shows and its rows, the selected one in view.

@@ -10,12 +10,13 @@ use crate::app::model::Mode;
 use crate::app::{Focus, Model};
 use crate::lesson::PlotKind;
 
+use super::masking::FrameMask;
 use super::panel;
 use super::plot::{self, PlotView};
 use super::theme::{Role, Theme};
 use super::wrap::width;
 
-pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
+pub fn render(model: &Model, theme: &Theme, mask: &FrameMask, area: Rect, buf: &mut Buffer) {
     let focused = model.focus == Focus::Plot && model.mode == Mode::Browse;
     let block = panel::block(
         theme,
@@ -33,7 +34,7 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
         time: model.animation_time(),
         theme,
         focused,
-        giveaway: model.giveaway(),
+        mask: Some(mask),
         record: model.record_plot(),
     };
     (&view).render(inner, buf);

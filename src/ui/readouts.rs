@@ -12,6 +12,7 @@ use crate::format::{damping_ratio, number, quantity, root_pair};
 use crate::lesson::display_name;
 use crate::physics::Regime;
 
+use super::masking::FrameMask;
 use super::panel;
 use super::theme::{Role, Theme};
 use super::wrap::truncate;
@@ -32,17 +33,13 @@ fn critical_damping(
     }
 }
 
-pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
+pub fn render(model: &Model, theme: &Theme, mask: &FrameMask, area: Rect, buf: &mut Buffer) {
     let block = panel::block(theme, "Readouts", false);
     let inner = block.inner(area);
     block.render(area, buf);
     let d = model.physics().derived();
     let columns = inner.width as usize;
-    let giveaway = model.giveaway();
-    let masked = |text: String| match &giveaway {
-        Some(giveaway) => giveaway.mask(&text),
-        None => text,
-    };
+    let masked = |text: String| mask.text(&text);
     let row = |symbol: &str, value: String| {
         let text = theme
             .text(&format!("{symbol:<5}{}", masked(value)))
@@ -88,10 +85,17 @@ pub fn render(model: &Model, theme: &Theme, area: Rect, buf: &mut Buffer) {
             .map(|(c_cr, unit)| row("", format!("{} (damper)", quantity(c_cr, unit)))),
     );
     let lines: Vec<Line> = lines.chain([row("λ1,2", root_text)]).collect();
-    let hidden = model.hidden_goals();
+    // A goal appears from the step that introduces it, unless an open
+    // exercise's answer uses it.
+    let lesson = model.lesson();
+    let introduced = |name: &str| {
+        lesson
+            .introduces(name)
+            .is_some_and(|s| s <= model.step_index())
+    };
     let shown_goals = model.setting().goals().iter();
     let goals = shown_goals
-        .filter(|g| !hidden.contains(&g.name))
+        .filter(|g| introduced(&g.name) && !mask.hides_goal(&g.name))
         .map(|goal| {
             let value = match &goal.value {
                 Ok(value) => quantity(*value, &goal.unit),

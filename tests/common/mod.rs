@@ -57,6 +57,9 @@ pub fn redraw(model: &mut Model, theme: &Theme, width: u16, height: u16) -> Stri
     if info.scroll_limit != model.scroll_limit {
         update(model, Action::ScrollLimit(info.scroll_limit));
     }
+    if info.explained_mask {
+        update(model, Action::MaskExplained);
+    }
     render::text(&buf)
 }
 

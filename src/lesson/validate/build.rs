@@ -86,7 +86,7 @@ impl Checker<'_> {
                 format!("lesson '{id}' has no exercise: give at least one step a [steps.exercise]"),
             );
         }
-        Some(Lesson {
+        let lesson = Lesson {
             id: id.clone(),
             title: file.title.clone(),
             order: file.order,
@@ -96,7 +96,11 @@ impl Checker<'_> {
             steps,
             file: self.source.name.clone(),
             record,
-        })
+        };
+        if self.depth == Depth::Full && self.problems.is_empty() {
+            self.leaks(&lesson, file);
+        }
+        Some(lesson)
     }
 
     /// A theory lesson's parameters: those given in `[params]`, the
@@ -498,9 +502,10 @@ impl Checker<'_> {
                 ),
             );
         }
-        let mut given: Vec<String> = inputs
+        let parameters: Vec<String> = inputs
             .map(|i| i.names().into_iter().map(String::from).collect())
             .unwrap_or_default();
+        let mut given = parameters.clone();
         given.extend(exercise.given.iter().map(|name| name.get_ref().clone()));
         let asks = exercise.asks.as_ref().map(|name| name.get_ref().clone());
         given.retain(|name| Some(name) != asks.as_ref());
@@ -525,6 +530,7 @@ impl Checker<'_> {
             hints: exercise.hints.iter().map(|h| h.get_ref().clone()).collect(),
             explanation: exercise.explanation.clone(),
             given,
+            parameters,
             asks,
             at_start: exercise.at_start,
             formula: exercise.formula,

@@ -5,10 +5,14 @@
 
 use std::ops::Range;
 
+use crate::format;
+
 use super::super::eval_error::{Cause, EvalError};
+use super::super::exercise::{Exercise, MISTAKE_SEPARATION};
 use super::super::formula::{self, Part};
 use super::super::parameters::Inputs;
 use super::super::setting::Setting;
+use super::super::step_scope::StepScope;
 use super::super::{Step, checks};
 use super::{Checker, Depth, StepSpans};
 
@@ -119,6 +123,9 @@ impl Checker<'_> {
                 }
             }
         }
+        if let Some(exercise) = &step.exercise {
+            self.mistakes_told_apart(exercise, spans, &scope, &at);
+        }
         for (target, at) in step.targets.iter().zip(&spans.targets) {
             results.push((at.expr.clone(), scope.evaluate(&target.expr).err()));
             results.push((at.limit.clone(), scope.evaluate(&target.limit).err()));
@@ -142,6 +149,48 @@ impl Checker<'_> {
             }
         }
         failed
+    }
+
+    /// A problem for each named mistake that lies within
+    /// [`MISTAKE_SEPARATION`] tolerances of the answer in `scope`: a
+    /// student who makes it may be graded right and never hear its message.
+    fn mistakes_told_apart(
+        &mut self,
+        exercise: &Exercise,
+        spans: &StepSpans,
+        scope: &StepScope,
+        at: &At,
+    ) {
+        let at = match at {
+            At::Start => "at the starting parameters".to_string(),
+            At::Preset { name, .. } => format!("with preset '{name}'"),
+        };
+        let expected = exercise.expected(scope).ok();
+        for index in exercise.mistakes_near_answer(scope) {
+            let Some(span) = spans.mistakes.get(index) else {
+                continue;
+            };
+            let mistake = &exercise.mistakes[index];
+            let how_near = match (expected, scope.evaluate(&mistake.answer)) {
+                (Some(expected), Ok(wrong)) if !exercise.formula && expected != 0.0 => {
+                    format!(
+                        " ({} against {}, {} % apart)",
+                        format::significant(wrong, 5),
+                        format::significant(expected, 5),
+                        format::significant(100.0 * (wrong / expected - 1.0).abs(), 2)
+                    )
+                }
+                _ => String::new(),
+            };
+            let tolerance = format::typeset_compact(100.0 * exercise.tolerance);
+            self.in_string(
+                span,
+                None,
+                format!(
+                    "{at}: this mistake lies within {MISTAKE_SEPARATION} × the {tolerance} % tolerance of the answer{how_near}: typed, it may be graded right and its message never told; tighten the tolerance or choose values that tell them apart"
+                ),
+            );
+        }
     }
 
     /// Reports `error` unless `at` allows it: at the starting parameters

@@ -24,14 +24,18 @@
 //!   regime, such as ωd when the motion does not oscillate: the student is
 //!   shown why). Any other error at a preset is a problem.
 //!
-//! Two passes, a file each: [`build`] turns the file's fields into a
-//! [`Lesson`] (with [`model`] for a `[model]`), and [`evaluate`] runs each
-//! step that compiled at the starting parameters and its presets. This
-//! file holds what both share: the [`Checker`] that collects problems and
-//! the spans that say where each expression was written.
+//! Three passes, a file each: [`build`] turns the file's fields into a
+//! [`Lesson`] (with [`model`] for a `[model]`), [`evaluate`] runs each
+//! step that compiled at the starting parameters and its presets (and
+//! refuses a named mistake too near its answer), and, for a lesson without
+//! problems at [`Depth::Full`], [`leaks`] looks for texts that give an
+//! answer away. This file holds what they share: the [`Checker`] that
+//! collects problems and the spans that say where each expression was
+//! written.
 
 mod build;
 mod evaluate;
+mod leaks;
 mod model;
 
 use std::ops::Range;

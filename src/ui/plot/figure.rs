@@ -30,8 +30,14 @@ impl Figure {
     /// legend, guide and marker labels, caption) that shows a hidden value
     /// read `?`, by the rule of [`Giveaway::mask`]. The points stay: they
     /// are the curve itself.
-    pub fn masked(mut self, giveaway: &Giveaway) -> Figure {
-        let mask = |text: &mut String| *text = giveaway.mask(text);
+    pub fn masked(self, giveaway: &Giveaway) -> Figure {
+        self.masked_by(&|text| giveaway.mask(text))
+    }
+
+    /// The figure with `mask` applied to every text it carries (see
+    /// [`Figure::masked`]).
+    pub fn masked_by(mut self, mask: &dyn Fn(&str) -> String) -> Figure {
+        let mask = |text: &mut String| *text = mask(text);
         for axis in [&mut self.x_axis, &mut self.y_axis] {
             mask(&mut axis.label);
             mask(&mut axis.unit);

@@ -20,9 +20,9 @@ use ratatui::widgets::Widget;
 pub use figure::Figure;
 pub use kinds::PlotInput;
 
-use crate::lesson::giveaway::Giveaway;
 use crate::lesson::{PlotKind, Setting, TimePlot};
 use crate::physics::examples::Example;
+use crate::ui::masking::FrameMask;
 use crate::ui::theme::Theme;
 
 /// The order in which `g` cycles through the plots.
@@ -65,7 +65,7 @@ pub struct PlotView<'a> {
     /// The pane has focus: its axis lines take the focused border's style.
     pub focused: bool,
     /// What the figure's text must not show (an open exercise's answer).
-    pub giveaway: Option<Giveaway>,
+    pub mask: Option<&'a FrameMask>,
     /// The lesson's record, cursor and picks, for the record plot.
     pub record: Option<kinds::RecordPlot<'a>>,
 }
@@ -95,8 +95,8 @@ impl Widget for &PlotView<'_> {
         let (dots_across, _) = render::dots_per_cell(self.theme);
         let samples = SAMPLES_PER_DOT * dots_across * usize::from(area.width);
         let mut figure = kinds::figure(self.kind, &self.input(), samples);
-        if let Some(giveaway) = &self.giveaway {
-            figure = figure.masked(giveaway);
+        if let Some(mask) = self.mask {
+            figure = figure.masked_by(&|text| mask.text(text));
         }
         render::draw(&figure, self.theme, self.focused, area, buf);
     }
