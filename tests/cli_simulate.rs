@@ -269,6 +269,14 @@ fn errors_give_the_reason() {
         message(&["simulate", "bicycle-suspension", "--c1", "-5"]),
         "zeta: --c1: c1 must be at least 0 N·s/m (a damper only dissipates), got -5"
     );
+    // Refused from the step budget before a step is taken (integrating up to
+    // the budget first would say "gave up after 1000000 steps at t = …").
+    assert_eq!(
+        message(&["simulate", "spring-pendulum", "--t-end", "1e9"]),
+        "zeta: --t-end: the simulation cannot reach 1e9 s: at least 1.4e9 steps are needed, \
+         more than the 1000000 the integrator may take (no stable step is longer than \
+         3.4/|λ| = 7.229e-1 s, |λ| = 4.703e0 1/s the fastest root)"
+    );
 }
 
 #[test]
