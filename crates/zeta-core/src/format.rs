@@ -69,7 +69,7 @@ pub fn compact(value: f64) -> String {
 /// dropped: `6.2592`, `0.07989`, `21.082`, `1.2346e-7`.
 ///
 /// ```
-/// use zeta::format::significant;
+/// use zeta_core::format::significant;
 /// assert_eq!(significant(6.259213, 5), "6.2592");
 /// assert_eq!(significant(0.0798881, 4), "0.07989");
 /// assert_eq!(significant(21.0, 5), "21");
@@ -103,7 +103,7 @@ pub fn significant(value: f64, digits: usize) -> String {
 /// [`number`] writes it.
 ///
 /// ```
-/// use zeta::format::plus_minus;
+/// use zeta_core::format::plus_minus;
 /// assert_eq!(plus_minus(0.0798881, 7.962e-5), "0.079888 ± 0.000080");
 /// assert_eq!(plus_minus(7.85398, 0.0012), "7.8540 ± 0.0012");
 /// ```
