@@ -310,10 +310,12 @@ fn report_figures() -> Vec<(String, Figure)> {
         time,
         signal_name: Some("x_mm".to_string()),
     };
+    let trace = kinds::record_trace(&record);
     for picks in [&[][..], &[12, 75, 138, 201][..]] {
         let input = PlotInput {
             record: Some(RecordPlot {
                 record: &record,
+                trace: &trace,
                 rest: 12.5,
                 cursor: 60,
                 picks,

@@ -1257,9 +1257,15 @@ fn presets_past_the_nine_keys_are_one_problem_and_are_not_evaluated() {
     let (status, lines) = check_lessons_in(dir.path());
     assert_eq!(status, Some(2));
     let problems: Vec<&String> = lines.iter().filter(|l| l.contains("preset")).collect();
+    // The nine the keys reach are checked (each fails), then one line for the rest.
     assert_eq!(problems.len(), 10, "{lines:#?}");
+    for (n, problem) in problems[..9].iter().enumerate() {
+        let name = format!("preset 'preset {}': m: division by zero", n + 1);
+        assert!(problem.ends_with(&name), "{lines:#?}");
+    }
     assert!(
-        problems[0].ends_with("too many presets: at most 9 (the keys 1 to 9 apply them), found 800"),
+        problems[9]
+            .ends_with("too many presets: at most 9 (the keys 1 to 9 apply them), found 800"),
         "{lines:#?}"
     );
 }

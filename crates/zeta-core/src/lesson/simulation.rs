@@ -16,9 +16,7 @@
 use crate::expr::{Arity, CallError};
 use crate::format;
 use crate::physics::examples::Example;
-use crate::physics::examples::{
-    Bicycle, Dynamics, ModelError, Simulation, SpringPendulum, design,
-};
+use crate::physics::examples::{Bicycle, Dynamics, ModelError, Simulation, SpringPendulum, design};
 
 use super::scope::{NameInfo, simulation_functions};
 

@@ -45,7 +45,8 @@ pub fn record_trace(record: &Record) -> Vec<(f64, f64)> {
             (stretch + 1) * samples / TRACE_STRETCHES,
         );
         let by_value = |a: &usize, b: &usize| record.signal[*a].total_cmp(&record.signal[*b]);
-        let (Some(low), Some(high)) = ((start..end).min_by(by_value), (start..end).max_by(by_value))
+        let (Some(low), Some(high)) =
+            ((start..end).min_by(by_value), (start..end).max_by(by_value))
         else {
             continue;
         };
@@ -135,7 +136,9 @@ mod tests {
         let samples = 1_000_003;
         let record = Record {
             time: (0..samples).map(|i| i as f64 * 1e-3).collect(),
-            signal: (0..samples).map(|i| (i as f64 * 0.37).sin() * (i % 7) as f64).collect(),
+            signal: (0..samples)
+                .map(|i| (i as f64 * 0.37).sin() * (i % 7) as f64)
+                .collect(),
             signal_name: None,
         };
         let trace = record_trace(&record);
@@ -146,8 +149,14 @@ mod tests {
         };
         let signal = || record.signal.iter().copied();
         let traced = || trace.iter().map(|p| p.1);
-        assert_eq!(extreme(f64::max, &mut signal()), extreme(f64::max, &mut traced()));
-        assert_eq!(extreme(f64::min, &mut signal()), extreme(f64::min, &mut traced()));
+        assert_eq!(
+            extreme(f64::max, &mut signal()),
+            extreme(f64::max, &mut traced())
+        );
+        assert_eq!(
+            extreme(f64::min, &mut signal()),
+            extreme(f64::min, &mut traced())
+        );
         // A short record is drawn whole.
         let short = super::tests::record();
         assert_eq!(record_trace(&short).len(), short.time.len());
