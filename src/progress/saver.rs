@@ -226,25 +226,71 @@ mod tests {
         }
     }
 
+    /// Says when a save begins, then holds it until the test lets it go.
+    struct Gate {
+        begun: mpsc::Sender<usize>,
+        release: mpsc::Receiver<()>,
+        saved: mpsc::Sender<usize>,
+    }
+
+    impl Save for Gate {
+        fn save(&mut self, progress: &Progress) -> Option<String> {
+            let _ = self.begun.send(progress.step);
+            let _ = self.release.recv();
+            let _ = self.saved.send(progress.step);
+            None
+        }
+    }
+
+    /// A saver whose saves wait for the test: the saver, the steps whose
+    /// save began, the releases, the steps saved.
+    fn gated() -> (
+        Saver,
+        mpsc::Receiver<usize>,
+        mpsc::Sender<()>,
+        mpsc::Receiver<usize>,
+    ) {
+        let (begun, begins) = mpsc::channel();
+        let (release, releases) = mpsc::channel();
+        let (saved, saves) = mpsc::channel();
+        let gate = Gate {
+            begun,
+            release: releases,
+            saved,
+        };
+        (Saver::start(gate), begins, release, saves)
+    }
+
     #[test]
-    fn a_burst_of_changes_is_saved_a_few_times_and_the_last_always() {
-        let (sender, saved) = mpsc::channel();
-        let saver = Saver::start(Recorder(sender));
-        let start = Instant::now();
-        for step in 1..=6000 {
+    fn changes_made_while_a_save_lasts_are_one_save_of_the_last() {
+        let (saver, begins, release, saves) = gated();
+        saver.offer(at(1));
+        assert_eq!(begins.recv(), Ok(1), "the first change is saved");
+        // 5999 changes while that save lasts: one save of the last of them.
+        for step in 2..=6000 {
             saver.offer(at(step));
         }
-        let offered_for = start.elapsed();
+        for _ in 0..2 {
+            release.send(()).expect("the saver waits");
+        }
         assert!(saver.finish().is_empty());
-        let saves: Vec<usize> = saved.try_iter().collect();
-        assert_eq!(saves.last(), Some(&6000), "the last state is saved");
-        // At most one save per COALESCE while the offers came, and the last.
-        let most = offered_for.as_millis() / COALESCE.as_millis() + 2;
-        assert!(
-            saves.len() as u128 <= most,
-            "{} saves in {offered_for:?}",
-            saves.len()
-        );
+        assert_eq!(saves.try_iter().collect::<Vec<_>>(), [1, 6000]);
+        assert_eq!(begins.try_iter().collect::<Vec<_>>(), [6000]);
+    }
+
+    #[test]
+    fn a_change_made_while_a_save_lasts_is_saved_when_the_workbook_quits() {
+        let (saver, begins, release, saves) = gated();
+        saver.offer(at(1));
+        assert_eq!(begins.recv(), Ok(1));
+        saver.offer(at(2));
+        // q: the workbook finishes while step 1 is still being written.
+        let quit = thread::spawn(move || saver.finish());
+        release.send(()).expect("the saver waits");
+        assert_eq!(begins.recv(), Ok(2), "the last change is saved at quit");
+        release.send(()).expect("the saver waits");
+        assert!(quit.join().expect("finish returns").is_empty());
+        assert_eq!(saves.try_iter().collect::<Vec<_>>(), [1, 2]);
     }
 
     #[test]
