@@ -398,12 +398,16 @@ fn a_progress_file_that_is_a_fifo_or_too_large_is_left_alone_unread() {
     file.set_len(zeta::progress::MAX_BYTES + 1)
         .expect("a large file");
     let mut large = model();
-    Autosave::start(&mut large, Some(store.clone()), Place::Resume);
+    let mut autosave = Autosave::start(&mut large, Some(store.clone()), Place::Resume);
     let notice = large.notice.clone().unwrap_or_default();
     assert!(
         notice.contains("is not saved") && notice.contains("it is larger than 16 MiB"),
         "{notice:?}"
     );
+    // A change is not saved there: no notice, no temporary file, the file as it was.
+    large.open(1, 0);
+    assert_eq!(autosave.save(&Progress::of(&large)), None);
+    assert!(others(dir.path()).is_empty(), "{:?}", others(dir.path()));
     assert_eq!(
         fs::metadata(store.path()).map(|m| m.len()).ok(),
         Some(zeta::progress::MAX_BYTES + 1)
