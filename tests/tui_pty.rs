@@ -707,18 +707,19 @@ fn every_key_of_a_burst_is_handled_without_waiting_for_more() {
     assert_eq!(position, Some(Ok(("viscous-damping".to_string(), 4))));
 }
 
-#[test]
-fn q_after_a_long_burst_ends_zeta_and_the_last_step_is_saved() {
+/// Sends 30 kB of unbracketed step keys and then `stop`: zeta ends with
+/// the terminal restored, and every step before the stop key is saved.
+fn assert_a_long_burst_ends_at(stop: &str) {
     let state = tempfile::tempdir().expect("a temporary directory");
     let mut zeta = Pty::zeta(&[], state.path());
     zeta.wait_for("step 1 of 5");
     zeta.send(&(back_and_forth(15_000) + "n"));
-    zeta.send("q");
+    zeta.send(stop);
     assert_eq!(zeta.exit_code(), 0);
     zeta.drain();
     zeta.assert_restored();
-    // q came last: whether the loop read it or the watchdog ended a
-    // backlog of more than a second, every step before it was saved.
+    // The stop key came last: whether the loop read it or the watchdog
+    // ended a backlog of more than a second, every step before it was saved.
     let saved = Store::at(state.path().join("progress.json")).load();
     let step = saved
         .ok()
@@ -726,6 +727,16 @@ fn q_after_a_long_burst_ends_zeta_and_the_last_step_is_saved() {
         .and_then(|p| p.position.ok())
         .map(|p| p.1);
     assert!(matches!(step, Some(1 | 2)), "{step:?}");
+}
+
+#[test]
+fn q_after_a_long_burst_ends_zeta_and_the_last_step_is_saved() {
+    assert_a_long_burst_ends_at("q");
+}
+
+#[test]
+fn ctrl_c_after_a_long_burst_ends_zeta_and_the_last_step_is_saved() {
+    assert_a_long_burst_ends_at(CTRL_C);
 }
 
 #[test]
