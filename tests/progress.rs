@@ -14,7 +14,9 @@ use std::time::{Duration, Instant, SystemTime};
 use zeta::app::editor::EditorAction;
 use zeta::app::{Action, Model, update};
 use zeta::lesson::{Grade, loader};
-use zeta::progress::{Autosave, FORMAT_VERSION, Place, Progress, STALE_AFTER, Store, to_text};
+use zeta::progress::{
+    Autosave, FORMAT_VERSION, Place, Progress, Refusal, STALE_AFTER, Store, to_text,
+};
 
 fn model() -> Model {
     let lessons = loader::load_embedded().expect("the built-in lessons load");
@@ -52,6 +54,23 @@ fn loaded(store: &Store) -> Option<Progress> {
         solved: saved.solved,
         revealed: saved.revealed,
     })
+}
+
+/// Saves `progress` to `store` as the workbook does with a change: a lock
+/// another saver held for [`zeta::progress::LOCK_WAIT`] (a loaded machine,
+/// writers saving at once) is tried again, as the workbook tries again at
+/// its next change; any other refusal fails the test.
+fn save_until_unlocked(store: &Store, progress: &Progress) {
+    for _ in 0..100 {
+        match store.save(progress) {
+            Err(Refusal::Locked) => continue,
+            result => {
+                result.expect("saved");
+                return;
+            }
+        }
+    }
+    panic!("the lock was never free in 100 tries");
 }
 
 /// The names in `dir` other than the progress file and its lock file.
@@ -564,9 +583,7 @@ fn saves_from_many_threads_lose_no_solved_exercise() {
                 for i in 0..15 {
                     mine.push(format!("w{writer}/{i}"));
                     let refs: Vec<&str> = mine.iter().map(String::as_str).collect();
-                    store
-                        .save(&progress("roots", writer + 1, &refs))
-                        .expect("saved");
+                    save_until_unlocked(&store, &progress("roots", writer + 1, &refs));
                 }
             })
         })
@@ -615,7 +632,7 @@ fn marks_child() {
     for i in 0..20 {
         mine.push(format!("p{writer}/{i}"));
         let refs: Vec<&str> = mine.iter().map(String::as_str).collect();
-        store.save(&progress("roots", 1, &refs)).expect("saved");
+        save_until_unlocked(&store, &progress("roots", 1, &refs));
     }
 }
 
