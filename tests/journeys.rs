@@ -1289,7 +1289,7 @@ fn the_assumption_banner_appears_when_the_parameters_break_it_and_goes_with_the_
 
 #[test]
 fn values_that_make_the_answer_zero_are_not_graded() {
-    // "Keep c and m, make k four times larger: the new ζ?" at c = 0.
+    // "Were k four times what it is now, what would ζ be?" at c = 0.
     let mut m = model_at("explorer", 2);
     play(&mut m, "<tab><enter><c-u>0<enter><tab><tab>", W, H);
     assert_eq!(m.params().c, 0.0);
@@ -1352,6 +1352,29 @@ fn a_question_that_fixes_the_values_is_graded_at_them_not_at_the_live_ones() {
     assert!(!m.is_solved(), "{}", verdict(&m));
     play(&mut m, "a<c-u>c/(2*sqrt(k*m))<enter>", W, H);
     assert!(m.is_solved(), "at the tutorial's values: {}", verdict(&m));
+}
+
+#[test]
+fn a_student_who_makes_k_four_times_stiffer_is_not_told_to_do_it_first() {
+    // Explorer step 2 asks what ζ would be were k four times what it is;
+    // a student who sets k = 4·40 and reads ζ there types the ζ of the k
+    // set, which the grader names without sending them to change k again.
+    let mut m = model_at("explorer", 2);
+    let exercise = m.step().exercise.clone().expect("an exercise");
+    set_parameter(&mut m, "k", "160");
+    let now = live(&m, "zeta");
+    play(&mut m, &format!("a{now}<enter>"), W, H);
+    let said = verdict(&m);
+    assert!(said.contains("the damping ratio at the k you have now"), "{said}");
+    let texts = std::iter::once(exercise.question.as_str())
+        .chain(exercise.hints.iter().map(String::as_str))
+        .chain(exercise.mistakes.iter().map(|w| w.say.as_str()));
+    for text in texts {
+        assert!(!text.contains("make k"), "{text}");
+    }
+    // Graded at the k set, the answer is the ζ of four times that k.
+    play(&mut m, &format!("a<c-u>{}<enter>", now / 2.0), W, H);
+    assert!(m.is_solved(), "{}", verdict(&m));
 }
 
 #[test]

@@ -1003,6 +1003,63 @@ fn no_built_in_hint_can_be_typed_as_the_answer() {
     }
 }
 
+/// The spellings of `value` a text may quote: two significant digits and
+/// three decimals (0.96 and 0.962 for 0.9615).
+fn quoted_spellings(value: f64) -> [String; 2] {
+    let magnitude = value.abs().log10().floor() as i32;
+    let significant = usize::try_from(1 - magnitude).unwrap_or(0);
+    [
+        format!("{:.*}", significant, value.abs()),
+        format!("{:.3}", value.abs()),
+    ]
+}
+
+/// Whether `text` names the values its numbers hold for: "with the
+/// starting values", "with the tutorial's data", or a setting written
+/// out ("at c = 10", "for k = 40", "With v0 = −10").
+fn names_its_values(text: &str) -> bool {
+    let lower = text.to_lowercase();
+    if ["starting values", "tutorial's data", "with its data"]
+        .iter()
+        .any(|phrase| lower.contains(phrase))
+    {
+        return true;
+    }
+    let words: Vec<&str> = lower.split_whitespace().collect();
+    words
+        .windows(3)
+        .any(|w| ["at", "for", "with"].contains(&w[0]) && w[2] == "=")
+}
+
+/// An exercise graded at the live values may quote its answer at the
+/// starting values in its explanation only saying so: a student who
+/// changed the parameters reads another number in the readouts.
+#[test]
+fn a_live_graded_explanation_says_which_values_its_numbers_are_for() {
+    let lessons = loader::load_embedded().unwrap();
+    for lesson in &lessons {
+        for step in &lesson.steps {
+            let Some(exercise) = step.exercise.as_ref().filter(|e| !e.at_start && !e.formula)
+            else {
+                continue;
+            };
+            let Ok(value) = exercise.expected(&step.scope(&lesson.start)) else {
+                continue;
+            };
+            let quotes = quoted_spellings(value)
+                .iter()
+                .any(|spelt| exercise.explanation.contains(spelt.as_str()));
+            assert!(
+                !quotes || names_its_values(&exercise.explanation),
+                "{}/{}: {:?}",
+                lesson.id,
+                exercise.id.as_deref().unwrap_or_default(),
+                exercise.explanation
+            );
+        }
+    }
+}
+
 #[test]
 fn every_built_in_exercise_is_answerable_from_what_it_gives_and_only_from_that() {
     let lessons = loader::load_embedded().unwrap();
