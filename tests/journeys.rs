@@ -1365,7 +1365,10 @@ fn a_student_who_makes_k_four_times_stiffer_is_not_told_to_do_it_first() {
     let now = live(&m, "zeta");
     play(&mut m, &format!("a{now}<enter>"), W, H);
     let said = verdict(&m);
-    assert!(said.contains("the damping ratio at the k you have now"), "{said}");
+    assert!(
+        said.contains("the damping ratio at the k you have now"),
+        "{said}"
+    );
     let texts = std::iter::once(exercise.question.as_str())
         .chain(exercise.hints.iter().map(String::as_str))
         .chain(exercise.mistakes.iter().map(|w| w.say.as_str()));
