@@ -33,6 +33,8 @@ struct Pty {
     master: Option<Box<dyn MasterPty + Send>>,
     writer: Option<Box<dyn Write + Send>>,
     screen: Arc<Mutex<vt100::Parser>>,
+    /// Every byte the program wrote, as it came (lines a later one erased too).
+    transcript: Arc<Mutex<Vec<u8>>>,
     /// Asks the reader to stop at its next read.
     stop: Arc<AtomicBool>,
     /// Says the reader has seen the end of the output (and dropped its end).
@@ -79,18 +81,21 @@ impl Pty {
             NonZeroU16::new(COLS).expect("columns"),
             0,
         )));
+        let transcript = Arc::new(Mutex::new(Vec::new()));
         let stop = Arc::new(AtomicBool::new(false));
         let (done, reader_done) = mpsc::channel();
         {
             let screen = Arc::clone(&screen);
+            let transcript = Arc::clone(&transcript);
             let stop = Arc::clone(&stop);
-            thread::spawn(move || feed(reader, &screen, &stop, &done));
+            thread::spawn(move || feed(reader, &screen, &transcript, &stop, &done));
         }
         Pty {
             child,
             master: Some(pair.master),
             writer: Some(writer),
             screen,
+            transcript,
             stop,
             reader_done,
             cooked_modes,
@@ -103,6 +108,11 @@ impl Pty {
 
     fn contents(&self) -> String {
         self.screen.lock().expect("screen").screen().contents()
+    }
+
+    /// Everything the program wrote so far, as text.
+    fn transcript(&self) -> String {
+        String::from_utf8_lossy(&self.transcript.lock().expect("transcript")).into_owned()
     }
 
     /// Waits until the screen shows `text`; fails with the screen if it never does.
@@ -246,11 +256,12 @@ impl Drop for Pty {
     }
 }
 
-/// Reads the terminal's output into the screen until it ends (or `stop`
-/// is set and a read returns), then says so.
+/// Reads the terminal's output into the screen and the transcript until
+/// it ends (or `stop` is set and a read returns), then says so.
 fn feed(
     mut reader: Box<dyn Read + Send>,
     screen: &Mutex<vt100::Parser>,
+    transcript: &Mutex<Vec<u8>>,
     stop: &AtomicBool,
     done: &mpsc::Sender<()>,
 ) {
@@ -258,7 +269,13 @@ fn feed(
     loop {
         match reader.read(&mut buf) {
             Ok(0) | Err(_) => break,
-            Ok(n) => screen.lock().expect("screen").process(&buf[..n]),
+            Ok(n) => {
+                transcript
+                    .lock()
+                    .expect("transcript")
+                    .extend_from_slice(&buf[..n]);
+                screen.lock().expect("screen").process(&buf[..n]);
+            }
         }
         if stop.load(Ordering::SeqCst) {
             break;
@@ -644,6 +661,18 @@ fn the_lab_lesson_opens_on_the_students_own_record() {
     assert_eq!(zeta.exit_code(), 0);
     zeta.drain();
     zeta.assert_restored();
+    // Before the workbook opened, a line on the terminal said what took the time.
+    let transcript = zeta.transcript();
+    let opened = transcript
+        .find("\x1b[?1049h")
+        .expect("the alternate screen");
+    let before = &transcript[..opened];
+    assert!(
+        before.contains("zeta: reading ")
+            && before.contains("decay.csv…")
+            && before.contains("zeta: measuring the record ("),
+        "{before:?}"
+    );
 }
 
 /// The fit's ζ the last step of the lab lesson shows under `args`.
