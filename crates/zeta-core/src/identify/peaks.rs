@@ -112,7 +112,8 @@ fn refine(time: &[f64], y: &Shifted<'_>, reach: usize, best: usize) -> Option<Ex
     Some(if curved_right_way && vertex.abs() <= 0.5 {
         Extremum {
             time: t0 + vertex * scale,
-            value: c0 - c1 * c1 / (4.0 * c2),
+            // c1·(c1/4c2), not c1²/4c2: heights of 1e300 square to ∞.
+            value: c0 - c1 * (c1 / (4.0 * c2)),
         }
     } else {
         sample

@@ -67,11 +67,20 @@ fn hold_release(signal: &[f64], first: usize, noise_rms: f64) -> Option<usize> {
         });
     let range = high - low;
     let shortest = HOLD_SAMPLES.max((HOLD_FRACTION * (signal.len() - first) as f64) as usize);
+    // The cheap tests first: the ones over the record's rest only for a
+    // run that passed them (a long noise tail holds several long runs).
     let is_hold = |run: std::ops::Range<usize>| {
         let x = &signal[run.clone()];
-        let n = x.len() as f64;
-        let level = x.iter().sum::<f64>() / n;
-        let away = (level - held).abs() > band && (level - end_level).abs() > band;
+        let level = x.iter().sum::<f64>() / x.len() as f64;
+        if (level - held).abs() <= band || (level - end_level).abs() <= band {
+            return false;
+        }
+        // Still but for its last tenth, where the release may have begun.
+        let still = &x[..x.len() - (x.len() / 10).max(1)];
+        let allowed = 5.0 * noise_rms * (12.0 / still.len() as f64).sqrt() + 1e-9 * range;
+        if drift(still) > allowed {
+            return false;
+        }
         // Neither beyond the hold's level nor through the end's on the way
         // there: the first half-swing of a decay from a held start crosses
         // the rest level to a turning point that may look still.
@@ -80,24 +89,10 @@ fn hold_release(signal: &[f64], first: usize, noise_rms: f64) -> Option<usize> {
         let uncrossed = signal[first..run.start]
             .iter()
             .all(|&v| side * (v - level) >= -band && beyond_rest * (v - end_level) >= -band);
-        // The least-squares drift over the run (but its last tenth, where
-        // the release may have begun) against what noise allows.
-        let still = &x[..x.len() - (x.len() / 10).max(1)];
-        let m = still.len() as f64;
-        let mean = still.iter().sum::<f64>() / m;
-        let middle = (m - 1.0) / 2.0;
-        let (mut moment, mut spread) = (0.0, 0.0);
-        for (i, &v) in still.iter().enumerate() {
-            let d = i as f64 - middle;
-            moment += d * (v - mean);
-            spread += d * d;
-        }
-        let drift = (moment / spread * m).abs();
-        let flat = drift <= 5.0 * noise_rms * (12.0 / m).sqrt() + 1e-9 * range;
-        let after = signal[run.end..]
-            .iter()
-            .fold(0.0f64, |m, &v| m.max((v - level).abs()));
-        away && uncrossed && flat && after >= HOLD_RELEASE_SPAN * range
+        uncrossed
+            && signal[run.end..]
+                .iter()
+                .any(|&v| (v - level).abs() >= HOLD_RELEASE_SPAN * range)
     };
     let mut run_start = first;
     let (mut lo, mut hi) = (signal[first], signal[first]);
@@ -114,6 +109,21 @@ fn hold_release(signal: &[f64], first: usize, noise_rms: f64) -> Option<usize> {
         (lo, hi) = (v, v);
     }
     None
+}
+
+/// |the least-squares slope| of `x` against its index × its length: how
+/// far a line through it moves from its first sample to its last.
+fn drift(x: &[f64]) -> f64 {
+    let m = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / m;
+    let middle = (m - 1.0) / 2.0;
+    let (mut moment, mut spread) = (0.0, 0.0);
+    for (i, &v) in x.iter().enumerate() {
+        let d = i as f64 - middle;
+        moment += d * (v - mean);
+        spread += d * d;
+    }
+    (moment / spread * m).abs()
 }
 
 /// The level at the start (the median of the first [`HELD_SAMPLES`]) and
