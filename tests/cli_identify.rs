@@ -673,3 +673,42 @@ fn a_failed_check_is_a_warning_and_the_intervals_are_not_called_trustworthy() {
     assert!(text.contains("not trustworthy: see the warnings"), "{text}");
     assert!(text.contains("--from "), "{text}");
 }
+
+#[test]
+fn zetas_own_response_at_zeta_0_6_is_identified() {
+    // `zeta response --c 2.4` (ζ = 0.6, ωn = 20 rad/s) was refused as
+    // "critically or overdamped".
+    let response = success(&["response", "--c", "2.4"]);
+    let output = with_stdin(&["-", "--json"], &response);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let json: Value = serde_json::from_slice(&output.stdout).expect("JSON");
+    assert!((number(&json, "zeta") - 0.6).abs() < 1e-9, "{json}");
+    assert!((number(&json, "omega_n") - 20.0).abs() < 1e-8, "{json}");
+    assert_eq!(json["regime"], "underdamped");
+}
+
+#[test]
+fn an_outlier_is_named_in_the_report_and_the_json() {
+    let files = Files::new();
+    let spiked = Decay {
+        fault: identify_records::Fault::Spike {
+            after: 0.5,
+            height: 100.0,
+        },
+        ..Decay::PLAIN
+    };
+    let path = files.write("spike.csv", &spiked.csv());
+    let found = json(&[&path]);
+    let outliers = found["outliers"].as_array().expect("outliers");
+    assert_eq!(outliers.len(), 1, "{found}");
+    assert!((outliers[0]["t"].as_f64().unwrap() - 1.5).abs() < 0.005);
+    let text = success(&["identify", &path]);
+    assert!(text.contains("1 sample is an outlier"), "{text}");
+    // A record without one has an empty list.
+    let plain = files.write("plain.csv", &Decay::PLAIN.csv());
+    assert_eq!(json(&[&plain])["outliers"], Value::Array(Vec::new()));
+}

@@ -54,6 +54,24 @@ pub enum Fault {
     Frozen(f64),
     /// The logger writes 0 from this long after the release.
     Dead(f64),
+    /// One sample this long after the release reads this many amplitudes
+    /// above the motion (a glitch of the sensor).
+    Spike {
+        after: f64,
+        height: f64,
+    },
+    /// A steady oscillation at `hz` of this fraction of the amplitude over
+    /// the whole record (mains hum).
+    Hum {
+        hz: f64,
+        amplitude: f64,
+    },
+    /// At rest (the offset) until `pull` s, then pulled to the held
+    /// displacement over `ramp` s, held there and released at `held` s.
+    Pulled {
+        pull: f64,
+        ramp: f64,
+    },
 }
 
 impl Decay {
@@ -90,6 +108,19 @@ impl Decay {
         match self.fault {
             Fault::Struck { after, amplitude } if t >= after => {
                 first + self.free_tapped(t - after, amplitude * self.amplitude)
+            }
+            Fault::Hum { hz, amplitude } => {
+                first + amplitude * self.amplitude * (2.0 * PI * hz * (t + self.held)).sin()
+            }
+            Fault::Pulled { pull, ramp } => {
+                let since_start = t + self.held;
+                if since_start < pull {
+                    0.0
+                } else if since_start < pull + ramp {
+                    self.amplitude * (since_start - pull) / ramp
+                } else {
+                    first
+                }
             }
             _ => first,
         }
@@ -150,6 +181,10 @@ impl Decay {
                 }
                 Fault::Frozen(after) if since >= after => x = *signal.last().unwrap_or(&x),
                 Fault::Dead(after) if since >= after => x = 0.0,
+                // One sample on an even clock (jitter 0).
+                Fault::Spike { after, height } if since >= after && since - after < dt => {
+                    x += height * self.amplitude
+                }
                 _ => {}
             }
             time.push(t);
