@@ -1380,6 +1380,47 @@ fn a_student_who_makes_k_four_times_stiffer_is_not_told_to_do_it_first() {
     assert!(m.is_solved(), "{}", verdict(&m));
 }
 
+/// The lesson pane's bottom border: the row below its last line.
+fn lesson_pane_bottom(frame: &str) -> String {
+    frame
+        .lines()
+        .find(|line| line.starts_with('┗') || line.starts_with('└'))
+        .unwrap_or_default()
+        .chars()
+        .take(W as usize / 2)
+        .collect()
+}
+
+#[test]
+fn an_exercise_below_the_first_screen_is_announced_until_it_shows() {
+    // At 80×24 the pendulum's step 5 asks its question below the fold.
+    let mut m = model_at("spring-pendulum", 5);
+    let first = play(&mut m, "", W, H);
+    assert!(!first.contains("Exercise: "), "{first}");
+    let bottom = lesson_pane_bottom(&first);
+    assert!(
+        bottom.contains("↓ Exercise below · a to answer"),
+        "{bottom}"
+    );
+    // Scrolled until the question shows, the border says no more of it.
+    let mut shown = first;
+    while !shown.contains("Exercise: ") && m.scroll < m.scroll_limit {
+        shown = play(&mut m, "j", W, H);
+    }
+    assert!(shown.contains("Exercise: "), "{shown}");
+    assert!(
+        !lesson_pane_bottom(&shown).contains("Exercise below"),
+        "{shown}"
+    );
+    // A step without an exercise says only that there is more.
+    let mut m = model_at("spring-pendulum", 1);
+    let bottom = lesson_pane_bottom(&play(&mut m, "", W, H));
+    assert!(
+        bottom.contains("↓ more") && !bottom.contains("Exercise"),
+        "{bottom}"
+    );
+}
+
 #[test]
 fn the_pendulums_readouts_show_the_dampers_critical_coefficient() {
     let mut m = model_at("spring-pendulum", 5);

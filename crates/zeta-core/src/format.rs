@@ -179,6 +179,30 @@ pub fn typeset_compact(value: f64) -> String {
     typeset(compact(value))
 }
 
+/// `value` to at least `digits` significant digits, typeset: [`compact`]'s
+/// three decimals where they are as precise, else [`significant`]'s
+/// digits (`0.5261` for 0.526141…, `19.843` for 19.843134… at 4).
+///
+/// ```
+/// use zeta_core::format::typeset_at_least;
+/// assert_eq!(typeset_at_least(0.5261419930260242, 4), "0.5261");
+/// assert_eq!(typeset_at_least(19.84313483298443, 4), "19.843");
+/// assert_eq!(typeset_at_least(-2.0, 6), "−2");
+/// ```
+pub fn typeset_at_least(value: f64, digits: usize) -> String {
+    let three_decimals = compact(value);
+    let digits = significant(value, digits);
+    let error = |text: &str| {
+        text.parse::<f64>()
+            .map_or(f64::INFINITY, |v| (v - value).abs())
+    };
+    typeset(if error(&digits) < error(&three_decimals) {
+        digits
+    } else {
+        three_decimals
+    })
+}
+
 /// A number as a lesson wrote it, in full: `2`, `0.5`, `1e−7`.
 pub fn typeset_literal(value: f64) -> String {
     let magnitude = value.abs();

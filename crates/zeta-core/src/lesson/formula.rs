@@ -16,7 +16,7 @@
 //! assert_eq!(shown.value, Ok("19.843 rad/s".to_string()));
 //! ```
 
-use crate::expr::{BinaryOp, Expr, builtin_constant};
+use crate::expr::{Expr, builtin_constant};
 use crate::format;
 
 use super::eval_error::{Cause, EvalError};
@@ -196,10 +196,11 @@ impl Formula {
             || self.plus_minus.as_ref().is_some_and(pretty::has_variables);
         let substituted = if only_leaves || !has_variables {
             None
-        } else if self.cancels(value, &lookup) || self.rounding_shows(value, &lookup) {
-            self.right_side(Style::InFull(&lookup))
         } else {
-            self.right_side(Style::Substituted(&lookup))
+            match self.digits_needed(value, &lookup) {
+                Some(digits) => self.right_side(Style::Digits(&lookup, digits)),
+                None => self.right_side(Style::Substituted(&lookup)),
+            }
         };
         RenderedFormula {
             symbolic,
@@ -212,64 +213,46 @@ impl Formula {
         }
     }
 
-    /// Whether the formula is a sum or difference whose value is below
-    /// 1e-3 of the largest value substituted into it: a cancellation,
-    /// shown with the values in full.
-    fn cancels(
+    /// How many significant digits the substituted values need, if their
+    /// three decimals do not do: the fewest (from 4 to 17) with which the
+    /// line gives a value within [`ROUNDING_SHOWN`] of the one shown
+    /// (`1000·(0.294 − 0.25)` is 44.000, not 43.552; `0.526·sin(0.191)`
+    /// is 0.0999, not 0.1): one rule for every line, so a difference that
+    /// cancels gets the digits it needs and no line more than those.
+    fn digits_needed(
         &self,
         value: &Result<FormulaValue, FormulaError>,
         lookup: &dyn Fn(&str) -> Option<f64>,
-    ) -> bool {
-        let Ok(value) = value else {
-            return false;
-        };
-        let sum = matches!(
-            self.expr.rpn().last(),
-            Some(crate::expr::Token::Binary(BinaryOp::Add | BinaryOp::Sub))
-        );
-        if !sum {
-            return false;
-        }
-        let largest = self
-            .expr
-            .variables()
-            .iter()
-            .filter_map(|name| lookup(name))
-            .fold(0.0, |max: f64, v| max.max(v.abs()));
-        value.plus_minus.is_none() && value.center.abs() < 1e-3 * largest
-    }
-
-    /// Whether the line with each value as substituted (to 3 decimals)
-    /// gives a value more than [`ROUNDING_SHOWN`] off the one shown
-    /// (`1000·(0.294 − 0.25)` is 44.000, not 43.552): then the values are
-    /// substituted in full.
-    fn rounding_shows(
-        &self,
-        value: &Result<FormulaValue, FormulaError>,
-        lookup: &dyn Fn(&str) -> Option<f64>,
-    ) -> bool {
+    ) -> Option<usize> {
         let Ok(FormulaValue {
             center,
             plus_minus: None,
         }) = value
         else {
-            return false;
+            return None;
         };
-        let rounded: Option<Vec<(String, f64)>> = self
+        let names: Vec<String> = self
             .expr
             .variables()
             .into_iter()
             .filter(|name| crate::expr::builtin_constant(name).is_none())
-            .map(|name| {
-                let shown = format::compact(lookup(&name)?).parse().ok()?;
-                Some((name, shown))
-            })
             .collect();
-        rounded.is_some_and(|rounded| {
-            self.expr
-                .eval(&rounded.as_slice())
-                .is_ok_and(|from_line| (from_line - center).abs() > ROUNDING_SHOWN * center.abs())
-        })
+        let from_line = |shown: &dyn Fn(f64) -> String| -> Option<f64> {
+            let rounded: Option<Vec<(String, f64)>> = names
+                .iter()
+                .map(|name| Some((name.clone(), shown(lookup(name)?).parse().ok()?)))
+                .collect();
+            self.expr.eval(&rounded?.as_slice()).ok()
+        };
+        let agrees = |line: Option<f64>| {
+            line.is_none_or(|line| (line - center).abs() <= ROUNDING_SHOWN * center.abs())
+        };
+        if agrees(from_line(&format::compact)) {
+            return None;
+        }
+        (4..=17)
+            .find(|&digits| agrees(from_line(&|v| format::significant(v, digits))))
+            .or(Some(17))
     }
 
     fn right_side(&self, style: Style) -> Option<String> {
@@ -372,12 +355,13 @@ mod tests {
     }
 
     #[test]
-    fn a_difference_that_cancels_substitutes_in_full_and_nothing_else_does() {
+    fn a_line_gets_the_digits_its_value_needs_and_no_more() {
+        // 3.483e−5 from a difference: ωd to 9 digits gives it within 0.1 %.
         let shown = render(&formula("omega_d - 19.8431", "rad/s"), 0.5);
-        assert_eq!(
-            shown.substituted.as_deref(),
-            Some("19.84313483298443 − 19.8431")
-        );
+        assert_eq!(shown.substituted.as_deref(), Some("19.8431348 − 19.8431"));
+        // 0.526·sin(0.191) is 0.0999, not x0 = 0.1: four digits give it.
+        let shown = render(&formula("A*sin(phi)", "m"), 0.5);
+        assert_eq!(shown.substituted.as_deref(), Some("0.5261·sin(0.1912)"));
         let shown = render(&formula("1/omega_d", "s"), 0.5);
         assert_eq!(shown.substituted.as_deref(), Some("1/19.843"));
     }

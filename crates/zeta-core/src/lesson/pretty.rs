@@ -90,10 +90,11 @@ pub enum Style<'a> {
     /// value, so there is no substituted form): `20·√(1 − 0.125²)`.
     /// Built-in constants keep their symbols.
     Substituted(&'a dyn Fn(&str) -> Option<f64>),
-    /// Like `Substituted`, but each value in full (its shortest round-trip
-    /// form, `21.082094196064535`): for a result that cancels, where three
-    /// decimals would not show where it comes from.
-    InFull(&'a dyn Fn(&str) -> Option<f64>),
+    /// Like `Substituted`, but each value to at least this many significant
+    /// digits (`0.5261` for 0.526141…, where three decimals give 0.526):
+    /// for a line whose three-decimal values would not give the value
+    /// shown beside it.
+    Digits(&'a dyn Fn(&str) -> Option<f64>, usize),
 }
 
 /// `expr` written for people in `style`; `None` when a substituted
@@ -171,8 +172,8 @@ fn substituted(name: &str, style: Style) -> Option<String> {
         Style::Substituted(values) if crate::expr::builtin_constant(name).is_none() => {
             values(name).map(format::typeset_compact)
         }
-        Style::InFull(values) if crate::expr::builtin_constant(name).is_none() => {
-            values(name).map(format::typeset_literal)
+        Style::Digits(values, digits) if crate::expr::builtin_constant(name).is_none() => {
+            values(name).map(|value| format::typeset_at_least(value, digits))
         }
         _ => None,
     }
@@ -184,7 +185,7 @@ fn write_node(node: &Node, style: Style, leading: bool) -> Option<Written> {
     let written = match node {
         Node::Number(x) => Written::new(format::typeset_literal(*x), ATOM),
         Node::Var(name) => match style {
-            Style::Substituted(_) | Style::InFull(_)
+            Style::Substituted(_) | Style::Digits(..)
                 if crate::expr::builtin_constant(name).is_none() =>
             {
                 let text = substituted(name, style)?;

@@ -128,8 +128,15 @@ impl<'a> LessonText<'a> {
     }
 }
 
+/// The pane's text: its lines, and the line the exercise's question
+/// starts on, if the step has one.
+pub struct Pane {
+    pub lines: Vec<Line<'static>>,
+    pub exercise: Option<usize>,
+}
+
 /// The lines of the current step at `columns` of width.
-pub fn lines(model: &Model, theme: &Theme, columns: usize, mask: &FrameMask) -> Vec<Line<'static>> {
+pub fn lines(model: &Model, theme: &Theme, columns: usize, mask: &FrameMask) -> Pane {
     let mut text = LessonText::new(theme, columns, mask);
     let step = model.step();
     let setting = model.setting();
@@ -178,29 +185,35 @@ pub fn lines(model: &Model, theme: &Theme, columns: usize, mask: &FrameMask) -> 
             text.led(&format!("{} ", i + 1), Role::Key, &preset.name, Role::Text);
         }
     }
-    exercise(model, &mut text);
+    let exercise = exercise(model, &mut text);
     let here = Place {
         lesson: model.lesson_index(),
         step: model.step_index(),
     };
     let Some(elsewhere) = mask.hidden_for_elsewhere(here) else {
-        return text.lines;
+        return Pane {
+            lines: text.lines,
+            exercise,
+        };
     };
     // First, so that it shows before the pane is scrolled.
     let lines = std::mem::take(&mut text.lines);
     text.mask = None;
     text.wrapped(&model.why_hidden(elsewhere), "  ", Role::Muted);
+    let notice = text.lines.len();
     text.lines.extend(lines);
-    text.lines
+    Pane {
+        lines: text.lines,
+        exercise: exercise.map(|line| line + notice),
+    }
 }
 
 /// What a right answer typed after the answer was revealed is told.
 pub const REVEALED_RIGHT: &str = "right — the answer was revealed, so it is not marked solved";
 
-fn exercise(model: &Model, text: &mut LessonText<'_>) {
-    let Some(exercise) = &model.step().exercise else {
-        return;
-    };
+/// The exercise's lines; the line its question starts on.
+fn exercise(model: &Model, text: &mut LessonText<'_>) -> Option<usize> {
+    let exercise = model.step().exercise.as_ref()?;
     let attempt = model.attempt();
     let scope = model.step().scope(model.graded_setting(model.step()));
     // The question and the student's own answer are shown as written; the
@@ -211,6 +224,7 @@ fn exercise(model: &Model, text: &mut LessonText<'_>) {
     } else {
         "Exercise: "
     };
+    let question = text.lines.len();
     text.led_as_written(title, Role::Title, &exercise.question, Role::Text);
     for (i, hint) in attempt.hints(exercise).iter().enumerate() {
         text.led(&format!("hint {}: ", i + 1), Role::Muted, hint, Role::Text);
@@ -259,4 +273,5 @@ fn exercise(model: &Model, text: &mut LessonText<'_>) {
         keys.push("R reveal");
     }
     text.wrapped(&keys.join(" · "), "", Role::Muted);
+    Some(question)
 }

@@ -123,20 +123,30 @@ fn draw_lesson_pane(
     let focused = model.focus == Focus::Lesson && model.mode == Mode::Browse;
     let block = panel::block(theme, "Lesson", focused);
     let inner = block.inner(area);
-    let lines = lesson_pane::lines(model, theme, inner.width as usize, mask);
+    let pane = lesson_pane::lines(model, theme, inner.width as usize, mask);
+    let lines = pane.lines;
     let scroll_limit = lines.len().saturating_sub(inner.height as usize);
     let scroll = if model.follow_end {
         scroll_limit
     } else {
         model.scroll.min(scroll_limit)
     };
-    let block = if scroll < scroll_limit {
-        block.title_bottom(Line::styled(
-            theme.text(" ↓ more ").into_owned(),
-            theme.style(Role::Muted),
-        ))
+    // The exercise's question below the last line shown: the bottom line
+    // says so, since the first screen of most steps ends above it.
+    let below = pane
+        .exercise
+        .is_some_and(|line| line >= scroll + inner.height as usize);
+    let more = if below {
+        Some(" ↓ Exercise below · a to answer ")
     } else {
-        block
+        (scroll < scroll_limit).then_some(" ↓ more ")
+    };
+    let block = match more {
+        Some(more) => block.title_bottom(Line::styled(
+            theme.text(more).into_owned(),
+            theme.style(Role::Muted),
+        )),
+        None => block,
     };
     block.render(area, buf);
     Paragraph::new(lines)

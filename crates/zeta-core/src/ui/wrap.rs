@@ -9,7 +9,8 @@ pub fn width(text: &str) -> usize {
 }
 
 /// `text` broken into lines of at most `max` columns: at spaces where it can,
-/// inside a word only when the word alone is too long. Continuation lines
+/// inside a word only when the word alone is too long, and then never
+/// inside a number that fits on a line of its own. Continuation lines
 /// start with `indent` (counted in the width). Never returns no lines.
 pub fn wrap(text: &str, max: usize, indent: &str) -> Vec<String> {
     let max = max.max(width(indent) + 1).max(1);
@@ -40,11 +41,16 @@ pub fn wrap(text: &str, max: usize, indent: &str) -> Vec<String> {
         }
         let prefix = if lines.is_empty() { "" } else { indent };
         line.push_str(prefix);
+        let mut start = prefix.len();
         for c in word.chars() {
             let mut buf = [0; 4];
             if width(&line) + width(c.encode_utf8(&mut buf)) > max {
+                let room = max - width(indent);
+                let carried = line.split_off(break_before_number(&line, c, start, room));
                 lines.push(std::mem::take(&mut line));
                 line.push_str(indent);
+                line.push_str(&carried);
+                start = indent.len();
             }
             line.push(c);
         }
@@ -53,6 +59,29 @@ pub fn wrap(text: &str, max: usize, indent: &str) -> Vec<String> {
         lines.push(line);
     }
     lines
+}
+
+/// Whether `c` belongs to a number as written (`0.5261`, `1e−7`).
+fn in_number(c: char) -> bool {
+    c.is_ascii_digit() || c == '.'
+}
+
+/// Where to break `line` (a word too long for the line, after its first
+/// `start` bytes of indent) when `next` does not fit: before the number
+/// the line ends in, if `next` continues it, the line holds more than that
+/// number and the number's head and `next` fit in the `room` columns of a
+/// continuation line; else at its end. A number longer than a line is
+/// broken.
+fn break_before_number(line: &str, next: char, start: usize, room: usize) -> usize {
+    if !line.ends_with(in_number) || !in_number(next) {
+        return line.len();
+    }
+    let number = line.trim_end_matches(in_number).len();
+    if number > start && line.len() - number < room {
+        number
+    } else {
+        line.len()
+    }
 }
 
 /// `text` cut to at most `max` columns, with `…` (or `...` when `ascii`)
@@ -96,6 +125,27 @@ mod tests {
     #[test]
     fn breaks_a_word_longer_than_the_line() {
         assert_eq!(wrap("abcdefgh", 3, ""), ["abc", "def", "gh"]);
+    }
+
+    #[test]
+    fn a_number_is_never_broken_across_lines() {
+        let line = "= 0.5261419930260242·sin(0.19122607263363425)";
+        let numbers = ["0.5261419930260242", "0.19122607263363425"];
+        for max in 24..line.len() {
+            let wrapped = wrap(line, max, "    ");
+            for number in numbers {
+                assert!(
+                    wrapped.iter().any(|l| l.contains(number)),
+                    "{max}: {wrapped:?}"
+                );
+            }
+            assert!(
+                wrapped.iter().all(|l| width(l) <= max),
+                "{max}: {wrapped:?}"
+            );
+        }
+        // A number longer than the line itself is broken, not lost.
+        assert_eq!(wrap("123456", 4, ""), ["1234", "56"]);
     }
 
     #[test]
