@@ -6,11 +6,12 @@
 //! paths (`zeta::lesson::…`); this crate adds what touches the platform:
 //! the command line, the terminal's event loop, the progress file.
 
-pub use zeta_core::{
-    app, export, expr, format, identify, inputs, keymap, lesson, physics, sanitize, ui,
-};
+pub use zeta_core::{app, expr, format, identify, inputs, keymap, physics, sanitize, ui};
 
 pub mod bounded_read;
 pub mod cli;
+pub mod effects;
+pub mod export;
+pub mod lesson;
 pub mod progress;
 pub mod tui;

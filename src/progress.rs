@@ -7,46 +7,20 @@
 //! error, and never the loss of the file (see [`Store`] for how it is kept
 //! safe from crashes, damage, newer versions and two workbooks at once).
 
-mod file;
 mod store;
 
-use std::collections::BTreeSet;
 use std::ffi::OsString;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-pub use file::{FORMAT_VERSION, LoadError, Saved, parse, to_text};
+pub use zeta_core::progress::{FORMAT_VERSION, LoadError, Progress, Saved, parse, to_text};
+use zeta_core::progress::file;
 pub use store::{Current, Refusal, STALE_AFTER, SetAside, Store};
 
 use crate::app::{Action, Model, update};
 
 /// The environment variable naming the state directory outright (tests use it).
 pub const STATE_DIR_VAR: &str = "ZETA_STATE_DIR";
-
-/// Where the student is, and what they solved.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Progress {
-    /// The id of the open lesson.
-    pub lesson: String,
-    /// The open step, counting from 1 as the header does.
-    pub step: usize,
-    /// The exercises answered right, by [`Model::exercise_key`].
-    pub solved: BTreeSet<String>,
-    /// The exercises whose answer was revealed, keyed like `solved`.
-    pub revealed: BTreeSet<String>,
-}
-
-impl Progress {
-    /// The progress the model shows now.
-    pub fn of(model: &Model) -> Progress {
-        Progress {
-            lesson: model.lesson().id.clone(),
-            step: model.step_index() + 1,
-            solved: model.solved().clone(),
-            revealed: model.revealed().clone(),
-        }
-    }
-}
 
 /// The state directory: `$ZETA_STATE_DIR`, else `$XDG_STATE_HOME/zeta`, else
 /// `$HOME/.local/state/zeta`, looked up with `var` (empty values count as

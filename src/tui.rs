@@ -16,6 +16,8 @@
 //! A [`watchdog`] ends the workbook (terminal restored) on a signal, or on
 //! q, Esc or Ctrl-C, even while the loop is stuck in a slow computation.
 
+mod input;
+pub mod test_hook;
 mod watchdog;
 
 use std::io::{self, IsTerminal, Write};
@@ -37,7 +39,7 @@ use ratatui::crossterm::terminal::{
 use ratatui::crossterm::{cursor, execute};
 use ratatui::layout::Rect;
 
-use crate::app::{Action, Model, update};
+use crate::app::{Action, Effect, Model, update};
 use crate::keymap;
 use crate::ui::{self, theme::Theme};
 
@@ -81,16 +83,17 @@ pub fn has_terminal() -> bool {
 }
 
 /// Runs the workbook on the terminal until the student quits or the
-/// terminal goes away. `after_update` runs after every update (the caller
-/// saves progress there); it changes the model only through
-/// [`update`](crate::app::update), e.g. with a notice.
+/// terminal goes away. `after_update` runs after every update with the
+/// effects it asked for (the caller performs them: see
+/// [`effects::perform`](crate::effects::perform)); it changes the model
+/// only through [`update`](crate::app::update), e.g. with a notice.
 ///
 /// Call only when [`has_terminal`] holds. An error means the terminal could
 /// not be set up; it is restored before this returns.
 pub fn run(
     model: &mut Model,
     theme: &Theme,
-    mut after_update: impl FnMut(&mut Model),
+    mut after_update: impl FnMut(&mut Model, Vec<Effect>),
 ) -> io::Result<Exit> {
     let (sender, inputs) = mpsc::channel();
     let watchdog = Watchdog::start(|| ACTIVE.load(Ordering::SeqCst), restore, stdin_hung_up);
@@ -152,7 +155,7 @@ fn event_loop(
     theme: &Theme,
     inputs: &Receiver<Input>,
     watch: &Watch,
-    after_update: &mut impl FnMut(&mut Model),
+    after_update: &mut impl FnMut(&mut Model, Vec<Effect>),
 ) -> Exit {
     let mut pointer = keymap::Pointer::new(*theme);
     let first = watch.working();
@@ -161,7 +164,8 @@ fn event_loop(
         Err(_) => return Exit::HungUp,
     }
     drop(first);
-    let mut last_frame = Instant::now();
+    let started = Instant::now();
+    let mut last_frame = started;
     while !model.quit {
         let playing = model.animation.playing && model.is_animating();
         let wait = if playing { FRAME } else { TICK };
@@ -182,20 +186,25 @@ fn event_loop(
         let mut redraw = matches!(event, Some(Event::Resize(..)));
         if let Some(action) = event
             .as_ref()
-            .and_then(|e| pointer.action(model, e, Instant::now()))
+            .and_then(input::from_terminal)
+            .and_then(|e| pointer.action(model, &e, started.elapsed()))
         {
-            update(model, action);
-            after_update(model);
+            if test_hook::commits_a_parameter(model, &action) {
+                test_hook::slow_commit();
+            }
+            let effects = update(model, action);
+            after_update(model, effects);
             redraw = true;
         }
         // The animation advances by the real time since its last frame; a
         // paused one gets no ticks, so the loop sleeps and the CPU idles.
         let now = Instant::now();
         if playing && now.duration_since(last_frame) >= FRAME {
-            update(
+            let effects = update(
                 model,
                 Action::Tick(now.duration_since(last_frame).as_secs_f64()),
             );
+            after_update(model, effects);
             redraw = true;
         }
         if !playing || now.duration_since(last_frame) >= FRAME {

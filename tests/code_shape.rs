@@ -513,3 +513,66 @@ fn the_docs_stand_on_their_own_and_name_files_that_exist() {
         }
     }
 }
+
+/// What the core's code may not name: the compiler cannot say it, because
+/// std offers files, the environment, threads, processes and clocks on
+/// every target (on wasm32 they compile and fail at run time). The core's
+/// dependencies are the compiler's: CI checks the core alone for
+/// wasm32-unknown-unknown, where no terminal crate builds.
+const PLATFORM: [&str; 13] = [
+    "std::fs",
+    "std::env",
+    "std::thread",
+    "std::process",
+    "std::net",
+    "Instant",
+    "SystemTime",
+    "stdin()",
+    "stdout()",
+    "stderr()",
+    "println!",
+    "eprintln!",
+    "crossterm",
+];
+
+/// The platform names of [`PLATFORM`] that `code` uses.
+fn platform_names(code: &str) -> Vec<&'static str> {
+    PLATFORM
+        .iter()
+        .copied()
+        .filter(|name| {
+            code.match_indices(name).any(|(at, _)| {
+                let before = code[..at].chars().next_back();
+                !before.is_some_and(|c| is_ident(c) && !name.starts_with("std::"))
+            })
+        })
+        .collect()
+}
+
+#[test]
+fn the_core_reaches_no_file_clock_thread_or_environment() {
+    let mut files = Vec::new();
+    rust_files(Path::new(CORE), &mut files);
+    let mut found = Vec::new();
+    for file in files {
+        let text = fs::read_to_string(&file).expect("a readable source file");
+        for name in platform_names(&code(&text)) {
+            found.push(format!("{}: {name}", file.display()));
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "the core asks its front end instead (an Effect, an argument):\n{}",
+        found.join("\n")
+    );
+}
+
+#[test]
+fn a_platform_name_in_the_core_is_seen() {
+    let code = "use std::fs;\nlet now = std::time::Instant::now();\nlet s = x.stdout();\n\
+                fn mystdin() {}\nlet v = std::env::var(\"NO_COLOR\");";
+    assert_eq!(
+        platform_names(code),
+        ["std::fs", "std::env", "Instant", "stdout()"]
+    );
+}

@@ -420,9 +420,9 @@ mod mouse {
     //! The mouse, through the real pointer, hit-testing and update, at
     //! the positions where the frame shows what is clicked.
 
-    use std::time::{Duration, Instant};
+    use std::time::Duration;
 
-    use ratatui::crossterm::event::{Event, KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
+    use zeta::keymap::event::{Event, KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
     use zeta::app::model::Mode;
     use zeta::app::{Focus, Model, update};
     use zeta::keymap::{DOUBLE_CLICK, Pointer};
@@ -435,7 +435,7 @@ mod mouse {
     /// A student with a mouse on a `width`×`height` terminal.
     struct Hand {
         pointer: Pointer,
-        now: Instant,
+        now: Duration,
         width: u16,
         height: u16,
     }
@@ -446,7 +446,7 @@ mod mouse {
             pointer.frame = ratatui::layout::Rect::new(0, 0, width, height);
             Hand {
                 pointer,
-                now: Instant::now(),
+                now: Duration::ZERO,
                 width,
                 height,
             }
@@ -815,7 +815,7 @@ fn an_export_while_the_exercise_is_open_masks_its_answer_as_the_frame_does() {
 
 #[test]
 fn a_paste_too_long_is_refused_whole_and_said_so() {
-    use ratatui::crossterm::event::Event;
+    use zeta::keymap::event::Event;
     let mut m = model_at("damping-ratio", 1);
     play(&mut m, "<tab><enter><c-u>2*", W, H);
     let long = format!("sqrt(k*m){}", "+0".repeat(130));

@@ -49,6 +49,7 @@ fn documented_examples() -> Vec<Source> {
     DOC.split("```toml\n")
         .skip(1)
         .map(|block| Source {
+            beside: Default::default(),
             name: "docs/lesson-format.md".to_string(),
             text: block[..block.find("```").expect("the block is closed")].to_string(),
         })
@@ -805,6 +806,7 @@ fn opening_checks_the_start_and_check_lessons_checks_every_preset() {
     // A preset that divides by zero: only the full check evaluates it.
     let path = Path::new(FIXTURES).join("broken/preset-division.toml");
     let source = Source {
+        beside: Default::default(),
         name: "preset-division.toml".to_string(),
         text: std::fs::read_to_string(path).unwrap(),
     };

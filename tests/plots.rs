@@ -81,6 +81,7 @@ fn example_lesson(kind: &str, parameters: &[(&str, f64, &str)], equivalent: [&st
         "\n[model.equivalent]\nm = \"{m}\"\nc = \"{c}\"\nk = \"{k}\"\nx0 = \"{x0}\"\nv0 = \"{v0}\"\n\n[[steps]]\ntitle = \"s\"\ntext = \"t\"\nplot = \"simulation\"\n\n[steps.exercise]\nquestion = \"q\"\nanswer = \"m_eq\"\n"
     ));
     let source = Source {
+        beside: Default::default(),
         name: format!("{kind}.toml"),
         text,
     };

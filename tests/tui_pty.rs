@@ -454,7 +454,7 @@ fn sigterm_ends_zeta_at_once_and_restores_the_terminal() {
 /// zeta whose every parameter commit takes ten minutes (the test hook),
 /// stuck in one: c is committed as it is. Returns once the commit has begun.
 fn stuck_zeta(state: &Path) -> Pty {
-    use zeta::app::test_hook::{SLOW_COMMIT_MARK_VAR, SLOW_COMMIT_VAR};
+    use zeta::tui::test_hook::{SLOW_COMMIT_MARK_VAR, SLOW_COMMIT_VAR};
     let mark = state.join("stuck");
     let mark_text = mark.to_string_lossy();
     let slow = [

@@ -7,7 +7,7 @@
 use std::fs;
 use std::path::Path;
 
-use ratatui::crossterm::event::{KeyCode, KeyModifiers};
+use zeta::keymap::event::{KeyCode, KeyModifiers};
 use zeta::keymap::{BINDINGS, Context, Key};
 
 const GUIDE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/user-guide.md");

@@ -7,6 +7,7 @@ use std::process::ExitCode;
 
 use super::CliError;
 use crate::app::{Action, Model, update};
+use crate::effects;
 use crate::identify::Record;
 use crate::lesson::{Lesson, loader, mystery, record};
 use crate::progress::{Autosave, Place, Store};
@@ -71,8 +72,10 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
     };
     let store = Store::locate(args.lessons_dir);
     let mut autosave = Autosave::start(&mut model, store, place);
-    let theme = Theme::from_env(args.ascii);
-    match tui::run(&mut model, &theme, |model| autosave.after_update(model)) {
+    let theme = Theme::new(color_wanted(), args.ascii);
+    let mut save = |model: &mut Model| autosave.after_update(model);
+    let perform = |model: &mut Model, effects| effects::perform(model, effects, &mut save);
+    match tui::run(&mut model, &theme, perform) {
         Ok(exit) => Ok(ExitCode::from(exit.status())),
         Err(error) => {
             // stderr may be the terminal that failed: a failed write is not news.
@@ -80,6 +83,12 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
             Ok(ExitCode::from(super::error::FAILURE))
         }
     }
+}
+
+/// Colour unless the `NO_COLOR` environment variable is set to anything
+/// non-empty (<https://no-color.org>).
+fn color_wanted() -> bool {
+    std::env::var_os("NO_COLOR").is_none_or(|value| value.is_empty())
 }
 
 /// The record the lab lesson opens on, and how messages name it: the

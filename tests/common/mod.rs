@@ -10,10 +10,10 @@
 pub mod cli;
 pub mod envelope_search;
 
-use ratatui::crossterm::event::KeyEvent;
 use std::sync::OnceLock;
 use zeta::app::{Action, Model, update};
 use zeta::keymap;
+use zeta::keymap::event::KeyEvent;
 
 use zeta::lesson::{Lesson, loader};
 use zeta::ui::render;
@@ -74,13 +74,16 @@ pub fn parse_script(script: &str) -> Result<Vec<KeyEvent>, String> {
 }
 
 /// Plays `script` (see [`parse_script`]) key by key through the keymap and
-/// update, redrawing after each key; returns the last frame.
+/// update, performing what update asks as the terminal does (an export
+/// writes its files; there is no progress file here), redrawing after
+/// each key; returns the last frame.
 pub fn play(model: &mut Model, script: &str, width: u16, height: u16) -> String {
     let theme = colour();
     let mut frame = redraw(model, &theme, width, height);
     for key in parse_script(script).expect("a valid key script") {
         if let Some(action) = keymap::action_for_key(model, &key) {
-            update(model, action);
+            let effects = update(model, action);
+            zeta::effects::perform(model, effects, &mut |_| {});
         }
         frame = redraw(model, &theme, width, height);
     }

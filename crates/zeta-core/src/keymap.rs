@@ -1,4 +1,5 @@
-//! The only place that knows terminal keys: each row of [`table::ROWS`]
+//! The only place that knows keys (zeta's own, [`event`]; the front ends
+//! convert theirs): each row of [`table::ROWS`]
 //! maps keys, in the contexts where they work, to [`Action`]s. The footer
 //! and the help overlay are generated from the same table, so they cannot
 //! drift; their labels are derived from the keys as the table writes them
@@ -7,11 +8,12 @@
 
 use std::sync::LazyLock;
 
-use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+use event::{Event, KeyCode, KeyEvent, KeyModifiers};
 
 use crate::app::action::EditorAction;
 use crate::app::{Action, Focus, Mode, Model};
 
+pub mod event;
 mod keys;
 pub mod mouse;
 mod table;
@@ -158,12 +160,9 @@ fn read(row: &Row) -> Result<Binding, String> {
     })
 }
 
-/// The action for a key press in the model's current context; key releases
-/// and repeats of nothing bound give `None`.
+/// The action for a key press in the model's current context (the front
+/// ends pass presses only); a key bound to nothing here gives `None`.
 pub fn action_for_key(model: &Model, event: &KeyEvent) -> Option<Action> {
-    if event.kind == KeyEventKind::Release {
-        return None;
-    }
     let bound = BINDINGS
         .iter()
         .filter(|b| b.context.applies(model))

@@ -12,5 +12,6 @@ pub mod inputs;
 pub mod keymap;
 pub mod lesson;
 pub mod physics;
+pub mod progress;
 pub mod sanitize;
 pub mod ui;

@@ -89,6 +89,12 @@ pub enum Action {
     Notice(String),
     /// Write exports into this folder from now on (`--export-dir`).
     ExportTo(std::path::PathBuf),
+    /// The front end wrote an export into `dir` ([`super::Effect::Export`]):
+    /// the paths written, or why not.
+    Exported {
+        dir: std::path::PathBuf,
+        outcome: Result<Vec<std::path::PathBuf>, String>,
+    },
     /// Move the cursor along the lesson's record.
     MoveCursor(super::lab::CursorMove),
     /// Pick the peak under the record's cursor, or unpick it.

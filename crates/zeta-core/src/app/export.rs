@@ -1,17 +1,16 @@
-//! The workbook's `e`: what the plot pane shows, as an SVG and a CSV in the
-//! export folder, named after the lesson, step and plot
-//! (`zeta-underdamped-2-response.svg`, numbered when taken).
+//! The workbook's `e`: what the plot pane shows, as an SVG and a CSV for
+//! the export folder, named after the lesson, step and plot
+//! (`zeta-underdamped-2-response.svg`; the front end numbers a name taken).
 
-use std::path::PathBuf;
-
-use crate::export::{self, Report, files};
+use crate::export::{self, Report};
 use crate::lesson::display_name;
 use crate::ui::plot::{self, PlotInput, kinds};
 
+use super::effect::Export;
 use super::model::Model;
 
-/// Writes the plot pane's figure; the paths written, or why not (in words).
-pub fn export(model: &Model) -> Result<Vec<PathBuf>, String> {
+/// The plot pane's figure as the files to write, or why not (in words).
+pub fn export(model: &Model) -> Result<Export, String> {
     let setting = model.setting();
     let input = PlotInput {
         params: setting.params(),
@@ -28,12 +27,11 @@ pub fn export(model: &Model) -> Result<Vec<PathBuf>, String> {
         figure = figure.masked(&giveaway);
         title = title.map(|line| giveaway.mask(&line));
     }
-    let report = Report::new(&figure, &title)?;
-    files::write_new(&model.export_dir, &stem(model), &report.files()).map_err(|error| {
-        format!(
-            "cannot export the plot to {}: {error}",
-            model.export_dir.display()
-        )
+    let Report { svg, csv } = Report::new(&figure, &title)?;
+    Ok(Export {
+        dir: model.export_dir.clone(),
+        stem: stem(model),
+        files: vec![("svg", svg), ("csv", csv)],
     })
 }
 

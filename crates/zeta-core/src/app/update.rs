@@ -1,23 +1,41 @@
 //! `update(&mut Model, Action)`: the only place the workbook's state changes.
 
+use std::path::{Path, PathBuf};
+
 use crate::format::number_text;
 use crate::lesson::Grade;
 use crate::physics::Params;
+use crate::progress::Progress;
 
 use super::action::Action;
 use super::editor::LineEditor;
+use super::effect::Effect;
 use super::model::{Animation, AnswerFeedback, EditTarget, Editing, Focus, Mode, Model, cycled};
 
 /// Significant digits kept when a nudge rewrites a value, so that 0.5
 /// nudged by 1 % reads 0.505, not 0.50500000000000001.
 const NUDGE_DIGITS: usize = 12;
 
-/// Applies one action. A student's action clears the last notice; the
-/// view's report of its scroll limit is not one, so the notice stays.
-pub fn update(model: &mut Model, action: Action) {
+/// Applies one action and returns what the front end must do for it: save
+/// the progress when it changed, write an export. A student's action clears
+/// the last notice; the view's report of its scroll limit is not one, so
+/// the notice stays.
+pub fn update(model: &mut Model, action: Action) -> Vec<Effect> {
     if !matches!(action, Action::ScrollLimit(_) | Action::Tick(_)) {
         model.notice = None;
     }
+    let before = Progress::of(model);
+    let mut effects = Vec::new();
+    apply(model, action, &mut effects);
+    let after = Progress::of(model);
+    if after != before {
+        effects.push(Effect::SaveProgress(after));
+    }
+    effects
+}
+
+/// Changes `model` by `action`, adding what the front end must do to `effects`.
+fn apply(model: &mut Model, action: Action, effects: &mut Vec<Effect>) {
     match action {
         Action::NextStep => next_step(model),
         Action::PrevStep => prev_step(model),
@@ -72,7 +90,7 @@ pub fn update(model: &mut Model, action: Action) {
             let index = plots.iter().position(|&p| p == model.plot).unwrap_or(0);
             model.plot = plots[cycled(index, by, plots.len())];
         }
-        Action::Export => export(model),
+        Action::Export => effects.extend(export(model)),
         Action::ToggleHelp => {
             model.help_scroll = 0;
             model.mode = match model.mode {
@@ -184,6 +202,7 @@ pub fn update(model: &mut Model, action: Action) {
         Action::RestoreRevealed(keys) => model.restore_revealed(keys),
         Action::Notice(message) => model.notice = Some(message),
         Action::ExportTo(dir) => model.export_dir = dir,
+        Action::Exported { dir, outcome } => model.notice = Some(exported(&dir, outcome)),
     }
 }
 
@@ -251,7 +270,6 @@ fn commit(model: &mut Model) {
 /// Sets parameter `index` to `text` if every parameter still resolves to a
 /// valid system; otherwise the message names what is wrong.
 fn commit_param(model: &mut Model, index: usize, text: &str) -> Result<(), String> {
-    super::test_hook::slow_commit();
     let mut texts = model.texts().to_vec();
     texts[index] = text.trim().to_string();
     model.set_texts(texts).map_err(|e| e.to_string())
@@ -345,22 +363,31 @@ fn apply_preset(model: &mut Model, index: usize) {
     }
 }
 
-/// Exports the plot; the notice names both files, or says why it failed.
-fn export(model: &mut Model) {
-    model.notice = Some(match super::export::export(model) {
-        Ok(paths) => exported(&paths),
-        Err(message) => message,
-    });
+/// The plot's files for the front end to write, or (in the notice) why
+/// there are none.
+fn export(model: &mut Model) -> Option<Effect> {
+    match super::export::export(model) {
+        Ok(export) => Some(Effect::Export(export)),
+        Err(message) => {
+            model.notice = Some(message);
+            None
+        }
+    }
 }
 
-/// `exported a.svg and a.csv`: the paths as written, less a leading `./`
-/// (the footer is narrow).
-fn exported(paths: &[std::path::PathBuf]) -> String {
-    let names: Vec<String> = paths
-        .iter()
-        .map(|path| path.strip_prefix(".").unwrap_or(path).display().to_string())
-        .collect();
-    format!("exported {}", names.join(" and "))
+/// The notice for an export written into `dir`: `exported a.svg and a.csv`,
+/// the paths less a leading `./` (the footer is narrow), or why it failed.
+fn exported(dir: &Path, outcome: Result<Vec<PathBuf>, String>) -> String {
+    match outcome {
+        Ok(paths) => {
+            let names: Vec<String> = paths
+                .iter()
+                .map(|path| path.strip_prefix(".").unwrap_or(path).display().to_string())
+                .collect();
+            format!("exported {}", names.join(" and "))
+        }
+        Err(error) => format!("cannot export the plot to {}: {error}", dir.display()),
+    }
 }
 
 fn hint(model: &mut Model) {
@@ -381,14 +408,50 @@ fn hint(model: &mut Model) {
 mod tests {
     use super::*;
     use crate::lesson::loader;
-    use std::path::Path;
 
     #[test]
     fn the_export_notice_names_both_files_without_a_leading_dot() {
-        let here = [Path::new(".").join("a.svg"), Path::new(".").join("a.csv")];
-        assert_eq!(exported(&here), "exported a.svg and a.csv");
-        let there = [Path::new("/tmp/r").join("a.svg")];
-        assert_eq!(exported(&there), "exported /tmp/r/a.svg");
+        let here = vec![Path::new(".").join("a.svg"), Path::new(".").join("a.csv")];
+        assert_eq!(exported(Path::new("."), Ok(here)), "exported a.svg and a.csv");
+        let there = vec![Path::new("/tmp/r").join("a.svg")];
+        let there = exported(Path::new("/tmp/r"), Ok(there));
+        assert_eq!(there, "exported /tmp/r/a.svg");
+        let failed = exported(Path::new("/nope"), Err("no such folder".into()));
+        assert_eq!(failed, "cannot export the plot to /nope: no such folder");
+    }
+
+    #[test]
+    fn update_asks_for_a_save_only_when_the_progress_changed() {
+        let mut model = Model::new(loader::load_embedded().unwrap()).unwrap();
+        let saves = |effects: Vec<Effect>| {
+            effects
+                .into_iter()
+                .filter(|e| matches!(e, Effect::SaveProgress(_)))
+                .count()
+        };
+        assert_eq!(saves(update(&mut model, Action::FocusNext)), 0);
+        let effects = update(&mut model, Action::NextStep);
+        assert_eq!(
+            effects,
+            [Effect::SaveProgress(Progress::of(&model))],
+            "a step forward is a new place"
+        );
+        assert_eq!(Progress::of(&model).step, 2);
+    }
+
+    #[test]
+    fn an_export_is_asked_of_the_front_end_not_written() {
+        let mut model = Model::new(loader::load_embedded().unwrap()).unwrap();
+        let effects = update(&mut model, Action::Export);
+        let [Effect::Export(export)] = &effects[..] else {
+            panic!("one export: {effects:?}");
+        };
+        assert_eq!(export.dir, Path::new("."));
+        assert!(export.stem.starts_with("zeta-"), "{}", export.stem);
+        let extensions: Vec<&str> = export.files.iter().map(|(e, _)| *e).collect();
+        assert_eq!(extensions, ["svg", "csv"]);
+        assert!(export.files[0].1.starts_with("<svg"), "{}", export.files[0].1);
+        assert_eq!(model.notice, None, "the notice waits for the outcome");
     }
 
     #[test]

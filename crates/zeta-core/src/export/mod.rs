@@ -1,10 +1,10 @@
 //! Plots and numbers for a report: a plot's [`Figure`] (the workbook's own,
-//! built by `ui::plot::kinds`) as an SVG picture and as a CSV of its curves,
-//! written under names that never replace a file. `zeta plot --format svg`
-//! and the workbook's `e` both use it.
+//! built by `ui::plot::kinds`) as an SVG picture and as a CSV of its curves.
+//! `zeta plot --format svg` and the workbook's `e` both use it; writing the
+//! files is the front end's (the terminal's `export::files`, the page's
+//! downloads).
 
 pub mod csv;
-pub mod files;
 pub mod svg;
 
 use crate::format::{compact, damping_ratio, with_unit};
@@ -28,11 +28,6 @@ impl Report {
             svg: svg::svg(figure, title)?,
             csv: csv::csv(figure),
         })
-    }
-
-    /// The files as `(extension, contents)`, for [`files::write_new`].
-    pub fn files(&self) -> [(&str, &str); 2] {
-        [("svg", &self.svg), ("csv", &self.csv)]
     }
 }
 

@@ -3,7 +3,7 @@
 //! esc tab backtab up down left right home end bksp del pgup pgdn space lt
 //! gt`, or one character) and `<c-x>`, `<s-right>` add Ctrl or Shift.
 
-use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use super::event::{KeyCode, KeyEvent, KeyModifiers};
 
 /// A key: a code and the modifiers that must be held.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -2,9 +2,9 @@
 //! the pointer in the frame last drawn, to an [`Action`]. Everything it
 //! does has a key too.
 
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
-use ratatui::crossterm::event::{Event, MouseButton, MouseEvent, MouseEventKind};
+use super::event::{Event, MouseButton, MouseEvent, MouseEventKind};
 use ratatui::layout::{Position, Rect};
 
 use crate::app::{Action, Focus, Mode, Model};
@@ -19,13 +19,15 @@ pub const DOUBLE_CLICK: Duration = Duration::from_millis(400);
 const WHEEL_LINES: isize = 3;
 
 /// The pointer: the frame it points into and its last press, which tells
-/// a double click from two clicks.
+/// a double click from two clicks. Time is the front end's: each event
+/// comes with `now`, the time since any fixed instant (the terminal counts
+/// from its start, the page from its load), so no clock is read here.
 #[derive(Debug, Clone)]
 pub struct Pointer {
     /// The area of the frame last drawn (the event loop sets it).
     pub frame: Rect,
     theme: Theme,
-    last_press: Option<(Position, Instant)>,
+    last_press: Option<(Position, Duration)>,
 }
 
 impl Pointer {
@@ -40,14 +42,14 @@ impl Pointer {
 
     /// The action for any terminal event at time `now`: mouse events here,
     /// keys and pasted text by [`super::action_for_event`].
-    pub fn action(&mut self, model: &Model, event: &Event, now: Instant) -> Option<Action> {
+    pub fn action(&mut self, model: &Model, event: &Event, now: Duration) -> Option<Action> {
         match event {
             Event::Mouse(mouse) => self.mouse(model, mouse, now),
             other => super::action_for_event(model, other),
         }
     }
 
-    fn mouse(&mut self, model: &Model, event: &MouseEvent, now: Instant) -> Option<Action> {
+    fn mouse(&mut self, model: &Model, event: &MouseEvent, now: Duration) -> Option<Action> {
         let at = Position::new(event.column, event.row);
         let under = target(model, &self.theme, self.frame, at);
         match event.kind {
@@ -62,10 +64,10 @@ impl Pointer {
     }
 
     /// Records a press at `at`; whether it is the second of a double click.
-    fn press(&mut self, at: Position, now: Instant) -> bool {
+    fn press(&mut self, at: Position, now: Duration) -> bool {
         let double = self
             .last_press
-            .is_some_and(|(last, then)| last == at && now.duration_since(then) <= DOUBLE_CLICK);
+            .is_some_and(|(last, then)| last == at && now.saturating_sub(then) <= DOUBLE_CLICK);
         self.last_press = if double { None } else { Some((at, now)) };
         double
     }

@@ -1,19 +1,16 @@
-//! Where lessons come from: the files embedded in the binary at build time
-//! (`build.rs` includes every `lessons/*.toml`) or a teacher's folder
-//! (`--lessons DIR`). Loading reads every file, checks it ([`validate`]),
-//! checks that ids are unique across files, and sorts by (order, id); it
-//! fails with every problem found, each naming `file:line:column`.
-
-use std::fs;
-use std::io::{self, Read};
-use std::path::Path;
+//! Where lessons come from: the files embedded in the core at build time
+//! (`build.rs` includes every `lessons/*.toml`) or the sources a front end
+//! read (a teacher's folder, `--lessons DIR`, read by the terminal crate's
+//! `lesson::loader`). Loading checks every file ([`validate`]), checks
+//! that ids are unique across files, and sorts by (order, id); it fails
+//! with every problem found, each naming `file:line:column`.
 
 use serde::Deserialize;
 use toml::Spanned;
 
 use super::Lesson;
 use super::schema::LessonFile;
-use super::source::{self, MAX_BYTES, Problem, Source};
+use super::source::{Problem, Source};
 use super::validate::{self, Compiled, Depth};
 
 include!(concat!(env!("OUT_DIR"), "/embedded_lessons.rs"));
@@ -23,6 +20,7 @@ pub fn embedded_sources() -> Vec<Source> {
     EMBEDDED
         .iter()
         .map(|(name, text)| Source {
+            beside: Default::default(),
             name: format!("lessons/{name}"),
             text: text.to_string(),
         })
@@ -37,97 +35,6 @@ pub fn embedded_record(source: &Source, name: &str) -> Option<&'static str> {
         .any(|(file, text)| source.name == format!("lessons/{file}") && source.text == *text);
     let (_, text) = EMBEDDED_DATA.iter().find(|(n, _)| *n == name)?;
     embedded.then_some(*text)
-}
-
-/// The `*.toml` files of `dir`, sorted by file name. A folder that cannot
-/// be read, a folder without lesson files, and every `*.toml` entry that is
-/// not a readable UTF-8 file of at most [`MAX_BYTES`] (a folder, a FIFO, a
-/// symbolic link to nothing or in a loop) is a problem, never skipped.
-pub fn read_dir(dir: &Path) -> Result<Vec<Source>, Vec<Problem>> {
-    let whole = |file: String, message: String| Problem {
-        file,
-        location: None,
-        message,
-    };
-    let folder = dir.display().to_string();
-    let entries = fs::read_dir(dir).map_err(|e| {
-        vec![whole(
-            folder.clone(),
-            format!("cannot read the folder: {e}"),
-        )]
-    })?;
-    let mut problems = Vec::new();
-    let mut paths = Vec::new();
-    for entry in entries {
-        match entry {
-            Ok(entry) => paths.push(entry.path()),
-            Err(e) => problems.push(whole(
-                folder.clone(),
-                format!("cannot read the folder: {e}"),
-            )),
-        }
-    }
-    paths.retain(|path| path.extension().is_some_and(|ext| ext == "toml"));
-    paths.sort();
-    if paths.is_empty() && problems.is_empty() {
-        return Err(vec![whole(
-            folder,
-            "no lesson files (*.toml) in this folder".to_string(),
-        )]);
-    }
-    let mut sources = Vec::new();
-    for path in paths {
-        match read_file(&path) {
-            Ok(source) => sources.push(source),
-            Err(problem) => problems.push(problem),
-        }
-    }
-    if problems.is_empty() {
-        Ok(sources)
-    } else {
-        Err(problems)
-    }
-}
-
-/// The lesson file at `path`, if it is a regular file (or a link to one)
-/// of UTF-8 text within the size cap; anything else is never opened.
-fn read_file(path: &Path) -> Result<Source, Problem> {
-    let name = path.display().to_string();
-    let problem = |message: String| Problem {
-        file: name.clone(),
-        location: None,
-        message,
-    };
-    let metadata = fs::metadata(path).map_err(|e| problem(unfollowable(path, &e)))?;
-    if metadata.is_dir() {
-        return Err(problem("is a folder, not a lesson file".into()));
-    }
-    if !metadata.is_file() {
-        return Err(problem(
-            "is not a regular file (a FIFO, socket or device), so it is not read".into(),
-        ));
-    }
-    if metadata.len() > MAX_BYTES {
-        return Err(problem(source::too_large(metadata.len())));
-    }
-    let mut bytes = Vec::new();
-    fs::File::open(path)
-        .and_then(|file| file.take(MAX_BYTES + 1).read_to_end(&mut bytes))
-        .map_err(|e| problem(format!("cannot read the file: {e}")))?;
-    Source::from_bytes(name.clone(), bytes)
-}
-
-/// Why the entry at `path` cannot be followed to a file: `error`, said of
-/// a symbolic link when it is one.
-fn unfollowable(path: &Path, error: &io::Error) -> String {
-    let is_link = fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_symlink());
-    match (is_link, error.kind()) {
-        (true, io::ErrorKind::NotFound) => {
-            "is a symbolic link to nothing: its target does not exist".into()
-        }
-        (true, _) => format!("is a symbolic link that cannot be followed (a loop?): {error}"),
-        (false, _) => format!("cannot read the file: {error}"),
-    }
 }
 
 /// The lesson file in `source`, or the first problem its TOML has (syntax,
@@ -198,36 +105,13 @@ pub fn load_embedded() -> Result<Vec<Lesson>, Vec<Problem>> {
     load(&embedded_sources())
 }
 
-/// The lessons of a teacher's folder.
-pub fn load_dir(dir: &Path) -> Result<Vec<Lesson>, Vec<Problem>> {
-    load(&read_dir(dir)?)
-}
-
-/// The lessons of `dir`, or the embedded ones when there is none (what
-/// `--lessons DIR` selects), fully checked.
-pub fn load_from(dir: Option<&Path>) -> Result<Vec<Lesson>, Vec<Problem>> {
-    match dir {
-        Some(dir) => load_dir(dir),
-        None => load_embedded(),
-    }
-}
-
-/// The lessons of `dir` or the embedded ones, checked at their starting
-/// parameters only ([`Depth::AtStart`]): for opening the workbook quickly.
-pub fn open_from(dir: Option<&Path>) -> Result<Vec<Lesson>, Vec<Problem>> {
-    let sources = match dir {
-        Some(dir) => read_dir(dir)?,
-        None => embedded_sources(),
-    };
-    load_checked(&sources, Depth::AtStart)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn source(text: &str) -> Source {
         Source {
+            beside: Default::default(),
             name: "t.toml".to_string(),
             text: text.to_string(),
         }
@@ -256,7 +140,7 @@ mod tests {
     fn embedded_lessons_are_the_lessons_folder() {
         let names: Vec<String> = embedded_sources().into_iter().map(|s| s.name).collect();
         let mut on_disk: Vec<String> =
-            fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../../lessons"))
+            std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/../../lessons"))
                 .map(|entries| {
                     entries
                         .filter_map(|e| e.ok())

@@ -1,8 +1,8 @@
 //! A measured record a lesson names (`record = "data/lab-decay.csv"`): a
 //! table of time and signal read by [`crate::identify::table`], embedded in
-//! the binary with the lessons or read from the teacher's folder.
+//! the core with the lessons or read from the teacher's folder by the front
+//! end (it comes in [`Source::beside`]).
 
-use std::fs;
 use std::path::{Component, Path};
 use std::sync::Arc;
 
@@ -13,26 +13,35 @@ use super::Lesson;
 use super::measured::MeasuredRecord;
 
 use super::loader;
-use super::source::{MAX_BYTES, Source};
+use super::source::Source;
 
 /// The record `name` of the lesson in `source`, identified: the embedded one for a
-/// built-in lesson, else the file `name` next to the lesson file. `name`
-/// is a relative path (`data/lab-decay.csv`) that stays inside the folder.
+/// built-in lesson, else the file `name` next to the lesson file, as the
+/// front end read it. `name` is a relative path (`data/lab-decay.csv`)
+/// that stays inside the folder ([`inside_the_folder`]).
 pub fn resolve(source: &Source, name: &str) -> Result<MeasuredRecord, String> {
-    let path = Path::new(name);
-    let inside = path
-        .components()
-        .all(|part| matches!(part, Component::Normal(_)));
-    if name.trim().is_empty() || !inside {
+    if !inside_the_folder(name) {
         return Err(format!(
             "record '{name}' must be a relative path inside the lesson folder, e.g. \"data/lab-decay.csv\""
         ));
     }
     let text = match loader::embedded_record(source, name) {
         Some(text) => text.to_string(),
-        None => read_beside(source, path)?,
+        None => match source.beside.get(name) {
+            Some(read) => read.clone()?,
+            None => return Err(format!("the record {name} was not read with the lesson")),
+        },
     };
     MeasuredRecord::identified(from_text(&text, name)?)
+}
+
+/// Whether `name` is a path that stays inside the lesson's folder: relative,
+/// with no `..`, not empty. Nothing else is read for a lesson.
+pub fn inside_the_folder(name: &str) -> bool {
+    let inside = Path::new(name)
+        .components()
+        .all(|part| matches!(part, Component::Normal(_)));
+    !name.trim().is_empty() && inside
 }
 
 /// Puts `record` in place of the record of the first lesson that has one
@@ -69,40 +78,20 @@ pub fn from_text(text: &str, name: &str) -> Result<Record, String> {
     Ok(record)
 }
 
-/// The text of `path` in the folder of the lesson file `source`.
-fn read_beside(source: &Source, path: &Path) -> Result<String, String> {
-    let folder = Path::new(&source.name).parent().unwrap_or(Path::new(""));
-    let file = folder.join(path);
-    let shown = file.display();
-    let size = fs::metadata(&file)
-        .map_err(|e| match e.kind() {
-            std::io::ErrorKind::NotFound => format!("the record {shown} does not exist"),
-            _ => format!("cannot read the record {shown}: {e}"),
-        })?
-        .len();
-    if size > MAX_BYTES {
-        return Err(format!(
-            "the record {shown} has {size} bytes, more than the {MAX_BYTES} a lesson's record may have"
-        ));
-    }
-    fs::read_to_string(&file).map_err(|e| format!("cannot read the record {shown}: {e}"))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn lesson_at(name: &str) -> Source {
         Source {
+            beside: Default::default(),
             name: name.to_string(),
             text: String::new(),
         }
     }
 
     #[test]
-    fn a_record_next_to_a_teachers_lesson_is_read() {
-        let dir = std::env::temp_dir().join(format!("zeta-record-{}", std::process::id()));
-        fs::create_dir_all(dir.join("data")).unwrap();
+    fn a_record_read_beside_the_lesson_is_used_and_a_failed_read_said() {
         let rows: String = (0..200)
             .map(|i| {
                 format!(
@@ -111,17 +100,19 @@ mod tests {
                 )
             })
             .collect();
-        fs::write(dir.join("data/mine.csv"), rows).unwrap();
-        let source = lesson_at(&dir.join("lab.toml").display().to_string());
+        let mut source = lesson_at("mine/lab.toml");
+        source.beside.insert("data/mine.csv".into(), Ok(rows));
+        source
+            .beside
+            .insert("data/none.csv".into(), Err("it does not exist".into()));
         let record = resolve(&source, "data/mine.csv").unwrap();
         assert_eq!(record.record.time.len(), 200);
         assert!((record.value("omega_d_fit").unwrap().unwrap() - 0.5).abs() < 1e-6);
-        let missing = resolve(&source, "data/none.csv").unwrap_err();
-        assert!(
-            missing.ends_with("data/none.csv does not exist"),
-            "{missing}"
+        assert_eq!(
+            resolve(&source, "data/none.csv").unwrap_err(),
+            "it does not exist"
         );
-        fs::remove_dir_all(dir).unwrap();
+        assert!(resolve(&source, "data/other.csv").is_err());
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! Lesson files as text, and the places in them that problems point to:
 //! `file:line:column`, both counted from 1, columns in characters.
 
+use std::collections::BTreeMap;
 use std::fmt;
 use std::ops::Range;
 
@@ -10,12 +11,19 @@ use std::ops::Range;
 pub const MAX_BYTES: u64 = 1_000_000;
 
 /// One lesson file: the name problems are reported under, and its text.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub struct Source {
     /// E.g. `lessons/01-equation.toml`.
     pub name: String,
     pub text: String,
+    /// The files beside it that the lesson names (its `record`), as the
+    /// front end read them: the core reads no file itself.
+    pub beside: Beside,
 }
+
+/// Files beside a lesson file, by the relative name the lesson writes
+/// (`data/mine.csv`): the text, or why it could not be read.
+pub type Beside = BTreeMap<String, Result<String, String>>;
 
 /// A line and a column, both counted from 1; the column in characters.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -64,7 +72,11 @@ impl Source {
             });
         }
         match String::from_utf8(bytes) {
-            Ok(text) => Ok(Source { name, text }),
+            Ok(text) => Ok(Source {
+                name,
+                text,
+                beside: Beside::new(),
+            }),
             Err(error) => {
                 let bytes = error.as_bytes();
                 let valid = error.utf8_error().valid_up_to();
@@ -153,6 +165,7 @@ mod tests {
 
     fn source(text: &str) -> Source {
         Source {
+            beside: Default::default(),
             name: "a.toml".to_string(),
             text: text.to_string(),
         }

@@ -144,6 +144,7 @@ mod tests {
         let text = include_str!("../../../../tests/fixtures/lessons/good/a-first.toml");
         let at = text.find("[[steps]]").expect("a step");
         let source = Source {
+            beside: Default::default(),
             name: "many.toml".into(),
             text: text[..at].to_string() + &text[at..].repeat(steps),
         };

@@ -74,13 +74,6 @@ impl Theme {
         Theme { color, ascii }
     }
 
-    /// Colour unless the `NO_COLOR` environment variable is set to anything
-    /// non-empty (<https://no-color.org>).
-    pub fn from_env(ascii: bool) -> Theme {
-        let no_color = std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty());
-        Theme::new(!no_color, ascii)
-    }
-
     fn paint(&self, style: Style, color: Color) -> Style {
         if self.color { style.fg(color) } else { style }
     }

@@ -4,9 +4,14 @@
 //! `ZETA_TEST_SLOW_COMMIT_MARK` names (if set), so that a test knows the
 //! workbook is stuck. The terminal tests use it to prove that q, Ctrl-C
 //! and signals end the workbook whatever the model is doing; nothing else
-//! reads these variables.
+//! reads these variables. The event loop calls it before `update` runs a
+//! parameter's commit, on the thread and inside the work the watchdog
+//! watches, as a slow update would be.
 
 use std::time::Duration;
+
+use crate::app::model::{EditTarget, Editing, Mode};
+use crate::app::{Action, Model};
 
 /// The seconds a commit is slowed by.
 pub const SLOW_COMMIT_VAR: &str = "ZETA_TEST_SLOW_COMMIT_SECONDS";
@@ -24,6 +29,18 @@ pub fn slow_commit() {
         }
         std::thread::sleep(delay);
     }
+}
+
+/// Whether `action` commits a parameter of `model` (the commits the hook slows).
+pub fn commits_a_parameter(model: &Model, action: &Action) -> bool {
+    let editing_a_parameter = matches!(
+        &model.mode,
+        Mode::Editing(Editing {
+            target: EditTarget::Param(_),
+            ..
+        })
+    );
+    *action == Action::Commit && editing_a_parameter
 }
 
 /// The delay a value of the variable asks for.
