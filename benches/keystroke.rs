@@ -8,9 +8,9 @@ use std::hint::black_box;
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
-use zeta::keymap::event::{Event, KeyCode, KeyEvent, KeyModifiers};
 use zeta::app::{Action, Focus, Model, update};
 use zeta::keymap::action_for_event;
+use zeta::keymap::event::{Event, KeyCode, KeyEvent, KeyModifiers};
 use zeta::lesson::loader;
 use zeta::ui::{self, theme::Theme};
 

@@ -13,9 +13,9 @@ use std::ffi::OsString;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-pub use zeta_core::progress::{FORMAT_VERSION, LoadError, Progress, Saved, parse, to_text};
-use zeta_core::progress::file;
 pub use store::{Current, Refusal, STALE_AFTER, SetAside, Store};
+use zeta_core::progress::file;
+pub use zeta_core::progress::{FORMAT_VERSION, LoadError, Progress, Saved, parse, to_text};
 
 use crate::app::{Action, Model, update};
 

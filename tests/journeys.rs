@@ -422,9 +422,9 @@ mod mouse {
 
     use std::time::Duration;
 
-    use zeta::keymap::event::{Event, KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
     use zeta::app::model::Mode;
     use zeta::app::{Focus, Model, update};
+    use zeta::keymap::event::{Event, KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
     use zeta::keymap::{DOUBLE_CLICK, Pointer};
     use zeta::lesson::PlotKind;
 

@@ -105,7 +105,9 @@ fn read_beside(path: &Path, text: &str) -> Beside {
         record: Option<String>,
     }
     let mut beside = Beside::new();
-    let named = toml::from_str::<RecordOnly>(text).ok().and_then(|f| f.record);
+    let named = toml::from_str::<RecordOnly>(text)
+        .ok()
+        .and_then(|f| f.record);
     if let Some(name) = named.filter(|name| record::inside_the_folder(name)) {
         let folder = path.parent().unwrap_or(Path::new(""));
         let read = read_record(&folder.join(&name));
@@ -167,7 +169,6 @@ pub fn open_from(dir: Option<&Path>) -> Result<Vec<Lesson>, Vec<Problem>> {
     };
     load_checked(&sources, Depth::AtStart)
 }
-
 
 #[cfg(test)]
 mod tests {

@@ -11,9 +11,9 @@ use crate::keymap::event::{
 /// `event` as zeta's event, if the workbook takes it.
 pub fn from_terminal(event: &term::Event) -> Option<Event> {
     match event {
-        term::Event::Key(key) if key.kind != term::KeyEventKind::Release => {
-            Some(Event::Key(KeyEvent::new(code(key.code)?, modifiers(key.modifiers))))
-        }
+        term::Event::Key(key) if key.kind != term::KeyEventKind::Release => Some(Event::Key(
+            KeyEvent::new(code(key.code)?, modifiers(key.modifiers)),
+        )),
         term::Event::Mouse(mouse) => Some(Event::Mouse(MouseEvent {
             kind: mouse_kind(mouse.kind)?,
             column: mouse.column,

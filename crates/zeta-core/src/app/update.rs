@@ -412,7 +412,10 @@ mod tests {
     #[test]
     fn the_export_notice_names_both_files_without_a_leading_dot() {
         let here = vec![Path::new(".").join("a.svg"), Path::new(".").join("a.csv")];
-        assert_eq!(exported(Path::new("."), Ok(here)), "exported a.svg and a.csv");
+        assert_eq!(
+            exported(Path::new("."), Ok(here)),
+            "exported a.svg and a.csv"
+        );
         let there = vec![Path::new("/tmp/r").join("a.svg")];
         let there = exported(Path::new("/tmp/r"), Ok(there));
         assert_eq!(there, "exported /tmp/r/a.svg");
@@ -450,7 +453,11 @@ mod tests {
         assert!(export.stem.starts_with("zeta-"), "{}", export.stem);
         let extensions: Vec<&str> = export.files.iter().map(|(e, _)| *e).collect();
         assert_eq!(extensions, ["svg", "csv"]);
-        assert!(export.files[0].1.starts_with("<svg"), "{}", export.files[0].1);
+        assert!(
+            export.files[0].1.starts_with("<svg"),
+            "{}",
+            export.files[0].1
+        );
         assert_eq!(model.notice, None, "the notice waits for the outcome");
     }
 
