@@ -164,36 +164,10 @@ impl Autosave {
     }
 }
 
-/// Restores the solved and revealed exercises of `saved` and, for [`Place::Resume`],
-/// opens its lesson and step (a step past the lesson's end opens its last:
-/// lessons may shrink). `Ok(true)` when the saved place was opened, `Err`
-/// saying why it could not be.
+/// Restores `saved` into `model` ([`zeta_core::progress::restore`]),
+/// opening its place for [`Place::Resume`].
 fn restore(model: &mut Model, saved: Saved, place: Place) -> Result<bool, String> {
-    update(
-        model,
-        Action::RestoreSolved(saved.solved.into_iter().collect()),
-    );
-    update(
-        model,
-        Action::RestoreRevealed(saved.revealed.into_iter().collect()),
-    );
-    if place == Place::Keep {
-        return Ok(false);
-    }
-    let (lesson, step) = saved.position?;
-    let index = model
-        .lessons()
-        .iter()
-        .position(|l| l.id == lesson)
-        .ok_or_else(|| format!("there is no lesson '{lesson}' here"))?;
-    update(
-        model,
-        Action::OpenAt {
-            lesson: index,
-            step: step - 1,
-        },
-    );
-    Ok(true)
+    zeta_core::progress::restore(model, saved, place == Place::Resume)
 }
 
 /// The notice for a file kept as a backup; `fresh` when nothing of it

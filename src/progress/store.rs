@@ -134,15 +134,7 @@ impl Store {
         }
         let _lock = self.lock().map_err(Refusal::Io)?;
         let current = self.current()?;
-        let mut merged = progress.clone();
-        let extra = match current.saved {
-            Some(saved) => {
-                merged.solved.extend(saved.solved);
-                merged.revealed.extend(saved.revealed);
-                saved.extra
-            }
-            None => Default::default(),
-        };
+        let (merged, extra) = progress.merged_over(current.saved);
         let temporary = self
             .write_temporary(&file::to_text(&merged, &extra))
             .map_err(Refusal::Io)?;

@@ -10,7 +10,7 @@ use std::collections::BTreeSet;
 
 pub use file::{FORMAT_VERSION, LoadError, Saved, parse, to_text};
 
-use crate::app::Model;
+use crate::app::{Action, Model, update};
 
 /// Where the student is, and what they solved.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -26,6 +26,23 @@ pub struct Progress {
 }
 
 impl Progress {
+    /// This progress saved over `saved` (what the file or the storage holds
+    /// now, if anything usable): the solved and revealed exercises are the
+    /// union of both, the place is this one's; with the fields to write
+    /// back that this format does not know.
+    pub fn merged_over(&self, saved: Option<Saved>) -> (Progress, serde_json::Map<String, serde_json::Value>) {
+        let mut merged = self.clone();
+        let extra = match saved {
+            Some(saved) => {
+                merged.solved.extend(saved.solved);
+                merged.revealed.extend(saved.revealed);
+                saved.extra
+            }
+            None => Default::default(),
+        };
+        (merged, extra)
+    }
+
     /// The progress the model shows now.
     pub fn of(model: &Model) -> Progress {
         Progress {
@@ -35,4 +52,37 @@ impl Progress {
             revealed: model.revealed().clone(),
         }
     }
+}
+
+/// Restores the solved and revealed exercises of `saved` and, when
+/// `open_place`, opens its lesson and step (a step past the lesson's end
+/// opens its last: lessons may shrink). `Ok(true)` when the saved place
+/// was opened, `Err` saying why it could not be. Both front ends restore
+/// with it.
+pub fn restore(model: &mut Model, saved: Saved, open_place: bool) -> Result<bool, String> {
+    update(
+        model,
+        Action::RestoreSolved(saved.solved.into_iter().collect()),
+    );
+    update(
+        model,
+        Action::RestoreRevealed(saved.revealed.into_iter().collect()),
+    );
+    if !open_place {
+        return Ok(false);
+    }
+    let (lesson, step) = saved.position?;
+    let index = model
+        .lessons()
+        .iter()
+        .position(|l| l.id == lesson)
+        .ok_or_else(|| format!("there is no lesson '{lesson}' here"))?;
+    update(
+        model,
+        Action::OpenAt {
+            lesson: index,
+            step: step - 1,
+        },
+    );
+    Ok(true)
 }
