@@ -4,14 +4,15 @@
 //! The workbook itself (physics, expressions, lessons, the app and its
 //! view) is the `zeta-core` crate, re-exported here under the same module
 //! paths (`zeta::lesson::…`); this crate adds what touches the platform:
-//! the command line, the terminal's event loop, the progress file.
+//! the command line, the terminal's event loop, the progress file, a
+//! teacher's lesson folder read from disk.
 
-pub use zeta_core::{app, expr, format, identify, inputs, keymap, physics, sanitize, ui};
+pub use zeta_core::{app, expr, format, identify, inputs, keymap, lesson, physics, sanitize, ui};
 
 pub mod bounded_read;
 pub mod cli;
 pub mod effects;
 pub mod export;
-pub mod lesson;
+pub mod lesson_folder;
 pub mod progress;
 pub mod tui;

@@ -13,7 +13,7 @@ use std::ffi::OsString;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-pub use store::{Current, Refusal, STALE_AFTER, SetAside, Store};
+pub use store::{Current, MAX_BYTES, Refusal, STALE_AFTER, SetAside, Store};
 use zeta_core::progress::file;
 pub use zeta_core::progress::{FORMAT_VERSION, LoadError, Progress, Saved, parse, to_text};
 

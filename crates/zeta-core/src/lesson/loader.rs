@@ -1,7 +1,7 @@
-//! Where lessons come from: the files embedded in the core at build time
-//! (`build.rs` includes every `lessons/*.toml`) or the sources a front end
-//! read (a teacher's folder, `--lessons DIR`, read by the terminal crate's
-//! `lesson::loader`). Loading checks every file ([`validate`]), checks
+//! Where lessons come from: the files embedded in the binary at build time
+//! (`build.rs` includes every `lessons/*.toml`) or the [`Source`]s of a
+//! teacher's folder, which the front end reads (the terminal's
+//! `zeta::lesson_folder`). Loading checks every file ([`validate`]), checks
 //! that ids are unique across files, and sorts by (order, id); it fails
 //! with every problem found, each naming `file:line:column`.
 
@@ -19,11 +19,7 @@ include!(concat!(env!("OUT_DIR"), "/embedded_lessons.rs"));
 pub fn embedded_sources() -> Vec<Source> {
     EMBEDDED
         .iter()
-        .map(|(name, text)| Source {
-            beside: Default::default(),
-            name: format!("lessons/{name}"),
-            text: text.to_string(),
-        })
+        .map(|(name, text)| Source::new(format!("lessons/{name}"), text.to_string()))
         .collect()
 }
 
@@ -110,11 +106,7 @@ mod tests {
     use super::*;
 
     fn source(text: &str) -> Source {
-        Source {
-            beside: Default::default(),
-            name: "t.toml".to_string(),
-            text: text.to_string(),
-        }
+        Source::new("t.toml".to_string(), text.to_string())
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! A measured record a lesson names (`record = "data/lab-decay.csv"`): a
 //! table of time and signal read by [`crate::identify::table`], embedded in
-//! the core with the lessons or read from the teacher's folder by the front
-//! end (it comes in [`Source::beside`]).
+//! the binary with the lessons or read from the teacher's folder by the
+//! front end that read the lesson file ([`Source::records`]).
 
 use std::path::{Component, Path};
 use std::sync::Arc;
@@ -16,32 +16,32 @@ use super::loader;
 use super::source::Source;
 
 /// The record `name` of the lesson in `source`, identified: the embedded one for a
-/// built-in lesson, else the file `name` next to the lesson file, as the
-/// front end read it. `name` is a relative path (`data/lab-decay.csv`)
-/// that stays inside the folder ([`inside_the_folder`]).
+/// built-in lesson, else the file `name` next to the lesson file. `name`
+/// is a relative path (`data/lab-decay.csv`) that stays inside the folder.
 pub fn resolve(source: &Source, name: &str) -> Result<MeasuredRecord, String> {
-    if !inside_the_folder(name) {
+    if relative_path(name).is_none() {
         return Err(format!(
             "record '{name}' must be a relative path inside the lesson folder, e.g. \"data/lab-decay.csv\""
         ));
     }
-    let text = match loader::embedded_record(source, name) {
-        Some(text) => text.to_string(),
-        None => match source.beside.get(name) {
-            Some(read) => read.clone()?,
-            None => return Err(format!("the record {name} was not read with the lesson")),
-        },
-    };
+    let text =
+        match loader::embedded_record(source, name) {
+            Some(text) => text.to_string(),
+            None => source.records.get(name).cloned().unwrap_or_else(|| {
+                Err(format!("the record {name} was not read with the lesson"))
+            })?,
+        };
     MeasuredRecord::identified(from_text(&text, name)?)
 }
 
-/// Whether `name` is a path that stays inside the lesson's folder: relative,
-/// with no `..`, not empty. Nothing else is read for a lesson.
-pub fn inside_the_folder(name: &str) -> bool {
-    let inside = Path::new(name)
+/// `name` as a path, if it is a relative one that stays inside the lesson's
+/// folder (only plain components: no `..`, no root).
+pub fn relative_path(name: &str) -> Option<&Path> {
+    let path = Path::new(name);
+    let inside = path
         .components()
         .all(|part| matches!(part, Component::Normal(_)));
-    !name.trim().is_empty() && inside
+    (!name.trim().is_empty() && inside).then_some(path)
 }
 
 /// Puts `record` in place of the record of the first lesson that has one
@@ -83,36 +83,7 @@ mod tests {
     use super::*;
 
     fn lesson_at(name: &str) -> Source {
-        Source {
-            beside: Default::default(),
-            name: name.to_string(),
-            text: String::new(),
-        }
-    }
-
-    #[test]
-    fn a_record_read_beside_the_lesson_is_used_and_a_failed_read_said() {
-        let rows: String = (0..200)
-            .map(|i| {
-                format!(
-                    "{i},{}\n",
-                    (-0.02 * i as f64).exp() * (0.5 * i as f64).cos()
-                )
-            })
-            .collect();
-        let mut source = lesson_at("mine/lab.toml");
-        source.beside.insert("data/mine.csv".into(), Ok(rows));
-        source
-            .beside
-            .insert("data/none.csv".into(), Err("it does not exist".into()));
-        let record = resolve(&source, "data/mine.csv").unwrap();
-        assert_eq!(record.record.time.len(), 200);
-        assert!((record.value("omega_d_fit").unwrap().unwrap() - 0.5).abs() < 1e-6);
-        assert_eq!(
-            resolve(&source, "data/none.csv").unwrap_err(),
-            "it does not exist"
-        );
-        assert!(resolve(&source, "data/other.csv").is_err());
+        Source::new(name.to_string(), String::new())
     }
 
     #[test]

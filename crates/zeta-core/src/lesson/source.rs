@@ -11,19 +11,16 @@ use std::ops::Range;
 pub const MAX_BYTES: u64 = 1_000_000;
 
 /// One lesson file: the name problems are reported under, and its text.
-#[derive(Debug, Clone, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Source {
     /// E.g. `lessons/01-equation.toml`.
     pub name: String,
     pub text: String,
-    /// The files beside it that the lesson names (its `record`), as the
-    /// front end read them: the core reads no file itself.
-    pub beside: Beside,
+    /// The records the file names (`record = "data/x.csv"`), as whoever
+    /// read the file read them beside it: the text, or why it could not be
+    /// read. Empty for the embedded lessons, whose records are embedded.
+    pub records: BTreeMap<String, Result<String, String>>,
 }
-
-/// Files beside a lesson file, by the relative name the lesson writes
-/// (`data/mine.csv`): the text, or why it could not be read.
-pub type Beside = BTreeMap<String, Result<String, String>>;
 
 /// A line and a column, both counted from 1; the column in characters.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -60,6 +57,15 @@ impl fmt::Display for Problem {
 }
 
 impl Source {
+    /// The file `name` holding `text`, with no records read beside it.
+    pub fn new(name: String, text: String) -> Source {
+        Source {
+            name,
+            text,
+            records: BTreeMap::new(),
+        }
+    }
+
     /// The file `name` with the contents `bytes`, if they are UTF-8 text
     /// of at most [`MAX_BYTES`]; otherwise the problem, at the first byte
     /// that is not UTF-8.
@@ -72,11 +78,7 @@ impl Source {
             });
         }
         match String::from_utf8(bytes) {
-            Ok(text) => Ok(Source {
-                name,
-                text,
-                beside: Beside::new(),
-            }),
+            Ok(text) => Ok(Source::new(name, text)),
             Err(error) => {
                 let bytes = error.as_bytes();
                 let valid = error.utf8_error().valid_up_to();
@@ -164,11 +166,7 @@ mod tests {
     use super::*;
 
     fn source(text: &str) -> Source {
-        Source {
-            beside: Default::default(),
-            name: "a.toml".to_string(),
-            text: text.to_string(),
-        }
+        Source::new("a.toml".to_string(), text.to_string())
     }
 
     #[test]

@@ -143,11 +143,10 @@ mod tests {
     fn model_of(steps: usize) -> Model {
         let text = include_str!("../../../../tests/fixtures/lessons/good/a-first.toml");
         let at = text.find("[[steps]]").expect("a step");
-        let source = Source {
-            beside: Default::default(),
-            name: "many.toml".into(),
-            text: text[..at].to_string() + &text[at..].repeat(steps),
-        };
+        let source = Source::new(
+            "many.toml".into(),
+            text[..at].to_string() + &text[at..].repeat(steps),
+        );
         let lessons = loader::load_checked(&[source], crate::lesson::validate::Depth::AtStart)
             .unwrap_or_else(|problems| panic!("{problems:?}"));
         Model::new(lessons).expect("a lesson")
