@@ -30,7 +30,10 @@ impl Progress {
     /// now, if anything usable): the solved and revealed exercises are the
     /// union of both, the place is this one's; with the fields to write
     /// back that this format does not know.
-    pub fn merged_over(&self, saved: Option<Saved>) -> (Progress, serde_json::Map<String, serde_json::Value>) {
+    pub fn merged_over(
+        &self,
+        saved: Option<Saved>,
+    ) -> (Progress, serde_json::Map<String, serde_json::Value>) {
         let mut merged = self.clone();
         let extra = match saved {
             Some(saved) => {
