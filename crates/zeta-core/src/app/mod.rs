@@ -8,6 +8,7 @@ pub mod editor;
 pub mod effect;
 pub mod export;
 pub mod lab;
+pub mod mask;
 pub mod model;
 pub mod update;
 

@@ -18,10 +18,13 @@ const NUDGE_DIGITS: usize = 12;
 
 /// Applies one action and returns what the front end must do for it: save
 /// the progress when it changed, write an export. A student's action clears
-/// the last notice; the view's report of its scroll limit is not one, so
-/// the notice stays.
+/// the last notice; the view's report of its scroll limit is not one, nor
+/// is the mask's explanation being shown, so the notice stays.
 pub fn update(model: &mut Model, action: Action) -> Vec<Effect> {
-    if !matches!(action, Action::ScrollLimit(_) | Action::Tick(_)) {
+    if !matches!(
+        action,
+        Action::ScrollLimit(_) | Action::Tick(_) | Action::MaskExplained
+    ) {
         model.notice = None;
     }
     let before = Progress::of(model);
@@ -203,6 +206,7 @@ fn apply(model: &mut Model, action: Action, effects: &mut Vec<Effect>) {
         Action::Notice(message) => model.notice = Some(message),
         Action::ExportTo(dir) => model.export_dir = dir,
         Action::Exported { dir, outcome } => model.notice = Some(exported(&dir, outcome)),
+        Action::MaskExplained => model.mask_explained = true,
     }
 }
 
@@ -354,6 +358,10 @@ fn apply_preset(model: &mut Model, index: usize) {
     let Some(preset) = model.step().presets.get(index).cloned() else {
         return;
     };
+    if let Some(why) = model.preset_refusal(index) {
+        model.notice = Some(why);
+        return;
+    }
     match preset.apply(&model.lesson().inputs, model.setting()) {
         Ok(setting) => {
             model.set_setting(setting);
