@@ -86,7 +86,7 @@ pub fn play(model: &mut Model, script: &str, width: u16, height: u16) -> String 
     for key in parse_script(script).expect("a valid key script") {
         if let Some(action) = keymap::action_for_key(model, &key) {
             let effects = update(model, action);
-            zeta::effects::perform(model, effects, &mut |_| {});
+            zeta::effects::perform(model, effects);
         }
         frame = redraw(model, &theme, width, height);
     }
