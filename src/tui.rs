@@ -196,7 +196,9 @@ fn event_loop(
     let mut last_frame = started;
     let mut last_draw = started;
     let mut redraw = false;
-    let mut changed = false;
+    // The place the workbook opened at is offered once, before the first
+    // wait: then it is saved even if the first key's work never ends.
+    let mut changed = true;
     while !model.quit {
         let playing = model.animation.playing && model.is_animating();
         let input = match inputs.try_recv() {
