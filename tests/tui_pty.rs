@@ -33,6 +33,8 @@ struct Pty {
     master: Option<Box<dyn MasterPty + Send>>,
     writer: Option<Box<dyn Write + Send>>,
     screen: Arc<Mutex<vt100::Parser>>,
+    /// Every byte the program wrote, as it came (lines a later one erased too).
+    transcript: Arc<Mutex<Vec<u8>>>,
     /// Asks the reader to stop at its next read.
     stop: Arc<AtomicBool>,
     /// Says the reader has seen the end of the output (and dropped its end).
@@ -79,18 +81,21 @@ impl Pty {
             NonZeroU16::new(COLS).expect("columns"),
             0,
         )));
+        let transcript = Arc::new(Mutex::new(Vec::new()));
         let stop = Arc::new(AtomicBool::new(false));
         let (done, reader_done) = mpsc::channel();
         {
             let screen = Arc::clone(&screen);
+            let transcript = Arc::clone(&transcript);
             let stop = Arc::clone(&stop);
-            thread::spawn(move || feed(reader, &screen, &stop, &done));
+            thread::spawn(move || feed(reader, &screen, &transcript, &stop, &done));
         }
         Pty {
             child,
             master: Some(pair.master),
             writer: Some(writer),
             screen,
+            transcript,
             stop,
             reader_done,
             cooked_modes,
@@ -103,6 +108,11 @@ impl Pty {
 
     fn contents(&self) -> String {
         self.screen.lock().expect("screen").screen().contents()
+    }
+
+    /// Everything the program wrote so far, as text.
+    fn transcript(&self) -> String {
+        String::from_utf8_lossy(&self.transcript.lock().expect("transcript")).into_owned()
     }
 
     /// Waits until the screen shows `text`; fails with the screen if it never does.
@@ -246,11 +256,12 @@ impl Drop for Pty {
     }
 }
 
-/// Reads the terminal's output into the screen until it ends (or `stop`
-/// is set and a read returns), then says so.
+/// Reads the terminal's output into the screen and the transcript until
+/// it ends (or `stop` is set and a read returns), then says so.
 fn feed(
     mut reader: Box<dyn Read + Send>,
     screen: &Mutex<vt100::Parser>,
+    transcript: &Mutex<Vec<u8>>,
     stop: &AtomicBool,
     done: &mpsc::Sender<()>,
 ) {
@@ -258,7 +269,13 @@ fn feed(
     loop {
         match reader.read(&mut buf) {
             Ok(0) | Err(_) => break,
-            Ok(n) => screen.lock().expect("screen").process(&buf[..n]),
+            Ok(n) => {
+                transcript
+                    .lock()
+                    .expect("transcript")
+                    .extend_from_slice(&buf[..n]);
+                screen.lock().expect("screen").process(&buf[..n]);
+            }
         }
         if stop.load(Ordering::SeqCst) {
             break;
@@ -644,6 +661,18 @@ fn the_lab_lesson_opens_on_the_students_own_record() {
     assert_eq!(zeta.exit_code(), 0);
     zeta.drain();
     zeta.assert_restored();
+    // Before the workbook opened, a line on the terminal said what took the time.
+    let transcript = zeta.transcript();
+    let opened = transcript
+        .find("\x1b[?1049h")
+        .expect("the alternate screen");
+    let before = &transcript[..opened];
+    assert!(
+        before.contains("zeta: reading ")
+            && before.contains("decay.csv…")
+            && before.contains("zeta: measuring the record ("),
+        "{before:?}"
+    );
 }
 
 /// The fit's ζ the last step of the lab lesson shows under `args`.
@@ -707,18 +736,19 @@ fn every_key_of_a_burst_is_handled_without_waiting_for_more() {
     assert_eq!(position, Some(Ok(("viscous-damping".to_string(), 4))));
 }
 
-#[test]
-fn q_after_a_long_burst_ends_zeta_and_the_last_step_is_saved() {
+/// Sends 30 kB of unbracketed step keys and then `stop`: zeta ends with
+/// the terminal restored, and every step before the stop key is saved.
+fn assert_a_long_burst_ends_at(stop: &str) {
     let state = tempfile::tempdir().expect("a temporary directory");
     let mut zeta = Pty::zeta(&[], state.path());
     zeta.wait_for("step 1 of 5");
     zeta.send(&(back_and_forth(15_000) + "n"));
-    zeta.send("q");
+    zeta.send(stop);
     assert_eq!(zeta.exit_code(), 0);
     zeta.drain();
     zeta.assert_restored();
-    // q came last: whether the loop read it or the watchdog ended a
-    // backlog of more than a second, every step before it was saved.
+    // The stop key came last: whether the loop read it or the watchdog
+    // ended a backlog of more than a second, every step before it was saved.
     let saved = Store::at(state.path().join("progress.json")).load();
     let step = saved
         .ok()
@@ -726,6 +756,16 @@ fn q_after_a_long_burst_ends_zeta_and_the_last_step_is_saved() {
         .and_then(|p| p.position.ok())
         .map(|p| p.1);
     assert!(matches!(step, Some(1 | 2)), "{step:?}");
+}
+
+#[test]
+fn q_after_a_long_burst_ends_zeta_and_the_last_step_is_saved() {
+    assert_a_long_burst_ends_at("q");
+}
+
+#[test]
+fn ctrl_c_after_a_long_burst_ends_zeta_and_the_last_step_is_saved() {
+    assert_a_long_burst_ends_at(CTRL_C);
 }
 
 #[test]
