@@ -1,6 +1,7 @@
 //! The cost of identifying a free decay: the damped-sine fit alone, and the
 //! whole identification (noise, release, turning points, fit, span, peaks),
-//! on synthetic records of 10⁴ and 10⁵ samples. Run with
+//! on synthetic records of 10⁴, 10⁵ and 10⁶ samples (the cost a sample
+//! should be flat). Run with
 //! `cargo bench --bench identify`; the figures are in docs/performance.md.
 
 #[path = "../tests/identify_records/mod.rs"]
@@ -36,8 +37,8 @@ fn record(samples: f64) -> Record {
 fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("identify");
     group.measurement_time(Duration::from_secs(5));
-    group.sample_size(20);
-    for samples in [1e4, 1e5] {
+    group.sample_size(10);
+    for samples in [1e4, 1e5, 1e6] {
         let record = record(samples);
         let found = identify(&record, &Options::default()).expect("the record is identified");
         let span = found.span.start..found.span.end;
