@@ -291,3 +291,41 @@ fn no_command_puts_a_control_character_from_a_file_on_the_terminal() {
     let args = plain(&["identify", "-"]);
     assert!(check(&args, &run(&args, stdin.as_bytes()), Person));
 }
+
+/// A lesson's title, step titles, units and names reach the report's SVG
+/// through `e`: what XML 1.0 forbids (ESC, BEL, NUL) is dropped, so every
+/// export of every hostile lesson parses, and the rest of the text is kept.
+#[test]
+fn an_svg_export_of_a_hostile_lesson_is_well_formed_xml() {
+    let fixtures = Fixtures::new();
+    let lessons = zeta::lesson_folder::load_dir(&fixtures.valid).expect("the hostile lessons load");
+    let count = lessons.len();
+    let mut model = zeta::app::Model::new(lessons).expect("there are lessons");
+    let out = tempfile::tempdir().expect("a temporary directory");
+    model.export_dir = out.path().to_path_buf();
+    for lesson in 0..count {
+        model.open(lesson, 0);
+        common::play(&mut model, "e", 120, 40);
+    }
+    let mut exported = 0;
+    for entry in fs::read_dir(out.path()).expect("the exports") {
+        let path = entry.expect("an entry").path();
+        if path.extension().is_none_or(|e| e != "svg") {
+            continue;
+        }
+        let svg = read(&path);
+        let document = roxmltree::Document::parse(&svg)
+            .unwrap_or_else(|error| panic!("{}: {error}", path.display()));
+        let title = document
+            .descendants()
+            .find(|n| n.has_tag_name("text"))
+            .and_then(|n| n.text())
+            .unwrap_or_default();
+        // The title begins with the lesson's title: its text kept, ESC,
+        // BEL and NUL gone (XML reads the CR as a line feed).
+        let title = title.trim_start();
+        assert!(title.starts_with("[31m\n\u{202e}\u{9b}"), "{title:?}");
+        exported += 1;
+    }
+    assert_eq!(exported, count, "one SVG a lesson");
+}
