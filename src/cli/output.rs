@@ -129,45 +129,93 @@ fn write_fields(
 /// Appends `x` exactly as `format!("{x}")` writes it: the shortest digits
 /// that read back as the same f64, the closest of them to `x`, never an
 /// exponent (`1`, `-0`, `0.0000001`, `100000000000000000000`). The digits
-/// come from `ryu`, several times faster than `Display`'s search; its
-/// spelling (`1.0`, `1e-7`, `1.5e300`) is laid out again here. The two
-/// agree on the digits except when `x` lies exactly halfway between the two
-/// closest candidates: ryu then takes the even one, `Display` the larger,
-/// and so does this function.
+/// come from `ryu`, several times faster than `Display`'s
+/// search; its spelling (`1.0`, `1e-7`, `1.5e300`) is laid out again here.
+/// The two agree on the digits except when `x` lies exactly halfway between
+/// the two closest candidates: ryu then takes the even one, `Display` the
+/// larger, and so does this function.
 fn push_number(line: &mut Vec<u8>, x: f64) {
+    if !x.is_finite() {
+        return line.extend_from_slice(format!("{x}").as_bytes());
+    }
     let mut buffer = ryu::Buffer::new();
-    let text = buffer.format(x).as_bytes();
+    let text = buffer.format_finite(x).as_bytes();
     let (sign, unsigned) = match text.split_first() {
         Some((b'-', rest)) => (&text[..1], rest),
         _ => (&text[..0], text),
     };
     let (mantissa, written) = match unsigned.iter().position(|&b| b == b'e') {
         Some(e) => (&unsigned[..e], exponent(&unsigned[e + 1..])),
-        None => (unsigned, Some(0)),
+        None => (unsigned, 0),
     };
-    let (Some(written), true) = (written, x.is_finite()) else {
-        return line.extend_from_slice(format!("{x}").as_bytes());
-    };
-    // The digits without the point (and without ryu's `.0`), and how many
-    // of them stand before the point once the exponent is applied.
+    // The digits before and after the point (without ryu's `.0`), and how
+    // many of them stand before the point once the exponent is applied.
     let (whole, fraction) = match mantissa.iter().position(|&b| b == b'.') {
         Some(dot) if &mantissa[dot..] == b".0" => (&mantissa[..dot], &[][..]),
         Some(dot) => (&mantissa[..dot], &mantissa[dot + 1..]),
         None => (mantissa, &[][..]),
     };
-    let mut digits = [0u8; 32];
-    let count = whole.len() + fraction.len();
-    digits[..whole.len()].copy_from_slice(whole);
-    digits[whole.len()..count].copy_from_slice(fraction);
     let point = whole.len() as i32 + written;
-    round_half_up(x, &mut digits[..count], point);
+    // The power of ten of the last digit that is not 0.
+    let last = match fraction.iter().rposition(|&d| d != b'0') {
+        Some(i) => Some(written - i as i32 - 1),
+        None => whole
+            .iter()
+            .rposition(|&d| d != b'0')
+            .map(|i| point - i as i32 - 1),
+    };
+    // Unless x may be a tie (see `round_half_up`), the digits are
+    // `Display`'s: copied as they stand (`0.5`, `12`) or behind `0.` and
+    // zeros (`1.5e-7`).
+    let tie = last == Some(binary(x).1 + 1);
     line.extend_from_slice(sign);
-    push_positional(line, &digits[..count], point);
+    match (tie, written) {
+        (false, 0) => line.extend_from_slice(if fraction.is_empty() { whole } else { mantissa }),
+        (false, _) if point <= 0 => {
+            line.extend_from_slice(b"0.");
+            line.resize(line.len() + point.unsigned_abs() as usize, b'0');
+            line.extend_from_slice(whole);
+            line.extend_from_slice(fraction);
+        }
+        _ => {
+            let mut digits = [0u8; 32];
+            let count = whole.len() + fraction.len();
+            digits[..whole.len()].copy_from_slice(whole);
+            digits[whole.len()..count].copy_from_slice(fraction);
+            round_half_up(x, &mut digits[..count], point);
+            push_positional(line, &digits[..count], point);
+        }
+    }
 }
 
-/// The exponent ryu writes after `e`: `-7`, `300`.
-fn exponent(text: &[u8]) -> Option<i32> {
-    std::str::from_utf8(text).ok()?.parse().ok()
+/// The exponent ryu writes after `e`: `-7`, `300` (digits only, after
+/// an optional sign).
+fn exponent(text: &[u8]) -> i32 {
+    let (negative, digits) = match text.split_first() {
+        Some((b'-', rest)) => (true, rest),
+        Some((b'+', rest)) => (false, rest),
+        _ => (false, text),
+    };
+    let value = digits
+        .iter()
+        .fold(0i32, |e, &d| e * 10 + i32::from(d.wrapping_sub(b'0')));
+    if negative { -value } else { value }
+}
+
+/// |x| as odd · 2^p: (odd, p); (0, -1074 + 64) for zero, whose digits have
+/// no last nonzero one anyway.
+fn binary(x: f64) -> (u64, i32) {
+    let bits = x.to_bits();
+    let (biased, stored) = ((bits >> 52) & 0x7ff, bits & ((1 << 52) - 1));
+    let (mantissa, power) = match biased {
+        0 => (stored, -1074),
+        _ => (stored | 1 << 52, biased as i32 - 1075),
+    };
+    let zeros = mantissa.trailing_zeros();
+    (
+        mantissa.checked_shr(zeros).unwrap_or(0),
+        power + zeros as i32,
+    )
 }
 
 /// When |x| is exactly halfway between `digits` (the point after `point`
@@ -181,20 +229,14 @@ fn round_half_up(x: f64, digits: &mut [u8], point: i32) {
         return;
     };
     let q = point - last as i32 - 1;
-    let bits = x.to_bits();
-    let (biased, stored) = ((bits >> 52) & 0x7ff, bits & ((1 << 52) - 1));
-    let (mantissa, power) = match biased {
-        0 => (stored, -1074),
-        _ => (stored | 1 << 52, biased as i32 - 1075),
-    };
-    let zeros = mantissa.trailing_zeros();
-    if power + zeros as i32 + 1 != q {
+    let (odd, power) = binary(x);
+    if power + 1 != q {
         return;
     }
     let significant = digits[..=last]
         .iter()
         .fold(0u128, |d, &b| d * 10 + u128::from(b - b'0'));
-    let (odd, middle) = (u128::from(mantissa >> zeros), 2 * significant + 1);
+    let (odd, middle) = (u128::from(odd), 2 * significant + 1);
     let halfway = match 5u128.checked_pow(q.unsigned_abs()) {
         None => false,
         Some(five) if q >= 0 => middle.checked_mul(five) == Some(odd),
