@@ -339,9 +339,7 @@ fn the_bicycle_suspension_needs_c1_of_100_sqrt_30_not_to_oscillate() {
 
 /// The built-in lesson `id`.
 fn built_in(id: &str) -> Lesson {
-    let lessons =
-        loader::load_embedded().unwrap_or_else(|problems| panic!("{}", listed(&problems)));
-    lessons
+    common::lessons()
         .into_iter()
         .find(|lesson| lesson.id == id)
         .unwrap_or_else(|| panic!("no lesson {id}"))
@@ -776,7 +774,7 @@ fn lessons_json_is_an_array_with_id_title_and_step_count() {
     let output = zeta(&["lessons", "--json"]);
     assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
     let listed: serde_json::Value = serde_json::from_slice(&output.stdout).expect("JSON");
-    let lessons = loader::load_embedded().unwrap();
+    let lessons = common::lessons();
     let array = listed.as_array().expect("an array");
     assert_eq!(array.len(), lessons.len());
     for (entry, lesson) in array.iter().zip(&lessons) {
@@ -799,7 +797,7 @@ fn lessons_from_a_broken_folder_exit_2_with_the_problems() {
 
 #[test]
 fn reusing_goals_after_a_change_gives_the_same_setting_as_solving_afresh() {
-    let lessons = zeta::lesson::loader::load_embedded().expect("the shipped lessons load");
+    let lessons = common::lessons();
     let pendulum = lessons
         .iter()
         .find(|l| l.id == "spring-pendulum")
@@ -956,7 +954,7 @@ fn entries_that_are_not_lesson_files_are_reported_not_skipped() {
 
 #[test]
 fn every_built_in_exercise_has_an_id_names_a_likely_mistake_and_four_ask_for_a_formula() {
-    let lessons = loader::load_embedded().unwrap();
+    let lessons = common::lessons();
     let exercises: Vec<(&Lesson, &Exercise)> = lessons
         .iter()
         .flat_map(|l| {
@@ -979,7 +977,7 @@ fn every_built_in_exercise_has_an_id_names_a_likely_mistake_and_four_ask_for_a_f
 /// between `=`, `:`, `;` and `,`), typed as the answer, is graded right.
 #[test]
 fn no_built_in_hint_can_be_typed_as_the_answer() {
-    let lessons = loader::load_embedded().unwrap();
+    let lessons = common::lessons();
     for lesson in &lessons {
         for step in &lesson.steps {
             let Some(exercise) = &step.exercise else {
@@ -1005,7 +1003,7 @@ fn no_built_in_hint_can_be_typed_as_the_answer() {
 
 #[test]
 fn every_built_in_exercise_is_answerable_from_what_it_gives_and_only_from_that() {
-    let lessons = loader::load_embedded().unwrap();
+    let lessons = common::lessons();
     for lesson in &lessons {
         for step in lesson.steps.iter() {
             let Some(exercise) = &step.exercise else {
@@ -1082,8 +1080,7 @@ fn typed(shown: &str) -> String {
 
 #[test]
 fn every_substituted_line_of_the_built_in_lessons_gives_the_value_beside_it() {
-    let lessons =
-        loader::load_embedded().unwrap_or_else(|problems| panic!("{}", listed(&problems)));
+    let lessons = common::lessons();
     let mut checked = 0;
     for lesson in &lessons {
         for step in &lesson.steps {

@@ -3,6 +3,8 @@
 //! never destroyed: a bad position resets only the position, a damaged
 //! file is kept as a backup, a newer or unreadable one is never written.
 
+mod common;
+
 use std::fs;
 #[cfg(unix)]
 use std::os::unix::fs::FileTypeExt;
@@ -13,13 +15,10 @@ use std::time::{Duration, Instant, SystemTime};
 
 use zeta::app::editor::EditorAction;
 use zeta::app::{Action, Model, update};
-use zeta::lesson::{Grade, loader};
+use zeta::lesson::Grade;
 use zeta::progress::{Autosave, FORMAT_VERSION, Place, Progress, STALE_AFTER, Store, to_text};
 
-fn model() -> Model {
-    let lessons = loader::load_embedded().expect("the built-in lessons load");
-    Model::new(lessons).expect("there are lessons")
-}
+use common::model;
 
 fn lesson_index(model: &Model, id: &str) -> usize {
     model

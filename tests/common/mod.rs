@@ -11,7 +11,7 @@ pub mod cli;
 pub mod envelope_search;
 
 use ratatui::crossterm::event::KeyEvent;
-use std::sync::OnceLock;
+use std::sync::{Mutex, OnceLock, PoisonError};
 use zeta::app::{Action, Model, update};
 use zeta::keymap;
 
@@ -19,9 +19,10 @@ use zeta::lesson::{Lesson, loader};
 use zeta::ui::render;
 use zeta::ui::theme::Theme;
 
-/// The shipped lessons, loaded once per test binary (solving the worked
-/// examples' design goals makes loading the slow part of a frame test).
-fn lessons() -> Vec<Lesson> {
+/// The shipped lessons, loaded and fully validated once per test binary
+/// (solving the worked examples' design goals makes loading the slow part
+/// of a test: 0.26 s a load in a debug build); each call gets its own copy.
+pub fn lessons() -> Vec<Lesson> {
     static LESSONS: OnceLock<Vec<Lesson>> = OnceLock::new();
     LESSONS
         .get_or_init(|| loader::load_embedded().expect("the shipped lessons load"))
@@ -30,11 +31,22 @@ fn lessons() -> Vec<Lesson> {
 
 /// The workbook with the shipped lessons, at the first step.
 pub fn model() -> Model {
-    Model::new(lessons()).expect("there are lessons")
+    static MODEL: OnceLock<Model> = OnceLock::new();
+    MODEL
+        .get_or_init(|| Model::new(lessons()).expect("there are lessons"))
+        .clone()
 }
 
-/// The workbook at step `step` (from 1) of lesson `id`.
+/// The workbook at step `step` (from 1) of lesson `id`: opened once per
+/// test binary and cloned (opening a worked example's step solves its
+/// design goals, the slow part of a frame test in a debug build; the model
+/// holds no clock, so a clone is the model opened afresh).
 pub fn model_at(id: &str, step: usize) -> Model {
+    static OPENED: Mutex<Vec<(String, usize, Model)>> = Mutex::new(Vec::new());
+    let mut opened = OPENED.lock().unwrap_or_else(PoisonError::into_inner);
+    if let Some((_, _, model)) = opened.iter().find(|(i, s, _)| i == id && *s == step) {
+        return model.clone();
+    }
     let mut model = model();
     let index = model
         .lessons()
@@ -42,6 +54,7 @@ pub fn model_at(id: &str, step: usize) -> Model {
         .position(|l| l.id == id)
         .unwrap_or_else(|| panic!("no lesson {id}"));
     model.open(index, step - 1);
+    opened.push((id.to_string(), step, model.clone()));
     model
 }
 
