@@ -7,12 +7,12 @@
 //! the command line, the terminal's event loop, the progress file, a
 //! teacher's lesson folder read from disk.
 
-pub use zeta_core::{
-    app, export, expr, format, identify, inputs, keymap, lesson, physics, sanitize, ui,
-};
+pub use zeta_core::{app, expr, format, identify, inputs, keymap, lesson, physics, sanitize, ui};
 
 pub mod bounded_read;
 pub mod cli;
+pub mod effects;
+pub mod export;
 pub mod lesson_folder;
 pub mod progress;
 pub mod tui;

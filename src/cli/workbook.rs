@@ -82,7 +82,7 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
     };
     let store = Store::locate(args.lessons_dir);
     let saver = Saver::start(Autosave::start(&mut model, store, place));
-    let theme = Theme::from_env(args.ascii);
+    let theme = Theme::new(color_wanted(), args.ascii);
     let ran = tui::run(&mut model, &theme, &saver);
     // The terminal is restored: what the last save has to say goes to stderr.
     for notice in saver.finish() {
@@ -96,6 +96,12 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
             Ok(ExitCode::from(super::error::FAILURE))
         }
     }
+}
+
+/// Colour unless the `NO_COLOR` environment variable is set to anything
+/// non-empty (<https://no-color.org>).
+fn color_wanted() -> bool {
+    std::env::var_os("NO_COLOR").is_none_or(|value| value.is_empty())
 }
 
 /// The record the lab lesson opens on, and how messages name it: the
