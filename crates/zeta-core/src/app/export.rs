@@ -16,7 +16,7 @@ pub fn export(model: &Model) -> Result<Vec<PathBuf>, String> {
     let input = PlotInput {
         params: setting.params(),
         values: setting.values(),
-        options: model.step().time_plot(setting),
+        options: model.view().time_plot,
         model: model.lesson().inputs.kind(),
         time: model.animation_time(),
         record: model.record_plot(),

@@ -8,6 +8,7 @@ pub mod export;
 pub mod lab;
 pub mod mask;
 pub mod model;
+pub mod step_view;
 pub mod test_hook;
 pub mod update;
 

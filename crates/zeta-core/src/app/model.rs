@@ -1,10 +1,11 @@
 //! All the workbook's state. The view reads it; only [`super::update`]
-//! changes it. Every number shown is computed from it at draw time, so no
-//! readout can go stale.
+//! changes it. Every number shown is computed from it: the current step's
+//! ([`StepView`]) once after each change, kept until the next one, so no
+//! readout can go stale and no frame evaluates a formula again.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use crate::format::number_text;
 use crate::lesson::giveaway::Giveaway;
@@ -18,6 +19,7 @@ use crate::ui::plot::kinds::RecordPlot;
 use super::editor::LineEditor;
 use super::lab::Lab;
 use super::mask::{self, Answers, Mask, Place};
+use super::step_view::StepView;
 
 /// The answers a student could guess without working: 0, 1 and −1.
 const GUESSES: [f64; 3] = [0.0, 1.0, -1.0];
@@ -174,6 +176,10 @@ pub struct Model {
     answers: Arc<Answers>,
     /// Whether the footer has said once what a `?` stands for.
     pub mask_explained: bool,
+    /// The current step's view, worked out at its first read after a
+    /// change of the lesson, the step, the parameters or what is solved
+    /// or revealed (each of which empties it).
+    view: OnceLock<StepView>,
 }
 
 /// The animation plot's clock: simulated time, whether it runs, how fast.
@@ -233,6 +239,7 @@ impl Model {
             lab,
             answers,
             mask_explained: false,
+            view: OnceLock::new(),
         })
     }
 
@@ -295,6 +302,7 @@ impl Model {
     /// Replaces the setting (already resolved); the lab follows its record.
     pub(super) fn set_setting(&mut self, setting: Setting) {
         self.setting = setting;
+        self.changed();
         if let (Some(lab), Some(measured)) = (&mut self.lab, self.setting.measured()) {
             lab.follow(measured);
         }
@@ -316,11 +324,24 @@ impl Model {
             self.selected = default_selection(self.lesson());
         }
         self.step = step.min(self.lesson().steps.len() - 1);
+        self.changed();
         self.plot = self.step().plot;
         self.scroll = 0;
         self.follow_end = false;
         self.feedback = None;
         self.animation = Animation::START;
+    }
+
+    /// What the frame shows of the current step ([`StepView`]), worked
+    /// out once after each change.
+    pub fn view(&self) -> &StepView {
+        self.view.get_or_init(|| StepView::new(self))
+    }
+
+    /// Something the view is worked out from changed: the next read works
+    /// it out again.
+    fn changed(&mut self) {
+        self.view.take();
     }
 
     /// The cursor and picks on the lesson's record; `None` without one.
@@ -370,9 +391,11 @@ impl Model {
     pub(super) fn reveal(&mut self) {
         let key = self.exercise_key();
         self.revealed.insert(key);
+        self.changed();
     }
 
     pub(super) fn attempt_mut(&mut self) -> &mut Attempt {
+        self.changed();
         let key = self.exercise_key();
         self.attempts.entry(key).or_default()
     }
@@ -394,8 +417,17 @@ impl Model {
     /// lesson, at any step, at the current parameters in its own step's
     /// scope, and the value of every goal it uses; those of the lessons
     /// with the same parameters at their starting values; and the formulas
-    /// of this step that state an open formula exercise's answer.
-    pub fn mask(&self) -> Mask {
+    /// of this step that state an open formula exercise's answer. Worked
+    /// out with the [`view`](Model::view), once after each change.
+    pub fn mask(&self) -> &Mask {
+        &self.view().mask
+    }
+
+    /// Works out [`Model::mask`]; `answer_here` is the current step's
+    /// value answer at the live parameters, where it has one (the view has
+    /// evaluated it already). An answer at the lesson's starting values is
+    /// the one [`Answers`] worked out when the workbook opened.
+    pub(super) fn build_mask(&self, answer_here: Option<f64>) -> Mask {
         let mut mask = Mask::default();
         let here = self.lesson;
         for (s, step) in self.lesson().steps.iter().enumerate() {
@@ -409,7 +441,6 @@ impl Model {
                 lesson: here,
                 step: s,
             });
-            let scope = step.scope(self.graded_setting(step));
             let used = exercise.answer.variables();
             let goals: Vec<_> = self
                 .setting
@@ -417,9 +448,18 @@ impl Model {
                 .iter()
                 .filter(|g| used.contains(&g.name))
                 .collect();
-            let values = exercise
-                .expected(&scope)
-                .ok()
+            let expected = if exercise.at_start {
+                self.answers
+                    .at_start(here)
+                    .find_map(|(step, value, _)| (step == s).then_some(value))
+            } else if s == self.step {
+                answer_here
+            } else {
+                exercise
+                    .expected(&step.scope(self.graded_setting(step)))
+                    .ok()
+            };
+            let values = expected
                 .into_iter()
                 .chain(goals.iter().filter_map(|g| g.value.as_ref().ok().copied()))
                 .collect();
@@ -459,7 +499,7 @@ impl Model {
 
     /// The hidden values of [`Model::mask`], if any.
     pub fn giveaway(&self) -> Option<Giveaway> {
-        Some(self.mask().giveaway).filter(|g| !g.is_empty())
+        Some(self.mask().giveaway.clone()).filter(|g| !g.is_empty())
     }
 
     /// The one line that says why `place`'s exercise hides something here
@@ -601,8 +641,8 @@ impl Model {
     pub fn hidden_goals(&self) -> Vec<String> {
         self.mask()
             .goals
-            .into_iter()
-            .map(|(name, _)| name)
+            .iter()
+            .map(|(name, _)| name.clone())
             .collect()
     }
 
@@ -619,6 +659,7 @@ impl Model {
     pub(super) fn mark_solved(&mut self) {
         let key = self.exercise_key();
         self.solved.insert(key);
+        self.changed();
     }
 
     /// How many of `lesson`'s exercises were answered right.
@@ -641,12 +682,14 @@ impl Model {
     pub fn restore_solved(&mut self, keys: impl IntoIterator<Item = String>) {
         let keys = self.current_keys(keys);
         self.solved.extend(keys);
+        self.changed();
     }
 
     /// Exercises revealed before this session, keyed as [`Model::restore_solved`].
     pub fn restore_revealed(&mut self, keys: impl IntoIterator<Item = String>) {
         let keys = self.current_keys(keys);
         self.revealed.extend(keys);
+        self.changed();
     }
 
     /// `keys` from a progress file, old keys by step title mapped to ids.

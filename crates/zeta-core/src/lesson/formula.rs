@@ -144,6 +144,8 @@ impl Formula {
     /// says the motion does not oscillate, not that it is 0 or that √(−3)
     /// is not a number).
     pub fn evaluate(&self, scope: &StepScope) -> Result<FormulaValue, FormulaError> {
+        #[cfg(test)]
+        probe::note(self);
         if let Some(Lookup::Undefined(reason)) = self
             .name
             .as_deref()
@@ -173,8 +175,9 @@ impl Formula {
         self.render_value(scope, &self.evaluate(scope))
     }
 
-    /// The three forms, given the formula's value in `scope`.
-    fn render_value(
+    /// The three forms, given the formula's value in `scope` (as [`run`]
+    /// visits it).
+    pub fn render_value(
         &self,
         scope: &StepScope,
         value: &Result<FormulaValue, FormulaError>,
@@ -345,6 +348,29 @@ pub fn render_all(formulas: &[Formula], setting: &Setting) -> Vec<RenderedFormul
         rendered.push(formula.render_value(scope, value));
     });
     rendered
+}
+
+/// A test probe: which formulas [`Formula::evaluate`] evaluated on this
+/// thread, so a test can count the evaluations an action and a frame make.
+#[cfg(test)]
+pub mod probe {
+    use std::cell::RefCell;
+
+    use super::Formula;
+
+    thread_local! {
+        static EVALUATED: RefCell<Vec<*const Formula>> = const { RefCell::new(Vec::new()) };
+    }
+
+    pub(super) fn note(formula: &Formula) {
+        EVALUATED.with(|evaluated| evaluated.borrow_mut().push(formula));
+    }
+
+    /// The formulas evaluated on this thread since the last call, one
+    /// entry an evaluation.
+    pub fn take() -> Vec<*const Formula> {
+        EVALUATED.with(|evaluated| evaluated.take())
+    }
 }
 
 #[cfg(test)]

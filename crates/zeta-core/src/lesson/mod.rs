@@ -224,11 +224,10 @@ impl Step {
         Some((assumption.describe(), yours))
     }
 
-    /// The first preset (numbered from 1) that, applied to `setting`, makes
-    /// the step's assumption hold; `None` when none does (a preset that sets
-    /// only v0 cannot restore ζ) or nothing is broken.
+    /// For a step whose assumption `setting` breaks: the first preset
+    /// (numbered from 1) that, applied to `setting`, makes it hold; `None`
+    /// when none does (a preset that sets only v0 cannot restore ζ).
     pub fn restoring_preset(&self, inputs: &Inputs, setting: &Setting) -> Option<(usize, &Preset)> {
-        self.broken_assumption(setting)?;
         self.presets
             .iter()
             .enumerate()

@@ -100,7 +100,7 @@ pub const MASK_EXPLAINED: &str = "? marks the answer of an open exercise";
 pub fn footer(
     model: &Model,
     theme: &Theme,
-    mask: &FrameMask,
+    mask: &FrameMask<'_>,
     area: Rect,
     buf: &mut Buffer,
 ) -> bool {

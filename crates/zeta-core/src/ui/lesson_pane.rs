@@ -23,11 +23,11 @@ pub struct LessonText<'a> {
     lines: Vec<Line<'static>>,
     /// Numbers that would give an open exercise's answer away become `?`;
     /// `None` for text shown as written (the question, the student's own).
-    mask: Option<&'a FrameMask>,
+    mask: Option<&'a FrameMask<'a>>,
 }
 
 impl<'a> LessonText<'a> {
-    fn new(theme: &'a Theme, columns: usize, mask: &'a FrameMask) -> Self {
+    fn new(theme: &'a Theme, columns: usize, mask: &'a FrameMask<'a>) -> Self {
         LessonText {
             theme,
             columns: columns.max(1),
@@ -129,33 +129,43 @@ impl<'a> LessonText<'a> {
 }
 
 /// The lines of the current step at `columns` of width.
-pub fn lines(model: &Model, theme: &Theme, columns: usize, mask: &FrameMask) -> Vec<Line<'static>> {
+pub fn lines(
+    model: &Model,
+    theme: &Theme,
+    columns: usize,
+    mask: &FrameMask<'_>,
+) -> Vec<Line<'static>> {
     let mut text = LessonText::new(theme, columns, mask);
     let step = model.step();
-    let setting = model.setting();
-    let broken = step.broken_assumption(setting);
-    if let Some((assumed, yours)) = &broken {
+    let view = model.view();
+    let broken = view.broken.as_ref();
+    if let Some(broken) = broken {
         // The lesson's starting values satisfy every assumption (check-lessons).
-        let restore = match step.restoring_preset(&model.lesson().inputs, setting) {
-            Some((number, preset)) => format!("press {number} for “{}”", preset.name),
+        let restore = match broken.restoring {
+            Some(index) => format!("press {} for “{}”", index + 1, step.presets[index].name),
             None => "r in Parameters resets the lesson's values".to_string(),
         };
-        let banner = format!("This step assumes {assumed}; yours is {yours} · {restore}");
+        let banner = format!(
+            "This step assumes {}; yours is {} · {restore}",
+            broken.assumed, broken.yours
+        );
         text.wrapped(&banner, "  ", Role::Bad);
     }
     text.wrapped(&step.title, "", Role::Title);
     text.prose(&step.text);
-    for (index, mut formula) in step.render(setting).into_iter().enumerate() {
+    for (index, formula) in view.formulas.iter().enumerate() {
         // A note holds under the step's assumption: not stated as a fact beyond it.
-        if let Some((assumed, _)) = &broken
-            && !formula.note.is_empty()
-        {
-            formula.note = format!("if {assumed}: {}", formula.note);
+        match broken.filter(|_| !formula.note.is_empty()) {
+            Some(broken) => {
+                let mut formula = formula.clone();
+                formula.note = format!("if {}: {}", broken.assumed, formula.note);
+                text.formula(&formula, mask.hides_formula(index));
+            }
+            None => text.formula(formula, mask.hides_formula(index)),
         }
-        text.formula(&formula, mask.hides_formula(index));
     }
     text.prose(&step.after);
-    let targets = step.targets(setting);
+    let targets = &view.targets;
     if !targets.is_empty() {
         text.blank();
         for target in targets {
@@ -163,7 +173,7 @@ pub fn lines(model: &Model, theme: &Theme, columns: usize, mask: &FrameMask) -> 
             text.wrapped(&target.summary(), "  ", role);
         }
     }
-    let checks = step.run_checks(setting);
+    let checks = &view.checks;
     if !checks.is_empty() {
         text.blank();
         for check in checks {
@@ -202,7 +212,6 @@ fn exercise(model: &Model, text: &mut LessonText<'_>) {
         return;
     };
     let attempt = model.attempt();
-    let scope = model.step().scope(model.graded_setting(model.step()));
     // The question and the student's own answer are shown as written; the
     // hints and the feedback are masked like the rest.
     text.blank();
@@ -243,8 +252,11 @@ fn exercise(model: &Model, text: &mut LessonText<'_>) {
             Grade::Invalid(ref why) => text.led("✗ ", Role::Bad, why, Role::Bad),
         }
     }
-    if let Some(expected) = attempt.expected_text(exercise, &scope) {
-        let shown = expected.unwrap_or_else(|why| format!("(no value here: {why})"));
+    if let Some(expected) = &model.view().expected {
+        let shown = match expected {
+            Ok(text) => text.clone(),
+            Err(why) => format!("(no value here: {why})"),
+        };
         // The answer earned is shown; the explanation is masked like the rest.
         text.led_as_written("expected: ", Role::Muted, &shown, Role::Value);
         if !exercise.explanation.is_empty() {

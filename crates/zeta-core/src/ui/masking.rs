@@ -1,5 +1,5 @@
-//! The mask of one frame: the model's [`Mask`], worked out once per frame
-//! and applied by every panel to the text it draws, noting which open
+//! The mask of one frame: the model's [`Mask`], worked out once per change
+//! of the model (see [`Model::view`]) and applied by every panel to the text it draws, noting which open
 //! exercises it hid something for, so that the lesson pane can say which
 //! other step (or lesson) holds the answer and the footer can say once
 //! what a `?` is.
@@ -11,16 +11,16 @@ use crate::app::Model;
 use crate::app::mask::{Mask, Place};
 
 /// What the frame hides, and what it hid so far.
-#[derive(Debug, Default)]
-pub struct FrameMask {
-    mask: Mask,
+#[derive(Debug)]
+pub struct FrameMask<'a> {
+    mask: &'a Mask,
     /// The sources (see [`Mask::places`]) something was hidden for.
     hits: RefCell<BTreeSet<usize>>,
 }
 
-impl FrameMask {
+impl<'a> FrameMask<'a> {
     /// The mask of `model`'s frame.
-    pub fn new(model: &Model) -> FrameMask {
+    pub fn new(model: &'a Model) -> FrameMask<'a> {
         FrameMask {
             mask: model.mask(),
             hits: RefCell::default(),

@@ -116,7 +116,7 @@ pub fn draw(
 fn draw_lesson_pane(
     model: &Model,
     theme: &Theme,
-    mask: &FrameMask,
+    mask: &FrameMask<'_>,
     area: Rect,
     buf: &mut Buffer,
 ) -> ViewInfo {

@@ -16,7 +16,7 @@ use super::plot::{self, PlotView};
 use super::theme::{Role, Theme};
 use super::wrap::width;
 
-pub fn render(model: &Model, theme: &Theme, mask: &FrameMask, area: Rect, buf: &mut Buffer) {
+pub fn render(model: &Model, theme: &Theme, mask: &FrameMask<'_>, area: Rect, buf: &mut Buffer) {
     let focused = model.focus == Focus::Plot && model.mode == Mode::Browse;
     let block = panel::block(
         theme,
@@ -29,7 +29,7 @@ pub fn render(model: &Model, theme: &Theme, mask: &FrameMask, area: Rect, buf: &
     let view = PlotView {
         kind: model.plot,
         setting: model.setting(),
-        options: model.step().time_plot(model.setting()),
+        options: model.view().time_plot,
         model: model.lesson().inputs.kind(),
         time: model.animation_time(),
         theme,

@@ -32,7 +32,7 @@ fn critical_damping(
     }
 }
 
-pub fn render(model: &Model, theme: &Theme, mask: &FrameMask, area: Rect, buf: &mut Buffer) {
+pub fn render(model: &Model, theme: &Theme, mask: &FrameMask<'_>, area: Rect, buf: &mut Buffer) {
     let block = panel::block(theme, "Readouts", false);
     let inner = block.inner(area);
     block.render(area, buf);

@@ -65,7 +65,7 @@ pub struct PlotView<'a> {
     /// The pane has focus: its axis lines take the focused border's style.
     pub focused: bool,
     /// What the figure's text must not show (an open exercise's answer).
-    pub mask: Option<&'a FrameMask>,
+    pub mask: Option<&'a FrameMask<'a>>,
     /// The lesson's record, cursor and picks, for the record plot.
     pub record: Option<kinds::RecordPlot<'a>>,
 }
