@@ -9,18 +9,12 @@
 
 mod identify_records;
 
-use std::f64::consts::PI;
-
-use proptest::prelude::RngExt;
 use proptest::test_runner::{RngAlgorithm, TestRng};
 use zeta::identify::estimate::{Modal, Z95};
-use zeta::identify::fit::{self, DampedSine};
+use zeta::identify::fit::{self, FreeDecay};
 use zeta::identify::{Identification, Options, Record, identify};
 
-use identify_records::Decay;
-
-/// Samples a record may have here, to keep the suite quick in debug builds.
-const MAX_SAMPLES: f64 = 5_000.0;
+use identify_records::{Decay, random_decay, rng};
 
 fn record_of(decay: &Decay) -> Record {
     let (time, signal) = decay.record();
@@ -37,19 +31,14 @@ fn oracle(decay: &Decay, record: &Record) -> Modal {
     let wn = decay.omega_n();
     let sigma = decay.zeta * wn;
     let wd = wn * (1.0 - decay.zeta * decay.zeta).sqrt();
+    // b = ẋ(t0) + σ·a: a tap from rest starts as A·sin ωd·τ, a release as
+    // A·(cos ωd·τ + σ/ωd·sin ωd·τ).
     let (a, b) = if decay.tap {
-        (0.0, decay.amplitude)
+        (0.0, decay.amplitude * wd)
     } else {
-        (decay.amplitude, decay.amplitude * sigma / wd)
+        (decay.amplitude, decay.amplitude * sigma)
     };
-    let truth = DampedSine {
-        t0: decay.held,
-        decay_rate: sigma,
-        omega_d: wd,
-        a,
-        b,
-        offset: decay.offset,
-    };
+    let truth = FreeDecay::oscillating(decay.held, sigma, wd, a, b, decay.offset);
     let first = record.time.partition_point(|&t| t < decay.held);
     let fit =
         fit::fit(&record.time[first..], &record.signal[first..], truth).expect("the oracle fits");
@@ -74,59 +63,6 @@ fn assert_near_oracle(decay: &Decay) -> Identification {
         );
     }
     found
-}
-
-/// A random record within the ranges above; the SNR is raised where needed
-/// so that the second peak stands 10 noise RMS out of the noise (below that
-/// the log decrement has one peak only and identify rightly refuses).
-fn random_decay(rng: &mut TestRng, seed: u64) -> Decay {
-    let log_uniform = |rng: &mut TestRng, low: f64, high: f64| {
-        (low.ln() + rng.random::<f64>() * (high / low).ln()).exp()
-    };
-    let zeta = log_uniform(rng, 0.002, 0.5);
-    let hz = log_uniform(rng, 0.5, 200.0);
-    let samples_per_period = log_uniform(rng, 16.0, 400.0);
-    let period_ratio = (-2.0 * PI * zeta / (1.0 - zeta * zeta).sqrt()).exp();
-    let needed_db = 20.0 * (10.0 / 2f64.sqrt() / period_ratio).log10();
-    let snr_db = (20.0 + 40.0 * rng.random::<f64>()).max(needed_db);
-    let time_constant = 1.0 / (zeta * 2.0 * PI * hz);
-    let dt = 1.0 / (hz * samples_per_period);
-    let held = if rng.random::<f64>() < 0.7 {
-        rng.random::<f64>() * 3.0 / hz
-    } else {
-        0.0
-    };
-    // Up to 8 time constants, within MAX_SAMPLES, and at least 3 periods.
-    let after = (8.0 * time_constant)
-        .min(MAX_SAMPLES * dt - held)
-        .max(3.0 / hz);
-    let amplitude = log_uniform(rng, 1e-3, 10.0);
-    let noise = amplitude / 2f64.sqrt() / 10f64.powf(snr_db / 20.0);
-    Decay {
-        zeta,
-        hz,
-        samples_per_period,
-        held,
-        after,
-        amplitude,
-        offset: amplitude * (4.0 * rng.random::<f64>() - 2.0),
-        snr_db,
-        // An ADC step of about the noise, half of the time.
-        quantum: if rng.random::<f64>() < 0.5 {
-            noise
-        } else {
-            0.0
-        },
-        jitter: 0.3 * rng.random::<f64>(),
-        tap: rng.random::<f64>() < 0.3,
-        seed,
-        noise_correlation: 0.0,
-        fault: identify_records::Fault::None,
-    }
-}
-
-fn rng() -> TestRng {
-    TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32])
 }
 
 #[test]
@@ -196,11 +132,8 @@ fn very_light_damping_over_many_periods() {
     // The peaks stand 5 noise RMS (0.11 of the release) out until στ = ln 9: 175 periods.
     let periods = found.from_peaks.periods();
     assert!(periods > 150.0, "{periods}");
-    assert!(
-        (found.from_peaks.zeta / 0.002 - 1.0).abs() < 0.1,
-        "{}",
-        found.from_peaks.zeta
-    );
+    let zeta = found.from_peaks.decrement.expect("a decrement").zeta;
+    assert!((zeta / 0.002 - 1.0).abs() < 0.1, "{zeta}");
 }
 
 #[test]
@@ -290,8 +223,16 @@ fn non_oscillating(zeta: f64, x0: f64, v0: f64, noise: f64, seed: u8) -> Record 
     }
 }
 
+/// Critically damped and overdamped releases and kicks (ζ = 1 to 3) are
+/// identified by the same fit: the 95 % intervals of ζ and ωn hold the
+/// truth, and the regime is the true one (critical: ζ = 1 lies in the
+/// interval). Up to noise of 1 % of the swing every one is identified; at
+/// 5 % a record may be refused, but only as undetermined, never with a
+/// wrong narrow answer.
 #[test]
-fn a_record_that_does_not_oscillate_never_gets_a_zeta_below_one() {
+fn critically_and_overdamped_records_are_identified_in_their_regime() {
+    use zeta::identify::IdentifyError;
+    use zeta::physics::Regime;
     for (zeta, x0, v0) in [
         (1.0, 0.1, 0.0),
         (2.0, 0.1, 0.0),
@@ -300,12 +241,36 @@ fn a_record_that_does_not_oscillate_never_gets_a_zeta_below_one() {
         (1.5, 0.1, -4.0),
     ] {
         for (seed, noise) in [(1, 0.0), (2, 1e-4), (3, 1e-3), (4, 5e-3)] {
+            let case = format!("ζ = {zeta}, x0 = {x0}, v0 = {v0}, noise {noise}");
             let record = non_oscillating(zeta, x0, v0, noise, seed);
-            let result = identify(&record, &Options::default());
+            let found = match identify(&record, &Options::default()) {
+                Ok(found) => found,
+                Err(
+                    IdentifyError::Undetermined { .. }
+                    | IdentifyError::Fit(fit::FitError::Degenerate),
+                ) if noise > 1e-3 => continue,
+                Err(e) => panic!("{case}: {e}"),
+            };
+            let modal = &found.modal;
+            for (name, estimate, truth) in [("ζ", modal.zeta, zeta), ("ωn", modal.omega_n, 20.0)]
+            {
+                let [low, high] = estimate.interval();
+                // A noiseless record's interval is rounding wide: 1e-12 of slack.
+                let slack = 1e-12 * truth;
+                assert!(
+                    low - slack <= truth && truth <= high + slack,
+                    "{case}: {name} = {estimate:?}"
+                );
+            }
+            let regime = if zeta == 1.0 {
+                Regime::CriticallyDamped
+            } else {
+                Regime::Overdamped
+            };
+            assert_eq!(modal.regime(), regime, "{case}: {:?}", modal.zeta);
             assert!(
-                result.is_err(),
-                "ζ = {zeta}, x0 = {x0}, v0 = {v0}, noise {noise}: {:?}",
-                result.map(|f| f.modal.zeta)
+                !modal.oscillates() || regime == Regime::CriticallyDamped,
+                "{case}"
             );
         }
     }
