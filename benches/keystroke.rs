@@ -1,11 +1,17 @@
 //! The workbook's latency: a keystroke through the keymap and update to a
-//! full frame, and a model change to a full frame, drawn into a ratatui
-//! `TestBackend` by the same `view` as the terminal. Run with
-//! `cargo bench --bench keystroke`; the figures are in docs/performance.md.
+//! full frame (on four steps in detail, and on every step of every
+//! built-in lesson, the lab's included), and a model change to a full
+//! frame, drawn into a ratatui `TestBackend` by the same `view` as the
+//! terminal. Run with `cargo bench --bench keystroke`; the figures are in
+//! docs/performance.md.
 
 use std::hint::black_box;
+use std::time::Duration;
 
-use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{
+    BatchSize, BenchmarkGroup, BenchmarkId, Criterion, criterion_group, criterion_main,
+};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
@@ -23,8 +29,17 @@ fn model_at(id: &str, step: usize) -> Model {
         .iter()
         .position(|l| l.id == id)
         .expect("the lesson exists");
-    let mut model = Model::new(lessons).expect("there are lessons");
-    model.open(index, step - 1);
+    opened(
+        Model::new(lessons).expect("there are lessons"),
+        index,
+        step - 1,
+    )
+}
+
+/// `model` at step `step` of lesson `lesson` (indices), the parameter
+/// panel focused.
+fn opened(mut model: Model, lesson: usize, step: usize) -> Model {
+    model.open(lesson, step);
     model.focus = Focus::Params;
     model
 }
@@ -62,30 +77,64 @@ fn keystroke(criterion: &mut Criterion) {
     let mut group = criterion.benchmark_group("keystroke: nudge the damping and draw 120x40");
     for (id, step, values) in CASES {
         let starts = values.map(|value| with_damping(model_at(id, step), value));
-        let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("a test terminal");
-        let nudge = key(KeyCode::Char('+'));
-        let mut turn = 0;
-        group.bench_function(
-            BenchmarkId::from_parameter(format!("{id}-{step}")),
-            |bencher| {
-                bencher.iter_batched_ref(
-                    || {
-                        turn += 1;
-                        starts[turn % 2].clone()
-                    },
-                    |model| {
-                        if let Some(action) = action_for_event(model, &nudge) {
-                            update(model, action);
-                        }
-                        draw(&mut terminal, model, &theme);
-                        black_box(terminal.backend().buffer().area)
-                    },
-                    BatchSize::SmallInput,
-                )
-            },
-        );
+        let name = format!("{id}-{step}");
+        time_keystroke(&mut group, &name, &starts, &theme);
     }
     group.finish();
+}
+
+/// The same keystroke on every step of every built-in lesson, the lab's
+/// included, from the step's starting parameters and from those after one
+/// nudge, in turn; fewer and shorter samples, as there are seventy steps.
+fn every_step(criterion: &mut Criterion) {
+    let theme = Theme::new(true, false);
+    let base = Model::new(loader::load_embedded().expect("the built-in lessons load"))
+        .expect("there are lessons");
+    let mut group = criterion.benchmark_group("keystroke on every step, 120x40");
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(100))
+        .measurement_time(Duration::from_millis(400));
+    for (l, lesson) in base.lessons().iter().enumerate() {
+        for s in 0..lesson.steps.len() {
+            let start = opened(base.clone(), l, s);
+            let mut nudged = start.clone();
+            update(&mut nudged, Action::Nudge(0.01));
+            let name = format!("{}-{}", lesson.id, s + 1);
+            time_keystroke(&mut group, &name, &[start, nudged], &theme);
+        }
+    }
+    group.finish();
+}
+
+/// Times `+` mapped by the keymap, applied by update and drawn at 120×40,
+/// on a fresh copy of one of the two `starts` (taken in turn, copied
+/// outside the timing).
+fn time_keystroke(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    name: &str,
+    starts: &[Model; 2],
+    theme: &Theme,
+) {
+    let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("a test terminal");
+    let nudge = key(KeyCode::Char('+'));
+    let mut turn = 0;
+    group.bench_function(BenchmarkId::from_parameter(name), |bencher| {
+        bencher.iter_batched_ref(
+            || {
+                turn += 1;
+                starts[turn % 2].clone()
+            },
+            |model| {
+                if let Some(action) = action_for_event(model, &nudge) {
+                    update(model, action);
+                }
+                draw(&mut terminal, model, theme);
+                black_box(terminal.backend().buffer().area)
+            },
+            BatchSize::SmallInput,
+        )
+    });
 }
 
 /// A full frame after a model change: c alternates between two values so
@@ -122,5 +171,5 @@ fn with_damping(mut model: Model, text: &str) -> Model {
     model
 }
 
-criterion_group!(benches, keystroke, frame);
+criterion_group!(benches, keystroke, every_step, frame);
 criterion_main!(benches);
