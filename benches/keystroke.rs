@@ -14,9 +14,9 @@ use criterion::{
 };
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
-use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
 use zeta::app::{Action, Focus, Model, update};
 use zeta::keymap::action_for_event;
+use zeta::keymap::event::{Event, KeyCode, KeyEvent, KeyModifiers};
 use zeta::lesson::loader;
 use zeta::ui::{self, theme::Theme};
 
