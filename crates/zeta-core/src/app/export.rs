@@ -15,7 +15,7 @@ pub fn export(model: &Model) -> Result<Export, String> {
     let input = PlotInput {
         params: setting.params(),
         values: setting.values(),
-        options: model.step().time_plot(setting),
+        options: model.view().time_plot,
         model: model.lesson().inputs.kind(),
         time: model.animation_time(),
         record: model.record_plot(),
