@@ -126,7 +126,8 @@ fn picking_and_unpicking_lists_the_picks_and_gives_delta_zeta_and_omega_n() {
 fn the_delta_readout_is_masked_while_the_decrement_exercise_is_open() {
     let mut m = lab(1);
     // The first maximum after the release and the sixth.
-    let text = play(&mut m, &format!("]]<space>{}<space>", "]".repeat(10)), W, H);
+    play(&mut m, &format!("]]<space>{}<space>", "]".repeat(10)), W, H);
+    let text = play(&mut m, "", TALL.0, TALL.1);
     let picked = m.lab().unwrap().picked().unwrap();
     assert_eq!(picked.periods, 5.0);
     let shown = zeta::format::compact(picked.decrement);
@@ -135,7 +136,8 @@ fn the_delta_readout_is_masked_while_the_decrement_exercise_is_open() {
     insta::assert_snapshot!("lab-decrement-open", frame(&m));
     // Answered right, the readout shows it.
     play(&mut m, "<tab>a", W, H);
-    let text = play(&mut m, &format!("{}<enter>", picked.decrement), W, H);
+    play(&mut m, &format!("{}<enter>", picked.decrement), W, H);
+    let text = play(&mut m, "", TALL.0, TALL.1);
     assert!(m.is_solved(), "{text}");
     assert!(text.contains(&format!("δ    {shown} over")), "{text}");
 }
@@ -197,7 +199,9 @@ fn zeta_from_a_base_10_decrement_and_omega_d_for_omega_n_are_named() {
 fn the_fit_step_shows_the_fits_zeta_and_its_interval() {
     let mut m = model_at("lab-decrement", 4);
     let record = m.lesson().record.clone().unwrap();
-    let zeta = zeta::format::compact(record.value("zeta_fit").unwrap().unwrap());
+    let fit = |name: &str| record.value(name).unwrap().unwrap();
+    // To the precision of its interval, as zeta identify reports it.
+    let zeta = zeta::format::plus_minus(fit("zeta_fit"), fit("zeta_fit_ci"));
     // Step 2 asks for ζ: the fit's ζ waits for it, and says where.
     let text = play(&mut m, "", TALL.0, TALL.1);
     assert!(!text.contains(&zeta), "{zeta}:\n{text}");
@@ -212,6 +216,89 @@ fn the_fit_step_shows_the_fits_zeta_and_its_interval() {
     let text = play(&mut m, "", TALL.0, TALL.1);
     assert!(text.contains(&zeta), "{zeta}:\n{text}");
     insta::assert_snapshot!("lab-fit-step", tall_frame(&m));
+}
+
+#[test]
+fn at_80x24_the_picks_their_heights_and_the_records_names_stay_on_screen() {
+    let mut m = lab(1);
+    // The first maximum after the release and the sixth.
+    let text = play(&mut m, &format!("]]<space>{}<space>", "]".repeat(10)), W, H);
+    for (k, &i) in picks(&m).iter().enumerate() {
+        let height = zeta::format::compact(height(&m, i));
+        assert!(
+            text.contains(&format!("#{}", k + 1)) && text.contains(&format!("x {height}")),
+            "#{} at {height}:\n{text}",
+            k + 1
+        );
+    }
+    // The cursor's height is given from the rest value, as the picks' are.
+    let cursor_height = zeta::format::compact(height(&m, cursor(&m)));
+    assert!(
+        text.contains(&format!("x − x̄ = {cursor_height}")),
+        "{cursor_height}:\n{text}"
+    );
+    insta::assert_snapshot!("lab-picks-80x24", frame(&m));
+    // The lesson's names are the record's: ωd typed in step 3 is the fit's.
+    let mut m = model_at("lab-decrement", 3);
+    let record = m.lesson().record.clone().unwrap();
+    let omega_d = record.value("omega_d_fit").unwrap().unwrap();
+    play(&mut m, "aomega_d<enter>", W, H);
+    let said = match m.feedback() {
+        Some(feedback) => format!("{:?}", feedback.grade),
+        None => String::new(),
+    };
+    assert!(
+        said.contains(&format!("= {} here", zeta::format::typeset_number(omega_d))),
+        "{omega_d}: {said}"
+    );
+    // Only the record is drawn: no theory plot of a system not measured.
+    assert_eq!(m.plots(), [PlotKind::Record]);
+}
+
+#[test]
+fn the_lab_on_another_record_takes_its_names_from_it_and_claims_none_of_the_shipped_ones() {
+    // A mystery system: its ζ and f_n are known here, not to the lesson.
+    let seed = 11;
+    let hidden = zeta::lesson::mystery::Hidden::draw(seed);
+    let mut lessons = zeta::lesson::loader::load_embedded().unwrap();
+    let record = zeta::lesson::mystery::record(seed);
+    let index = zeta::lesson::record::measure(&mut lessons, record).unwrap();
+    let lesson = &lessons[index];
+    let scope = lesson.steps[2].scope(&lesson.start);
+    let value = |name: &str| scope.evaluate_str(name).unwrap();
+    let omega_n = std::f64::consts::TAU * hidden.f_n;
+    let omega_d = omega_n * (1.0 - hidden.zeta * hidden.zeta).sqrt();
+    assert!(
+        (value("omega_d") / omega_d - 1.0).abs() < 0.01,
+        "{}",
+        value("omega_d")
+    );
+    assert!(
+        (value("omega_n") / omega_n - 1.0).abs() < 0.01,
+        "{}",
+        value("omega_n")
+    );
+    assert!(
+        (value("zeta") / hidden.zeta - 1.0).abs() < 0.05,
+        "{}",
+        value("zeta")
+    );
+    // The shipped record's rate, release time and unit are not the text's.
+    for step in &lesson.steps {
+        let exercise = step.exercise.iter();
+        let texts = [step.text.as_str()]
+            .into_iter()
+            .chain(exercise.clone().map(|e| e.question.as_str()))
+            .chain(exercise.map(|e| e.explanation.as_str()));
+        for text in texts {
+            for claim in ["40 times", "at t = 0", "after t = 0", "mm"] {
+                assert!(!text.contains(claim), "{claim}: {text}");
+            }
+        }
+        for preset in &step.presets {
+            assert!(!preset.name.contains("mm"), "{}", preset.name);
+        }
+    }
 }
 
 /// The fit's ζ and the picks' δ at the current noise.

@@ -36,6 +36,9 @@ pub struct Formula {
     plus_minus: Option<Expr>,
     /// Whether the `±` term is imaginary (shown `± j·term`).
     pub imaginary: bool,
+    /// Whether the `±` term is an interval's half-width about the value:
+    /// both shown to its precision (`0.07989 ± 0.00008`).
+    pub interval: bool,
     /// The unit of the value; empty for a pure number.
     pub unit: String,
     /// A remark shown after the value.
@@ -110,6 +113,7 @@ impl Formula {
             expr_offset,
             plus_minus,
             imaginary: false,
+            interval: false,
             unit: String::new(),
             note: String::new(),
         })
@@ -264,6 +268,10 @@ impl Formula {
 
     /// `19.843 rad/s`, `−2.500 ± j19.843 1/s`.
     fn value_text(&self, value: &FormulaValue) -> String {
+        if let (true, Some(term)) = (self.interval, value.plus_minus) {
+            let text = format::plus_minus(value.center, term.abs()).replace('-', "−");
+            return format::with_unit(text, &self.unit);
+        }
         let center = format::typeset_number(value.center);
         let text = match value.plus_minus {
             Some(term) => {
@@ -392,6 +400,16 @@ mod tests {
             period.value,
             Err("ωd is undefined: the motion does not oscillate (ζ ≥ 1)".to_string())
         );
+    }
+
+    #[test]
+    fn an_interval_is_shown_to_the_precision_of_its_half_width() {
+        // ζ = 0.125 at c = 0.5, its half-width 0.125/800 = 0.00015625.
+        let mut fit = Formula::parse("zeta", Some("zeta/800")).unwrap();
+        fit.interval = true;
+        assert_eq!(render(&fit, 0.5).value, Ok("0.12500 ± 0.00016".to_string()));
+        fit.interval = false;
+        assert_ne!(render(&fit, 0.5).value, Ok("0.12500 ± 0.00016".to_string()));
     }
 
     #[test]

@@ -8,6 +8,7 @@
 use std::sync::Arc;
 
 use crate::identify::{self, Identification, Options, Record, noise};
+use crate::physics::Params;
 
 /// The name of the lesson parameter that adds noise to the record: its
 /// RMS, in the record's unit.
@@ -77,6 +78,25 @@ impl MeasuredRecord {
             *x += rms * gaussian(&mut rng);
         }
         Arc::new(MeasuredRecord::new(record))
+    }
+
+    /// The system the record was identified as, per unit mass: m = 1, so
+    /// k = ωn² and c = 2·ζ·ωn, released at the span's start from the fit's
+    /// height x0 = a above the rest value with its velocity v0 = b − σ·a
+    /// (the fit's b is ẋ(t0) + σ·a), in the record's unit and that per second.
+    /// A record lesson's physics names (`omega_d`, `zeta`, `delta`, …) are
+    /// this system's; `None` if the record was not identified.
+    pub fn system(&self) -> Option<Params> {
+        let identification = self.identification.as_ref().ok()?;
+        let (modal, fit) = (&identification.modal, &identification.fit.model);
+        let omega_n = modal.omega_n.value;
+        Some(Params {
+            m: 1.0,
+            c: 2.0 * modal.zeta.value * omega_n,
+            k: omega_n * omega_n,
+            x0: fit.a,
+            v0: fit.b - fit.decay_rate * fit.a,
+        })
     }
 
     /// The damped period 2π/ωd of the fit, s, if the record was identified.
@@ -191,6 +211,27 @@ mod tests {
             "peak999 is undefined: the record has no such maximum above the noise"
         );
         assert_eq!(measured.value("zeta"), None);
+    }
+
+    #[test]
+    fn the_identified_system_has_the_records_zeta_and_frequencies() {
+        let measured = measured();
+        let system = measured.system().unwrap();
+        let derived = crate::physics::derived::Derived::new(&system);
+        let fit = |name: &str| measured.value(name).unwrap().unwrap();
+        let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-9;
+        assert!(close(derived.zeta, fit("zeta_fit")), "{}", derived.zeta);
+        assert!(close(derived.omega_n, fit("omega_n_fit")));
+        assert!(close(derived.omega_d.unwrap(), fit("omega_d_fit")));
+        // x0 and v0 are 3·e^(−σt)·cos(ωd t) and its rate at the span's start.
+        let t0 = measured.identification.as_ref().unwrap().fit.model.t0;
+        let (zeta, omega_n) = (0.05_f64, 2.0 * PI);
+        let (sigma, omega_d) = (zeta * omega_n, omega_n * (1.0 - zeta * zeta).sqrt());
+        let envelope = 3.0 * (-sigma * t0).exp();
+        let x0 = envelope * (omega_d * t0).cos();
+        let v0 = -envelope * (sigma * (omega_d * t0).cos() + omega_d * (omega_d * t0).sin());
+        assert!((system.x0 - x0).abs() < 1e-6, "{} against {x0}", system.x0);
+        assert!((system.v0 - v0).abs() < 1e-5, "{} against {v0}", system.v0);
     }
 
     #[test]

@@ -126,12 +126,15 @@ pub struct Lesson {
 }
 
 impl Lesson {
-    /// The plots the student can cycle through: the record when the lesson
-    /// has one, the theory plots, then the simulation and animation when
-    /// the model names a kind.
+    /// The plots the student can cycle through: the record alone when the
+    /// lesson has one (its theory plots would draw a system the student did
+    /// not measure), else the theory plots, then the simulation and
+    /// animation when the model names a kind.
     pub fn plots(&self) -> Vec<PlotKind> {
-        let record = self.record.as_ref().map(|_| PlotKind::Record);
-        record.into_iter().chain(self.inputs.plots()).collect()
+        match self.record {
+            Some(_) => vec![PlotKind::Record],
+            None => self.inputs.plots(),
+        }
     }
 
     /// The first step (index) that speaks of `name`: in its prose, a

@@ -284,6 +284,10 @@ pub struct Formula {
     /// Whether the `±` term is imaginary (multiplied by j).
     #[serde(default)]
     pub imaginary: bool,
+    /// Whether the `±` term is the half-width of an interval about the
+    /// value (a fit's 95 %): both are shown to its precision.
+    #[serde(default)]
+    pub interval: bool,
     /// A short remark shown after the value.
     #[serde(default)]
     pub note: String,

@@ -108,9 +108,20 @@ impl Setting {
         }
     }
 
-    /// The same setting with the names of the lesson's record bound.
+    /// The same setting with the names of the lesson's record bound, and
+    /// the physics names those of the system identified from it
+    /// ([`MeasuredRecord::system`]) when it is identified: a record
+    /// lesson's `omega_d` is the record's, not its `[model.equivalent]`'s.
     pub(super) fn with_record(self, measured: Option<Arc<MeasuredRecord>>) -> Setting {
-        Setting { measured, ..self }
+        let identified = measured
+            .as_deref()
+            .and_then(MeasuredRecord::system)
+            .and_then(|system| PhysicsScope::new(&system).ok());
+        Setting {
+            physics: identified.unwrap_or(self.physics),
+            measured,
+            ..self
+        }
     }
 
     /// The lesson's record at these values (with their noise), if it has one.

@@ -1,7 +1,8 @@
-//! The readouts of a lesson with a record: the textbook estimate from the
-//! student's picks (δ over n periods, ζ, ωn and ωd), the rest value and
-//! the picks themselves (#k, time, height above the rest value), each
-//! number masked like every readout while an exercise is open.
+//! The readouts of a lesson with a record: the picks themselves (#k, time,
+//! height above the rest value) first, so that a short panel (80×24 keeps
+//! two lines) shows the heights the student works with, then the textbook
+//! estimate from them (δ over n periods, ζ, ωn and ωd) and the rest value,
+//! each number masked like every readout while an exercise is open.
 
 use ratatui::text::Line;
 
@@ -40,5 +41,5 @@ pub fn lines(lab: &Lab, row: &dyn Fn(&str, String) -> Line<'static>) -> Vec<Line
         "x̄",
         format!("{} (rest: x is measured from it)", compact(lab.rest())),
     );
-    estimate.into_iter().chain(picks).chain([rest]).collect()
+    picks.chain(estimate).chain([rest]).collect()
 }

@@ -300,10 +300,17 @@ impl Checker<'_> {
                 "imaginary = true needs a plus_minus term",
             );
         }
+        if f.interval && (f.plus_minus.is_none() || f.imaginary) {
+            self.at(
+                f.expr.span().start,
+                "interval = true needs a plus_minus term that is not imaginary",
+            );
+        }
         let plus_minus = f.plus_minus.as_ref().map(|t| t.get_ref().as_str());
         match Formula::parse(f.expr.get_ref(), plus_minus) {
             Ok(mut formula) => {
                 formula.imaginary = f.imaginary;
+                formula.interval = f.interval;
                 formula.unit = f.unit.clone();
                 formula.note = f.note.clone();
                 Some(formula)

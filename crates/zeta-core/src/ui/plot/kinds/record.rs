@@ -77,12 +77,14 @@ pub fn figure(input: &PlotInput) -> Figure {
         .enumerate()
         .map(|(k, (t, x))| Marker::new(t, x, &format!("#{}", k + 1)))
         .collect();
+    // The cursor's height from the rest value, as the picks' heights are
+    // measured: the sensor's own reading invites taking heights from its zero.
     let (caption, cursor) = match sample(plot.cursor) {
         Some((t, x)) => (
             format!(
-                "cursor t = {} s, x = {}",
+                "cursor t = {} s, x − x̄ = {}",
                 format::compact(t),
-                format::compact(x)
+                format::compact(x - plot.rest)
             ),
             vec![Guide::vertical(t)],
         ),
@@ -173,7 +175,7 @@ mod tests {
         );
         assert!(figure.guides.contains(&Guide::vertical(0.5)));
         assert!(figure.guides.contains(&Guide::horizontal(0.25)));
-        assert_eq!(figure.caption, "cursor t = 0.5 s, x = -1");
+        assert_eq!(figure.caption, "cursor t = 0.5 s, x − x̄ = -1.25");
         assert_eq!(figure.y_axis.label, "x_mm");
         assert!(figure_of(&record, 1, &[]).markers.is_empty());
     }
