@@ -687,7 +687,8 @@ fn lab_fit_zeta(args: &[&str]) -> String {
     zeta.wait_for("expected: ");
     zeta.send("nn");
     zeta.wait_for("step 4 of 4");
-    zeta.wait_for("the fit's ζ");
+    // The formula and its value (its note may be below the pane's end).
+    zeta.wait_for("ζfit ± ζfit_ci");
     let contents = zeta.contents();
     zeta.send("q");
     assert_eq!(zeta.exit_code(), 0);
