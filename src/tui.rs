@@ -28,7 +28,9 @@
 //! off), the process stops, and on SIGCONT the modes come back and the
 //! frame is drawn anew ([`job`]).
 
+mod input;
 mod job;
+pub mod test_hook;
 mod watchdog;
 
 use std::io::{self, IsTerminal, Write};
@@ -51,6 +53,7 @@ use ratatui::crossterm::{cursor, execute};
 use ratatui::layout::Rect;
 
 use crate::app::{Action, Model, update};
+use crate::effects;
 use crate::keymap;
 use crate::progress::{Progress, Saver};
 use crate::ui::{self, theme::Theme};
@@ -102,7 +105,9 @@ pub fn has_terminal() -> bool {
 /// Runs the workbook on the terminal until the student quits or the
 /// terminal goes away, offering the model's progress to `saver` after
 /// every change (and once more at the end: the caller then calls
-/// [`Saver::finish`]); the saver's notices are shown as they come.
+/// [`Saver::finish`]); the saver's notices are shown as they come. The
+/// other effects an update asks for are performed here
+/// ([`effects::perform`](crate::effects::perform)).
 ///
 /// Call only when [`has_terminal`] holds. An error means the terminal could
 /// not be set up; it is restored before this returns.
@@ -187,10 +192,13 @@ fn event_loop(
         Ok(frame) => pointer.frame = frame,
         Err(_) => return Exit::HungUp,
     }
-    let mut last_frame = Instant::now();
-    let mut last_draw = Instant::now();
+    let started = Instant::now();
+    let mut last_frame = started;
+    let mut last_draw = started;
     let mut redraw = false;
-    let mut changed = false;
+    // The place the workbook opened at is offered once, before the first
+    // wait: then it is saved even if the first key's work never ends.
+    let mut changed = true;
     while !model.quit {
         let playing = model.animation.playing && model.is_animating();
         let input = match inputs.try_recv() {
@@ -249,20 +257,25 @@ fn event_loop(
             job::suspend_from_key();
         } else if let Some(action) = event
             .as_ref()
-            .and_then(|e| pointer.action(model, e, Instant::now()))
+            .and_then(input::from_terminal)
+            .and_then(|e| pointer.action(model, &e, started.elapsed()))
         {
-            update(model, action);
-            changed = true;
+            if test_hook::commits_a_parameter(model, &action) {
+                test_hook::slow_commit();
+            }
+            let effects = update(model, action);
+            changed |= effects::perform(model, effects);
             redraw = true;
         }
         // The animation advances by the real time since its last frame; a
         // paused one gets no ticks, so the loop sleeps and the CPU idles.
         let now = Instant::now();
         if playing && now.duration_since(last_frame) >= FRAME {
-            update(
+            let effects = update(
                 model,
                 Action::Tick(now.duration_since(last_frame).as_secs_f64()),
             );
+            changed |= effects::perform(model, effects);
             redraw = true;
         }
         if !playing || now.duration_since(last_frame) >= FRAME {

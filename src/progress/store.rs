@@ -182,15 +182,7 @@ impl Store {
         }
         let _lock = real.lock()?;
         let current = real.current()?;
-        let mut merged = progress.clone();
-        let extra = match current.saved {
-            Some(saved) => {
-                merged.solved.extend(saved.solved);
-                merged.revealed.extend(saved.revealed);
-                saved.extra
-            }
-            None => Default::default(),
-        };
+        let (merged, extra) = progress.merged_over(current.saved);
         let temporary = real
             .write_temporary(&file::to_text(&merged, &extra))
             .map_err(Refusal::Io)?;
