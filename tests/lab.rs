@@ -202,6 +202,7 @@ fn the_fit_step_shows_the_fits_zeta_and_its_interval() {
     let fit = |name: &str| record.value(name).unwrap().unwrap();
     // To the precision of its interval, as zeta identify reports it.
     let zeta = zeta::format::plus_minus(fit("zeta_fit"), fit("zeta_fit_ci"));
+    let omega_n = zeta::format::plus_minus(fit("omega_n_fit"), fit("omega_n_fit_ci"));
     // Step 2 asks for ζ: the fit's ζ waits for it, and says where.
     let text = play(&mut m, "", TALL.0, TALL.1);
     assert!(!text.contains(&zeta), "{zeta}:\n{text}");
@@ -215,6 +216,10 @@ fn the_fit_step_shows_the_fits_zeta_and_its_interval() {
     );
     let text = play(&mut m, "", TALL.0, TALL.1);
     assert!(text.contains(&zeta), "{zeta}:\n{text}");
+    assert!(
+        text.contains(&format!("{omega_n} rad/s")),
+        "{omega_n}:\n{text}"
+    );
     insta::assert_snapshot!("lab-fit-step", tall_frame(&m));
 }
 

@@ -1,7 +1,7 @@
 //! A lesson's measured record and what `zeta identify` finds in it, bound
 //! as names the lesson's expressions (answers, mistakes, formulas) can use:
 //! the fit's `zeta_fit`, `zeta_fit_ci` (the half-width of its 95 %
-//! interval), `omega_n_fit`, `omega_d_fit`, `delta_fit`, `offset_fit`, and
+//! interval), `omega_n_fit` (and `omega_n_fit_ci`), `omega_d_fit`, `delta_fit`, `offset_fit`, and
 //! `peak1`, `peak2`, … the heights of the record's maxima above the rest
 //! value, in time order.
 
@@ -25,10 +25,11 @@ pub struct MeasuredRecord {
 }
 
 /// The names of the fit, in the order the documentation lists them.
-pub const FIT_NAMES: [&str; 6] = [
+pub const FIT_NAMES: [&str; 7] = [
     "zeta_fit",
     "zeta_fit_ci",
     "omega_n_fit",
+    "omega_n_fit_ci",
     "omega_d_fit",
     "delta_fit",
     "offset_fit",
@@ -134,6 +135,7 @@ impl MeasuredRecord {
             modal.zeta.value,
             modal.zeta.half_width,
             modal.omega_n.value,
+            modal.omega_n.half_width,
             omega_d.value,
             delta.value,
             self.rest(),
@@ -195,6 +197,7 @@ mod tests {
         close("omega_n_fit", 2.0 * PI);
         close("offset_fit", 12.0);
         assert!(measured.value("zeta_fit_ci").unwrap().unwrap() < 1e-6);
+        assert!(measured.value("omega_n_fit_ci").unwrap().unwrap() < 1e-6);
         // The first maximum after t = 0 is one period later: 3·e^(−δ), to
         // the parabola's small bias at the vertex.
         let delta = measured.value("delta_fit").unwrap().unwrap();
