@@ -7,15 +7,17 @@
 //! error, and never the loss of the file (see [`Store`] for how it is kept
 //! safe from crashes, damage, newer versions and two workbooks at once).
 
+mod saver;
 mod store;
 
 use std::ffi::OsString;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-pub use store::{Current, MAX_BYTES, Refusal, STALE_AFTER, SetAside, Store};
+pub use saver::{COALESCE, Flush, Save, Saver};
+pub use store::{Current, LOCK_WAIT, MAX_BYTES, Refusal, STALE_AFTER, SetAside, Store};
 use zeta_core::progress::file;
-pub use zeta_core::progress::{FORMAT_VERSION, LoadError, Progress, Saved, parse, to_text};
+pub use zeta_core::progress::{Extra, FORMAT_VERSION, LoadError, Progress, Saved, parse, to_text};
 
 use crate::app::{Action, Model, update};
 
@@ -65,6 +67,9 @@ impl Store {
     }
 }
 
+/// What the workbook says while another zeta holds the progress lock.
+pub const LOCKED: &str = "progress is locked by another zeta; not saving";
+
 /// Keeps the progress file in step with the model: resumes from it at the
 /// start, then saves after every update that changed the progress.
 #[derive(Debug)]
@@ -75,6 +80,8 @@ pub struct Autosave {
     /// The progress last saved (or loaded, or attempted): nothing is
     /// written while the model still shows it.
     last: Option<Progress>,
+    /// The last save found the lock held by another zeta (said once).
+    locked: bool,
 }
 
 /// Where the workbook opens.
@@ -99,6 +106,7 @@ impl Autosave {
             return Autosave {
                 store: None,
                 last: None,
+                locked: false,
             };
         };
         let current = match store.open() {
@@ -112,10 +120,14 @@ impl Autosave {
                 return Autosave {
                     store: None,
                     last: None,
+                    locked: false,
                 };
             }
         };
         let mut notes = Vec::new();
+        if current.locked {
+            notes.push(LOCKED.to_string());
+        }
         if let Some(set_aside) = &current.set_aside {
             notes.push(set_aside_note(set_aside, current.saved.is_none()));
         }
@@ -135,32 +147,43 @@ impl Autosave {
         Autosave {
             store: Some(store),
             last,
+            locked: current.locked,
         }
     }
 
-    /// Saves the model's progress if it changed since the last save (merged
-    /// with the file, see [`Store::save`]); a failure is reported in
-    /// `model.notice` (once per change) and the workbook goes on.
+    /// Saves the model's progress if it changed since the last save (see
+    /// [`Autosave::save`]); a notice goes into `model.notice`.
     pub fn after_update(&mut self, model: &mut Model) {
-        let Some(store) = &self.store else {
-            return;
-        };
-        let progress = Progress::of(model);
-        if self.last.as_ref() == Some(&progress) {
-            return;
+        if let Some(message) = self.save(&Progress::of(model)) {
+            update(model, Action::Notice(message));
         }
-        let notice = match store.save(&progress) {
+    }
+
+    /// Saves `progress` if it differs from the last save (merged with the
+    /// file, see [`Store::save`]); the notice to show, if any. A failure is
+    /// said once per change and the workbook goes on; a lock another zeta
+    /// holds is said once while it lasts ([`LOCKED`]), and the same
+    /// progress is tried again at the next save.
+    pub fn save(&mut self, progress: &Progress) -> Option<String> {
+        let store = self.store.as_ref()?;
+        if self.last.as_ref() == Some(progress) {
+            return None;
+        }
+        let result = store.save(progress);
+        let was_locked =
+            std::mem::replace(&mut self.locked, matches!(result, Err(Refusal::Locked)));
+        let notice = match result {
+            Ok(None) if was_locked => Some("progress is saved again".to_string()),
             Ok(None) => None,
             Ok(Some(set_aside)) => Some(set_aside_note(&set_aside, false)),
+            Err(Refusal::Locked) => return (!was_locked).then(|| LOCKED.to_string()),
             Err(refusal) => Some(format!(
                 "your progress could not be saved to {} ({refusal})",
                 store.path().display()
             )),
         };
-        if let Some(message) = notice {
-            update(model, Action::Notice(message));
-        }
-        self.last = Some(progress);
+        self.last = Some(progress.clone());
+        notice
     }
 }
 

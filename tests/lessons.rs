@@ -617,6 +617,7 @@ fn every_broken_fixture_is_reported_at_its_place() {
         "target-bounds.toml:67:1: a target needs exactly one of at_most and at_least, found neither",
         "target-bounds.toml:73:9: unknown function 'envv'",
         "too-many-hints.toml:18:24: too many hints: at most 2, found 3",
+        "too-many-presets.toml:46:8: too many presets: at most 9 (the keys 1 to 9 apply them), found 10",
         "undefined-at-start.toml:13:8: at the starting parameters: ωd is undefined: the motion does not oscillate (ζ ≥ 1)",
         "unknown-check.toml:8:11: unknown variant `energy_balance`, expected one of `characteristic_equation`, `equation_of_motion`, `initial_conditions`, `constants`",
         "unknown-field.toml:8:1: unknown field `colour`, expected one of `title`, `text`, `formulas`, `after`, `checks`, `targets`, `plot`, `plot_options`, `presets`, `exercise`, `assumes`",
@@ -676,10 +677,39 @@ fn check_lessons_looks_for_an_answer_on_earlier_steps_and_at_other_presets() {
     let stderr = text(&output.stderr).replace(FIXTURES, "");
     assert_eq!(
         stderr,
-        "/giveaway-elsewhere/answer-elsewhere.toml:25:10: at step 1 (with preset 'stronger'), the frame shows the answer of exercise 'which-c' at the starting parameters before it is earned: │▸ c   1.32\n\
+        "/giveaway-elsewhere/answer-elsewhere.toml:25:10: at step 1 (with preset 'stiffer'), the frame shows the answer of exercise 'which-c' at the starting parameters before it is earned: s damper is 1.32 N·s/m.\n\
+         /giveaway-elsewhere/answer-elsewhere.toml:44:10: at step 1 (with preset 'stiffer'), the frame shows the answer of exercise 'four-k' at the starting parameters before it is earned: kg││ζ = 0.062  underdamped\n\
          /giveaway-elsewhere/answer-elsewhere.toml:44:10: with preset 'k = 160', the frame shows the answer of exercise 'four-k' at the starting parameters before it is earned: kg││ζ = 0.062  underdamped\n\
-         zeta: 2 problems in the lesson files\n"
+         zeta: 3 problems in the lesson files\n"
     );
+}
+
+#[test]
+fn check_lessons_looks_for_an_answer_on_later_steps_too() {
+    // Step 2's prose quotes step 1's answer; its preset moves the live
+    // answer, so the masking no longer hides the quoted number.
+    assert_eq!(
+        refusal("later-step"),
+        "/later-step/answer-on-a-later-step.toml:17:10: at step 2 (with preset 'k = 160'), the frame shows the answer of exercise 'which-c' at the starting parameters before it is earned: ast step is 1.32 N·s/m; a\n\
+         zeta: 1 problem in the lesson files\n"
+    );
+}
+
+#[test]
+fn check_lessons_refuses_hints_messages_and_summaries_that_give_the_answer_and_near_mistakes() {
+    assert_eq!(
+        refusal("leaks"),
+        "/leaks/hint.toml:17:17: a hint of step 1 shows the answer of exercise 'zeta' at the starting parameters: 0.591\n\
+         /leaks/message.toml:17:30: a mistake's message of step 1 gives the answer of exercise 'omega-n' away at the starting parameters: '√(k/m)', typed, is graded right\n\
+         /leaks/mistake-near.toml:20:10: at the starting parameters: this mistake lies within 3 × the 1 % tolerance of the answer (0.67523 against 0.67314, 0.31 % apart): typed, it may be graded right and its message never told; tighten the tolerance or choose values that tell them apart\n\
+         /leaks/summary.toml:4:63: the summary shows the answer of exercise 'c-cr' at the starting parameters: 4.000\n\
+         zeta: 4 problems in the lesson files\n"
+    );
+    // The same kinds of text, stopping short of the answer, pass.
+    let control = format!("{FIXTURES}/leaks-control");
+    let output = zeta(&["check-lessons", &control]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    assert_eq!(text(&output.stdout), "1 lesson, 1 step: no problems\n");
 }
 
 #[test]
@@ -974,6 +1004,63 @@ fn no_built_in_hint_can_be_typed_as_the_answer() {
     }
 }
 
+/// The spellings of `value` a text may quote: two significant digits and
+/// three decimals (0.96 and 0.962 for 0.9615).
+fn quoted_spellings(value: f64) -> [String; 2] {
+    let magnitude = value.abs().log10().floor() as i32;
+    let significant = usize::try_from(1 - magnitude).unwrap_or(0);
+    [
+        format!("{:.*}", significant, value.abs()),
+        format!("{:.3}", value.abs()),
+    ]
+}
+
+/// Whether `text` names the values its numbers hold for: "with the
+/// starting values", "with the tutorial's data", or a setting written
+/// out ("at c = 10", "for k = 40", "With v0 = −10").
+fn names_its_values(text: &str) -> bool {
+    let lower = text.to_lowercase();
+    if ["starting values", "tutorial's data", "with its data"]
+        .iter()
+        .any(|phrase| lower.contains(phrase))
+    {
+        return true;
+    }
+    let words: Vec<&str> = lower.split_whitespace().collect();
+    words
+        .windows(3)
+        .any(|w| ["at", "for", "with"].contains(&w[0]) && w[2] == "=")
+}
+
+/// An exercise graded at the live values may quote its answer at the
+/// starting values in its explanation only saying so: a student who
+/// changed the parameters reads another number in the readouts.
+#[test]
+fn a_live_graded_explanation_says_which_values_its_numbers_are_for() {
+    let lessons = loader::load_embedded().unwrap();
+    for lesson in &lessons {
+        for step in &lesson.steps {
+            let Some(exercise) = step.exercise.as_ref().filter(|e| !e.at_start && !e.formula)
+            else {
+                continue;
+            };
+            let Ok(value) = exercise.expected(&step.scope(&lesson.start)) else {
+                continue;
+            };
+            let quotes = quoted_spellings(value)
+                .iter()
+                .any(|spelt| exercise.explanation.contains(spelt.as_str()));
+            assert!(
+                !quotes || names_its_values(&exercise.explanation),
+                "{}/{}: {:?}",
+                lesson.id,
+                exercise.id.as_deref().unwrap_or_default(),
+                exercise.explanation
+            );
+        }
+    }
+}
+
 #[test]
 fn every_built_in_exercise_is_answerable_from_what_it_gives_and_only_from_that() {
     let lessons = loader::load_embedded().unwrap();
@@ -1209,4 +1296,33 @@ fn a_record_that_is_a_device_a_fifo_or_a_link_out_of_the_folder_is_refused_unrea
         symlink(&real, rec).expect("a link");
     });
     assert_eq!(status, Some(0), "{lines:?}");
+}
+
+#[test]
+fn presets_past_the_nine_keys_are_one_problem_and_are_not_evaluated() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let fixture = std::fs::read_to_string(Path::new(FIXTURES).join("broken/too-many-presets.toml"))
+        .expect("the fixture");
+    let (head, exercise) = fixture.split_at(fixture.find("[steps.exercise]").expect("an exercise"));
+    let head = &head[..head.find("[[steps.presets]]").expect("a preset")];
+    // 800 presets, each of which would fail if it were evaluated.
+    let presets: String = (1..=800)
+        .map(|n| format!("[[steps.presets]]\nname = \"preset {n}\"\nm = \"1/(c - c)\"\n\n"))
+        .collect();
+    let text = format!("{head}{presets}{exercise}");
+    std::fs::write(dir.path().join("many.toml"), text).expect("written");
+    let (status, lines) = check_lessons_in(dir.path());
+    assert_eq!(status, Some(2));
+    let problems: Vec<&String> = lines.iter().filter(|l| l.contains("preset")).collect();
+    // The nine the keys reach are checked (each fails), then one line for the rest.
+    assert_eq!(problems.len(), 10, "{lines:#?}");
+    for (n, problem) in problems[..9].iter().enumerate() {
+        let name = format!("preset 'preset {}': m: division by zero", n + 1);
+        assert!(problem.ends_with(&name), "{lines:#?}");
+    }
+    assert!(
+        problems[9]
+            .ends_with("too many presets: at most 9 (the keys 1 to 9 apply them), found 800"),
+        "{lines:#?}"
+    );
 }

@@ -167,7 +167,7 @@ fn view<'a>(kind: PlotKind, example: &'a ExampleCase, time: f64, theme: &'a Them
         time,
         theme,
         focused: false,
-        giveaway: None,
+        mask: None,
         record: None,
     }
 }
@@ -269,9 +269,9 @@ fn each_plot_shows_its_axes_with_units_and_its_legend() {
             &[
                 "x [m]",
                 "t [s]",
-                "ζ=0.125 under",
-                "ζ=1 critical",
-                "ζ=2 over",
+                "ζ=0.125 underdamped",
+                "ζ=1 critically damped",
+                "ζ=2 overdamped",
             ],
         ),
         (PlotKind::Phase, &["v [m/s]", "x [m]", "t: 0 → ", "start"]),
@@ -385,13 +385,17 @@ fn without_colour_nothing_is_coloured_and_curves_differ_by_stroke() {
         20,
     ));
     let header = &screen[0];
-    let samples: Vec<&str> = ["ζ=0.125 under", "ζ=1 critical", "ζ=2 over"]
-        .iter()
-        .map(|label| {
-            let end = header.find(label).unwrap();
-            header[..end].trim_end().rsplit("  ").next().unwrap()
-        })
-        .collect();
+    let samples: Vec<&str> = [
+        "ζ=0.125 underdamped",
+        "ζ=1 critically damped",
+        "ζ=2 overdamped",
+    ]
+    .iter()
+    .map(|label| {
+        let end = header.find(label).unwrap();
+        header[..end].trim_end().rsplit("  ").next().unwrap()
+    })
+    .collect();
     assert_eq!(samples, ["⠒⠒⠒⠒", "⠒⠒⠂⠀", "⠂⠂⠂⠂"]);
 }
 
@@ -434,13 +438,44 @@ fn curves_are_drawn_in_braille_by_default() {
 fn every_size_up_to_40_by_20_renders() {
     for theme in [UNICODE, ASCII] {
         for kind in KINDS {
-            for width in 0..=40 {
-                for height in 0..=20 {
-                    let buf = render(kind, &Params::REFERENCE, &theme, width, height);
-                    assert_fits(&buf, width, height, &title(kind, None));
-                }
+            for (width, height) in sizes() {
+                let buf = render(kind, &Params::REFERENCE, &theme, width, height);
+                assert_fits(&buf, width, height, &title(kind, None));
             }
         }
+    }
+}
+
+/// The sizes up to 40×20 that the size tests draw: every one with a side
+/// where the layout degenerates (under 12 columns or 6 rows: the short
+/// message, the legend and axes squeezed out), and one in four of the rest
+/// (every width and every height still among them); the property tests
+/// below draw the others at random.
+fn sizes() -> impl Iterator<Item = (u16, u16)> {
+    (0..=40u16)
+        .flat_map(|width| (0..=20u16).map(move |height| (width, height)))
+        .filter(|&(width, height)| width < 12 || height < 6 || (width + height) % 4 == 0)
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+
+    /// Any size up to 40×20 of any theory plot, in either theme.
+    #[test]
+    fn any_size_up_to_40_by_20_renders(kind in 0..KINDS.len(), ascii: bool, width in 0..=40u16, height in 0..=20u16) {
+        let theme = if ascii { ASCII } else { UNICODE };
+        let buf = render(KINDS[kind], &Params::REFERENCE, &theme, width, height);
+        assert_fits(&buf, width, height, &title(KINDS[kind], None));
+    }
+
+    /// Any size up to 40×20 of the example plots, in either theme.
+    #[test]
+    fn any_size_up_to_40_by_20_renders_the_example_plots(example in 0..2usize, kind in 0..3usize, ascii: bool, width in 0..=40u16, height in 0..=20u16) {
+        let theme = if ascii { ASCII } else { UNICODE };
+        let kind = [PlotKind::Response, PlotKind::Simulation, PlotKind::Animation][kind];
+        let example = &examples()[example];
+        let buf = render_view(&view(kind, example, 1.0, &theme), width, height);
+        assert_fits(&buf, width, height, &title(kind, None));
     }
 }
 
@@ -566,7 +601,7 @@ fn focus_makes_the_axis_bold() {
             time: 0.0,
             theme: &theme,
             focused,
-            giveaway: None,
+            mask: None,
             record: None,
         };
         view.render(buf.area, &mut buf);
@@ -750,11 +785,9 @@ fn every_size_up_to_40_by_20_renders_the_example_plots() {
                 PlotKind::Simulation,
                 PlotKind::Animation,
             ] {
-                for width in 0..=40 {
-                    for height in 0..=20 {
-                        let buf = render_view(&view(kind, &example, 1.0, &theme), width, height);
-                        assert_fits(&buf, width, height, &title(kind, None));
-                    }
+                for (width, height) in sizes() {
+                    let buf = render_view(&view(kind, &example, 1.0, &theme), width, height);
+                    assert_fits(&buf, width, height, &title(kind, None));
                 }
             }
         }

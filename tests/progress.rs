@@ -14,7 +14,9 @@ use std::time::{Duration, Instant, SystemTime};
 use zeta::app::editor::EditorAction;
 use zeta::app::{Action, Model, update};
 use zeta::lesson::{Grade, loader};
-use zeta::progress::{Autosave, FORMAT_VERSION, Place, Progress, STALE_AFTER, Store, to_text};
+use zeta::progress::{
+    Autosave, FORMAT_VERSION, Place, Progress, Refusal, STALE_AFTER, Store, to_text,
+};
 
 fn model() -> Model {
     let lessons = loader::load_embedded().expect("the built-in lessons load");
@@ -52,6 +54,23 @@ fn loaded(store: &Store) -> Option<Progress> {
         solved: saved.solved,
         revealed: saved.revealed,
     })
+}
+
+/// Saves `progress` to `store` as the workbook does with a change: a lock
+/// another saver held for [`zeta::progress::LOCK_WAIT`] (a loaded machine,
+/// writers saving at once) is tried again, as the workbook tries again at
+/// its next change; any other refusal fails the test.
+fn save_until_unlocked(store: &Store, progress: &Progress) {
+    for _ in 0..100 {
+        match store.save(progress) {
+            Err(Refusal::Locked) => continue,
+            result => {
+                result.expect("saved");
+                return;
+            }
+        }
+    }
+    panic!("the lock was never free in 100 tries");
 }
 
 /// The names in `dir` other than the progress file and its lock file.
@@ -202,9 +221,18 @@ fn unknown_fields_are_kept_on_save() {
     autosave.after_update(&mut model);
     let saved = store.load().expect("reads").expect("exists");
     assert_eq!(saved.position, Ok(("overdamped".to_string(), 2)));
+    let extra: Vec<(&str, &str)> = saved
+        .extra
+        .0
+        .iter()
+        .map(|(name, raw)| (name.as_str(), raw.get()))
+        .collect();
     assert_eq!(
-        serde_json::Value::Object(saved.extra),
-        serde_json::json!({"theme": {"colours": ["dark", 3]}, "notes": "from a teacher"})
+        extra,
+        [
+            ("notes", r#""from a teacher""#),
+            ("theme", r#"{"colours": ["dark", 3]}"#)
+        ]
     );
 }
 
@@ -389,12 +417,16 @@ fn a_progress_file_that_is_a_fifo_or_too_large_is_left_alone_unread() {
     file.set_len(zeta::progress::MAX_BYTES + 1)
         .expect("a large file");
     let mut large = model();
-    Autosave::start(&mut large, Some(store.clone()), Place::Resume);
+    let mut autosave = Autosave::start(&mut large, Some(store.clone()), Place::Resume);
     let notice = large.notice.clone().unwrap_or_default();
     assert!(
         notice.contains("is not saved") && notice.contains("it is larger than 16 MiB"),
         "{notice:?}"
     );
+    // A change is not saved there: no notice, no temporary file, the file as it was.
+    large.open(1, 0);
+    assert_eq!(autosave.save(&Progress::of(&large)), None);
+    assert!(others(dir.path()).is_empty(), "{:?}", others(dir.path()));
     assert_eq!(
         fs::metadata(store.path()).map(|m| m.len()).ok(),
         Some(zeta::progress::MAX_BYTES + 1)
@@ -551,9 +583,7 @@ fn saves_from_many_threads_lose_no_solved_exercise() {
                 for i in 0..15 {
                     mine.push(format!("w{writer}/{i}"));
                     let refs: Vec<&str> = mine.iter().map(String::as_str).collect();
-                    store
-                        .save(&progress("roots", writer + 1, &refs))
-                        .expect("saved");
+                    save_until_unlocked(&store, &progress("roots", writer + 1, &refs));
                 }
             })
         })
@@ -602,7 +632,7 @@ fn marks_child() {
     for i in 0..20 {
         mine.push(format!("p{writer}/{i}"));
         let refs: Vec<&str> = mine.iter().map(String::as_str).collect();
-        store.save(&progress("roots", 1, &refs)).expect("saved");
+        save_until_unlocked(&store, &progress("roots", 1, &refs));
     }
 }
 
@@ -711,4 +741,97 @@ fn only_stale_temporary_files_are_removed() {
     for path in &removed {
         assert!(!path.exists(), "{} should be removed", path.display());
     }
+}
+
+#[cfg(unix)]
+#[test]
+fn no_symbolic_link_is_followed_where_zeta_creates_a_file() {
+    use std::os::unix::fs::symlink;
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    let victim = dir.path().join("victim.txt");
+    fs::write(&victim, "keep me").expect("written");
+    // A link planted where this process writes its temporary file.
+    symlink(&victim, store.temporary_path()).expect("a link");
+    store.save(&progress("roots", 2, &[])).expect("saved");
+    assert_eq!(fs::read_to_string(&victim).ok().as_deref(), Some("keep me"));
+    assert_eq!(loaded(&store).map(|p| p.step), Some(2));
+    assert!(!store.temporary_path().exists());
+
+    // A link planted as the lock file: not followed, not created, said.
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    let target = dir.path().join("created-by-the-link");
+    symlink(&target, dir.path().join(".progress.json.lock")).expect("a link");
+    let refusal = store.save(&progress("roots", 2, &[])).expect_err("refused");
+    assert!(
+        refusal.to_string().contains("is a symbolic link"),
+        "{refusal}"
+    );
+    assert!(!target.exists(), "the link's target is not created");
+    assert!(!store.path().exists());
+}
+
+#[cfg(unix)]
+#[test]
+fn a_students_own_link_to_the_progress_file_stays_a_link_to_the_saved_file() {
+    use std::os::unix::fs::symlink;
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let synced = dir.path().join("synced");
+    fs::create_dir(&synced).expect("a folder");
+    let state = dir.path().join("state");
+    fs::create_dir(&state).expect("a folder");
+    let store = store_in(&state);
+    // A link to a file that does not exist yet, relative to the state folder.
+    symlink("../synced/progress.json", store.path()).expect("a link");
+    store
+        .save(&progress("roots", 2, &["roots/a"]))
+        .expect("saved");
+    store.save(&progress("roots", 3, &[])).expect("saved");
+    let link = fs::symlink_metadata(store.path()).expect("the link");
+    assert!(link.file_type().is_symlink(), "the link is kept");
+    assert_eq!(
+        loaded(&Store::at(synced.join("progress.json"))),
+        Some(progress("roots", 3, &["roots/a"]))
+    );
+    assert_eq!(loaded(&store), Some(progress("roots", 3, &["roots/a"])));
+    // Its lock and temporary files live beside the target.
+    assert!(synced.join(".progress.json.lock").exists());
+    let mut model = model();
+    Autosave::start(&mut model, Some(store.clone()), Place::Resume);
+    assert_eq!(
+        (model.lesson().id.as_str(), model.step_index()),
+        ("roots", 2)
+    );
+}
+
+#[test]
+fn a_lock_held_by_another_zeta_is_waited_for_then_said_once_and_retried() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let store = store_in(dir.path());
+    store.save(&progress("roots", 1, &[])).expect("saved");
+    let held = fs::File::options()
+        .write(true)
+        .open(dir.path().join(".progress.json.lock"))
+        .expect("the lock file");
+    held.lock().expect("another holds the lock");
+    let mut model = model();
+    let mut autosave = Autosave::start(&mut model, Some(store.clone()), Place::Resume);
+    assert_eq!(model.notice.as_deref(), Some(zeta::progress::LOCKED));
+    assert_eq!(
+        (model.lesson().id.as_str(), model.step_index()),
+        ("roots", 0)
+    );
+    assert_eq!(
+        autosave.save(&progress("roots", 2, &[])),
+        None,
+        "said once while it lasts"
+    );
+    assert_eq!(loaded(&store).map(|p| p.step), Some(1), "nothing written");
+    drop(held);
+    assert_eq!(
+        autosave.save(&progress("roots", 2, &[])).as_deref(),
+        Some("progress is saved again")
+    );
+    assert_eq!(loaded(&store).map(|p| p.step), Some(2));
 }

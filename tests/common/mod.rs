@@ -57,6 +57,9 @@ pub fn redraw(model: &mut Model, theme: &Theme, width: u16, height: u16) -> Stri
     if info.scroll_limit != model.scroll_limit {
         update(model, Action::ScrollLimit(info.scroll_limit));
     }
+    if info.explained_mask {
+        update(model, Action::MaskExplained);
+    }
     render::text(&buf)
 }
 
@@ -83,7 +86,7 @@ pub fn play(model: &mut Model, script: &str, width: u16, height: u16) -> String 
     for key in parse_script(script).expect("a valid key script") {
         if let Some(action) = keymap::action_for_key(model, &key) {
             let effects = update(model, action);
-            zeta::effects::perform(model, effects, &mut |_| {});
+            zeta::effects::perform(model, effects);
         }
         frame = redraw(model, &theme, width, height);
     }

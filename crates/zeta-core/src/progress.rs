@@ -8,7 +8,7 @@ pub mod file;
 
 use std::collections::BTreeSet;
 
-pub use file::{FORMAT_VERSION, LoadError, Saved, parse, to_text};
+pub use file::{Extra, FORMAT_VERSION, LoadError, Saved, parse, to_text};
 
 use crate::app::{Action, Model, update};
 
@@ -30,10 +30,7 @@ impl Progress {
     /// now, if anything usable): the solved and revealed exercises are the
     /// union of both, the place is this one's; with the fields to write
     /// back that this format does not know.
-    pub fn merged_over(
-        &self,
-        saved: Option<Saved>,
-    ) -> (Progress, serde_json::Map<String, serde_json::Value>) {
+    pub fn merged_over(&self, saved: Option<Saved>) -> (Progress, Extra) {
         let mut merged = self.clone();
         let extra = match saved {
             Some(saved) => {

@@ -5,6 +5,7 @@
 //! downloads).
 
 pub mod csv;
+pub mod placement;
 pub mod svg;
 
 use crate::format::{compact, damping_ratio, with_unit};

@@ -18,7 +18,7 @@ use super::super::parameters::Inputs;
 use super::super::preset::Preset;
 use super::super::record;
 use super::super::schema::{
-    self, DEFAULT_TOLERANCE, LessonFile, MAX_HINTS, ParamValues, PlotKind, Value,
+    self, DEFAULT_TOLERANCE, LessonFile, MAX_HINTS, MAX_PRESETS, ParamValues, PlotKind, Value,
 };
 use super::super::setting::{Setting, SettingError};
 use super::super::solved::GoalError;
@@ -86,7 +86,7 @@ impl Checker<'_> {
                 format!("lesson '{id}' has no exercise: give at least one step a [steps.exercise]"),
             );
         }
-        Some(Lesson {
+        let lesson = Lesson {
             id: id.clone(),
             title: file.title.clone(),
             order: file.order,
@@ -96,7 +96,11 @@ impl Checker<'_> {
             steps,
             file: self.source.name.clone(),
             record,
-        })
+        };
+        if self.depth == Depth::Full && self.problems.is_empty() {
+            self.leaks(&lesson, file);
+        }
+        Some(lesson)
     }
 
     /// A theory lesson's parameters: those given in `[params]`, the
@@ -173,6 +177,7 @@ impl Checker<'_> {
             } => (message.clone(), *position),
             SettingError::Physics(_)
             | SettingError::Undefined { .. }
+            | SettingError::Model(_)
             | SettingError::Count { .. } => (error.to_string(), None),
         };
         let message = format!("{context}{message}");
@@ -416,7 +421,17 @@ impl Checker<'_> {
         start: Option<&Setting>,
     ) -> Vec<Preset> {
         let mut presets: Vec<Preset> = Vec::new();
-        for preset in &step.presets {
+        if let Some(extra) = step.presets.get(MAX_PRESETS) {
+            self.at(
+                extra.name.span().start,
+                format!(
+                    "too many presets: at most {MAX_PRESETS} (the keys 1 to 9 apply them), found {}",
+                    step.presets.len()
+                ),
+            );
+        }
+        // Those past the keys are not checked further: the file must change.
+        for preset in step.presets.iter().take(MAX_PRESETS) {
             let name = preset.name.get_ref();
             let at = preset.name.span().start;
             if name.trim().is_empty() {
@@ -498,9 +513,10 @@ impl Checker<'_> {
                 ),
             );
         }
-        let mut given: Vec<String> = inputs
+        let parameters: Vec<String> = inputs
             .map(|i| i.names().into_iter().map(String::from).collect())
             .unwrap_or_default();
+        let mut given = parameters.clone();
         given.extend(exercise.given.iter().map(|name| name.get_ref().clone()));
         let asks = exercise.asks.as_ref().map(|name| name.get_ref().clone());
         given.retain(|name| Some(name) != asks.as_ref());
@@ -525,6 +541,7 @@ impl Checker<'_> {
             hints: exercise.hints.iter().map(|h| h.get_ref().clone()).collect(),
             explanation: exercise.explanation.clone(),
             given,
+            parameters,
             asks,
             at_start: exercise.at_start,
             formula: exercise.formula,
