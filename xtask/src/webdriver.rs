@@ -4,7 +4,7 @@
 //! (fantoccini, thirtyfour) would bring an async runtime and an HTTP stack
 //! for these six requests.
 
-use std::io::{Read, Write};
+use std::io::{BufRead, BufReader, Write};
 use std::net::{TcpListener, TcpStream};
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
@@ -72,11 +72,8 @@ impl Driver {
             .write_all(head.as_bytes())
             .and_then(|()| stream.write_all(body.as_bytes()))
             .map_err(|e| e.to_string())?;
-        let mut answer = Vec::new();
-        stream.read_to_end(&mut answer).map_err(|e| e.to_string())?;
-        let answer = String::from_utf8_lossy(&answer);
-        let (_, json) = answer.split_once("\r\n\r\n").ok_or("no HTTP body")?;
-        let value: Value = serde_json::from_str(json).map_err(|e| format!("{e}: {json}"))?;
+        let json = body_of(&mut BufReader::new(stream))?;
+        let value: Value = serde_json::from_str(&json).map_err(|e| format!("{e}: {json}"))?;
         match value["value"].get("error") {
             Some(error) => Err(format!("{error}: {}", value["value"]["message"])),
             None => Ok(value),
@@ -109,6 +106,38 @@ impl Driver {
             .to_string();
         Ok(Session { driver: self, id })
     }
+}
+
+/// The body of an HTTP answer: as long as its Content-Length says
+/// (chromedriver keeps the connection open after it), else to the end.
+fn body_of(answer: &mut impl BufRead) -> Result<String, String> {
+    let mut length = None;
+    loop {
+        let mut line = String::new();
+        if answer.read_line(&mut line).map_err(|e| e.to_string())? == 0 {
+            return Err("the answer ended in its header".into());
+        }
+        let line = line.trim_end();
+        if line.is_empty() {
+            break;
+        }
+        if let Some((name, value)) = line.split_once(':') {
+            if name.eq_ignore_ascii_case("content-length") {
+                length = value.trim().parse::<usize>().ok();
+            }
+        }
+    }
+    let mut body = Vec::new();
+    match length {
+        Some(length) => {
+            body.resize(length, 0);
+            answer.read_exact(&mut body).map_err(|e| e.to_string())?;
+        }
+        None => {
+            answer.read_to_end(&mut body).map_err(|e| e.to_string())?;
+        }
+    }
+    String::from_utf8(body).map_err(|e| e.to_string())
 }
 
 impl Drop for Driver {
@@ -177,8 +206,11 @@ impl Session<'_> {
 
     /// The page as a PNG.
     pub fn screenshot(&self) -> Result<Vec<u8>, String> {
+        use base64::Engine;
         let encoded = self.command("GET", "/screenshot", None)?;
-        base64(encoded.as_str().ok_or("no screenshot")?)
+        base64::engine::general_purpose::STANDARD
+            .decode(encoded.as_str().ok_or("no screenshot")?)
+            .map_err(|e| format!("the screenshot is not base64: {e}"))
     }
 }
 
@@ -188,40 +220,16 @@ impl Drop for Session<'_> {
     }
 }
 
-/// Standard base64 decoded.
-fn base64(text: &str) -> Result<Vec<u8>, String> {
-    let value = |c: u8| -> Result<u32, String> {
-        Ok(match c {
-            b'A'..=b'Z' => c - b'A',
-            b'a'..=b'z' => c - b'a' + 26,
-            b'0'..=b'9' => c - b'0' + 52,
-            b'+' => 62,
-            b'/' => 63,
-            _ => return Err(format!("not base64: {c}")),
-        } as u32)
-    };
-    let digits: Vec<u8> = text.bytes().filter(|c| !c.is_ascii_whitespace() && *c != b'=').collect();
-    let mut bytes = Vec::with_capacity(digits.len() * 3 / 4);
-    for chunk in digits.chunks(4) {
-        let mut bits = 0u32;
-        for (i, &c) in chunk.iter().enumerate() {
-            bits |= value(c)? << (18 - 6 * i);
-        }
-        let count = chunk.len() * 6 / 8;
-        bytes.extend(bits.to_be_bytes()[1..=count].iter());
-    }
-    Ok(bytes)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn base64_decodes_its_test_vectors() {
-        assert_eq!(base64("Zm9vYmFy").unwrap(), b"foobar");
-        assert_eq!(base64("Zm9vYg==").unwrap(), b"foob");
-        assert_eq!(base64("Zg==").unwrap(), b"f");
-        assert!(base64("Zm9v!").is_err());
+    fn an_answer_is_read_to_its_content_length_not_to_the_end() {
+        let answer = "HTTP/1.1 200 OK\r\nContent-Length: 4\r\n\r\n{}  and the next answer";
+        assert_eq!(body_of(&mut answer.as_bytes()).unwrap(), "{}  ");
+        let without = "HTTP/1.1 200 OK\r\n\r\n{\"a\": 1}";
+        assert_eq!(body_of(&mut without.as_bytes()).unwrap(), "{\"a\": 1}");
+        assert!(body_of(&mut "HTTP/1.1 200 OK\r\n".as_bytes()).is_err());
     }
 }
