@@ -28,7 +28,9 @@ const MAX_REQUESTS: usize = 10_000;
 pub fn run(root: &Path) -> Result<(), String> {
     let site = root.join("target/web");
     if !site.join("index.html").exists() {
-        return Err("there is no target/web/index.html: build the site with `cargo xtask web`".into());
+        return Err(
+            "there is no target/web/index.html: build the site with `cargo xtask web`".into(),
+        );
     }
     let port = serve(site)?;
     let driver = Driver::start()?;
@@ -51,9 +53,9 @@ pub fn run(root: &Path) -> Result<(), String> {
         ));
     }
     println!("ok: the first frame ({width}×{height}) is zeta render's");
-    let first_frame_ms = number(&session.script(
-        "return performance.getEntriesByName('zeta-first-frame')[0].startTime;",
-    )?)?;
+    let first_frame_ms = number(
+        &session.script("return performance.getEntriesByName('zeta-first-frame')[0].startTime;")?,
+    )?;
     let screenshot = session.screenshot()?;
     fs::write(out.join("screenshot.png"), screenshot).map_err(|e| e.to_string())?;
 
@@ -73,7 +75,9 @@ pub fn run(root: &Path) -> Result<(), String> {
     }
     println!("ok: the exercise is answered ✓");
     session.refresh()?;
-    frame_text(&session, |text| text.contains("step 2 of") && text.contains('✓'))?;
+    frame_text(&session, |text| {
+        text.contains("step 2 of") && text.contains('✓')
+    })?;
     println!("ok: a reload keeps the place and the ✓");
 
     // Export: the files handed to the browser, read back.
@@ -92,11 +96,15 @@ pub fn run(root: &Path) -> Result<(), String> {
     )?;
     let files = checked.as_array().ok_or("no exports")?;
     let svg_ok = files.first().is_some_and(|f| f["svg"] == Value::Bool(true));
-    let csv_ok = files
-        .get(1)
-        .is_some_and(|f| f["start"].as_str().is_some_and(|s| s.starts_with("series,piece,")));
+    let csv_ok = files.get(1).is_some_and(|f| {
+        f["start"]
+            .as_str()
+            .is_some_and(|s| s.starts_with("series,piece,"))
+    });
     if files.len() != 2 || !svg_ok || !csv_ok {
-        return Err(format!("export did not give a well-formed SVG and a CSV: {checked}"));
+        return Err(format!(
+            "export did not give a well-formed SVG and a CSV: {checked}"
+        ));
     }
     println!("ok: e downloads a well-formed SVG and its CSV");
 
@@ -124,8 +132,9 @@ fn frame_text(session: &Session, ready: impl Fn(&str) -> bool) -> Result<String,
     let deadline = Instant::now() + Duration::from_secs(30);
     let mut text = String::new();
     while Instant::now() < deadline {
-        let value =
-            session.script("const e = document.getElementById('frame-text'); return e ? e.textContent : '';");
+        let value = session.script(
+            "const e = document.getElementById('frame-text'); return e ? e.textContent : '';",
+        );
         if let Ok(Value::String(now)) = value {
             if ready(&now) {
                 return Ok(now);
@@ -134,7 +143,9 @@ fn frame_text(session: &Session, ready: impl Fn(&str) -> bool) -> Result<String,
         }
         thread::sleep(Duration::from_millis(100));
     }
-    Err(format!("the page did not show what was expected in 30 s; it shows:\n{text}"))
+    Err(format!(
+        "the page did not show what was expected in 30 s; it shows:\n{text}"
+    ))
 }
 
 /// The width (in characters of its longest line) and height of a frame.
@@ -144,22 +155,35 @@ fn size(frame: &str) -> (u16, u16) {
 }
 
 /// `zeta render` of a lesson's step at a size, run as a student would.
-fn zeta_render(root: &Path, lesson: &str, step: usize, width: u16, height: u16) -> Result<String, String> {
+fn zeta_render(
+    root: &Path,
+    lesson: &str,
+    step: usize,
+    width: u16,
+    height: u16,
+) -> Result<String, String> {
     let output = Command::new(env!("CARGO"))
         .current_dir(root)
-        .args(["run", "--quiet", "-p", "zeta", "--", "render", "--lesson", lesson])
+        .args([
+            "run", "--quiet", "-p", "zeta", "--", "render", "--lesson", lesson,
+        ])
         .args(["--step", &step.to_string(), "--width", &width.to_string()])
         .args(["--height", &height.to_string()])
         .output()
         .map_err(|e| e.to_string())?;
     if !output.status.success() {
-        return Err(format!("zeta render failed: {}", String::from_utf8_lossy(&output.stderr)));
+        return Err(format!(
+            "zeta render failed: {}",
+            String::from_utf8_lossy(&output.stderr)
+        ));
     }
     Ok(String::from_utf8_lossy(&output.stdout).into_owned())
 }
 
 fn number(value: &Value) -> Result<f64, String> {
-    value.as_f64().ok_or_else(|| format!("not a number: {value}"))
+    value
+        .as_f64()
+        .ok_or_else(|| format!("not a number: {value}"))
 }
 
 /// The file of target/web whose name ends in `suffix`.
@@ -195,7 +219,11 @@ fn serve(site: PathBuf) -> Result<u16, String> {
                 continue;
             }
             let path = line.split_whitespace().nth(1).unwrap_or("/");
-            let name = path.split(['?', '#']).next().unwrap_or("").trim_start_matches('/');
+            let name = path
+                .split(['?', '#'])
+                .next()
+                .unwrap_or("")
+                .trim_start_matches('/');
             let name = if name.is_empty() { "index.html" } else { name };
             let file = site.join(name);
             let inside = !name.contains("..");
@@ -207,7 +235,9 @@ fn serve(site: PathBuf) -> Result<u16, String> {
                 "HTTP/1.1 {status}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
                 body.len()
             );
-            let _ = stream.write_all(head.as_bytes()).and_then(|()| stream.write_all(&body));
+            let _ = stream
+                .write_all(head.as_bytes())
+                .and_then(|()| stream.write_all(&body));
         }
     });
     Ok(port)

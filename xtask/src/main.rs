@@ -48,9 +48,14 @@ fn web() -> Result<PathBuf, String> {
     let bindgen = pinned_wasm_bindgen(&root)?;
     check_target()?;
     check_bindgen(&bindgen)?;
-    run(Command::new(env!("CARGO"))
-        .current_dir(&root)
-        .args(["build", "--release", "-p", "zeta-web", "--target", TARGET]))?;
+    run(Command::new(env!("CARGO")).current_dir(&root).args([
+        "build",
+        "--release",
+        "-p",
+        "zeta-web",
+        "--target",
+        TARGET,
+    ]))?;
     let out = root.join("target/web");
     fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let wasm = root.join(format!("target/{TARGET}/release/zeta-web.wasm"));
@@ -88,7 +93,11 @@ fn check_target() -> Result<(), String> {
     let installed = Command::new("rustup")
         .args(["target", "list", "--installed"])
         .output()
-        .map(|out| String::from_utf8_lossy(&out.stdout).lines().any(|l| l == TARGET))
+        .map(|out| {
+            String::from_utf8_lossy(&out.stdout)
+                .lines()
+                .any(|l| l == TARGET)
+        })
         .unwrap_or(false);
     match installed {
         true => Ok(()),
@@ -142,7 +151,9 @@ mod tests {
     fn a_missing_wasm_bindgen_names_the_command_that_installs_it() {
         let error = check_bindgen("0.0.0-none").unwrap_err();
         assert!(
-            error.ends_with("install it with `cargo install wasm-bindgen-cli --version =0.0.0-none`"),
+            error.ends_with(
+                "install it with `cargo install wasm-bindgen-cli --version =0.0.0-none`"
+            ),
             "{error}"
         );
         assert_eq!(error.lines().count(), 1);

@@ -58,8 +58,7 @@ impl Driver {
 
     /// One request; the JSON answer, or its error as text.
     fn request(&self, method: &str, path: &str, body: Option<&Value>) -> Result<Value, String> {
-        let mut stream =
-            TcpStream::connect(("127.0.0.1", self.port)).map_err(|e| e.to_string())?;
+        let mut stream = TcpStream::connect(("127.0.0.1", self.port)).map_err(|e| e.to_string())?;
         stream
             .set_read_timeout(Some(Duration::from_secs(60)))
             .map_err(|e| e.to_string())?;

@@ -29,7 +29,9 @@ pub fn listen(window: &Window, page: &Rc<RefCell<Page>>) {
         }
     });
     on(window, "paste", page, |page, event: ClipboardEvent| {
-        let text = event.clipboard_data().and_then(|data| data.get_data("text").ok());
+        let text = event
+            .clipboard_data()
+            .and_then(|data| data.get_data("text").ok());
         if let Some(text) = text.filter(|t| !t.is_empty()) {
             if page.handle(&Event::Paste(text)) {
                 event.prevent_default();
@@ -105,7 +107,10 @@ pub fn key(event: &KeyboardEvent) -> Option<KeyEvent> {
             modifiers = modifiers | modifier;
         }
     }
-    Some(KeyEvent::new(code(&event.key(), event.shift_key())?, modifiers))
+    Some(KeyEvent::new(
+        code(&event.key(), event.shift_key())?,
+        modifiers,
+    ))
 }
 
 /// The code of a `KeyboardEvent.key` value.
@@ -141,7 +146,10 @@ fn mouse(page: &Page, event: &DomMouse, kind: MouseEventKind) -> Option<MouseEve
         .document
         .get_element_by_id(&format!("{GRID}_ratzilla_grid"))?;
     let row = grid.query_selector("pre").ok()??.get_bounding_client_rect();
-    let cell = grid.query_selector("span").ok()??.get_bounding_client_rect();
+    let cell = grid
+        .query_selector("span")
+        .ok()??
+        .get_bounding_client_rect();
     if cell.width() <= 0.0 || row.height() <= 0.0 {
         return None;
     }

@@ -50,7 +50,12 @@ fn main() {
     let document = window.document().expect("a page has a document");
     let lessons = match loader::load_checked(&loader::embedded_sources(), Depth::AtStart) {
         Ok(lessons) => lessons,
-        Err(problems) => return fail(&document, &format!("the lessons have problems: {problems:?}")),
+        Err(problems) => {
+            return fail(
+                &document,
+                &format!("the lessons have problems: {problems:?}"),
+            );
+        }
     };
     let Some(mut model) = Model::new(lessons) else {
         return fail(&document, "there are no lessons");
@@ -212,7 +217,10 @@ impl Page {
 fn terminal() -> Result<Terminal<DomBackend>, String> {
     use ratzilla::ratatui::backend::Backend;
     let mut backend = DomBackend::new_by_id(GRID).map_err(|e| e.to_string())?;
-    let size = backend.window_size().map_err(|e| e.to_string())?.columns_rows;
+    let size = backend
+        .window_size()
+        .map_err(|e| e.to_string())?
+        .columns_rows;
     let viewport = Viewport::Fixed(Rect::new(0, 0, size.width, size.height));
     Terminal::with_options(backend, TerminalOptions { viewport }).map_err(|e| e.to_string())
 }
