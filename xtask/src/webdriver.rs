@@ -46,10 +46,10 @@ impl Driver {
         let driver = Driver { port, process };
         let deadline = Instant::now() + Duration::from_secs(20);
         while Instant::now() < deadline {
-            if let Ok(status) = driver.request("GET", "/status", None) {
-                if status["value"]["ready"] == json!(true) {
-                    return Ok(driver);
-                }
+            if let Ok(status) = driver.request("GET", "/status", None)
+                && status["value"]["ready"] == json!(true)
+            {
+                return Ok(driver);
             }
             thread::sleep(Duration::from_millis(100));
         }
@@ -120,10 +120,10 @@ fn body_of(answer: &mut impl BufRead) -> Result<String, String> {
         if line.is_empty() {
             break;
         }
-        if let Some((name, value)) = line.split_once(':') {
-            if name.eq_ignore_ascii_case("content-length") {
-                length = value.trim().parse::<usize>().ok();
-            }
+        if let Some((name, value)) = line.split_once(':')
+            && name.eq_ignore_ascii_case("content-length")
+        {
+            length = value.trim().parse::<usize>().ok();
         }
     }
     let mut body = Vec::new();
