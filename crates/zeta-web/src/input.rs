@@ -44,7 +44,10 @@ pub fn listen(window: &Window, page: &Rc<RefCell<Page>>) {
     on(window, "hashchange", page, |page, _: web_sys::Event| {
         if let Some((lesson, step)) = super::storage::fragment(&page.window) {
             if (lesson.clone(), step) != page.place {
-                super::open_at(&mut page.model, &lesson, step);
+                // The address now says this place: a later move saves over it.
+                page.place = (lesson.clone(), step);
+                let effects = super::open_at(&mut page.model, &lesson, step);
+                page.perform(effects);
                 page.draw();
             }
         }

@@ -62,7 +62,8 @@ fn main() {
     };
     storage::restore(&window, &mut model);
     if let Some((lesson, step)) = storage::fragment(&window) {
-        open_at(&mut model, &lesson, step);
+        // Saved at the first change (the page's place starts as this one).
+        let _ = open_at(&mut model, &lesson, step);
     }
     let theme = Theme::new(true, false);
     let terminal = match terminal() {
@@ -231,16 +232,16 @@ fn place(model: &Model) -> (String, usize) {
 }
 
 /// Opens lesson `id` at `step` (from 1, clamped by the model); an unknown
-/// id is said on the notice line.
-fn open_at(model: &mut Model, id: &str, step: usize) {
+/// id is said on the notice line. The effects the opening asks for.
+fn open_at(model: &mut Model, id: &str, step: usize) -> Vec<Effect> {
     match model.lessons().iter().position(|l| l.id == id) {
         Some(lesson) => {
             let step = step.saturating_sub(1);
-            update(model, Action::OpenAt { lesson, step });
+            update(model, Action::OpenAt { lesson, step })
         }
         None => {
             let notice = format!("the link names no lesson '{id}'");
-            update(model, Action::Notice(notice));
+            update(model, Action::Notice(notice))
         }
     }
 }
