@@ -436,6 +436,31 @@ impl<'a, R: BufRead> Reader<'a, R> {
         }
     }
 
+    /// Refuses a start that is not text: the first buffered block (up to
+    /// the reader's buffer, 8 KiB) when it is not UTF-8 and holds a control
+    /// byte other than tab, CR, LF and ESC. Judged on the block, not the
+    /// first line, so a random stream whose first line happens to be short
+    /// and printable is still refused.
+    fn refuse_binary_start(&mut self) -> Result<(), TableError> {
+        let block = self
+            .input
+            .fill_buf()
+            .map_err(|e| io_error(self.source, &e))?;
+        let not_utf8 = matches!(std::str::from_utf8(block), Err(e) if e.error_len().is_some());
+        let control = block
+            .iter()
+            .position(|&b| b < 0x20 && !matches!(b, b'\t' | b'\r' | b'\n' | 0x1b));
+        let refusal = match control {
+            Some(at) if not_utf8 => Some(format!(
+                "not a text file (control byte 0x{:02x} on line {})",
+                block[at],
+                1 + block[..at].iter().filter(|&&b| b == b'\n').count()
+            )),
+            _ => None,
+        };
+        refusal.map_or(Ok(()), |message| Err(self.plain(message)))
+    }
+
     /// The next line that carries data (blank lines and `#` comments
     /// skipped), in `self.line`; false at the end.
     fn next_row(&mut self) -> Result<bool, TableError> {
@@ -500,6 +525,7 @@ impl<'a, R: BufRead> Reader<'a, R> {
 
     fn read(mut self) -> Result<Record, TableError> {
         let mut record = Record::default();
+        self.refuse_binary_start()?;
         if !self.next_row()? {
             let message = if self.comments {
                 "no rows of numbers, only comments"
@@ -507,17 +533,6 @@ impl<'a, R: BufRead> Reader<'a, R> {
                 "the file is empty"
             };
             return Err(self.plain(message.into()));
-        }
-        if std::str::from_utf8(&self.line).is_err()
-            && let Some(byte) = self
-                .line
-                .iter()
-                .find(|&&b| b < 0x20 && !matches!(b, b'\t' | b'\r' | 0x1b))
-        {
-            return Err(self.plain(format!(
-                "not a text file (control byte 0x{byte:02x} on line {})",
-                self.number
-            )));
         }
         let mut spans = Vec::with_capacity(8);
         let separator = Separator::of(&self.line);
@@ -812,6 +827,20 @@ mod tests {
         let odd = [&[0xff, 0xfe][..], &le[..le.len() - 1]].concat();
         let error = read_from(&odd[..], "cut.txt", &Layout::default()).unwrap_err();
         assert!(error.to_string().contains("not a text file"), "{error}");
+    }
+
+    #[test]
+    fn a_binary_start_is_refused_even_when_its_first_line_looks_printable() {
+        let error = read_from(
+            &b"\xc8\xa9\xfe\n\x01\x9c\x00\x13\n"[..],
+            "random.bin",
+            &Layout::default(),
+        )
+        .unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "random.bin: not a text file (control byte 0x01 on line 2)"
+        );
     }
 
     #[test]
