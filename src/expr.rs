@@ -167,6 +167,47 @@ pub enum Token {
     Func(String, usize),
 }
 
+/// The value of `text` when it is a plain unsigned decimal number as
+/// [`Expr::parse`] would read it (`40`, `0.125`, `2.5e-3`; no sign, no
+/// spaces, no leading zero but the one before a point), found without the
+/// tokenizer: most texts a lesson resolves are numbers.
+fn plain_number(text: &str) -> Option<f64> {
+    let bytes = text.as_bytes();
+    let digits = |from: usize| {
+        bytes[from..]
+            .iter()
+            .take_while(|b| b.is_ascii_digit())
+            .count()
+    };
+    let whole = digits(0);
+    if whole == 0 || (whole > 1 && bytes[0] == b'0') {
+        return None;
+    }
+    let mut at = whole;
+    if bytes.get(at) == Some(&b'.') {
+        let fraction = digits(at + 1);
+        if fraction == 0 {
+            return None;
+        }
+        at += 1 + fraction;
+    }
+    if matches!(bytes.get(at), Some(b'e' | b'E')) {
+        at += 1;
+        if matches!(bytes.get(at), Some(b'+' | b'-')) {
+            at += 1;
+        }
+        let exponent = digits(at);
+        if exponent == 0 {
+            return None;
+        }
+        at += exponent;
+    }
+    if at != bytes.len() {
+        return None;
+    }
+    text.parse().ok().filter(|x: &f64| x.is_finite())
+}
+
 /// A parsed expression: its source text and its tokens in reverse Polish
 /// notation, each with the characters of the source it was read from.
 #[derive(Debug, Clone, PartialEq)]
@@ -179,6 +220,13 @@ pub struct Expr {
 impl Expr {
     /// Parses `input` (see the [module documentation](self) for the syntax).
     pub fn parse(input: &str) -> Result<Expr, ExprError> {
+        if let Some(number) = plain_number(input) {
+            return Ok(Expr {
+                source: input.to_string(),
+                rpn: vec![Token::Number(number)],
+                spans: vec![0..input.len()],
+            });
+        }
         let normalized = normalize::normalize(input)?;
         let (rpn, spans) = parse::parse(&normalized)?;
         Ok(Expr {
@@ -258,4 +306,52 @@ impl FromStr for Expr {
 /// Parses and evaluates `input` in one go.
 pub fn eval_str(input: &str, scope: &dyn Scope) -> Result<f64, ExprError> {
     Expr::parse(input)?.eval(scope)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The tokenizer's reading of `input`, without the shortcut for numbers.
+    fn tokenized(input: &str) -> Result<Expr, ExprError> {
+        let normalized = normalize::normalize(input)?;
+        let (rpn, spans) = parse::parse(&normalized)?;
+        Ok(Expr {
+            source: input.to_string(),
+            rpn,
+            spans,
+        })
+    }
+
+    #[test]
+    fn plain_numbers_parse_as_the_tokenizer_reads_them() {
+        let numbers = [
+            "0",
+            "7",
+            "40",
+            "0.1",
+            "0.125",
+            "19.843",
+            "50000",
+            "2.5e-3",
+            "1e-7",
+            "1E5",
+            "3e+2",
+            "123456789012345678",
+            "0.30000000000000004",
+            "5e-324",
+            "1.7976931348623157e308",
+        ];
+        for text in numbers {
+            assert!(plain_number(text).is_some(), "{text}");
+            assert_eq!(Expr::parse(text), tokenized(text), "{text}");
+        }
+        let others = [
+            "", " 1", "1 ", "-1", "+1", ".5", "1.", "01", "00.5", "1e", "1e+", "1x", "inf", "NaN",
+            "1_000", "1e400", "١", "2*3",
+        ];
+        for text in others {
+            assert_eq!(plain_number(text), None, "{text}");
+        }
+    }
 }

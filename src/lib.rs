@@ -8,6 +8,7 @@
 pub mod app;
 pub mod bounded_read;
 pub mod cli;
+pub mod draw;
 pub mod export;
 pub mod expr;
 pub mod format;

@@ -1144,3 +1144,24 @@ fn the_wheels_y_is_the_exact_response_and_its_formulas_use_it() {
         assert!(!frame.contains("x(t"), "{frame}");
     }
 }
+
+#[test]
+fn documented_vary_draws_and_templates_show_as_documented() {
+    let lesson = documented_lesson(0);
+    let key = zeta::draw::Key::practice("ana");
+    let drawn = zeta::draw::draw(&lesson, &key, 0).expect("the example draws");
+    let texts = drawn.inputs.start_texts();
+    let said = format!(
+        "m = {}, c = {}, k = {} (x0 and v0",
+        texts[0], texts[1], texts[2]
+    );
+    assert!(DOC.contains(&said), "the doc should say {said}");
+    assert_eq!(texts[3..], lesson.inputs.start_texts()[3..]);
+    let omega_d = drawn.steps[0].render(&drawn.start)[0].value.clone().unwrap();
+    assert!(DOC.contains(&format!("ωd = {omega_d}")), "{omega_d}");
+    let last = |lesson: &Lesson| lesson.steps[0].text.trim_end().lines().last().unwrap().to_string();
+    let yours = format!("The lesson's damper is c = 0.5 N·s/m; yours is c = {} N·s/m", texts[1]);
+    assert_eq!(last(&drawn), format!("{yours}."));
+    assert!(DOC.contains(&format!("reads \"{}", &yours[..40])), "{yours}");
+    assert_eq!(last(&lesson), "The lesson's damper is c = 0.5 N·s/m.");
+}

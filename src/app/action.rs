@@ -93,4 +93,8 @@ pub enum Action {
     MoveCursor(super::lab::CursorMove),
     /// Pick the peak under the record's cursor, or unpick it.
     TogglePick,
+    /// Draw every lesson's numbers for this key (`zeta --student ID`).
+    DrawFor(crate::draw::Key),
+    /// Draw a fresh practice set of numbers for the current lesson.
+    Redraw,
 }

@@ -4,6 +4,9 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
+use std::sync::Arc;
+
+use crate::draw::{self, Key};
 
 use crate::lesson::giveaway::Giveaway;
 use crate::lesson::{
@@ -156,6 +159,27 @@ pub struct Model {
     pub quit: bool,
     /// The cursor and picks on the lesson's record, if it has one.
     lab: Option<Lab>,
+    /// The lessons as written, drawn again for the practice key.
+    written: Arc<Vec<Lesson>>,
+    /// Whose numbers the lessons show, when they are drawn.
+    numbers: Option<Numbers>,
+}
+
+/// Whose numbers the lessons show: the key they are drawn with, and the
+/// practice sets drawn since (by lesson id; none is the student's own set).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Numbers {
+    pub key: Key,
+    pub rounds: BTreeMap<String, u32>,
+    /// An assignment's numbers, which the practice key does not change.
+    pub fixed: bool,
+}
+
+impl Numbers {
+    /// The practice set lesson `id` shows (0: the student's own).
+    pub fn round(&self, id: &str) -> u32 {
+        self.rounds.get(id).copied().unwrap_or(0)
+    }
 }
 
 /// The animation plot's clock: simulated time, whether it runs, how fast.
@@ -184,6 +208,7 @@ impl Animation {
 impl Model {
     /// The workbook at the first step of the first lesson; `None` without lessons.
     pub fn new(lessons: Vec<Lesson>) -> Option<Model> {
+        let lessons_written = lessons.clone();
         let first = lessons.first()?;
         let setting = first.start.clone();
         let plot = first.steps.first()?.plot;
@@ -212,6 +237,8 @@ impl Model {
             export_dir: PathBuf::from("."),
             quit: false,
             lab,
+            written: Arc::new(lessons_written),
+            numbers: None,
         })
     }
 
@@ -300,6 +327,68 @@ impl Model {
         self.follow_end = false;
         self.feedback = None;
         self.animation = Animation::START;
+    }
+
+    /// Whose numbers the lessons show; `None` for the lessons' own.
+    pub fn numbers(&self) -> Option<&Numbers> {
+        self.numbers.as_ref()
+    }
+
+    /// Every lesson drawn for `key` (a lesson that cannot be drawn keeps
+    /// its own numbers: the ids of those are returned); the current lesson
+    /// starts again from its new values.
+    pub(super) fn draw_for(&mut self, key: Key, fixed: bool) -> Vec<String> {
+        let mut undrawn = Vec::new();
+        for (lesson, written) in self.lessons.iter_mut().zip(self.written.iter()) {
+            match draw::draw(written, &key, 0) {
+                Ok(drawn) => *lesson = drawn,
+                Err(_) => {
+                    *lesson = written.clone();
+                    undrawn.push(written.id.clone());
+                }
+            }
+        }
+        self.numbers = Some(Numbers {
+            key,
+            rounds: BTreeMap::new(),
+            fixed,
+        });
+        self.restart_lesson();
+        undrawn
+    }
+
+    /// The current lesson drawn again, a fresh practice set; what was
+    /// solved stays solved. The error says why not (an assignment's numbers
+    /// are fixed; a lesson without `[vary]` has one set).
+    pub(super) fn redraw(&mut self) -> Result<u32, String> {
+        let numbers = self.numbers.get_or_insert_with(|| Numbers {
+            key: Key::practice(""),
+            rounds: BTreeMap::new(),
+            fixed: false,
+        });
+        if numbers.fixed {
+            return Err(
+                "your numbers are the assignment's: they are the ones graded, so they stay"
+                    .to_string(),
+            );
+        }
+        let written = &self.written[self.lesson];
+        if written.vary.is_none() {
+            return Err("this lesson has one set of numbers (it declares no [vary])".to_string());
+        }
+        let round = numbers.round(&written.id) + 1;
+        let drawn = draw::draw(written, &numbers.key, round).map_err(|e| e.to_string())?;
+        numbers.rounds.insert(written.id.clone(), round);
+        self.lessons[self.lesson] = drawn;
+        self.restart_lesson();
+        Ok(round)
+    }
+
+    /// The current lesson from its starting values again, at the same step.
+    fn restart_lesson(&mut self) {
+        self.reset_params();
+        self.lab = self.setting.measured().cloned().map(Lab::new);
+        self.feedback = None;
     }
 
     /// The cursor and picks on the lesson's record; `None` without one.

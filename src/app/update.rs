@@ -184,6 +184,23 @@ pub fn update(model: &mut Model, action: Action) {
         Action::RestoreRevealed(keys) => model.restore_revealed(keys),
         Action::Notice(message) => model.notice = Some(message),
         Action::ExportTo(dir) => model.export_dir = dir,
+        Action::DrawFor(key) => {
+            let undrawn = model.draw_for(key, false);
+            if !undrawn.is_empty() {
+                model.notice = Some(format!(
+                    "{} could not be drawn for you and show their own numbers",
+                    undrawn.join(", ")
+                ));
+            }
+        }
+        Action::Redraw => {
+            model.notice = Some(match model.redraw() {
+                Ok(round) => format!(
+                    "new numbers for this lesson (practice set {round}); what you solved stays solved"
+                ),
+                Err(why) => why,
+            });
+        }
     }
 }
 

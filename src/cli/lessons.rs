@@ -59,9 +59,10 @@ pub fn list(args: &LessonsArgs, dir: Option<&Path>) -> Result<String, CliError> 
 pub fn check(args: &CheckLessonsArgs, dir: Option<&Path>) -> Result<String, CliError> {
     let lessons = loader::load_from(args.dir.as_deref().or(dir))
         .map_err(|problems| problems_error(&problems))?;
-    let giveaways = crate::ui::giveaways::check(&lessons);
-    if !giveaways.is_empty() {
-        return Err(problems_error(&giveaways));
+    let mut problems = crate::ui::giveaways::check(&lessons);
+    problems.extend(crate::draw::check(&lessons));
+    if !problems.is_empty() {
+        return Err(problems_error(&problems));
     }
     let steps: usize = lessons.iter().map(|l| l.steps.len()).sum();
     Ok(format!(

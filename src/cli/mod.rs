@@ -42,7 +42,7 @@ pub use error::CliError;
                   PARAMS (for solve, response, plot): --m --c --k --x0 --v0, each a number or an\n\
                   expression that may use the others, e.g. --c \"2*sqrt(k*m)\".\n\
                   Defaults: m = 0.1 kg, c = 0.5 N·s/m, k = 40 N/m, x0 = 0.1 m, v0 = 10 m/s.\n\n\
-                  Examples:\n  zeta\n  zeta --lesson underdamped --ascii\n  zeta solve --c 4\n  zeta response --t-end 2 --samples 5\n  zeta plot --c 8\n  zeta plot --format svg --kind phase > phase.svg\n  zeta --export-dir ~/report   (then e in the workbook)"
+                  Examples:\n  zeta\n  zeta --lesson underdamped --ascii\n  zeta --student s123\n  zeta solve --c 4\n  zeta response --t-end 2 --samples 5\n  zeta plot --c 8\n  zeta plot --format svg --kind phase > phase.svg\n  zeta --export-dir ~/report   (then e in the workbook)"
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -65,6 +65,9 @@ pub struct Cli {
     /// Open the lab lesson on a mystery system: its hidden parameters drawn from this seed
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
+    /// Every lesson on numbers of your own, drawn from this id (letters, digits, . _ - @ +)
+    #[arg(long, value_name = "ID")]
+    pub student: Option<String>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -107,12 +110,15 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
             export_dir: cli.export_dir.as_deref(),
             data: cli.data.as_deref(),
             seed: cli.seed,
+            student: cli.student.as_deref(),
         };
         return workbook::run(args).unwrap_or_else(|error| error.report());
     };
-    let lab = cli.data.is_some() || cli.seed.is_some();
+    let lab = cli.data.is_some() || cli.seed.is_some() || cli.student.is_some();
     if cli.lesson.is_some() || cli.ascii || cli.export_dir.is_some() || lab {
-        let option = if cli.ascii {
+        let option = if cli.student.is_some() {
+            "student"
+        } else if cli.ascii {
             "ascii"
         } else if cli.lesson.is_some() {
             "lesson"

@@ -10,6 +10,7 @@ use super::CliError;
 use super::params::{ParamArgs, SetArgs};
 use super::workbook;
 use crate::app::{Action, Model, update};
+use crate::draw;
 use crate::ui::theme::Theme;
 use crate::ui::{MIN_HEIGHT, MIN_WIDTH, render};
 
@@ -23,7 +24,7 @@ pub const MAX_SIZE: i64 = 1000;
 #[derive(Debug, Clone, Args)]
 #[command(
     mut_args(super::params::lesson_default),
-    after_help = "Examples:\n  zeta render --lesson underdamped --step 1\n  zeta render --lesson explorer --step 2 --c \"2*sqrt(k*m)\" --width 80 --height 24 --ascii\n  zeta render --lesson spring-pendulum --step 3 --set c=21.08"
+    after_help = "Examples:\n  zeta render --lesson underdamped --step 1\n  zeta render --lesson explorer --step 2 --c \"2*sqrt(k*m)\" --width 80 --height 24 --ascii\n  zeta render --lesson spring-pendulum --step 3 --set c=21.08\n  zeta render --lesson underdamped --step 2 --student s123"
 )]
 pub struct RenderArgs {
     /// The lesson's id (see `zeta lessons`)
@@ -58,6 +59,9 @@ pub struct RenderArgs {
     /// Draw with ASCII only: no Braille, no box drawing
     #[arg(long)]
     pub ascii: bool,
+    /// The frame on the numbers drawn for this student (as `zeta --student ID` shows them)
+    #[arg(long, value_name = "ID")]
+    pub student: Option<String>,
 }
 
 pub fn run(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<String, CliError> {
@@ -81,7 +85,15 @@ pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, Cli
             ),
         ));
     }
+    let student = args
+        .student
+        .as_deref()
+        .map(|id| draw::student_id(id).map_err(|why| CliError::option("student", why)))
+        .transpose()?;
     let mut model = Model::new(lessons).ok_or_else(|| CliError::input("there are no lessons"))?;
+    if let Some(student) = student {
+        update(&mut model, Action::DrawFor(draw::Key::practice(&student)));
+    }
     let step = args.step as usize - 1;
     update(
         &mut model,

@@ -7,6 +7,7 @@ use std::process::ExitCode;
 
 use super::CliError;
 use crate::app::{Action, Model, update};
+use crate::draw;
 use crate::identify::Record;
 use crate::lesson::{Lesson, loader, mystery, record};
 use crate::progress::{Autosave, Place, Store};
@@ -28,10 +29,23 @@ pub struct WorkbookArgs<'a> {
     pub data: Option<&'a Path>,
     /// `--seed N`: the lab lesson on the mystery system of this seed.
     pub seed: Option<u64>,
+    /// `--student ID`: every lesson on numbers drawn for this student.
+    pub student: Option<&'a str>,
 }
 
 /// Opens the workbook; returns when the student quits or the terminal goes.
 pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
+    let student = args
+        .student
+        .map(|id| draw::student_id(id).map_err(|why| CliError::option("student", why)))
+        .transpose()?;
+    if student.is_some() && (args.data.is_some() || args.seed.is_some()) {
+        let option = if args.data.is_some() { "data" } else { "seed" };
+        return Err(CliError::option(
+            option,
+            "replaces the lab's record, which --student draws for you: give one or the other",
+        ));
+    }
     let mut lessons = load_lessons(args.lessons_dir)?;
     let index = match (lab_record(&args)?, args.lesson) {
         (Some(_), Some(_)) => {
@@ -55,6 +69,9 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
     let mut model = Model::new(lessons).ok_or_else(|| CliError::input("there are no lessons"))?;
     if let Some(dir) = args.export_dir {
         update(&mut model, Action::ExportTo(dir.to_path_buf()));
+    }
+    if let Some(student) = student {
+        update(&mut model, Action::DrawFor(draw::Key::practice(&student)));
     }
     let place = match index {
         Some(index) => {

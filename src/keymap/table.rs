@@ -69,6 +69,7 @@ pub static ROWS: &[Row] = &[
     // The plot's tab strip shows `g:` too.
     Row(Browse, &[("g", Act(CyclePlot(1))), ("(G)", Act(CyclePlot(-1)))], "the next plot (G: the previous)", Some(("plot", 18))),
     Row(Browse, &[("e", Act(Export))], "export the plot as an SVG and a CSV", Some(("export", 26))),
+    Row(Browse, &[("d", Act(Redraw))], "draw new numbers for this lesson, to practise (what you solved stays solved)", Some(("new numbers", 27))),
     Row(Browse, &[("<tab>", Act(FocusNext)), ("(<backtab>)", Act(FocusPrev))], "move focus: lesson, parameters, plot (Shift-Tab: back)", Some(("focus", 16))),
     Row(Browse, &[("z", Act(ToggleZoom))], "zoom: the focused panel gets the whole screen, and back", Some(("zoom", 17))),
     Row(Browse, &[("<esc>", Act(Back))], "back to the lesson pane", None),

@@ -62,7 +62,7 @@ impl MeasuredRecord {
         let mut rng = fastrand::Rng::with_seed(NOISE_SEED);
         let mut record = self.record.clone();
         for x in &mut record.signal {
-            *x += rms * gaussian(&mut rng);
+            *x += rms * gaussian(&mut || rng.f64());
         }
         Arc::new(MeasuredRecord::new(record))
     }
@@ -119,10 +119,11 @@ impl MeasuredRecord {
     }
 }
 
-/// A standard normal variate by the Box–Muller transform.
-pub(super) fn gaussian(rng: &mut fastrand::Rng) -> f64 {
-    let u = 1.0 - rng.f64();
-    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * rng.f64()).cos()
+/// A standard normal variate by the Box–Muller transform, from two
+/// uniform numbers in [0, 1) of `unit`.
+pub(super) fn gaussian(unit: &mut impl FnMut() -> f64) -> f64 {
+    let u = 1.0 - unit();
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * unit()).cos()
 }
 
 #[cfg(test)]

@@ -72,11 +72,15 @@ pub mod simulation;
 pub mod slips;
 pub mod solved;
 pub mod source;
+pub mod start;
 pub mod step_scope;
 pub mod target;
+pub mod template;
 pub mod time_plot;
 mod units;
 pub mod validate;
+pub mod vary;
+pub mod written;
 
 use std::sync::Arc;
 
@@ -98,6 +102,8 @@ pub use source::{Location, Problem, Source};
 pub use step_scope::StepScope;
 pub use target::{Bound, Target, TargetResult};
 pub use time_plot::{PlotOption, PlotOptions, TimePlot};
+pub use vary::Vary;
+pub use written::{StartError, Written};
 
 /// A lesson, checked and ready to show.
 #[derive(Debug, Clone, PartialEq)]
@@ -121,6 +127,13 @@ pub struct Lesson {
     pub file: String,
     /// The measured record the `record` plot shows, if the lesson names one.
     pub record: Option<Arc<MeasuredRecord>>,
+    /// How each student's values are drawn (`[vary]`), if they vary.
+    pub vary: Option<Vary>,
+    /// Whether the starting values are a student's own (drawn), not the
+    /// lesson's as written: its texts say so where they quote the lesson's.
+    pub drawn: bool,
+    /// The texts as written, to be shown again at other starting values.
+    pub written: Arc<Written>,
 }
 
 impl Lesson {
@@ -204,7 +217,19 @@ impl Step {
     }
 
     /// The step's options for its time plots, evaluated in `setting`.
+    /// The step's formulas are evaluated only when an option uses a name
+    /// they define (a probe of the nonlinear model integrates it).
     pub fn time_plot(&self, setting: &Setting) -> TimePlot {
-        self.plot_options.evaluate(&self.scope(setting))
+        let options = self.plot_options.options();
+        let uses_formulas = options.iter().any(|(_, expr)| {
+            expr.variables()
+                .iter()
+                .any(|name| self.formulas.iter().any(|f| f.defines() == Some(name)))
+        });
+        if uses_formulas {
+            self.plot_options.evaluate(&self.scope(setting))
+        } else {
+            self.plot_options.evaluate(&StepScope::new(setting))
+        }
     }
 }

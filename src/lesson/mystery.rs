@@ -33,7 +33,12 @@ impl Hidden {
     /// of the noise, 20 to 50 samples a period.
     pub fn draw(seed: u64) -> Hidden {
         let mut rng = fastrand::Rng::with_seed(seed);
-        let mut between = |low: f64, high: f64| low + (high - low) * rng.f64();
+        Hidden::from_units(&mut || rng.f64())
+    }
+
+    /// The same ranges, from the uniform numbers in [0, 1) of `unit`.
+    pub fn from_units(unit: &mut impl FnMut() -> f64) -> Hidden {
+        let mut between = |low: f64, high: f64| low + (high - low) * unit();
         Hidden {
             zeta: between(0.03, 0.1),
             f_n: between(0.8, 2.0),
@@ -44,6 +49,13 @@ impl Hidden {
 
     /// The record of a decay with these parameters, its noise from `seed`.
     pub fn record(&self, seed: u64) -> Record {
+        let mut rng = fastrand::Rng::with_seed(seed ^ 0x9E37_79B9_7F4A_7C15);
+        self.sampled(&mut || rng.f64())
+    }
+
+    /// The record of a decay with these parameters, its noise from the
+    /// uniform numbers in [0, 1) of `unit`.
+    pub fn sampled(&self, unit: &mut impl FnMut() -> f64) -> Record {
         let omega_n = std::f64::consts::TAU * self.f_n;
         let params = Params {
             m: 1.0,
@@ -53,14 +65,12 @@ impl Hidden {
             v0: 0.0,
         };
         let response = Response::new(&params);
-        let mut rng = fastrand::Rng::with_seed(seed ^ 0x9E37_79B9_7F4A_7C15);
         let samples = (LENGTH_S * RATE_HZ) as usize + 1;
         let time: Vec<f64> = (0..samples).map(|i| i as f64 / RATE_HZ).collect();
         let signal = time
             .iter()
             .map(|&t| {
-                let x =
-                    self.rest + response.state(t).x + NOISE * super::measured::gaussian(&mut rng);
+                let x = self.rest + response.state(t).x + NOISE * super::measured::gaussian(unit);
                 (x / RESOLUTION).round() * RESOLUTION
             })
             .collect();

@@ -28,7 +28,7 @@ use super::measured::{MeasuredRecord, NOISE};
 use super::schema::PlotKind;
 use super::scope::{EQUIVALENT, VARIABLES};
 use super::setting::{Setting, SettingError};
-use super::solved::Solved;
+use super::solved::{Goals, Solved, Solver};
 
 /// One parameter as the panel shows it.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -131,7 +131,7 @@ struct ExampleModel {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Inputs {
     parameters: Vec<ParameterSpec>,
-    model: Option<ExampleModel>,
+    model: Option<Arc<ExampleModel>>,
     /// The lesson's record, whose names every setting binds.
     measured: Option<Arc<MeasuredRecord>>,
 }
@@ -169,11 +169,11 @@ impl Inputs {
     ) -> Inputs {
         Inputs {
             parameters,
-            model: Some(ExampleModel {
+            model: Some(Arc::new(ExampleModel {
                 kind,
                 equivalent,
                 goals,
-            }),
+            })),
             measured: None,
         }
     }
@@ -196,6 +196,15 @@ impl Inputs {
     /// The parameter `name`.
     pub fn parameter(&self, name: &str) -> Option<&ParameterSpec> {
         self.parameters.iter().find(|p| p.name == name)
+    }
+
+    /// The same inputs starting from `texts` (one per parameter, in the
+    /// panel's order; missing ones keep theirs).
+    pub fn with_starts(mut self, texts: Vec<String>) -> Inputs {
+        for (parameter, text) in self.parameters.iter_mut().zip(texts) {
+            parameter.start = text;
+        }
+        self
     }
 
     /// The starting texts, in the panel's order.
@@ -276,6 +285,22 @@ impl Inputs {
         texts: &[String],
         previous: Option<&Setting>,
     ) -> Result<Setting, SettingError> {
+        self.resolve_solving(texts, previous, true)
+    }
+
+    /// Like [`Inputs::resolve`], without solving the goals: their names are
+    /// unknown in the setting. For checks that are known not to need them
+    /// (solving a goal on the nonlinear model integrates it many times).
+    pub fn resolve_without_goals(&self, texts: &[String]) -> Result<Setting, SettingError> {
+        self.resolve_solving(texts, None, false)
+    }
+
+    fn resolve_solving(
+        &self,
+        texts: &[String],
+        previous: Option<&Setting>,
+        solve: bool,
+    ) -> Result<Setting, SettingError> {
         if texts.len() != self.parameters.len() {
             return Err(SettingError::Count {
                 expected: self.parameters.len(),
@@ -293,25 +318,14 @@ impl Inputs {
             .collect();
         let values = expr::resolve(&definitions, &()).map_err(SettingError::Expression)?;
         let setting = model_setting(model, values)?;
-        let goals = model
-            .goals
+        let solved: &[Goal] = if solve { &model.goals } else { &[] };
+        let known = solved
             .iter()
-            .map(|goal| {
-                if let Some(solved) = previous.and_then(|p| self.unchanged(goal, texts, p)) {
-                    return solved;
-                }
-                let unit = self
-                    .parameter(&goal.unknown)
-                    .map_or("", |p| p.unit.as_str());
-                let at = |u| setting_at(model, &definitions, &goal.unknown, u);
-                Solved {
-                    name: goal.name.clone(),
-                    unit: goal.unit.clone(),
-                    description: goal.description.clone(),
-                    value: goal.solve(at, unit),
-                }
-            })
+            .map(|goal| previous.and_then(|p| self.unchanged(goal, texts, p)))
             .collect();
+        let names = solved.iter().map(|goal| goal.name.clone()).collect();
+        let solver = (!solved.is_empty()).then(|| self.solver(model, &definitions));
+        let goals = Goals::lazy(names, known, solver);
         let noise = setting.value(NOISE).unwrap_or(0.0);
         if noise < 0.0 && self.measured.is_some() {
             return Err(SettingError::Undefined {
@@ -324,8 +338,40 @@ impl Inputs {
         Ok(setting.with_record(measured))
     }
 
+    /// What solves goal `i` of `model` at the parameters' `definitions`
+    /// (name, text), when it is first asked for.
+    fn solver(&self, model: &Arc<ExampleModel>, definitions: &[(&str, &str)]) -> Arc<Solver> {
+        let model = Arc::clone(model);
+        let definitions: Vec<(String, String)> = definitions
+            .iter()
+            .map(|&(name, text)| (name.to_string(), text.to_string()))
+            .collect();
+        let units: Vec<String> = model
+            .goals
+            .iter()
+            .map(|goal| {
+                self.parameter(&goal.unknown)
+                    .map_or_else(String::new, |p| p.unit.clone())
+            })
+            .collect();
+        Arc::new(move |index: usize| {
+            let goal = &model.goals[index];
+            let definitions: Vec<(&str, &str)> = definitions
+                .iter()
+                .map(|(name, text)| (name.as_str(), text.as_str()))
+                .collect();
+            let at = |u| setting_at(&model, &definitions, &goal.unknown, u);
+            Solved {
+                name: goal.name.clone(),
+                unit: goal.unit.clone(),
+                description: goal.description.clone(),
+                value: goal.solve(at, &units[index]),
+            }
+        })
+    }
+
     /// `goal` as `previous` solved it, if every parameter but its unknown
-    /// has the same text in `texts` as there.
+    /// has the same text in `texts` as there (and `previous` solved it).
     fn unchanged(&self, goal: &Goal, texts: &[String], previous: &Setting) -> Option<Solved> {
         let previous_texts = previous.source_texts();
         let same = previous_texts.len() == texts.len()
@@ -337,11 +383,7 @@ impl Inputs {
         if !same {
             return None;
         }
-        previous
-            .goals()
-            .iter()
-            .find(|s| s.name == goal.name)
-            .cloned()
+        previous.known_goal(&goal.name).cloned()
     }
 }
 
@@ -351,7 +393,7 @@ fn theory_setting(texts: &[String]) -> Result<Setting, SettingError> {
     let five = std::array::from_fn(|i| texts.get(i).cloned().unwrap_or_default());
     let params = ParamTexts { texts: five }.resolve()?;
     let setting = Setting::theory(&params).map_err(SettingError::Physics)?;
-    Ok(setting.with_goals(Vec::new(), texts.to_vec()))
+    Ok(setting.with_goals(Goals::none(), texts.to_vec()))
 }
 
 /// A model's setting of `values` (in the panel's order), without goals.

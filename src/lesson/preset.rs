@@ -37,6 +37,22 @@ impl Preset {
     /// `c_cr` or a goal, has its current value); the parameters it does not
     /// set keep their current values. The error names the parameter at fault.
     pub fn apply(&self, inputs: &Inputs, current: &Setting) -> Result<Setting, SettingError> {
+        let texts = self.texts(current)?;
+        inputs.resolve_after(&texts, Some(current))
+    }
+
+    /// Like [`Preset::apply`], without solving the lesson's goals there
+    /// ([`Inputs::resolve_without_goals`]).
+    pub fn apply_without_goals(
+        &self,
+        inputs: &Inputs,
+        current: &Setting,
+    ) -> Result<Setting, SettingError> {
+        inputs.resolve_without_goals(&self.texts(current)?)
+    }
+
+    /// The texts of every parameter with the preset applied to `current`.
+    fn texts(&self, current: &Setting) -> Result<Vec<String>, SettingError> {
         self.check_defined(current)?;
         let resolved = expr::resolve(&self.values, &StepScope::new(current))
             .map_err(SettingError::Expression)?;
@@ -48,7 +64,7 @@ impl Preset {
                 number_text(new.unwrap_or(*value))
             })
             .collect();
-        inputs.resolve_after(&texts, Some(current))
+        Ok(texts)
     }
 
     /// An error for the first value that uses a name of `current` that has

@@ -42,8 +42,14 @@ pub fn measure(lessons: &mut [Lesson], record: Record) -> Result<usize, String> 
         .iter()
         .position(|lesson| lesson.record.is_some())
         .ok_or("no lesson shows a record (the lab lesson is not among the lessons)")?;
-    let measured = Arc::new(MeasuredRecord::identified(record)?);
-    let lesson = &mut lessons[index];
+    let measured = MeasuredRecord::identified(record)?;
+    replace(&mut lessons[index], measured)?;
+    Ok(index)
+}
+
+/// Puts `measured` in place of `lesson`'s record; its start follows.
+pub fn replace(lesson: &mut Lesson, measured: MeasuredRecord) -> Result<(), String> {
+    let measured = Arc::new(measured);
     lesson.inputs = lesson
         .inputs
         .clone()
@@ -53,7 +59,7 @@ pub fn measure(lessons: &mut [Lesson], record: Record) -> Result<usize, String> 
         .resolve(&lesson.inputs.start_texts())
         .map_err(|e| e.to_string())?;
     lesson.record = Some(measured);
-    Ok(index)
+    Ok(())
 }
 
 /// The record in `text` (a table whose first two columns are time and

@@ -47,6 +47,10 @@ pub struct LessonFile {
     /// A measured record the `record` plot shows, as a path relative to the
     /// lesson file (`data/lab-decay.csv`): a table of time and signal.
     pub record: Option<Spanned<String>>,
+    /// How each student's values are drawn: a range (or a formula over the
+    /// drawn values) for each parameter that varies, `record = "mystery"`
+    /// for a lesson whose record is drawn too.
+    pub vary: Option<Spanned<VaryTable>>,
     /// The steps, in order (at least one); each spanned by its `[[steps]]` header.
     pub steps: Spanned<Vec<Spanned<Step>>>,
 }
@@ -124,6 +128,91 @@ impl<'de> Deserialize<'de> for Value {
         }
 
         deserializer.deserialize_any(ValueVisitor)
+    }
+}
+
+/// `[vary]`: for each parameter that varies between students, in the
+/// order written, a [`VaryRule`]. (Read by hand, like [`Preset`], to keep
+/// the order and the spans.)
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct VaryTable {
+    pub entries: Vec<(Spanned<String>, Spanned<VaryRule>)>,
+}
+
+/// How one parameter varies.
+#[derive(Debug, Clone, PartialEq)]
+pub enum VaryRule {
+    /// `{ from = 0.05, to = 0.5, step = 0.01 }`: a value of the grid
+    /// from, from + step, … up to `to`, each as likely.
+    Range { from: f64, to: f64, step: f64 },
+    /// `"2*sqrt(k*m)"`: computed from the drawn values (`record =
+    /// "mystery"` draws a lesson's record).
+    Follows(String),
+}
+
+impl<'de> Deserialize<'de> for VaryTable {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<VaryTable, D::Error> {
+        struct TableVisitor;
+
+        impl<'de> Visitor<'de> for TableVisitor {
+            type Value = VaryTable;
+
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(
+                    "a table of parameters, e.g. m = { from = 0.05, to = 0.5, step = 0.01 }",
+                )
+            }
+
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<VaryTable, A::Error> {
+                let mut entries = Vec::new();
+                while let Some(key) = map.next_key::<Spanned<String>>()? {
+                    entries.push((key, map.next_value()?));
+                }
+                Ok(VaryTable { entries })
+            }
+        }
+
+        deserializer.deserialize_map(TableVisitor)
+    }
+}
+
+/// A range table with exactly `from`, `to` and `step`, or a string.
+impl<'de> Deserialize<'de> for VaryRule {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<VaryRule, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct Range {
+            from: f64,
+            to: f64,
+            step: f64,
+        }
+
+        struct RuleVisitor;
+
+        impl<'de> Visitor<'de> for RuleVisitor {
+            type Value = VaryRule;
+
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(
+                    "{ from = …, to = …, step = … } or a formula over the drawn values in quotes",
+                )
+            }
+
+            fn visit_str<E: de::Error>(self, text: &str) -> Result<VaryRule, E> {
+                Ok(VaryRule::Follows(text.to_string()))
+            }
+
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<VaryRule, A::Error> {
+                let range = Range::deserialize(de::value::MapAccessDeserializer::new(map))?;
+                Ok(VaryRule::Range {
+                    from: range.from,
+                    to: range.to,
+                    step: range.step,
+                })
+            }
+        }
+
+        deserializer.deserialize_any(RuleVisitor)
     }
 }
 

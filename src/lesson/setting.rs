@@ -34,14 +34,14 @@ use super::names::display_name;
 use super::physics_scope::PhysicsScope;
 use super::scope::{EQUIVALENT, Lookup};
 use super::simulation::{self, Simulated};
-use super::solved::{GoalError, Solved};
+use super::solved::{GoalError, Goals, Solved};
 
 /// A lesson's parameters at one set of values, resolved.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Setting {
     values: Vec<(String, f64)>,
     physics: PhysicsScope,
-    goals: Vec<Solved>,
+    goals: Goals,
     /// Whether `values` are a model's, which makes the `_eq` names known.
     model: bool,
     /// The model's simulation when the lesson names its kind.
@@ -63,7 +63,7 @@ impl Setting {
                 .map(|&(name, value)| (name.to_string(), value))
                 .collect(),
             physics: PhysicsScope::new(params)?,
-            goals: Vec::new(),
+            goals: Goals::none(),
             model: false,
             simulated: None,
             measured: None,
@@ -91,7 +91,7 @@ impl Setting {
         Ok(Setting {
             values,
             physics,
-            goals: Vec::new(),
+            goals: Goals::none(),
             model: true,
             simulated,
             source: Vec::new(),
@@ -99,8 +99,9 @@ impl Setting {
         })
     }
 
-    /// The same setting with its goals solved, resolved from `source`.
-    pub(super) fn with_goals(self, goals: Vec<Solved>, source: Vec<String>) -> Setting {
+    /// The same setting with its goals (solved when first asked for),
+    /// resolved from `source`.
+    pub(super) fn with_goals(self, goals: Goals, source: Vec<String>) -> Setting {
         Setting {
             goals,
             source,
@@ -155,9 +156,15 @@ impl Setting {
         &self.physics
     }
 
-    /// The goals solved at these values, in the lesson's order.
+    /// The goals solved at these values, in the lesson's order (solving
+    /// now those not solved yet).
     pub fn goals(&self) -> &[Solved] {
-        &self.goals
+        self.goals.all()
+    }
+
+    /// Goal `name` if it is solved already at these values (solving nothing).
+    pub fn known_goal(&self, name: &str) -> Option<&Solved> {
+        self.goals.known(name)
     }
 
     /// Whether this is an example lesson's setting (a model's parameters).
@@ -228,7 +235,7 @@ impl Setting {
     }
 
     fn goal_lookup(&self, name: &str) -> Option<Lookup> {
-        let goal = self.goals.iter().find(|goal| goal.name == name)?;
+        let goal = self.goals.get(name)?;
         Some(match &goal.value {
             Ok(value) => Lookup::Value(*value),
             Err(error) => Lookup::Undefined(undefined(name, error)),

@@ -102,6 +102,17 @@ pub fn close(typed: f64, expected: f64, tolerance: f64) -> bool {
     (typed - expected).abs() <= allowed
 }
 
+/// How many tolerances a named mistake must lie from the answer for its
+/// message to be reachable with room to spare.
+pub const MISTAKE_MARGIN: f64 = 3.0;
+
+/// Whether a named mistake's value lies within [`MISTAKE_MARGIN`] times
+/// the tolerance of the expected answer: typed, it would be graded right,
+/// or so nearly that a slip of the student's arithmetic makes it so.
+pub fn mistake_too_close(mistake: f64, expected: f64, tolerance: f64) -> bool {
+    close(mistake, expected, MISTAKE_MARGIN * tolerance)
+}
+
 /// The slip, among those told for an answer in `unit`, that turns every
 /// expected value of `pairs` (typed, expected) into its typed one within
 /// `tolerance`, if one does; what to tell the student. A zero expected

@@ -16,12 +16,22 @@ use super::wrap::{truncate, width};
 /// all of it, when shorter).
 const TITLE_ROOM: usize = 24;
 
-/// `zeta · 7 Underdamped motion (0 < ζ < 1)`.
+/// `zeta · 7 Underdamped motion (0 < ζ < 1)`; with drawn numbers, whose
+/// they are first: `zeta · s123 · 7 …`, `zeta · s123, set 2 · 7 …` for a
+/// practice set.
 fn title(model: &Model, theme: &Theme) -> String {
+    let sep = theme.separator();
+    let whose = model.numbers().map(|numbers| {
+        let round = numbers.round(&model.lesson().id);
+        let set = (round > 0).then(|| format!("set {round}"));
+        let student = (!numbers.key.student.is_empty()).then(|| numbers.key.student.clone());
+        let parts: Vec<String> = student.into_iter().chain(set).collect();
+        format!("{}{sep}", parts.join(", "))
+    });
+    let whose = whose.filter(|w| w != sep).unwrap_or_default();
     theme
         .text(&format!(
-            "zeta{}{} {}",
-            theme.separator(),
+            "zeta{sep}{whose}{} {}",
             model.lesson_index() + 1,
             model.lesson().title
         ))

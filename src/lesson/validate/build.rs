@@ -24,7 +24,7 @@ use super::super::setting::{Setting, SettingError};
 use super::super::solved::GoalError;
 use super::super::target::{Bound, Target};
 use super::super::time_plot::{PlotOption, PlotOptions};
-use super::super::{Assumption, Lesson, MeasuredRecord, Step};
+use super::super::{Assumption, Lesson, MeasuredRecord, Step, Written};
 use super::{
     CheckedInputs, Checker, Depth, StepSpans, TargetSpans, ValueSpans, check_version, is_valid_id,
 };
@@ -86,7 +86,8 @@ impl Checker<'_> {
                 format!("lesson '{id}' has no exercise: give at least one step a [steps.exercise]"),
             );
         }
-        Some(Lesson {
+        let vary = self.vary(file, inputs);
+        let mut lesson = Lesson {
             id: id.clone(),
             title: file.title.clone(),
             order: file.order,
@@ -96,7 +97,14 @@ impl Checker<'_> {
             steps,
             file: self.source.name.clone(),
             record,
-        })
+            vary,
+            drawn: false,
+            written: Arc::default(),
+        };
+        let written = Arc::new(Written::of_file(file));
+        lesson.written = Arc::clone(&written);
+        self.written(file, &mut lesson, &written);
+        Some(lesson)
     }
 
     /// A theory lesson's parameters: those given in `[params]`, the
@@ -245,7 +253,7 @@ impl Checker<'_> {
             }
         }
         let plot = self.plot(step.plot.as_ref(), inputs);
-        let presets = self.presets(step, inputs, start);
+        let presets = self.presets(step, inputs, start, &formulas);
         let exercise = step.exercise.as_ref().and_then(|e| {
             spans.answer = Some(e.get_ref().answer.span());
             spans.mistakes = e
@@ -414,6 +422,7 @@ impl Checker<'_> {
         step: &schema::Step,
         inputs: Option<&Inputs>,
         start: Option<&Setting>,
+        formulas: &[Formula],
     ) -> Vec<Preset> {
         let mut presets: Vec<Preset> = Vec::new();
         for preset in &step.presets {
@@ -429,6 +438,7 @@ impl Checker<'_> {
             }
             let mut values = Vec::new();
             let mut named = Vec::new();
+            let mut renderable = true;
             for (key, value) in &preset.values {
                 let parameter = key.get_ref();
                 if let Some(inputs) = inputs
@@ -444,11 +454,17 @@ impl Checker<'_> {
                     );
                     continue;
                 }
-                values.push((parameter.clone(), self.value_text(value, parameter)));
+                let text = self.value_text(value, parameter);
+                let Some(text) = self.preset_value(text, value, start, formulas) else {
+                    renderable = false;
+                    continue;
+                };
+                values.push((parameter.clone(), text));
                 named.push((parameter.clone(), value.span()));
             }
             let compiled = Preset::new(name.clone(), values);
             if self.depth == Depth::Full
+                && renderable
                 && let (Some(inputs), Some(start)) = (inputs, start)
                 && let Err(error) = compiled.apply(inputs, start)
             {

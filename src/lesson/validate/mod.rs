@@ -33,6 +33,7 @@
 mod build;
 mod evaluate;
 mod model;
+mod vary;
 
 use std::ops::Range;
 

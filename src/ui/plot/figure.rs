@@ -45,6 +45,25 @@ impl Figure {
         mask(&mut self.caption);
         self
     }
+
+    /// Whether every number it draws is finite: the axes' ranges, every
+    /// point of every curve (a [`Curve::BREAK`] between pieces aside), the
+    /// guides and the markers.
+    pub fn is_finite(&self) -> bool {
+        let range = |axis: &Axis| axis.range.low.is_finite() && axis.range.high.is_finite();
+        let point =
+            |&(x, y): &(f64, f64)| (x.is_finite() && y.is_finite()) || (x.is_nan() && y.is_nan());
+        range(&self.x_axis)
+            && range(&self.y_axis)
+            && self.curves.iter().all(|c| c.points.iter().all(point))
+            && self.guides.iter().all(|g| match g.line {
+                GuideLine::Horizontal(v) | GuideLine::Vertical(v) => v.is_finite(),
+            })
+            && self
+                .markers
+                .iter()
+                .all(|m| m.x.is_finite() && m.y.is_finite())
+    }
 }
 
 /// An axis: what it measures, in which unit, over which range.
