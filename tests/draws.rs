@@ -26,7 +26,7 @@ k = { from = 20, to = 80, step = 1 }
 
 [[steps]]
 title = "Critical damping"
-text = "For your system, c_cr = 2·√(k·m)."
+text = "The damping that just stops the swinging."
 
 [steps.exercise]
 id = "critical"
@@ -36,7 +36,7 @@ unit = "N·s/m"
 
 [[steps]]
 title = "Natural frequency"
-text = "ωn = √(k/m)."
+text = "How fast it swings without damping."
 
 [steps.exercise]
 id = "natural"
@@ -46,7 +46,7 @@ unit = "rad/s"
 
 [[steps]]
 title = "Damping ratio"
-text = "ζ = c/c_cr."
+text = "The damper against the critical one."
 
 [steps.exercise]
 id = "ratio"
@@ -58,6 +58,7 @@ fn golden() -> Lesson {
     let source = Source {
         name: "golden.toml".to_string(),
         text: GOLDEN.to_string(),
+        records: Default::default(),
     };
     loader::load(&[source])
         .expect("the golden lesson loads")
@@ -162,6 +163,7 @@ fn without_a_vary_table_every_student_gets_the_lessons_own_numbers() {
             "m = { from = 0.05, to = 0.5, step = 0.01 }\nc = { from = 0.1, to = 2, step = 0.05 }\nk = { from = 20, to = 80, step = 1 }",
             "c = 0.5",
         ),
+        records: Default::default(),
     };
     let lesson = loader::load(&[source]).unwrap().remove(0);
     let drawn = draw::draw(&lesson, &Key::practice("s1"), 0).unwrap();

@@ -33,7 +33,7 @@ fn listed(problems: &[Problem]) -> String {
 }
 
 fn load_fixtures(folder: &str) -> Result<Vec<Lesson>, Vec<Problem>> {
-    loader::load_dir(&Path::new(FIXTURES).join(folder))
+    zeta::lesson_folder::load_dir(&Path::new(FIXTURES).join(folder))
 }
 
 #[test]
@@ -48,9 +48,9 @@ fn shipped_lessons_load_and_validate_without_problems() {
 fn documented_examples() -> Vec<Source> {
     DOC.split("```toml\n")
         .skip(1)
-        .map(|block| Source {
-            name: "docs/lesson-format.md".to_string(),
-            text: block[..block.find("```").expect("the block is closed")].to_string(),
+        .map(|block| {
+            let text = &block[..block.find("```").expect("the block is closed")];
+            Source::new("docs/lesson-format.md".to_string(), text.to_string())
         })
         .collect()
 }
@@ -629,7 +629,7 @@ fn every_broken_fixture_is_reported_at_its_place() {
 
 #[test]
 fn a_folder_without_lessons_is_a_problem() {
-    let problems = loader::load_dir(Path::new(FIXTURES)).unwrap_err();
+    let problems = zeta::lesson_folder::load_dir(Path::new(FIXTURES)).unwrap_err();
     assert_eq!(problems.len(), 1);
     assert!(
         problems[0]
@@ -676,10 +676,39 @@ fn check_lessons_looks_for_an_answer_on_earlier_steps_and_at_other_presets() {
     let stderr = text(&output.stderr).replace(FIXTURES, "");
     assert_eq!(
         stderr,
-        "/giveaway-elsewhere/answer-elsewhere.toml:25:10: at step 1 (with preset 'stronger'), the frame shows the answer of exercise 'which-c' at the starting parameters before it is earned: │▸ c   1.32\n\
+        "/giveaway-elsewhere/answer-elsewhere.toml:25:10: at step 1 (with preset 'stiffer'), the frame shows the answer of exercise 'which-c' at the starting parameters before it is earned: s damper is 1.32 N·s/m.\n\
+         /giveaway-elsewhere/answer-elsewhere.toml:44:10: at step 1 (with preset 'stiffer'), the frame shows the answer of exercise 'four-k' at the starting parameters before it is earned: kg││ζ = 0.062  underdamped\n\
          /giveaway-elsewhere/answer-elsewhere.toml:44:10: with preset 'k = 160', the frame shows the answer of exercise 'four-k' at the starting parameters before it is earned: kg││ζ = 0.062  underdamped\n\
-         zeta: 2 problems in the lesson files\n"
+         zeta: 3 problems in the lesson files\n"
     );
+}
+
+#[test]
+fn check_lessons_looks_for_an_answer_on_later_steps_too() {
+    // Step 2's prose quotes step 1's answer; its preset moves the live
+    // answer, so the masking no longer hides the quoted number.
+    assert_eq!(
+        refusal("later-step"),
+        "/later-step/answer-on-a-later-step.toml:17:10: at step 2 (with preset 'k = 160'), the frame shows the answer of exercise 'which-c' at the starting parameters before it is earned: ast step is 1.32 N·s/m; a\n\
+         zeta: 1 problem in the lesson files\n"
+    );
+}
+
+#[test]
+fn check_lessons_refuses_hints_messages_and_summaries_that_give_the_answer_and_near_mistakes() {
+    assert_eq!(
+        refusal("leaks"),
+        "/leaks/hint.toml:17:17: a hint of step 1 shows the answer of exercise 'zeta' at the starting parameters: 0.591\n\
+         /leaks/message.toml:17:30: a mistake's message of step 1 gives the answer of exercise 'omega-n' away at the starting parameters: '√(k/m)', typed, is graded right\n\
+         /leaks/mistake-near.toml:20:10: at the starting parameters: this mistake lies within 3 × the 1 % tolerance of the answer (0.67523 against 0.67314, 0.31 % apart): typed, it may be graded right and its message never told; tighten the tolerance or choose values that tell them apart\n\
+         /leaks/summary.toml:4:63: the summary shows the answer of exercise 'c-cr' at the starting parameters: 4.000\n\
+         zeta: 4 problems in the lesson files\n"
+    );
+    // The same kinds of text, stopping short of the answer, pass.
+    let control = format!("{FIXTURES}/leaks-control");
+    let output = zeta(&["check-lessons", &control]);
+    assert_eq!(output.status.code(), Some(0), "{}", text(&output.stderr));
+    assert_eq!(text(&output.stdout), "1 lesson, 1 step: no problems\n");
 }
 
 #[test]
@@ -801,13 +830,16 @@ fn opening_checks_the_start_and_check_lessons_checks_every_preset() {
     use zeta::lesson::source::Source;
     use zeta::lesson::validate::Depth;
     // The quick check opens the same lessons as the full one.
-    assert_eq!(loader::open_from(None), loader::load_embedded());
+    assert_eq!(
+        zeta::lesson_folder::open_from(None),
+        loader::load_embedded()
+    );
     // A preset that divides by zero: only the full check evaluates it.
     let path = Path::new(FIXTURES).join("broken/preset-division.toml");
-    let source = Source {
-        name: "preset-division.toml".to_string(),
-        text: std::fs::read_to_string(path).unwrap(),
-    };
+    let source = Source::new(
+        "preset-division.toml".to_string(),
+        std::fs::read_to_string(path).unwrap(),
+    );
     let full = loader::load_checked(std::slice::from_ref(&source), Depth::Full).unwrap_err();
     assert!(
         full.iter().any(|p| p.message.contains("preset")),
@@ -1157,11 +1189,119 @@ fn documented_vary_draws_and_templates_show_as_documented() {
     );
     assert!(DOC.contains(&said), "the doc should say {said}");
     assert_eq!(texts[3..], lesson.inputs.start_texts()[3..]);
-    let omega_d = drawn.steps[0].render(&drawn.start)[0].value.clone().unwrap();
+    let omega_d = drawn.steps[0].render(&drawn.start)[0]
+        .value
+        .clone()
+        .unwrap();
     assert!(DOC.contains(&format!("ωd = {omega_d}")), "{omega_d}");
-    let last = |lesson: &Lesson| lesson.steps[0].text.trim_end().lines().last().unwrap().to_string();
-    let yours = format!("The lesson's damper is c = 0.5 N·s/m; yours is c = {} N·s/m", texts[1]);
+    let last = |lesson: &Lesson| {
+        lesson.steps[0]
+            .text
+            .trim_end()
+            .lines()
+            .last()
+            .unwrap()
+            .to_string()
+    };
+    let yours = format!(
+        "The lesson's damper is c = 0.5 N·s/m; yours is c = {} N·s/m",
+        texts[1]
+    );
     assert_eq!(last(&drawn), format!("{yours}."));
-    assert!(DOC.contains(&format!("reads \"{}", &yours[..40])), "{yours}");
+    assert!(
+        DOC.contains(&format!("reads \"{}", &yours[..40])),
+        "{yours}"
+    );
     assert_eq!(last(&lesson), "The lesson's damper is c = 0.5 N·s/m.");
+}
+
+/// A lesson folder whose lesson shows the record `data/rec.csv`, made by
+/// `make` (given the path it must create), and what check-lessons says.
+#[cfg(unix)]
+fn check_record(make: impl FnOnce(&Path, &Path)) -> (Option<i32>, Vec<String>) {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let lessons = dir.path().join("lessons");
+    std::fs::create_dir_all(lessons.join("data")).expect("a data folder");
+    let lesson = std::fs::read_to_string(Path::new(FIXTURES).join("broken/record-missing.toml"))
+        .expect("the fixture")
+        .replace("data/none.csv", "data/rec.csv")
+        .replace("record-missing", "record-here");
+    std::fs::write(lessons.join("lab.toml"), lesson).expect("written");
+    make(&lessons.join("data/rec.csv"), dir.path());
+    check_lessons_in(&lessons)
+}
+
+#[cfg(unix)]
+fn decay_rows() -> String {
+    (0..400)
+        .map(|i| {
+            let t = f64::from(i) / 50.0;
+            format!("{t},{}\n", (-0.1 * t).exp() * (5.0 * t).cos())
+        })
+        .collect()
+}
+
+#[cfg(unix)]
+#[test]
+fn a_record_that_is_a_device_a_fifo_or_a_link_out_of_the_folder_is_refused_unread() {
+    use std::os::unix::fs::symlink;
+    let (status, lines) = check_record(|rec, _| symlink("/dev/zero", rec).expect("a link"));
+    assert_eq!(status, Some(2));
+    assert_eq!(
+        lines[0],
+        "lab.toml:4:10: the record data/rec.csv is a symbolic link that leads outside the lesson folder; copy the file into the folder"
+    );
+    let (status, lines) = check_record(|rec, _| {
+        let made = std::process::Command::new("mkfifo").arg(rec).status();
+        assert!(made.expect("mkfifo runs").success());
+    });
+    assert_eq!(status, Some(2));
+    assert_eq!(
+        lines[0],
+        "lab.toml:4:10: the record data/rec.csv is not a regular file (a FIFO, socket or device), so it is not read"
+    );
+    let (status, lines) = check_record(|rec, outside| {
+        std::fs::write(outside.join("secret.csv"), decay_rows()).expect("written");
+        symlink(outside.join("secret.csv"), rec).expect("a link");
+    });
+    assert_eq!(status, Some(2));
+    assert!(
+        lines[0].contains("leads outside the lesson folder"),
+        "{lines:?}"
+    );
+    // A link that stays inside the folder is read.
+    let (status, lines) = check_record(|rec, _| {
+        let real = rec.with_file_name("real.csv");
+        std::fs::write(&real, decay_rows()).expect("written");
+        symlink(&real, rec).expect("a link");
+    });
+    assert_eq!(status, Some(0), "{lines:?}");
+}
+
+#[test]
+fn vary_and_template_problems_and_an_undrawable_lesson_are_refused_at_their_place() {
+    let (status, lines) = check_lessons_in(&Path::new(FIXTURES).join("vary-problems"));
+    assert_eq!(status, Some(2));
+    assert_eq!(
+        lines,
+        [
+            "template.toml:13:10: {nosuch}: unknown name 'nosuch'",
+            "vary.toml:6:5: [vary] m: from (0.2) must not be above to (0.1)",
+            "vary.toml:7:1: [vary]: 'q' is not a parameter of this lesson (m, c, k, x0, v0)",
+            "vary.toml:8:5: [vary] c: a formula may use only the lesson's parameters (m, c, k, x0, v0), not 'mass'",
+            "vary.toml:9:1: record = \"mystery\" draws the lesson's record: the lesson has no record",
+            "vary.toml:11:1: the step's text, column 28: a '{' without its '}' (write {{ for a brace)",
+            "vary.toml:23:7: a '{' without its '}' (write {{ for a brace)",
+            "zeta: 7 problems in the lesson files",
+        ]
+    );
+    let (status, lines) = check_lessons_in(&Path::new(FIXTURES).join("undrawable"));
+    assert_eq!(status, Some(2));
+    assert_eq!(
+        lines,
+        [
+            "overdamped.toml:8:1: [vary]: no draw of the 64 tried for student check-1 keeps the lesson sound; the last: step 1 assumes ζ > 1 (overdamped); at the start ζ = 0.250",
+            "zeta: 1 problem in the lesson files",
+        ]
+    );
 }
