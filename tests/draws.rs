@@ -5,8 +5,10 @@
 
 use std::sync::OnceLock;
 
+use zeta::app::editor::EditorAction;
+use zeta::app::{Action, Model, update};
 use zeta::draw::{self, Key};
-use zeta::lesson::{Lesson, Source, loader};
+use zeta::lesson::{Lesson, Setting, Source, loader};
 
 fn lessons() -> &'static [Lesson] {
     static LESSONS: OnceLock<Vec<Lesson>> = OnceLock::new();
@@ -200,4 +202,125 @@ fn every_built_in_lesson_draws_for_a_thousand_students_and_keeps_its_assumptions
             });
         }
     });
+}
+
+/// The workbook on the shipped lessons drawn for `student`, at step `step`
+/// (from 1) of lesson `id`.
+fn workbook_for(student: &str, id: &str, step: usize) -> Model {
+    let mut model = Model::new(lessons().to_vec()).unwrap();
+    update(&mut model, Action::DrawFor(Key::practice(student)));
+    let index = model.lessons().iter().position(|l| l.id == id).unwrap();
+    model.open(index, step - 1);
+    model
+}
+
+/// Types `answer` into the current step's exercise; whether it was solved.
+fn answer_with(model: &mut Model, answer: &str) -> bool {
+    update(model, Action::StartAnswer);
+    update(model, Action::Editor(EditorAction::Clear));
+    update(
+        model,
+        Action::Editor(EditorAction::Paste(answer.to_string())),
+    );
+    update(model, Action::Commit);
+    model.is_solved()
+}
+
+#[test]
+fn the_text_says_whose_numbers_it_quotes_beside_the_students_own() {
+    let tutorial = lessons()
+        .iter()
+        .find(|l| l.id == "spring-pendulum")
+        .unwrap();
+    let drawn = draw::draw(tutorial, &Key::practice("s7"), 0).unwrap();
+    let at = drawn.inputs.names().iter().position(|&n| n == "m").unwrap();
+    let m = &drawn.inputs.start_texts()[at];
+    assert!(
+        drawn.steps[0].text.contains(&format!(
+            "the tutorial's data a 2 kg bob (yours has {m} kg)"
+        )),
+        "{}",
+        drawn.steps[0].text
+    );
+    assert!(
+        !tutorial.steps[0].text.contains("yours"),
+        "without a student the tutorial's numbers alone"
+    );
+    assert!(!tutorial.steps[0].text.contains('{'));
+}
+
+#[test]
+fn an_exercise_is_graded_on_the_students_own_numbers() {
+    let mut model = workbook_for("s1", "underdamped", 2);
+    let start = &model.lesson().start;
+    let zeta = |s: &Setting| {
+        s.value("c").unwrap() / (2.0 * (s.value("k").unwrap() * s.value("m").unwrap()).sqrt())
+    };
+    let own = zeta(start);
+    assert!(
+        (own / 0.125 - 1.0).abs() > 0.05,
+        "s1's ζ is not the tutorial's"
+    );
+    assert!(
+        model
+            .step()
+            .exercise
+            .as_ref()
+            .unwrap()
+            .question
+            .contains("your underdamped curve")
+    );
+    assert!(
+        !answer_with(&mut model, "0.125"),
+        "the tutorial's answer is wrong for s1"
+    );
+    let other = workbook_for("s2", "underdamped", 2);
+    let theirs = zeta(&other.lesson().start);
+    assert!((theirs / own - 1.0).abs() > 0.05);
+    assert!(
+        !answer_with(&mut model, &theirs.to_string()),
+        "s2's answer is wrong for s1"
+    );
+    assert!(answer_with(&mut model, &own.to_string()));
+}
+
+#[test]
+fn the_fresh_numbers_key_draws_a_new_set_and_keeps_what_was_solved() {
+    let mut model = workbook_for("s1", "underdamped", 2);
+    let first = model.lesson().inputs.start_texts();
+    let own = model.lesson().steps[1]
+        .exercise
+        .as_ref()
+        .unwrap()
+        .expected(&model.step().scope(&model.lesson().start))
+        .unwrap();
+    assert!(answer_with(&mut model, &own.to_string()));
+    update(&mut model, Action::Redraw);
+    let second = model.lesson().inputs.start_texts();
+    assert_ne!(first, second, "a fresh set");
+    assert_eq!(model.setting().values().len(), 5);
+    assert_eq!(
+        model.setting().source_texts(),
+        second.as_slice(),
+        "the panel starts from it"
+    );
+    assert!(model.is_solved(), "what was solved stays solved");
+    assert!(model.notice.as_deref().unwrap().contains("practice set 1"));
+    let others: Vec<_> = model
+        .lessons()
+        .iter()
+        .filter(|l| l.id != "underdamped")
+        .map(|l| l.inputs.start_texts())
+        .collect();
+    let again = workbook_for("s1", "underdamped", 2);
+    let unchanged: Vec<_> = again
+        .lessons()
+        .iter()
+        .filter(|l| l.id != "underdamped")
+        .map(|l| l.inputs.start_texts())
+        .collect();
+    assert_eq!(
+        others, unchanged,
+        "the other lessons keep the student's own set"
+    );
 }
