@@ -8,9 +8,11 @@
 //! teacher's lesson folder read from disk.
 
 pub use zeta_core::{
-    app, draw, export, expr, format, identify, inputs, keymap, lesson, physics, sanitize, ui,
+    app, assignment, draw, export, expr, format, identify, inputs, keymap, lesson, physics,
+    sanitize, ui,
 };
 
+pub mod assignment_file;
 pub mod bounded_read;
 pub mod cli;
 pub mod lesson_folder;

@@ -5,6 +5,7 @@
 //! Every failure is one line on stderr and exit status 2 for bad input (1
 //! for anything else); nothing is written on stdout then.
 
+pub mod assignment;
 pub mod completions;
 mod error;
 pub mod example;
@@ -92,6 +93,10 @@ pub enum Command {
     Lessons(lessons::LessonsArgs),
     /// Validate lesson files (exit 2 listing every problem as file:line:column)
     CheckLessons(lessons::CheckLessonsArgs),
+    /// Validate an assignment file (exit 2 listing every problem as file:line:column)
+    CheckAssignment(assignment::CheckAssignmentArgs),
+    /// An assignment's answer key for one student (--key --student ID)
+    Grade(assignment::GradeArgs),
     /// A completion script for bash, zsh, fish or powershell
     Completions(completions::CompletionsArgs),
     /// The manual pages in roff: zeta(1), or one command's (zeta man | man -l -)
@@ -166,6 +171,12 @@ pub fn run(args: impl IntoIterator<Item = OsString>) -> ExitCode {
             .and_then(|text| print(text, json_or_person(args.json))),
         Command::CheckLessons(args) => lessons::check(args, cli.lessons.as_deref())
             .and_then(|text| print(text, Reader::Person)),
+        Command::CheckAssignment(args) => {
+            assignment::check(args).and_then(|text| print(text, Reader::Person))
+        }
+        Command::Grade(args) => {
+            assignment::grade(args).and_then(|text| print(text, json_or_person(args.json)))
+        }
         Command::Completions(args) => {
             completions::run(args).and_then(|text| print(text, Reader::Program))
         }

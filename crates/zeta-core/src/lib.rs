@@ -4,6 +4,7 @@
 //! (Model, Action, update) ← [`ui`] (the view).
 
 pub mod app;
+pub mod assignment;
 pub mod draw;
 pub mod export;
 pub mod expr;
