@@ -1289,7 +1289,7 @@ fn the_assumption_banner_appears_when_the_parameters_break_it_and_goes_with_the_
 
 #[test]
 fn values_that_make_the_answer_zero_are_not_graded() {
-    // "Keep c and m, make k four times larger: the new ζ?" at c = 0.
+    // "Were k four times what it is now, what would ζ be?" at c = 0.
     let mut m = model_at("explorer", 2);
     play(&mut m, "<tab><enter><c-u>0<enter><tab><tab>", W, H);
     assert_eq!(m.params().c, 0.0);
@@ -1352,6 +1352,73 @@ fn a_question_that_fixes_the_values_is_graded_at_them_not_at_the_live_ones() {
     assert!(!m.is_solved(), "{}", verdict(&m));
     play(&mut m, "a<c-u>c/(2*sqrt(k*m))<enter>", W, H);
     assert!(m.is_solved(), "at the tutorial's values: {}", verdict(&m));
+}
+
+#[test]
+fn a_student_who_makes_k_four_times_stiffer_is_not_told_to_do_it_first() {
+    // Explorer step 2 asks what ζ would be were k four times what it is;
+    // a student who sets k = 4·40 and reads ζ there types the ζ of the k
+    // set, which the grader names without sending them to change k again.
+    let mut m = model_at("explorer", 2);
+    let exercise = m.step().exercise.clone().expect("an exercise");
+    set_parameter(&mut m, "k", "160");
+    let now = live(&m, "zeta");
+    play(&mut m, &format!("a{now}<enter>"), W, H);
+    let said = verdict(&m);
+    assert!(
+        said.contains("the damping ratio at the k you have now"),
+        "{said}"
+    );
+    let texts = std::iter::once(exercise.question.as_str())
+        .chain(exercise.hints.iter().map(String::as_str))
+        .chain(exercise.mistakes.iter().map(|w| w.say.as_str()));
+    for text in texts {
+        assert!(!text.contains("make k"), "{text}");
+    }
+    // Graded at the k set, the answer is the ζ of four times that k.
+    play(&mut m, &format!("a<c-u>{}<enter>", now / 2.0), W, H);
+    assert!(m.is_solved(), "{}", verdict(&m));
+}
+
+/// The lesson pane's bottom border: the row below its last line.
+fn lesson_pane_bottom(frame: &str) -> String {
+    frame
+        .lines()
+        .find(|line| line.starts_with('┗') || line.starts_with('└'))
+        .unwrap_or_default()
+        .chars()
+        .take(W as usize / 2)
+        .collect()
+}
+
+#[test]
+fn an_exercise_below_the_first_screen_is_announced_until_it_shows() {
+    // At 80×24 the pendulum's step 5 asks its question below the fold.
+    let mut m = model_at("spring-pendulum", 5);
+    let first = play(&mut m, "", W, H);
+    assert!(!first.contains("Exercise: "), "{first}");
+    let bottom = lesson_pane_bottom(&first);
+    assert!(
+        bottom.contains("↓ Exercise below · a to answer"),
+        "{bottom}"
+    );
+    // Scrolled until the question shows, the border says no more of it.
+    let mut shown = first;
+    while !shown.contains("Exercise: ") && m.scroll < m.scroll_limit {
+        shown = play(&mut m, "j", W, H);
+    }
+    assert!(shown.contains("Exercise: "), "{shown}");
+    assert!(
+        !lesson_pane_bottom(&shown).contains("Exercise below"),
+        "{shown}"
+    );
+    // A step without an exercise says only that there is more.
+    let mut m = model_at("spring-pendulum", 1);
+    let bottom = lesson_pane_bottom(&play(&mut m, "", W, H));
+    assert!(
+        bottom.contains("↓ more") && !bottom.contains("Exercise"),
+        "{bottom}"
+    );
 }
 
 #[test]

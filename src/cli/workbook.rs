@@ -1,18 +1,19 @@
 //! Bare `zeta`: the workbook in the terminal, where the student left off or
 //! at `--lesson ID`; and the lesson loading it shares with `zeta render`.
 
-use std::io::{self, Write};
+use std::io::{self, IsTerminal, Write};
 use std::path::Path;
 use std::process::ExitCode;
 
 use super::CliError;
 use crate::app::{Action, Model, update};
-use crate::bounded_read::{self, MAX_RECORD_BYTES};
 use crate::draw;
 use crate::identify::Record;
+use crate::identify::table::Layout;
 use crate::lesson::{Lesson, mystery, record};
 use crate::lesson_folder;
-use crate::progress::{Autosave, Place, Store};
+use crate::progress::{Autosave, Place, Saver, Store};
+use crate::sanitize;
 use crate::tui;
 use crate::ui::theme::Theme;
 
@@ -49,7 +50,8 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
         ));
     }
     let mut lessons = load_lessons(args.lessons_dir)?;
-    let index = match (lab_record(&args)?, args.lesson) {
+    let mut status = Status::default();
+    let index = match (lab_record(&args, &mut status)?, args.lesson) {
         (Some(_), Some(_)) => {
             let option = if args.data.is_some() { "data" } else { "seed" };
             return Err(CliError::option(
@@ -57,12 +59,19 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
                 "opens the lab lesson on the record: give it without --lesson",
             ));
         }
-        (Some((record, source)), None) => Some(
-            record::measure(&mut lessons, record)
-                .map_err(|e| CliError::input(format!("{source}: {e}")))?,
-        ),
+        (Some((record, source)), None) => {
+            status.say(&format!(
+                "measuring the record ({} samples)…",
+                record.time.len()
+            ));
+            Some(
+                record::measure(&mut lessons, record)
+                    .map_err(|e| CliError::input(format!("{source}: {e}")))?,
+            )
+        }
         (None, lesson) => lesson.map(|id| lesson_index(&lessons, id)).transpose()?,
     };
+    drop(status);
     if !tui::has_terminal() {
         return Err(CliError::input(
             "the workbook needs a terminal (stdin and stdout must be a TTY); for headless use see zeta --help",
@@ -89,9 +98,14 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
         None => Place::Resume,
     };
     let store = Store::locate(args.lessons_dir);
-    let mut autosave = Autosave::start(&mut model, store, place);
+    let saver = Saver::start(Autosave::start(&mut model, store, place));
     let theme = Theme::from_env(args.ascii);
-    match tui::run(&mut model, &theme, |model| autosave.after_update(model)) {
+    let ran = tui::run(&mut model, &theme, &saver);
+    // The terminal is restored: what the last save has to say goes to stderr.
+    for notice in saver.finish() {
+        super::error::to_stderr(&format!("zeta: {notice}"));
+    }
+    match ran {
         Ok(exit) => Ok(ExitCode::from(exit.status())),
         Err(error) => {
             // stderr may be the terminal that failed: a failed write is not news.
@@ -104,16 +118,20 @@ pub fn run(args: WorkbookArgs<'_>) -> Result<ExitCode, CliError> {
 /// The record the lab lesson opens on, and how messages name it: the
 /// file of `--data` (read as `zeta identify` reads it), the mystery system
 /// of `--seed`, or none.
-fn lab_record(args: &WorkbookArgs<'_>) -> Result<Option<(Record, String)>, CliError> {
+fn lab_record(
+    args: &WorkbookArgs<'_>,
+    status: &mut Status,
+) -> Result<Option<(Record, String)>, CliError> {
     match (args.data, args.seed) {
         (Some(_), Some(_)) => Err(CliError::option(
             "seed",
             "draws the lab lesson's record: give either --data or --seed",
         )),
         (Some(path), None) => {
-            let source = path.display().to_string();
-            let text = read_data(path)?;
-            let record = record::from_text(&text, &source).map_err(CliError::input)?;
+            status.say(&format!("reading {}…", path.display()));
+            let layout = Layout::default();
+            let (record, source) = super::identify::read_record(path, &mut io::empty(), &layout)?;
+            let record = record::enough(record, &source).map_err(CliError::input)?;
             Ok(Some((record, source)))
         }
         (None, Some(seed)) => Ok(Some((mystery::record(seed), format!("--seed {seed}")))),
@@ -121,22 +139,32 @@ fn lab_record(args: &WorkbookArgs<'_>) -> Result<Option<(Record, String)>, CliEr
     }
 }
 
-/// The text of the `--data` file: a regular file of at most
-/// [`MAX_RECORD_BYTES`] (a FIFO or a device is refused without waiting on
-/// it), in UTF-8.
-fn read_data(path: &Path) -> Result<String, CliError> {
-    let shown = path.display();
-    let bytes = bounded_read::regular_file(path, MAX_RECORD_BYTES)
-        .map_err(|error| CliError::option("data", format!("{shown} {error}")))?;
-    String::from_utf8(bytes).map_err(|error| {
-        CliError::option(
-            "data",
-            format!(
-                "{shown} is not a text file (invalid UTF-8 at byte {}); save it as UTF-8",
-                error.utf8_error().valid_up_to()
-            ),
-        )
-    })
+/// One line on stderr saying what is taking time before the workbook
+/// opens (reading and measuring a record of 10⁷ samples takes seconds),
+/// when stderr is a terminal; erased when a new one is said and when
+/// dropped, so that an error or the workbook follows on a clean line.
+#[derive(Default)]
+struct Status {
+    shown: bool,
+}
+
+impl Status {
+    fn say(&mut self, text: &str) {
+        let mut stderr = io::stderr();
+        if stderr.is_terminal() {
+            let _ = write!(stderr, "\r\x1b[2Kzeta: {}", sanitize::for_one_line(text));
+            let _ = stderr.flush();
+            self.shown = true;
+        }
+    }
+}
+
+impl Drop for Status {
+    fn drop(&mut self) {
+        if self.shown {
+            let _ = write!(io::stderr(), "\r\x1b[2K");
+        }
+    }
 }
 
 /// The lessons of `dir`, or the built-in ones, checked at their starting

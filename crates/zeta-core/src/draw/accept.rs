@@ -19,7 +19,7 @@ use std::collections::BTreeSet;
 use crate::lesson::exercise::MISTAKE_SEPARATION;
 use crate::lesson::slips;
 use crate::lesson::{Exercise, Lesson, PlotKind, Preset, Setting, SettingError, Step, TimePlot};
-use crate::ui::plot::kinds::{self, PlotInput, RecordPlot};
+use crate::ui::plot::kinds::{self, PlotInput, RecordPlot, record_trace};
 
 /// The answers a student could guess without working.
 pub const GUESSES: [f64; 3] = [0.0, 1.0, -1.0];
@@ -193,8 +193,14 @@ fn unfinite_plot(
     if !plots.contains(&step.plot) {
         plots.push(step.plot);
     }
+    let trace = lesson
+        .record
+        .as_ref()
+        .map(|measured| record_trace(&measured.record))
+        .unwrap_or_default();
     let record = lesson.record.as_ref().map(|measured| RecordPlot {
         record: &measured.record,
+        trace: &trace,
         rest: measured.rest(),
         cursor: 0,
         picks: &[],
