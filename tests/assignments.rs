@@ -216,3 +216,89 @@ fn the_key_needs_a_valid_student() {
     assert_eq!(output.status.code(), Some(2));
     assert!(Path::new(&path).exists());
 }
+
+#[test]
+fn render_draws_the_frame_the_student_sees_in_the_assignment() {
+    let (_dir, path) = documented();
+    let frame = |extra: &[&str]| {
+        let mut args = vec![
+            "render",
+            "--lesson",
+            "underdamped",
+            "--step",
+            "2",
+            "--student",
+            "s123",
+        ];
+        args.extend_from_slice(extra);
+        success(&args)
+    };
+    let in_assignment = frame(&["--assignment", &path]);
+    let key = success(&[
+        "grade",
+        "--assignment",
+        &path,
+        "--key",
+        "--student",
+        "s123",
+        "--json",
+    ]);
+    let key: Value = serde_json::from_str(&key).unwrap();
+    let m = key["exercises"][0]["params"]["m"].as_f64().unwrap();
+    assert!(
+        in_assignment.starts_with("zeta · s123 · 7 "),
+        "{in_assignment}"
+    );
+    assert!(
+        in_assignment
+            .lines()
+            .any(|l| l.contains(&format!(" m   {m} "))),
+        "the panel starts from the key's m = {m}: {in_assignment}"
+    );
+    assert!(
+        in_assignment.contains("ζ = ?"),
+        "the student's own ζ is masked: {in_assignment}"
+    );
+    assert_ne!(
+        in_assignment,
+        frame(&[]),
+        "the assignment's numbers are not the practice ones"
+    );
+    let output = zeta(&[
+        "render",
+        "--lesson",
+        "underdamped",
+        "--step",
+        "2",
+        "--assignment",
+        &path,
+    ]);
+    assert_eq!(
+        output.status.code(),
+        Some(2),
+        "an assignment's frame is a student's"
+    );
+}
+
+#[test]
+fn an_assignments_numbers_stay_when_the_fresh_numbers_key_is_pressed() {
+    use zeta::app::{Action, Model, update};
+    let lessons = loader::load_embedded().unwrap();
+    let mut model = Model::new(lessons).unwrap();
+    update(
+        &mut model,
+        Action::DrawAssignment(Key::assignment("autumn", "s1")),
+    );
+    let before = model.lesson().inputs.start_texts();
+    update(&mut model, Action::Redraw);
+    assert_eq!(model.lesson().inputs.start_texts(), before);
+    assert!(
+        model
+            .notice
+            .as_deref()
+            .unwrap()
+            .contains("your numbers are the assignment's"),
+        "{:?}",
+        model.notice
+    );
+}

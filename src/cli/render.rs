@@ -24,7 +24,7 @@ pub const MAX_SIZE: i64 = 1000;
 #[derive(Debug, Clone, Args)]
 #[command(
     mut_args(super::params::lesson_default),
-    after_help = "Examples:\n  zeta render --lesson underdamped --step 1\n  zeta render --lesson explorer --step 2 --c \"2*sqrt(k*m)\" --width 80 --height 24 --ascii\n  zeta render --lesson spring-pendulum --step 3 --set c=21.08\n  zeta render --lesson underdamped --step 2 --student s123"
+    after_help = "Examples:\n  zeta render --lesson underdamped --step 1\n  zeta render --lesson explorer --step 2 --c \"2*sqrt(k*m)\" --width 80 --height 24 --ascii\n  zeta render --lesson spring-pendulum --step 3 --set c=21.08\n  zeta render --lesson underdamped --step 2 --student s123\n  zeta render --assignment hw3.toml --student s123 --lesson underdamped --step 2"
 )]
 pub struct RenderArgs {
     /// The lesson's id (see `zeta lessons`)
@@ -62,6 +62,9 @@ pub struct RenderArgs {
     /// The frame on the numbers drawn for this student (as `zeta --student ID` shows them)
     #[arg(long, value_name = "ID")]
     pub student: Option<String>,
+    /// The frame on the student's numbers in this assignment (with --student)
+    #[arg(long, value_name = "FILE", requires = "student")]
+    pub assignment: Option<std::path::PathBuf>,
 }
 
 pub fn run(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<String, CliError> {
@@ -73,7 +76,23 @@ pub fn run(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<String, CliE
 
 /// The model at the requested lesson, step and parameters.
 pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, CliError> {
-    let lessons = workbook::load_lessons(lessons_dir)?;
+    let opened = args
+        .assignment
+        .as_deref()
+        .map(|path| {
+            if lessons_dir.is_some() {
+                return Err(CliError::option(
+                    "lessons",
+                    "an assignment names its own lessons (its lessons field): give one or the other",
+                ));
+            }
+            super::assignment::open(path)
+        })
+        .transpose()?;
+    let (lessons, seed) = match opened {
+        Some(opened) => (opened.lessons, Some(opened.assignment.seed)),
+        None => (workbook::load_lessons(lessons_dir)?, None),
+    };
     let index = workbook::lesson_index(&lessons, &args.lesson)?;
     let steps = lessons[index].steps.len();
     if args.step < 1 || args.step as usize > steps {
@@ -91,8 +110,13 @@ pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, Cli
         .map(|id| draw::student_id(id).map_err(|why| CliError::option("student", why)))
         .transpose()?;
     let mut model = Model::new(lessons).ok_or_else(|| CliError::input("there are no lessons"))?;
-    if let Some(student) = student {
-        update(&mut model, Action::DrawFor(draw::Key::practice(&student)));
+    match (student, seed) {
+        (Some(student), Some(seed)) => update(
+            &mut model,
+            Action::DrawAssignment(draw::Key::assignment(&seed, &student)),
+        ),
+        (Some(student), None) => update(&mut model, Action::DrawFor(draw::Key::practice(&student))),
+        (None, _) => {}
     }
     let step = args.step as usize - 1;
     update(

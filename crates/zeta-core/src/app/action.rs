@@ -95,6 +95,9 @@ pub enum Action {
     TogglePick,
     /// Draw every lesson's numbers for this key (`zeta --student ID`).
     DrawFor(crate::draw::Key),
+    /// Draw every lesson's numbers for an assignment's key: the student's
+    /// own, which the fresh-numbers key does not change.
+    DrawAssignment(crate::draw::Key),
     /// Draw a fresh practice set of numbers for the current lesson.
     Redraw,
     /// The view has said once what a `?` stands for (the first frame that

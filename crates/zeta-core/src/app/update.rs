@@ -187,15 +187,8 @@ pub fn update(model: &mut Model, action: Action) {
         Action::RestoreRevealed(keys) => model.restore_revealed(keys),
         Action::Notice(message) => model.notice = Some(message),
         Action::ExportTo(dir) => model.export_dir = dir,
-        Action::DrawFor(key) => {
-            let undrawn = model.draw_for(key, false);
-            if !undrawn.is_empty() {
-                model.notice = Some(format!(
-                    "{} could not be drawn for you and show their own numbers",
-                    undrawn.join(", ")
-                ));
-            }
-        }
+        Action::DrawFor(key) => drawn_for(model, key, false),
+        Action::DrawAssignment(key) => drawn_for(model, key, true),
         Action::Redraw => {
             model.notice = Some(match model.redraw() {
                 Ok(round) => format!(
@@ -399,6 +392,19 @@ fn hint(model: &mut Model) {
         } else {
             "no more hints".to_string()
         });
+    }
+}
+
+/// Every lesson drawn for `key` (`fixed`: an assignment's numbers); the
+/// lessons that cannot be drawn keep their own numbers, and the notice
+/// names them.
+fn drawn_for(model: &mut Model, key: crate::draw::Key, fixed: bool) {
+    let undrawn = model.draw_for(key, fixed);
+    if !undrawn.is_empty() {
+        model.notice = Some(format!(
+            "{} could not be drawn for you and show their own numbers",
+            undrawn.join(", ")
+        ));
     }
 }
 
