@@ -8,13 +8,14 @@
 //! teacher's lesson folder read from disk.
 
 pub use zeta_core::{
-    app, assignment, draw, export, expr, format, identify, inputs, keymap, lesson, physics,
-    sanitize, ui,
+    app, assignment, draw, expr, format, identify, inputs, keymap, lesson, physics, sanitize, ui,
 };
 
 pub mod assignment_file;
 pub mod bounded_read;
 pub mod cli;
+pub mod effects;
+pub mod export;
 pub mod lesson_folder;
 pub mod progress;
 pub mod tui;

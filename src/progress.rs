@@ -7,48 +7,22 @@
 //! error, and never the loss of the file (see [`Store`] for how it is kept
 //! safe from crashes, damage, newer versions and two workbooks at once).
 
-mod file;
 mod saver;
 mod store;
 
-use std::collections::BTreeSet;
 use std::ffi::OsString;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-pub use file::{Extra, FORMAT_VERSION, LoadError, Saved, parse, to_text};
 pub use saver::{COALESCE, Flush, Save, Saver};
 pub use store::{Current, LOCK_WAIT, MAX_BYTES, Refusal, STALE_AFTER, SetAside, Store};
+use zeta_core::progress::file;
+pub use zeta_core::progress::{Extra, FORMAT_VERSION, LoadError, Progress, Saved, parse, to_text};
 
 use crate::app::{Action, Model, update};
 
 /// The environment variable naming the state directory outright (tests use it).
 pub const STATE_DIR_VAR: &str = "ZETA_STATE_DIR";
-
-/// Where the student is, and what they solved.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Progress {
-    /// The id of the open lesson.
-    pub lesson: String,
-    /// The open step, counting from 1 as the header does.
-    pub step: usize,
-    /// The exercises answered right, by [`Model::exercise_key`].
-    pub solved: BTreeSet<String>,
-    /// The exercises whose answer was revealed, keyed like `solved`.
-    pub revealed: BTreeSet<String>,
-}
-
-impl Progress {
-    /// The progress the model shows now.
-    pub fn of(model: &Model) -> Progress {
-        Progress {
-            lesson: model.lesson().id.clone(),
-            step: model.step_index() + 1,
-            solved: model.solved().clone(),
-            revealed: model.revealed().clone(),
-        }
-    }
-}
 
 /// The state directory: `$ZETA_STATE_DIR`, else `$XDG_STATE_HOME/zeta`, else
 /// `$HOME/.local/state/zeta`, looked up with `var` (empty values count as
@@ -213,36 +187,10 @@ impl Autosave {
     }
 }
 
-/// Restores the solved and revealed exercises of `saved` and, for [`Place::Resume`],
-/// opens its lesson and step (a step past the lesson's end opens its last:
-/// lessons may shrink). `Ok(true)` when the saved place was opened, `Err`
-/// saying why it could not be.
+/// Restores `saved` into `model` ([`zeta_core::progress::restore`]),
+/// opening its place for [`Place::Resume`].
 fn restore(model: &mut Model, saved: Saved, place: Place) -> Result<bool, String> {
-    update(
-        model,
-        Action::RestoreSolved(saved.solved.into_iter().collect()),
-    );
-    update(
-        model,
-        Action::RestoreRevealed(saved.revealed.into_iter().collect()),
-    );
-    if place == Place::Keep {
-        return Ok(false);
-    }
-    let (lesson, step) = saved.position?;
-    let index = model
-        .lessons()
-        .iter()
-        .position(|l| l.id == lesson)
-        .ok_or_else(|| format!("there is no lesson '{lesson}' here"))?;
-    update(
-        model,
-        Action::OpenAt {
-            lesson: index,
-            step: step - 1,
-        },
-    );
-    Ok(true)
+    zeta_core::progress::restore(model, saved, place == Place::Resume)
 }
 
 /// The notice for a file kept as a backup; `fresh` when nothing of it

@@ -110,13 +110,15 @@ pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, Cli
         .map(|id| draw::student_id(id).map_err(|why| CliError::option("student", why)))
         .transpose()?;
     let mut model = Model::new(lessons).ok_or_else(|| CliError::input("there are no lessons"))?;
-    match (student, seed) {
-        (Some(student), Some(seed)) => update(
-            &mut model,
-            Action::DrawAssignment(draw::Key::assignment(&seed, &student)),
-        ),
-        (Some(student), None) => update(&mut model, Action::DrawFor(draw::Key::practice(&student))),
-        (None, _) => {}
+    let numbers = match (student, seed) {
+        (Some(student), Some(seed)) => Some(Action::DrawAssignment(draw::Key::assignment(
+            &seed, &student,
+        ))),
+        (Some(student), None) => Some(Action::DrawFor(draw::Key::practice(&student))),
+        (None, _) => None,
+    };
+    if let Some(action) = numbers {
+        update(&mut model, action);
     }
     let step = args.step as usize - 1;
     update(
