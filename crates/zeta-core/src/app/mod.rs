@@ -10,6 +10,7 @@ pub mod export;
 pub mod lab;
 pub mod mask;
 pub mod model;
+pub mod step_view;
 pub mod update;
 
 pub use action::Action;
