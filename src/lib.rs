@@ -7,8 +7,11 @@
 //! the command line, the terminal's event loop, the progress file, a
 //! teacher's lesson folder read from disk.
 
-pub use zeta_core::{app, expr, format, identify, inputs, keymap, lesson, physics, sanitize, ui};
+pub use zeta_core::{
+    app, assignment, draw, expr, format, identify, inputs, keymap, lesson, physics, sanitize, ui,
+};
 
+pub mod assignment_file;
 pub mod bounded_read;
 pub mod cli;
 pub mod effects;

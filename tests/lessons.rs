@@ -1232,6 +1232,44 @@ fn the_wheels_y_is_the_exact_response_and_its_formulas_use_it() {
     }
 }
 
+#[test]
+fn documented_vary_draws_and_templates_show_as_documented() {
+    let lesson = documented_lesson(0);
+    let key = zeta::draw::Key::practice("ana");
+    let drawn = zeta::draw::draw(&lesson, &key, 0).expect("the example draws");
+    let texts = drawn.inputs.start_texts();
+    let said = format!(
+        "m = {}, c = {}, k = {} (x0 and v0",
+        texts[0], texts[1], texts[2]
+    );
+    assert!(DOC.contains(&said), "the doc should say {said}");
+    assert_eq!(texts[3..], lesson.inputs.start_texts()[3..]);
+    let omega_d = drawn.steps[0].render(&drawn.start)[0]
+        .value
+        .clone()
+        .unwrap();
+    assert!(DOC.contains(&format!("ωd = {omega_d}")), "{omega_d}");
+    let last = |lesson: &Lesson| {
+        lesson.steps[0]
+            .text
+            .trim_end()
+            .lines()
+            .last()
+            .unwrap()
+            .to_string()
+    };
+    let yours = format!(
+        "The lesson's damper is c = 0.5 N·s/m; yours is c = {} N·s/m",
+        texts[1]
+    );
+    assert_eq!(last(&drawn), format!("{yours}."));
+    assert!(
+        DOC.contains(&format!("reads \"{}", &yours[..40])),
+        "{yours}"
+    );
+    assert_eq!(last(&lesson), "The lesson's damper is c = 0.5 N·s/m.");
+}
+
 /// A lesson folder whose lesson shows the record `data/rec.csv`, made by
 /// `make` (given the path it must create), and what check-lessons says.
 #[cfg(unix)]
@@ -1293,6 +1331,34 @@ fn a_record_that_is_a_device_a_fifo_or_a_link_out_of_the_folder_is_refused_unrea
         symlink(&real, rec).expect("a link");
     });
     assert_eq!(status, Some(0), "{lines:?}");
+}
+
+#[test]
+fn vary_and_template_problems_and_an_undrawable_lesson_are_refused_at_their_place() {
+    let (status, lines) = check_lessons_in(&Path::new(FIXTURES).join("vary-problems"));
+    assert_eq!(status, Some(2));
+    assert_eq!(
+        lines,
+        [
+            "template.toml:13:10: {nosuch}: unknown name 'nosuch'",
+            "vary.toml:6:5: [vary] m: from (0.2) must not be above to (0.1)",
+            "vary.toml:7:1: [vary]: 'q' is not a parameter of this lesson (m, c, k, x0, v0)",
+            "vary.toml:8:5: [vary] c: a formula may use only the lesson's parameters (m, c, k, x0, v0), not 'mass'",
+            "vary.toml:9:1: record = \"mystery\" draws the lesson's record: the lesson has no record",
+            "vary.toml:11:1: the step's text, column 28: a '{' without its '}' (write {{ for a brace)",
+            "vary.toml:23:7: a '{' without its '}' (write {{ for a brace)",
+            "zeta: 7 problems in the lesson files",
+        ]
+    );
+    let (status, lines) = check_lessons_in(&Path::new(FIXTURES).join("undrawable"));
+    assert_eq!(status, Some(2));
+    assert_eq!(
+        lines,
+        [
+            "overdamped.toml:8:1: [vary]: no draw of the 64 tried for student check-1 keeps the lesson sound; the last: step 1 assumes ζ > 1 (overdamped); at the start ζ = 0.250",
+            "zeta: 1 problem in the lesson files",
+        ]
+    );
 }
 
 #[test]

@@ -10,6 +10,7 @@ use super::CliError;
 use super::params::{ParamArgs, SetArgs};
 use super::workbook;
 use crate::app::{Action, Model, update};
+use crate::draw;
 use crate::ui::theme::Theme;
 use crate::ui::{MIN_HEIGHT, MIN_WIDTH, render};
 
@@ -23,7 +24,7 @@ pub const MAX_SIZE: i64 = 1000;
 #[derive(Debug, Clone, Args)]
 #[command(
     mut_args(super::params::lesson_default),
-    after_help = "Examples:\n  zeta render --lesson underdamped --step 1\n  zeta render --lesson explorer --step 2 --c \"2*sqrt(k*m)\" --width 80 --height 24 --ascii\n  zeta render --lesson spring-pendulum --step 3 --set c=21.08"
+    after_help = "Examples:\n  zeta render --lesson underdamped --step 1\n  zeta render --lesson explorer --step 2 --c \"2*sqrt(k*m)\" --width 80 --height 24 --ascii\n  zeta render --lesson spring-pendulum --step 3 --set c=21.08\n  zeta render --lesson underdamped --step 2 --student s123\n  zeta render --assignment hw3.toml --student s123 --lesson underdamped --step 2"
 )]
 pub struct RenderArgs {
     /// The lesson's id (see `zeta lessons`)
@@ -58,6 +59,12 @@ pub struct RenderArgs {
     /// Draw with ASCII only: no Braille, no box drawing
     #[arg(long)]
     pub ascii: bool,
+    /// The frame on the numbers drawn for this student (as `zeta --student ID` shows them)
+    #[arg(long, value_name = "ID")]
+    pub student: Option<String>,
+    /// The frame on the student's numbers in this assignment (with --student)
+    #[arg(long, value_name = "FILE", requires = "student")]
+    pub assignment: Option<std::path::PathBuf>,
 }
 
 pub fn run(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<String, CliError> {
@@ -69,7 +76,23 @@ pub fn run(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<String, CliE
 
 /// The model at the requested lesson, step and parameters.
 pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, CliError> {
-    let lessons = workbook::load_lessons(lessons_dir)?;
+    let opened = args
+        .assignment
+        .as_deref()
+        .map(|path| {
+            if lessons_dir.is_some() {
+                return Err(CliError::option(
+                    "lessons",
+                    "an assignment names its own lessons (its lessons field): give one or the other",
+                ));
+            }
+            super::assignment::open(path)
+        })
+        .transpose()?;
+    let (lessons, seed) = match opened {
+        Some(opened) => (opened.lessons, Some(opened.assignment.seed)),
+        None => (workbook::load_lessons(lessons_dir)?, None),
+    };
     let index = workbook::lesson_index(&lessons, &args.lesson)?;
     let steps = lessons[index].steps.len();
     if args.step < 1 || args.step as usize > steps {
@@ -81,7 +104,22 @@ pub fn model(args: &RenderArgs, lessons_dir: Option<&Path>) -> Result<Model, Cli
             ),
         ));
     }
+    let student = args
+        .student
+        .as_deref()
+        .map(|id| draw::student_id(id).map_err(|why| CliError::option("student", why)))
+        .transpose()?;
     let mut model = Model::new(lessons).ok_or_else(|| CliError::input("there are no lessons"))?;
+    let numbers = match (student, seed) {
+        (Some(student), Some(seed)) => Some(Action::DrawAssignment(draw::Key::assignment(
+            &seed, &student,
+        ))),
+        (Some(student), None) => Some(Action::DrawFor(draw::Key::practice(&student))),
+        (None, _) => None,
+    };
+    if let Some(action) = numbers {
+        update(&mut model, action);
+    }
     let step = args.step as usize - 1;
     update(
         &mut model,

@@ -37,6 +37,7 @@ mod build;
 mod evaluate;
 mod leaks;
 mod model;
+mod vary;
 
 use std::ops::Range;
 
