@@ -227,6 +227,12 @@ impl Expr {
                 spans: std::iter::once(0..input.len()).collect(),
             });
         }
+        Expr::tokenized(input)
+    }
+
+    /// `input` read by the tokenizer and the parser, without the shortcut
+    /// for a plain number (which must give the same expression).
+    fn tokenized(input: &str) -> Result<Expr, ExprError> {
         let normalized = normalize::normalize(input)?;
         let (rpn, spans) = parse::parse(&normalized)?;
         Ok(Expr {
@@ -312,17 +318,6 @@ pub fn eval_str(input: &str, scope: &dyn Scope) -> Result<f64, ExprError> {
 mod tests {
     use super::*;
 
-    /// The tokenizer's reading of `input`, without the shortcut for numbers.
-    fn tokenized(input: &str) -> Result<Expr, ExprError> {
-        let normalized = normalize::normalize(input)?;
-        let (rpn, spans) = parse::parse(&normalized)?;
-        Ok(Expr {
-            source: input.to_string(),
-            rpn,
-            spans,
-        })
-    }
-
     #[test]
     fn plain_numbers_parse_as_the_tokenizer_reads_them() {
         let numbers = [
@@ -344,7 +339,7 @@ mod tests {
         ];
         for text in numbers {
             assert!(plain_number(text).is_some(), "{text}");
-            assert_eq!(Expr::parse(text), tokenized(text), "{text}");
+            assert_eq!(Expr::parse(text), Expr::tokenized(text), "{text}");
         }
         let others = [
             "", " 1", "1 ", "-1", "+1", ".5", "1.", "01", "00.5", "1e", "1e+", "1x", "inf", "NaN",
